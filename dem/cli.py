@@ -1,0 +1,52 @@
+"""Command line: ``python -m dem <command> ...``.
+
+Each command lives in its own module exposing ``add_arguments(parser)`` and ``main(args) -> int``;
+this file only dispatches. Exit codes: 0 success, 1 failed run, 2 bad input.
+"""
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from dem.errors import ConfigError, DivergenceError
+
+#: command name -> (module, one-line help)
+COMMANDS = {
+    "pack": ("dem.commands.pack", "generate a seeded packing (thesis Section 3.3) into HDF5"),
+    "inspect": ("dem.commands.inspect", "print the statistics of a packing file"),
+    "bench": ("dem.bench", "run a benchmark and print its figures"),
+}
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):  # argparse's default is exit 2 too; keep the message clear
+        self.print_usage(sys.stderr)
+        self.exit(2, f"{self.prog}: error: {message}\n")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = _Parser(prog="python -m dem", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+    for name, (module, help_) in COMMANDS.items():
+        p = sub.add_parser(name, help=help_, description=help_)
+        mod = importlib.import_module(module)
+        mod.add_arguments(p)
+        p.set_defaults(_module=mod)
+    return parser
+
+
+def main(argv=None) -> int:
+    args = build_parser().parse_args(argv)
+    try:
+        return int(args._module.main(args) or 0)
+    except ConfigError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 2
+    except DivergenceError as e:
+        print(f"run failed: {e}", file=sys.stderr)
+        return 1
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

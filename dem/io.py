@@ -1,0 +1,64 @@
+"""Atomic output files with provenance: HDF5 (h5py) for packings, netCDF (h5netcdf) for results.
+
+Nothing is half-written: every writer writes to a temporary name beside the target, then renames.
+"""
+from __future__ import annotations
+
+import contextlib
+import os
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+
+@contextlib.contextmanager
+def atomic_path(out):
+    """Yield a temporary path beside ``out``; rename it to ``out`` only if the block succeeds."""
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    tmp = out.with_name(f".{out.name}.{os.getpid()}.tmp")
+    try:
+        yield tmp
+        os.replace(tmp, out)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
+
+
+def _attr(v):
+    if isinstance(v, (bool, np.bool_)):
+        return int(v)
+    if v is None:
+        return "none"
+    return v
+
+
+def write_h5(out, arrays: dict, attrs: dict, units: dict | None = None):
+    """Write named arrays (datasets) and attributes to an HDF5 file atomically.
+
+    Datasets are written without compression or timestamps so that equal inputs give equal bytes.
+    """
+    units = units or {}
+    with atomic_path(out) as tmp:
+        with h5py.File(tmp, "w", track_order=True) as f:
+            for k, v in attrs.items():
+                f.attrs[k] = _attr(v)
+            for k, v in arrays.items():
+                d = f.create_dataset(k, data=np.asarray(v), track_times=False)
+                if k in units:
+                    d.attrs["units"] = units[k]
+
+
+def read_h5(path):
+    """Return (arrays, attrs) of an HDF5 file written by :func:`write_h5`."""
+    with h5py.File(path, "r") as f:
+        arrays = {k: f[k][()] for k in f.keys()}
+        attrs = {k: (v.decode() if isinstance(v, bytes) else v) for k, v in f.attrs.items()}
+    return arrays, attrs
+
+
+def write_netcdf(ds, out):
+    """Write an xarray Dataset with h5netcdf atomically."""
+    with atomic_path(out) as tmp:
+        ds.to_netcdf(tmp, engine="h5netcdf")

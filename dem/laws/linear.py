@@ -1,0 +1,33 @@
+"""Linear frictional contact, law (a) (thesis Section 3.2, eq 3.1-3.2 without the bond; PFC linear model).
+
+Normal: compression-only spring ``fn = kn * min(delta_n, 0)`` (fn < 0 is compression).
+Shear: incremental spring ``fs += ks * d(delta_s)``, capped by Coulomb's limit ``|fs| <= mu * |fn|``;
+a contact that opens (delta_n >= 0) carries nothing and forgets its shear force.
+Sign convention and units: see :mod:`dem.laws`.
+"""
+from numba import njit
+
+
+@njit(cache=True)
+def normal_force(kn, delta_n):
+    """Normal force [N] on particle i along n for normal displacement delta_n [m]; never tensile."""
+    if delta_n < 0.0:
+        return kn * delta_n
+    return 0.0
+
+
+@njit(cache=True)
+def shear_force(ks, mu, fs_old, d_delta_s, fn):
+    """Shear force [N] after a tangential displacement increment d_delta_s [m].
+
+    fn: the normal force of the same step [N] (<= 0); the Coulomb limit is mu * |fn|.
+    """
+    if fn >= 0.0:
+        return 0.0
+    fs = fs_old + ks * d_delta_s
+    lim = -mu * fn
+    if fs > lim:
+        return lim
+    if fs < -lim:
+        return -lim
+    return fs

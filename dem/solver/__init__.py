@@ -1,0 +1,1 @@
+"""Solvers: explicit central differences with local damping (:mod:`dem.solver.explicit`)."""
