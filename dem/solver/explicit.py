@@ -20,6 +20,7 @@ import numpy as np
 from dem import detection
 from dem.errors import DivergenceError
 from dem.laws import BOND, BREAK_SHEAR, BREAK_TENSION, LINEAR
+from dem.solver import energy as _energy
 from dem.solver import kernels
 from dem.solver.kernels import FREE, VELOCITY
 from dem.state import Contacts, Particles, Walls
@@ -284,8 +285,15 @@ class Simulation:
         return float(0.5 * np.sum(p.mass * (p.vx**2 + p.vy**2)) + 0.5 * np.sum(p.inertia * p.omega**2))
 
     def strain_energy(self) -> float:
+        """Energy in the contact springs from the forces of the last step [J]."""
         c = self.c
         return float(kernels.strain_energy(c.law, c.kn, c.ks, c.fn, c.fs))
+
+    def potential_energy(self) -> float:
+        """Elastic energy of the current configuration (contacts and walls), from the geometry [J]."""
+        p, c, w = self.p, self.c, self.walls
+        return float(_energy.potential_energy(p.x, p.y, p.r, c.i, c.j, c.law, c.kn, c.ks, c.fs, c.param,
+                                              w.nx, w.ny, w.offset, w.kn))
 
     def unbalanced_force_ratio(self) -> float:
         """Mean unbalanced force on free particles over mean contact force (PFC's equilibrium ratio)."""
@@ -365,7 +373,7 @@ class Simulation:
         ``stop(sim)`` is called at each check; returning True ends the run early."""
         self._mass = self.p.mass
         self._inertia = self.p.inertia
-        budget = self.kinetic_energy() + self.strain_energy() + 1e-300
+        budget = self.kinetic_energy() + self.potential_energy() + 1e-300
         self.energy[0] = 0.0
         left = int(n_steps)
         next_rec = self.record_every - (self.step % self.record_every) if self.record_every > 0 else None

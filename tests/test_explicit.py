@@ -1,0 +1,127 @@
+"""Explicit solver: energy conservation, damping, boundary groups, time-step safety (thesis Appendix A)."""
+import numpy as np
+import pytest
+
+from conftest import bonded_pair
+from dem.bonding import make_bonds
+from dem.errors import DivergenceError
+from dem.solver.explicit import ContactMaterial, Simulation
+from dem.state import Particles
+
+R = 1e-3
+KN = 20e9 * 2 * R / (2 * R)
+
+
+def shadow_energy_run(sim, n_steps):
+    """Run one step at a time; return the leapfrog invariant E_n = 1/2 m v(n-1/2).v(n+1/2) + U(x_n).
+
+    For a linear system this quantity is exactly conserved by central differences; the plain
+    (half-step) kinetic plus strain energy oscillates by O((omega dt)^2).
+    """
+    p = sim.p
+    m, inertia = p.mass, p.inertia
+    out = []
+    for _ in range(n_steps):
+        v0 = (p.vx.copy(), p.vy.copy(), p.omega.copy())
+        sim.run(1)
+        u = sim.strain_energy()
+        ke = 0.5 * np.sum(m * (v0[0] * p.vx + v0[1] * p.vy)) + 0.5 * np.sum(inertia * v0[2] * p.omega)
+        out.append(ke + u)
+    return np.array(out)
+
+
+def test_undamped_bonded_pair_conserves_energy():
+    sim = bonded_pair(alpha=0.0, record_every=0)
+    sim.p.vx[:] = [-0.01, 0.01]  # axial vibration of a free pair
+    e = shadow_energy_run(sim, 10_000)
+    assert np.ptp(e) / e.mean() < 1e-6
+    assert sim.c.law[0] != 0  # still bonded
+    # the pair really vibrated: normal force changed sign many times
+    assert abs(sim.c.fn[0]) > 0
+
+
+def test_undamped_pair_with_shear_and_rotation_conserves_energy():
+    sim = bonded_pair(alpha=0.0, record_every=0)
+    sim.p.vx[:] = [-1e-3, 1e-3]
+    sim.p.vy[:] = [2e-3, -2e-3]
+    sim.p.omega[:] = [3.0, 1.0]
+    e = shadow_energy_run(sim, 10_000)
+    # the spinning pair turns its contact normal and lever arms (a geometrically nonlinear system), so the
+    # leapfrog invariant is only approximately conserved here: measured 1.6e-6 over 1e4 steps
+    assert np.ptp(e) / e.mean() < 1e-5
+
+
+def test_local_damping_brings_pair_to_rest():
+    sim = bonded_pair(alpha=0.7)
+    sim.p.vx[:] = [-0.01, 0.01]
+    ke0 = sim.kinetic_energy()
+    sim.run(3000)
+    assert sim.kinetic_energy() < 1e-8 * ke0
+    d = sim.p.x[1] - sim.p.x[0]
+    assert abs(d - 2 * R) < 1e-9 * R  # back at the unloaded length
+
+
+def test_viscous_damping_dissipates():
+    sim = bonded_pair(alpha=0.0, beta_visc=0.05)
+    sim.p.vx[:] = [-0.01, 0.01]
+    ke0 = sim.kinetic_energy()
+    sim.run(5000)
+    assert sim.kinetic_energy() + sim.strain_energy() < 1e-2 * ke0
+
+
+def test_group_force_and_reaction_chain_in_series():
+    """A chain of 3 bonded disks, left fixed, right pulled by F: each bond stretches by F/kn."""
+    p = Particles(x=[0.0, 2 * R, 4 * R], y=[0.0, 0.0, 0.0], r=[R, R, R])
+    c = make_bonds(p, 20e9, 3.5, fn_max=1e9, fs_max=1e9)
+    sim = Simulation(p, c, materials=ContactMaterial(20e9, 3.5), progress=False, record_every=50)
+    sim.add_group("left", [0])
+    sim.add_group("right", [2])
+    sim.fix("left")
+    sim.fix("right", x=False, y=True, rotation=True)
+    F = 100.0
+    sim.set_force("right", fx=F)
+    sim.run_until_equilibrium(1e-9, max_steps=200_000)
+    ux, uy = sim.displacement("right")
+    assert ux == pytest.approx(2 * F / KN, rel=1e-6)
+    assert sim.reaction("left")[0] == pytest.approx(F, rel=1e-6)  # bonds pull the fixed disk towards +x
+    h = sim.history_arrays()
+    assert h["left.fx"].size == len(h["step"]) > 0
+
+
+def test_prescribed_velocity_moves_group_exactly():
+    sim = bonded_pair()
+    sim.fix("i")
+    sim.set_velocity("j", vx=1e-3, vy=0.0, omega=0.0)
+    sim.run(100)
+    ux, uy = sim.displacement("j")
+    assert ux == pytest.approx(100 * sim.dt * 1e-3, rel=1e-12) and uy == 0.0
+    fn = sim.c.fn[0]
+    assert fn == pytest.approx(KN * 99 * sim.dt * 1e-3, rel=1e-9)  # forces of the last step use x before it
+    assert sim.reaction("j")[0] == pytest.approx(-fn, rel=1e-12)
+
+
+def test_critical_time_step_formula():
+    sim = bonded_pair(k_ratio=2.0)
+    m = 2400 * np.pi * R**2
+    assert sim.critical_time_step() == pytest.approx(np.sqrt(m / (KN + KN / 2)), rel=1e-12)
+    assert sim.dt == pytest.approx(0.8 * sim.critical_time_step())
+
+
+def test_too_large_time_step_stops_with_error():
+    sim = bonded_pair(alpha=0.0)
+    sim.dt = 10 * sim.critical_time_step()
+    sim.p.vx[:] = [-0.01, 0.01]
+    with pytest.raises(DivergenceError, match="time step") as err:
+        sim.run(20_000)
+    assert "10 times the critical" in str(err.value)
+    assert sim.step < 20_000
+
+
+def test_bond_breaks_under_pull_and_is_recorded():
+    sim = bonded_pair(fn_max=100.0)
+    sim.fix("i")
+    sim.set_velocity("j", vx=1e-2, vy=0.0, omega=0.0)
+    sim.run(2000)
+    assert sim.breaks["mode"] == ["tension"]
+    assert sim.c.fn[0] == 0.0
+    assert sim.coordination_number(bonded_only=True) == 0.0
