@@ -1,0 +1,1 @@
+"""Analysis: LEFM, Tada, energetic size-effect model, elastic fits, beam theory."""
