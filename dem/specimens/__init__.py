@@ -1,0 +1,1 @@
+"""Specimens built on a packing: cracks cut through bonds, boundary bands, notches."""
