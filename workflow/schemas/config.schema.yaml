@@ -1,0 +1,188 @@
+# JSON schema (draft 2020-12, written in YAML) of the workflow configuration.
+#
+# Checked twice before any job runs: by dem.config.check_config (messages that name the key, the value and
+# what is allowed) and by snakemake.utils.validate. Every object is closed (additionalProperties: false),
+# so a misspelt key is an error, not a silently ignored setting. SI units everywhere; "unit" is an
+# annotation used in error messages.
+#
+# A later campaign adds: its section under "properties" (and "required"), and its packings under
+# $defs/packings. Keep the ranges physical, wide enough for any study, narrow enough to catch unit slips
+# (GPa typed as Pa, mm typed as m). PyYAML reads 1e9 and 1.0e9 as text: write 1.0e+9.
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: dem workflow configuration
+type: object
+additionalProperties: false
+required: [engine, packings, elastic, calibration, scorecard]
+properties:
+  engine:
+    description: settings shared by every engine command
+    type: object
+    additionalProperties: false
+    required: [thickness, density, solver, threads]
+    properties:
+      thickness:
+        description: disk thickness t (thesis unit thickness, 1 m)
+        unit: m
+        type: number
+        exclusiveMinimum: 0
+        maximum: 10
+      density:
+        description: particle density rho, used by explicit dynamic runs (not stated in the thesis)
+        unit: kg/m^3
+        type: number
+        minimum: 1
+        maximum: 1.0e+5
+      solver:
+        description: solver of quasi-static tests (constrained tensile test)
+        enum: [implicit, explicit]
+      threads:
+        description: threads per job (the rule's threads, exported as NUMBA_NUM_THREADS)
+        type: integer
+        minimum: 1
+        maximum: 256
+
+  packings:
+    $ref: "#/$defs/packings"
+
+  elastic:
+    description: elastic calibration campaign (thesis Section 3.4)
+    type: object
+    additionalProperties: false
+    required: [seeds, sigma_yy, e_cmod_sweep, k_ratio_sweep]
+    properties:
+      seeds:
+        $ref: "#/$defs/seeds"
+      sigma_yy:
+        description: vertical stress imposed in the constrained tensile test
+        unit: Pa
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1.0e+9
+      e_cmod_sweep:
+        description: E versus E_cmod at fixed k_ratio (Figure 3.5)
+        type: object
+        additionalProperties: false
+        required: [k_ratio, e_cmod]
+        properties:
+          k_ratio:
+            $ref: "#/$defs/k_ratio"
+          e_cmod:
+            type: array
+            minItems: 2
+            uniqueItems: true
+            items:
+              $ref: "#/$defs/e_cmod"
+      k_ratio_sweep:
+        description: E and nu versus k_ratio at fixed E_cmod (Figures 3.6, 3.7)
+        type: object
+        additionalProperties: false
+        required: [e_cmod, k_ratio]
+        properties:
+          e_cmod:
+            $ref: "#/$defs/e_cmod"
+          k_ratio:
+            type: array
+            minItems: 2
+            uniqueItems: true
+            items:
+              $ref: "#/$defs/k_ratio"
+
+  calibration:
+    description: target material of the later chapters, mapped to contact parameters by `dem calibrate`
+    type: object
+    additionalProperties: false
+    required: [E, nu, source]
+    properties:
+      E:
+        description: target Young's modulus (asphalt concrete, 11 GPa)
+        unit: Pa
+        type: number
+        minimum: 1.0e+6
+        maximum: 1.0e+12
+      nu:
+        description: target Poisson's ratio (asphalt concrete, 0.34)
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 0.5
+      source:
+        description: invert this repository's fit (fit) or the thesis's eq 3.11, 3.12 (thesis)
+        enum: [fit, thesis]
+
+  scorecard:
+    type: object
+    additionalProperties: false
+    required: [reference]
+    properties:
+      reference:
+        description: the list of thesis numbers we reproduce
+        type: string
+        pattern: "\\.ya?ml$"
+
+$defs:
+  packings:
+    description: >-
+      named packing specifications (thesis Section 3.3); results/packings/{name}/seed{seed}.h5.
+      One entry per specimen family; later campaigns add theirs here.
+    type: object
+    additionalProperties: false
+    required: [elastic]
+    properties:
+      elastic:
+        $ref: "#/$defs/packing"
+
+  packing:
+    type: object
+    additionalProperties: false
+    required: [width, height, rmean, ratio, target_overlap]
+    properties:
+      width:
+        description: box width (particles in [0, width])
+        unit: m
+        type: number
+        exclusiveMinimum: 0
+        maximum: 10
+      height:
+        description: box height (particles in [0, height])
+        unit: m
+        type: number
+        exclusiveMinimum: 0
+        maximum: 10
+      rmean:
+        description: mean particle radius R_mean
+        unit: m
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.1
+      ratio:
+        description: R_max / R_min of the uniform radius distribution (thesis 1.6)
+        type: number
+        minimum: 1
+        maximum: 10
+      target_overlap:
+        description: target overlap ratio h_r^T of the radius-expansion loop (thesis 1e-9, eq 3.6-3.8)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.01
+
+  seeds:
+    description: packing generator seeds, one specimen each
+    type: array
+    minItems: 1
+    uniqueItems: true
+    items:
+      type: integer
+      minimum: 0
+      maximum: 4294967295
+
+  e_cmod:
+    description: contact modulus E_cmod (eq 3.5)
+    unit: Pa
+    type: number
+    minimum: 1.0e+6
+    maximum: 1.0e+13
+
+  k_ratio:
+    description: stiffness ratio k_ratio = kn/ks
+    type: number
+    exclusiveMinimum: 0
+    maximum: 100
