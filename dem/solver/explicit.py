@@ -417,6 +417,23 @@ class Simulation:
                 bar.close()
         return self
 
+    def run_until(self, stop, max_steps: int, check_every=None, desc="dem run"):
+        """Step until ``stop(sim)`` returns True (asked every check_every steps) or max_steps pass.
+
+        Returns True if ``stop`` ended the run."""
+        if max_steps < 0:
+            raise ValueError(f"max_steps must be >= 0, got {max_steps!r}")
+        old = self.check_every
+        if check_every is not None:
+            self.check_every = int(check_every)
+        bar = _progress(max_steps, self.progress, desc)
+        try:
+            return self._advance(max_steps, bar, stop=stop)
+        finally:
+            self.check_every = old
+            if bar is not None:
+                bar.close()
+
     def run_until_equilibrium(self, ratio=1e-4, max_steps=1_000_000, check_every=None, desc="equilibrium"):
         """Step until the mean unbalanced force over the mean contact force falls below ``ratio``.
 

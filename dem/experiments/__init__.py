@@ -1,0 +1,1 @@
+"""Experiments, one module per test: CTT, tension, WST, 4PB fatigue, shear."""

@@ -1,0 +1,130 @@
+"""Uniaxial tension of a (cracked) bonded plate by prescribed boundary velocity (thesis 3.5.3.1, Fig. 3.10).
+
+Boundary realisation (a choice; the thesis only says "a tension stress Sigma is applied"): the particles of
+a band at the bottom and at the top of the plate are clamped (x and rotation held) and moved apart along y
+at -v/2 and +v/2, so the plate is loaded symmetrically and the crack stays at rest in the middle. The plate
+is 3 times as tall as it is wide so that the clamped ends do not disturb the crack (thesis, after [112, 113]).
+
+Nominal stress Sigma = (F_top - F_bottom) / 2 / (W t) with F the y-reaction of the band [N], W the plate
+width and t the thickness; nominal strain eps = (u_top - u_bottom) / L0 with L0 the distance between the
+band centroids. The run stops when, after the peak, Sigma has fallen below ``stop_fraction`` x Sigma_max.
+Uncracked plates also give the 2D modulus E_2D = dSigma/deps and Poisson's ratio nu_2D = -eps_xx/eps_yy
+from the elastic part (eps_xx from the mean x of the particles of the left and right edges at mid-height).
+Units: SI.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from dem.bonding import make_bonds
+from dem.errors import ConfigError
+from dem.solver.explicit import ContactMaterial, Simulation
+from dem.specimens import cracks
+from dem.state import Particles
+
+
+@dataclass
+class TensionResult:
+    """Time series and peak of one tension run. strain [-], stress [Pa], step [-]; sigma_max [Pa]."""
+
+    step: np.ndarray
+    strain: np.ndarray
+    stress: np.ndarray
+    lateral_strain: np.ndarray
+    sigma_max: float
+    strain_at_peak: float
+    e_2d: float
+    nu_2d: float
+    n_bonds: int
+    n_cut: int
+    mean_coordination: float
+    breaks: dict = field(default_factory=dict)
+    dt: float = 0.0
+    n_steps: int = 0
+    wall_s: float = 0.0
+
+
+def _check(name, value, cond, allowed):
+    if not cond:
+        raise ConfigError(f"{name} = {value!r}; {allowed}")
+
+
+def uniaxial_tension(particles: Particles, width, height, *, e_cmod, k_ratio, fn_max, fs_max, half_crack=0.0,
+                     velocity=0.02, band_thickness=None, alpha=0.7, mu=0.5, beta_visc=0.0, bond_gap=None,
+                     record_every=200, stop_fraction=0.5, elastic_fraction=0.4, max_steps=2_000_000,
+                     dt_safety=0.8, progress=None) -> TensionResult:
+    """Pull a bonded plate in y until it breaks; returns its Sigma(eps) curve and the peak.
+
+    velocity: relative velocity of the two bands [m/s] (each moves at velocity/2).
+    band_thickness: height of the clamped bands [m] (default 2 x the largest diameter).
+    elastic_fraction: E_2D and nu_2D are fitted on the part of the curve below this fraction of Sigma_max.
+    """
+    import time
+
+    _check("velocity", velocity, velocity > 0, "the loading velocity must be > 0 m/s")
+    _check("stop_fraction", stop_fraction, 0 < stop_fraction < 1, "allowed: 0 < stop_fraction < 1")
+    _check("half_crack", half_crack, 0 <= half_crack < 0.5 * width,
+           f"the half crack length must be >= 0 m and < half the plate width {0.5 * width} m")
+    p = particles.copy()
+    r_max = float(p.r.max())
+    band_thickness = 4.0 * r_max if band_thickness is None else float(band_thickness)
+    _check("band_thickness", band_thickness, 0 < band_thickness < 0.25 * height,
+           f"the clamped bands must be > 0 m and < a quarter of the plate height {0.25 * height} m")
+    bonds = make_bonds(p, e_cmod, k_ratio, fn_max=fn_max, fs_max=fs_max, bond_gap=bond_gap, mu=mu)
+    n_bonds = bonds.m
+    bonds, n_cut = cracks.centre_crack(p, bonds, half_crack, width, height)
+    sim = Simulation(p, bonds, materials=ContactMaterial(e_cmod, k_ratio, mu), alpha=alpha, beta_visc=beta_visc,
+                     dt_safety=dt_safety, record_every=record_every, progress=progress)
+    coordination = sim.coordination_number(bonded_only=True)
+    bot = cracks.band(p, "y", "min", band_thickness)
+    top = cracks.band(p, "y", "max", band_thickness)
+    mid = np.abs(p.y - 0.5 * height) <= 0.1 * height
+    left = np.nonzero(mid & (p.x - p.r <= p.x.min() - p.r.min() + 2 * r_max))[0]
+    right = np.nonzero(mid & (p.x + p.r >= p.x.max() + p.r.min() - 2 * r_max))[0]
+    sim.add_group("bottom", bot)
+    sim.add_group("top", top)
+    sim.add_group("left", left)
+    sim.add_group("right", right)
+    sim.set_velocity("bottom", vx=0.0, vy=-0.5 * velocity, omega=0.0)
+    sim.set_velocity("top", vx=0.0, vy=0.5 * velocity, omega=0.0)
+    l0 = float(np.mean(p.y[top]) - np.mean(p.y[bot]))
+    w0 = float(np.mean(p.x[right]) - np.mean(p.x[left]))
+    area = width * p.thickness
+
+    def series():
+        h = sim.history
+        fy_t = np.asarray(h["top.fy"])
+        fy_b = np.asarray(h["bottom.fy"])
+        stress = (fy_b - fy_t) / 2.0 / area  # the bands pull: the plate's reaction on the top band is -y
+        strain = (np.asarray(h["top.uy"]) - np.asarray(h["bottom.uy"])) / l0
+        lateral = (np.asarray(h["right.ux"]) - np.asarray(h["left.ux"])) / w0
+        return np.asarray(h["step"]), strain, stress, lateral
+
+    state = {"peak": 0.0}
+
+    def stop(s):
+        _, _, stress, _ = series()
+        if stress.size == 0:
+            return False
+        state["peak"] = max(state["peak"], float(stress.max()))
+        return state["peak"] > 0 and stress[-1] < stop_fraction * state["peak"] and len(s.breaks["step"]) > 0
+
+    t0 = time.perf_counter()
+    done = sim.run_until(stop, max_steps, check_every=record_every, desc="tension")
+    wall = time.perf_counter() - t0
+    step, strain, stress, lateral = series()
+    if not done:
+        raise RuntimeError(f"tension run: no post-peak drop to {stop_fraction} x Sigma_max within {max_steps} "
+                           f"steps (Sigma_max so far {stress.max(initial=0):.4g} Pa); raise max_steps or velocity")
+    k = int(np.argmax(stress))
+    sigma_max = float(stress[k])
+    el = (stress > 0) & (stress <= elastic_fraction * sigma_max) & (np.arange(stress.size) < k)
+    if np.count_nonzero(el) >= 3:
+        e_2d = float(np.polyfit(strain[el], stress[el], 1)[0])
+        nu_2d = float(-np.polyfit(strain[el], lateral[el], 1)[0])
+    else:
+        e_2d = nu_2d = float("nan")
+    return TensionResult(step, strain, stress, lateral, sigma_max, float(strain[k]), e_2d, nu_2d, n_bonds, n_cut,
+                         coordination, {k_: list(v) for k_, v in sim.breaks.items()}, sim.dt, sim.step, wall)
