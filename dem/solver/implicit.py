@@ -1,0 +1,374 @@
+"""Implicit quasi-static solver: linear static equilibrium of the current contact network.
+
+The global stiffness ``K`` (3 degrees of freedom per particle: x, y, rotation) is assembled from each
+contact's secant stiffness, ``s_c * kn_c`` and ``s_c * ks_c`` with a per-contact scale ``s_c`` (1 for an
+intact bond, ``1 - D`` for a damaged contact later), linearised about the current configuration with
+exactly the kinematics of the explicit force loop (:mod:`dem.laws.geometry`, :mod:`dem.solver.kernels`):
+
+    delta_n = (u_j - u_i) . n                               normal opening [m]
+    delta_s = (u_j - u_i) . t - a_i theta_i - a_j theta_j   shear slip [m], t = (-n_y, n_x)
+    fn = s kn delta_n,  fs = s ks delta_s                   forces on i along n and t [N]
+    F_i = fn n + fs t, M_i = a_i fs;  F_j = -F_i, M_j = a_j fs,   a_i = R_i + delta_n0 / 2
+
+so ``K = sum_c s_c (kn B_n^T B_n + ks B_s^T B_s)`` is symmetric positive semi-definite and the contact
+energy is ``1/2 u^T K u``. Which contacts are stiff: every non-LINEAR contact (bonds; bars carry kn only,
+no shear, as in :mod:`dem.laws.bar`) and the LINEAR (frictional) contacts that are closed now
+(delta_n < 0), taken as sticking.
+
+The solution is an *increment* about the current state: ``K u = f`` with ``u`` the prescribed
+displacements and ``f`` the applied loads; the contact forces returned are the current ones plus the
+increment (``fn0 + dfn``), i.e. the current forces are taken as equilibrated (they are zero on a fresh
+bonded packing). Geometric stiffness (the turning of n under an initial force) is neglected, which is
+exact to first order in the strain for the stress-free packings of this project.
+
+Boundary conditions follow :class:`dem.solver.explicit.Simulation`: groups of particles whose components
+are prescribed (a displacement [m] or rotation [rad]; 0 = fixed) or loaded by a total force shared equally
+by the group's particles; everything else is free and unloaded. ``reaction(name)`` has the explicit
+solver's meaning: the total contact force and moment on the group's particles [N, N m] (the support
+exerts the opposite).
+
+The factorisation (SuperLU, :func:`scipy.sparse.linalg.splu`, symmetric mode) of the free-free block is
+kept: a new load or new prescribed values with the same stiffness and the same set of prescribed degrees
+of freedom reuse it directly; new stiffness values (damage) are solved by conjugate gradients
+preconditioned with the kept factorisation, refactorising when CG needs more than ``refactor_iters``
+iterations. A singular system (a floating cluster, a particle held by fewer contacts than it has free
+degrees of freedom, a mechanism) is refused with :class:`SingularSystemError`, never solved into a
+silently wrong force.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import scipy.sparse as sp
+import scipy.sparse.linalg as spla
+from scipy.sparse.csgraph import connected_components
+
+from dem.errors import ConfigError, DivergenceError
+from dem.laws import BAR, LINEAR
+from dem.state import Contacts, Particles
+
+UX, UY, ROT = 0, 1, 2
+_COMP = {"ux": UX, "uy": UY, "rotation": ROT}
+
+#: pivots of the factorisation below this fraction of the largest one mean a singular system
+PIVOT_TOL = 1e-11
+#: relative residual |K u - f| / (|K||u| + |f|) above which a solution is refused
+RESIDUAL_TOL = 1e-8
+
+
+class SingularSystemError(DivergenceError):
+    """The stiffness matrix is singular: a floating cluster, an under-constrained particle or a mechanism."""
+
+
+@dataclass
+class StaticSolution:
+    """Result of :meth:`QuasiStaticSolver.solve`.
+
+    u: (n, 3) displacement increment [m, m, rad]; dfn, dfs: contact force increments on i [N];
+    fn, fs: current + increment [N] (zero for contacts that carry no stiffness); force: (n, 3) total
+    contact force and moment on each particle [N, N m]; scale: per-contact stiffness scale used;
+    cg_iterations: 0 for a direct solve.
+    """
+
+    u: np.ndarray
+    dfn: np.ndarray
+    dfs: np.ndarray
+    fn: np.ndarray
+    fs: np.ndarray
+    force: np.ndarray
+    scale: np.ndarray
+    groups: dict = field(repr=False, default_factory=dict)
+    cg_iterations: int = 0
+    refactorised: bool = False
+
+    def reaction(self, name):
+        """Total contact force and moment on the group's particles (fx, fy, moment) [N, N m]."""
+        f = self.force[self.groups[name]].sum(axis=0)
+        return float(f[0]), float(f[1]), float(f[2])
+
+    def displacement(self, name):
+        """Mean displacement of the group (ux, uy) [m]."""
+        idx = self.groups[name]
+        return float(self.u[idx, 0].mean()), float(self.u[idx, 1].mean())
+
+
+class QuasiStaticSolver:
+    """Linear quasi-static solver for a fixed contact network (see the module docstring).
+
+    Parameters
+    ----------
+    particles, contacts: the current state; positions, radii and contact list are frozen at construction.
+    l_ref: length [m] that scales the rotation degrees of freedom inside the matrix (default: mean radius),
+        so that translations and rotations have comparable pivots; results are in radians regardless.
+    refactor_iters: conjugate-gradient iterations beyond which a new factorisation is made and kept.
+    cg_rtol: relative residual of the conjugate-gradient solves.
+    """
+
+    def __init__(self, particles: Particles, contacts: Contacts, *, l_ref=None, refactor_iters=25,
+                 cg_rtol=1e-12):
+        self.p = particles
+        self.c = contacts
+        n = particles.n
+        self.n = n
+        self.ndof = 3 * n
+        self.l_ref = float(l_ref) if l_ref is not None else float(np.mean(particles.r))
+        if not self.l_ref > 0:
+            raise ConfigError(f"l_ref = {l_ref!r} m; it must be > 0")
+        self.refactor_iters = int(refactor_iters)
+        self.cg_rtol = float(cg_rtol)
+        c = contacts
+        x, y, r = particles.x, particles.y, particles.r
+        dx = x[c.j] - x[c.i]
+        dy = y[c.j] - y[c.i]
+        d = np.hypot(dx, dy)
+        if c.m and not np.all(d > 0):
+            raise ConfigError("contacts: two particles of a contact share a centre (distance 0 m)")
+        with np.errstate(invalid="ignore", divide="ignore"):
+            self.nx = dx / d
+            self.ny = dy / d
+        delta_n = d - (r[c.i] + r[c.j])
+        self.a_i = r[c.i] + 0.5 * delta_n
+        self.a_j = r[c.j] + 0.5 * delta_n
+        #: contacts that carry stiffness: all persistent ones, and closed LINEAR ones (sticking)
+        self.stiff = (c.law != LINEAR) | (delta_n < 0.0)
+        self.ks_eff = np.where(c.law == BAR, 0.0, c.ks)
+        self.dof_mode = np.zeros((n, 3), np.int8)  # 0 free, 1 prescribed
+        self.dof_value = np.zeros((n, 3))
+        self.f_ext = np.zeros((n, 3))
+        self.groups: dict[str, np.ndarray] = {}
+        self._build_pattern()
+        self._fact = None  # (mask bytes, scale, lu, K_ff) of the kept factorisation
+        self.n_factorisations = 0
+
+    # ------------------------------------------------------------------ assembly
+    def _build_pattern(self):
+        c = self.c
+        i, j = c.i, c.j
+        dofs = np.stack([3 * i, 3 * i + 1, 3 * i + 2, 3 * j, 3 * j + 1, 3 * j + 2], axis=1)
+        nx, ny, L = self.nx, self.ny, self.l_ref
+        z = np.zeros_like(nx)
+        self.Bn = np.stack([-nx, -ny, z, nx, ny, z], axis=1)
+        self.Bs = np.stack([ny, -nx, -self.a_i / L, -ny, nx, -self.a_j / L], axis=1)
+        self.Pn = self.Bn[:, :, None] * self.Bn[:, None, :]   # (m, 6, 6)
+        self.Ps = self.Bs[:, :, None] * self.Bs[:, None, :]
+        rows = np.broadcast_to(dofs[:, :, None], (c.m, 6, 6)).ravel()
+        cols = np.broadcast_to(dofs[:, None, :], (c.m, 6, 6)).ravel()
+        keys = cols.astype(np.int64) * self.ndof + rows
+        uniq, self._inv = np.unique(keys, return_inverse=True)
+        self._indices = (uniq % self.ndof).astype(np.int32)
+        col_of = uniq // self.ndof
+        self._indptr = np.searchsorted(col_of, np.arange(self.ndof + 1)).astype(np.int32)
+        self._nnz = uniq.size
+        self._dofs = dofs
+
+    def stiffness(self, scale=None) -> sp.csc_matrix:
+        """Global stiffness (3n x 3n, CSC) with rotations scaled by l_ref: entries [N/m]."""
+        s = self._scale(scale)
+        kn = s * self.c.kn
+        ks = s * self.ks_eff
+        vals = kn[:, None, None] * self.Pn + ks[:, None, None] * self.Ps
+        data = np.bincount(self._inv.ravel(), weights=vals.ravel(), minlength=self._nnz)
+        return sp.csc_matrix((data, self._indices, self._indptr), shape=(self.ndof, self.ndof))
+
+    def _scale(self, scale):
+        m = self.c.m
+        if scale is None:
+            s = np.ones(m)
+        else:
+            s = np.asarray(scale, dtype=np.float64)
+            if s.shape != (m,):
+                raise ConfigError(f"stiffness_scale has shape {s.shape}; expected ({m},), one value per contact")
+            if not np.all((s >= 0) & np.isfinite(s)):
+                raise ConfigError("stiffness_scale must be finite and >= 0 (1 intact, 1 - D damaged, 0 broken)")
+        return np.where(self.stiff, s, 0.0)
+
+    # ------------------------------------------------------------------ boundary conditions
+    def add_group(self, name: str, index) -> np.ndarray:
+        index = np.unique(np.asarray(index, dtype=np.int64))
+        if index.size == 0:
+            raise ConfigError(f"group {name!r} holds no particle")
+        if index.min() < 0 or index.max() >= self.n:
+            raise ConfigError(f"group {name!r}: particle index out of range [0, {self.n})")
+        self.groups[name] = index
+        return index
+
+    def _group(self, name):
+        try:
+            return self.groups[name]
+        except KeyError:
+            raise ConfigError(f"no boundary group {name!r}; groups: {sorted(self.groups)}") from None
+
+    def prescribe(self, name, ux=None, uy=None, rotation=None):
+        """Prescribe displacement components of a group [m, m, rad]; None leaves a component as it is."""
+        idx = self._group(name)
+        for comp, v in ((UX, ux), (UY, uy), (ROT, rotation)):
+            if v is not None:
+                if not np.isfinite(v):
+                    raise ConfigError(f"group {name!r}: prescribed value {v!r} must be finite")
+                self.dof_mode[idx, comp] = 1
+                self.dof_value[idx, comp] = float(v)
+                self.f_ext[idx, comp] = 0.0
+
+    def fix(self, name, x=True, y=True, rotation=True):
+        """Hold the chosen components of a group at zero displacement."""
+        self.prescribe(name, 0.0 if x else None, 0.0 if y else None, 0.0 if rotation else None)
+
+    def set_force(self, name, fx=None, fy=None, moment=None):
+        """Load a group by a total force [N] / moment [N m] shared equally by its particles; frees those
+        components (as :meth:`dem.solver.explicit.Simulation.set_force`)."""
+        idx = self._group(name)
+        for comp, f in ((UX, fx), (UY, fy), (ROT, moment)):
+            if f is not None:
+                self.dof_mode[idx, comp] = 0
+                self.f_ext[idx, comp] = float(f) / idx.size
+
+    def release(self, name, x=True, y=True, rotation=True):
+        idx = self._group(name)
+        for comp, on in ((UX, x), (UY, y), (ROT, rotation)):
+            if on:
+                self.dof_mode[idx, comp] = 0
+                self.f_ext[idx, comp] = 0.0
+
+    # ------------------------------------------------------------------ singularity
+    def _structural_check(self, s, free_mask):
+        """Refuse floating clusters and under-held particles with a message naming them."""
+        c = self.c
+        active = s > 0
+        ai, aj = c.i[active], c.j[active]
+        n = self.n
+        held = ~free_mask.reshape(n, 3)
+        # 1) every cluster of particles linked by stiff contacts needs some prescribed component
+        g = sp.coo_matrix((np.ones(ai.size), (ai, aj)), shape=(n, n))
+        n_comp, label = connected_components(g, directed=False)
+        has_support = np.zeros(n_comp, bool)
+        np.logical_or.at(has_support, label, held.any(axis=1))
+        bad = ~has_support[label]
+        if bad.any():
+            k = int(np.unique(label[bad]).size)
+            raise SingularSystemError(
+                f"singular stiffness: {int(bad.sum())} particle(s) in {k} cluster(s) are linked to no "
+                f"prescribed degree of freedom (floating), e.g. particle {int(np.nonzero(bad)[0][0])}")
+        # 2) a particle with all components free needs >= 2 stiff contacts, one with shear stiffness
+        deg = np.bincount(ai, minlength=n) + np.bincount(aj, minlength=n)
+        sh = active & (self.ks_eff > 0)
+        deg_s = np.bincount(c.i[sh], minlength=n) + np.bincount(c.j[sh], minlength=n)
+        free_all = ~held.any(axis=1)
+        weak = free_all & ((deg < 2) | (deg_s < 1))
+        if weak.any():
+            raise SingularSystemError(
+                f"singular stiffness: {int(weak.sum())} free particle(s) held by fewer than 2 stiff contacts "
+                f"(or none with shear stiffness), e.g. particle {int(np.nonzero(weak)[0][0])}")
+        free_rot = ~held[:, ROT]
+        weak_rot = free_rot & (deg_s < 1)
+        if weak_rot.any():
+            raise SingularSystemError(
+                f"singular stiffness: {int(weak_rot.sum())} particle(s) with a free rotation have no contact "
+                f"with shear stiffness, e.g. particle {int(np.nonzero(weak_rot)[0][0])}")
+
+    def _factorise(self, K_ff):
+        try:
+            lu = spla.splu(K_ff.tocsc(), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
+                           options={"SymmetricMode": True})
+        except RuntimeError as e:  # "Factor is exactly singular"
+            raise SingularSystemError(f"singular stiffness: {e}") from None
+        piv = np.abs(lu.U.diagonal())
+        if piv.size and (not np.all(np.isfinite(piv)) or piv.min() <= PIVOT_TOL * piv.max()):
+            raise SingularSystemError(
+                f"singular stiffness: smallest pivot {piv.min():.3e} is {piv.min() / piv.max():.2e} of the "
+                f"largest (threshold {PIVOT_TOL:g}); the network has a mechanism")
+        self.n_factorisations += 1
+        return lu
+
+    # ------------------------------------------------------------------ solve
+    def solve(self, stiffness_scale=None, *, method="auto") -> StaticSolution:
+        """Solve K u = f for the current boundary conditions.
+
+        stiffness_scale: per-contact factor on kn, ks (None: 1). method: "auto" (reuse the kept
+        factorisation directly when the stiffness is unchanged, else CG preconditioned by it, refactorising
+        when CG is slow), "direct" (always factorise a changed stiffness), "cg" (never refactorise once a
+        factorisation exists).
+        """
+        if method not in ("auto", "direct", "cg"):
+            raise ConfigError(f"method = {method!r}; allowed: 'auto', 'direct', 'cg'")
+        s = self._scale(stiffness_scale)
+        L = self.l_ref
+        K = self.stiffness(stiffness_scale)
+        mode = self.dof_mode.ravel()
+        free = np.nonzero(mode == 0)[0]
+        pres = np.nonzero(mode != 0)[0]
+        u = np.zeros(self.ndof)
+        val = self.dof_value.copy()
+        val[:, ROT] *= L
+        u[pres] = val.ravel()[pres]
+        f = self.f_ext.copy()
+        f[:, ROT] /= L
+        f = f.ravel()
+        mask_key = mode.tobytes()
+        iters = 0
+        refact = False
+        if free.size:
+            K_ff = K[free][:, free]
+            rhs = f[free] - K[free][:, pres] @ u[pres]
+            kept = self._fact
+            same_mask = kept is not None and kept[0] == mask_key
+            if same_mask and np.array_equal(kept[1], s):
+                u_f = kept[2].solve(rhs)
+            elif same_mask and method in ("auto", "cg"):
+                u_f, iters = self._pcg(K_ff, rhs, kept[2])
+                if u_f is None or (method == "auto" and iters > self.refactor_iters):
+                    self._structural_check(s, mode == 0)
+                    lu = self._factorise(K_ff)
+                    self._fact = (mask_key, s.copy(), lu, K_ff)
+                    u_f = lu.solve(rhs)
+                    refact = True
+            else:
+                self._structural_check(s, mode == 0)
+                lu = self._factorise(K_ff)
+                self._fact = (mask_key, s.copy(), lu, K_ff)
+                u_f = lu.solve(rhs)
+                refact = True
+            res = np.linalg.norm(K_ff @ u_f - rhs)
+            ref = np.linalg.norm(rhs) + spla.norm(K_ff, 1) * np.linalg.norm(u_f)
+            if not np.all(np.isfinite(u_f)) or res > RESIDUAL_TOL * max(ref, 1e-300):
+                raise SingularSystemError(f"singular or ill-conditioned stiffness: relative residual "
+                                          f"{res / max(ref, 1e-300):.2e} > {RESIDUAL_TOL:g}")
+            u[free] = u_f
+        return self._finish(u, s, K, iters, refact)
+
+    def _pcg(self, K_ff, rhs, lu):
+        M = spla.LinearOperator(K_ff.shape, matvec=lu.solve, dtype=np.float64)
+        count = [0]
+
+        def cb(_):
+            count[0] += 1
+        maxiter = max(4 * self.refactor_iters, 50)
+        try:
+            x, info = spla.cg(K_ff, rhs, x0=lu.solve(rhs), rtol=self.cg_rtol, atol=0.0, M=M,
+                              maxiter=maxiter, callback=cb)
+        except TypeError:  # SciPy < 1.12 spells rtol "tol"
+            x, info = spla.cg(K_ff, rhs, x0=lu.solve(rhs), tol=self.cg_rtol, atol=0.0, M=M,
+                              maxiter=maxiter, callback=cb)
+        if info != 0 or not np.all(np.isfinite(x)):
+            return None, count[0]
+        return x, count[0]
+
+    def _finish(self, u, s, K, iters, refact):
+        L = self.l_ref
+        c = self.c
+        ue = u[self._dofs]  # (m, 6), rotations scaled
+        dfn = s * c.kn * np.einsum("mk,mk->m", self.Bn, ue)
+        dfs = s * self.ks_eff * np.einsum("mk,mk->m", self.Bs, ue)
+        fn = np.where(self.stiff, c.fn + dfn, 0.0)
+        fs = np.where(self.stiff, c.fs + dfs, 0.0)
+        # total contact force on each particle (same sums as the explicit force loop)
+        fx = fn * self.nx - fs * self.ny
+        fy = fn * self.ny + fs * self.nx
+        n = self.n
+        force = np.zeros((n, 3))
+        force[:, 0] = np.bincount(c.i, fx, n) - np.bincount(c.j, fx, n)
+        force[:, 1] = np.bincount(c.i, fy, n) - np.bincount(c.j, fy, n)
+        force[:, 2] = np.bincount(c.i, self.a_i * fs, n) + np.bincount(c.j, self.a_j * fs, n)
+        uu = u.reshape(n, 3).copy()
+        uu[:, ROT] /= L
+        return StaticSolution(uu, dfn, dfs, fn, fs, force, s, dict(self.groups), iters, refact)
