@@ -16,6 +16,7 @@ COMMANDS = {
     "pack": ("dem.commands.pack", "generate a seeded packing (thesis Section 3.3) into HDF5"),
     "inspect": ("dem.commands.inspect", "print the statistics of a packing file"),
     "bench": ("dem.bench", "run a benchmark and print its figures"),
+    "scorecard": ("dem.scorecard", "compare our metrics with the thesis numbers (config/reference.yaml)"),
 }
 
 

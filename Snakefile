@@ -1,0 +1,45 @@
+"""Reproduction of the thesis's DEM campaigns (see docs/workflow.md).
+
+    snakemake -j2                                   # everything at thesis scale (config/config.yaml)
+    snakemake -j2 --configfile config/ci.yaml       # reduced, for CI (merged over config/config.yaml)
+    snakemake -j1 results/elastic/fit.json          # one output and what it needs
+
+Every rule calls `python -m dem <command>`, so each output can be rebuilt without Snakemake (the exact
+command is in `snakemake -n -p`). Outputs, logs and the scorecard land under results/.
+"""
+import os
+from pathlib import Path
+
+from snakemake.exceptions import WorkflowError
+from snakemake.utils import min_version, validate
+
+from dem.config import check_config
+from dem.errors import ConfigError
+
+min_version("8.20")
+
+
+configfile: "config/config.yaml"
+
+
+# Validate before any rule is defined: a bad value stops here, naming the key, the value and what is
+# allowed (dem.config); snakemake's own validator runs on the same schema as a second check.
+SCHEMA = os.path.join(workflow.basedir, "workflow", "schemas", "config.schema.yaml")
+try:
+    check_config(config, SCHEMA)
+except ConfigError as e:
+    raise WorkflowError(str(e)) from None
+validate(config, SCHEMA)
+
+
+# common.smk first (helpers and the campaign registry), then one file per campaign, the scorecard last.
+include: "workflow/rules/common.smk"
+include: "workflow/rules/packing.smk"
+include: "workflow/rules/elastic.smk"
+include: "workflow/rules/scorecard.smk"
+
+
+rule all:
+    default_target: True
+    input:
+        all_targets,

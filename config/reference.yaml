@@ -1,0 +1,400 @@
+# Every number of the thesis that this repository reproduces, compared by `python -m dem scorecard` with
+# the metrics files of the campaigns (flat JSON objects: row id -> number) into results/scorecard.csv/.md.
+#
+# Row keys:
+#   id        campaign.quantity; the key a campaign's metrics.json uses
+#   quantity  what is compared, precisely enough to recompute it
+#   thesis    the thesis's value (a number), or its claim in words where it gives no number
+#   unit      SI ("1" for dimensionless)
+#   tolerance kind absolute: |ours - thesis| <= value          kind relative: |ours - thesis| <= value*|thesis|
+#             kind min: ours >= value     kind max: ours <= value     kind range: low <= ours <= high
+#   section   where the thesis states it
+#   why       why this tolerance: from the thesis's stated precision, its seed spread or its own claim,
+#             never from our results
+# A row whose metric no campaign has produced yet is MISSING. Numbers: write 1.0e+9, not 1e9 (PyYAML).
+
+rows:
+  # ---------------------------------------------------------------------------------------------------
+  # Elastic calibration (Section 3.4; issue 3). E, nu as identified by the CTT (eq 3.10); E/E_cmod and nu
+  # at a given k_ratio are read from our fit of the thesis's forms (eq 3.11, 3.12) at E_cmod = 10 GPa.
+  - id: elastic.nu_kr3.5
+    quantity: Poisson's ratio nu at k_ratio = 3.5 from our fit nu = a ln(k_ratio) + b
+    thesis: 0.297
+    unit: "1"
+    tolerance: {kind: absolute, value: 0.01}
+    section: "3.4.4, eq 3.11 (text: nu = 0.30, Section 3.5.3.1)"
+    why: >-
+      The thesis prints 0.30 (+-0.005 of rounding) and a seed spread of about 1 % of nu (0.003 per seed,
+      0.0013 for a mean of 5); rounding plus 3 standard errors is 0.009, rounded up to 0.01.
+
+  - id: elastic.E_over_Ecmod_kr3.5
+    quantity: E/E_cmod at k_ratio = 3.5 from our fit E/E_cmod = c ln(k_ratio) + d
+    thesis: 0.582
+    unit: "1"
+    tolerance: {kind: relative, value: 0.02}
+    section: "3.4.4, eq 3.12 (text: E = 11.6 GPa at E_cmod = 20 GPa, Section 3.5.3.1)"
+    why: >-
+      Seed spread of E about 0.5 % (0.22 % for a mean of 5, 0.7 % at 3 standard errors) plus the
+      rounding of 11.6 GPa (0.4 %), plus the unreported residual of the two-coefficient fit: 2 %.
+
+  - id: elastic.nu_kr4.5
+    quantity: Poisson's ratio nu at k_ratio = 4.5 from our fit nu = a ln(k_ratio) + b
+    thesis: 0.339
+    unit: "1"
+    tolerance: {kind: absolute, value: 0.01}
+    section: "3.4.4, eq 3.11 (asphalt concrete nu = 0.34, Chapters 4, 5)"
+    why: Same precision as elastic.nu_kr3.5 (printed to two decimals, 1 % seed spread of nu).
+
+  - id: elastic.E_over_Ecmod_kr4.5
+    quantity: E/E_cmod at k_ratio = 4.5 from our fit E/E_cmod = c ln(k_ratio) + d
+    thesis: 0.537
+    unit: "1"
+    tolerance: {kind: relative, value: 0.02}
+    section: "3.4.4, eq 3.12 (the thesis rounds E to 11 GPa at E_cmod = 20 GPa)"
+    why: >-
+      Same as elastic.E_over_Ecmod_kr3.5 (0.5 % seed spread, fit residual); compared with the value of
+      eq 3.12, not with the rounded 11 GPa (which alone would allow 4.5 %).
+
+  - id: elastic.E_linear_in_Ecmod
+    quantity: R^2 of a straight line through the seed-mean E against E_cmod (k_ratio = 1)
+    thesis: linear
+    unit: "1"
+    tolerance: {kind: min, value: 0.999}
+    section: "3.4.2, Figure 3.5"
+    why: >-
+      The thesis finds E proportional to E_cmod with about 0.5 % scatter; residuals of 0.5 % of E over
+      E_cmod from 1 to 50 GPa leave 1 - R^2 near 1e-4, so 0.999 still allows ten times that scatter.
+
+  - id: elastic.seed_spread_E
+    quantity: standard deviation over seeds of E divided by its mean, averaged over the sweep points
+    thesis: 0.005
+    unit: "1"
+    tolerance: {kind: max, value: 0.01}
+    section: "3.4.2, 3.4.3 (about 0.5 % standard deviation)"
+    why: >-
+      "About 0.5 %" from 5 seeds: a sample standard deviation of 5 values is uncertain by about 35 %, so
+      3 sigma is a factor 2; a smaller spread is no disagreement (a better packing), hence a maximum of 1 %.
+
+  - id: elastic.nu_independent_of_Ecmod
+    quantity: largest |nu - mean nu| over the E_cmod sweep (seed means, k_ratio = 1)
+    thesis: independent
+    unit: "1"
+    tolerance: {kind: max, value: 0.005}
+    section: "3.4.2 (no effect of E_cmod on nu)"
+    why: >-
+      The thesis reports nu to two decimals; a change below half of its last digit (0.005) is invisible
+      in its figures. (With stiffnesses proportional to E_cmod, linear elasticity predicts exactly 0.)
+
+  # ---------------------------------------------------------------------------------------------------
+  # Cracked plates and brittle wedge-splitting tests (Sections 3.5, 3.6; issue 4).
+  - id: crack.sigma_t
+    quantity: tensile strength Sigma^t fitted to the short-crack nominal strengths
+    thesis: 2.4e+6
+    unit: Pa
+    tolerance: {kind: relative, value: 0.05}
+    section: "3.5.3.1, Figure 3.11"
+    why: >-
+      Printed with two significant figures (+-2 %) and identified graphically from the mean of 5 plates;
+      the thesis gives no seed spread of strengths, so 5 % allows the rounding plus a few % of scatter.
+
+  - id: crack.K_IC
+    quantity: toughness K_IC fitted to the long-crack nominal strengths with Tada's F(a/b)
+    thesis: 0.4e+6
+    unit: Pa m^0.5
+    tolerance: {kind: range, low: 0.35e+6, high: 0.45e+6}
+    section: "3.5.3.1, Figure 3.11"
+    why: 'One significant figure: every value that rounds to 0.4 MPa m^0.5 agrees.'
+
+  - id: crack.alpha
+    quantity: alpha = Sigma^t R_mean t / fn_max (eq 3.18)
+    thesis: 0.20
+    unit: "1"
+    tolerance: {kind: relative, value: 0.05}
+    section: "3.5.3.1, eq 3.18"
+    why: alpha is Sigma^t times exact constants, so it carries crack.sigma_t's 5 %.
+
+  - id: crack.beta
+    quantity: beta = K_IC t sqrt(R_mean) / fn_max (eq 3.19)
+    thesis: 1.36
+    unit: "1"
+    tolerance: {kind: relative, value: 0.125}
+    section: "3.5.3.1, eq 3.19"
+    why: >-
+      beta is K_IC times exact constants; K_IC = 0.4 MPa m^0.5 has one significant figure (+-12.5 %), so
+      the three digits of 1.36 are not more precise than that.
+
+  - id: crack.r
+    quantity: exponent r of the energetic transition model fitted to Sigma_max(a)
+    thesis: 2.5
+    unit: "1"
+    tolerance: {kind: relative, value: 0.2}
+    section: "3.5.3.1, Figure 3.11, Appendix B"
+    why: >-
+      r is chosen to draw a curve through 12 mean points and only shapes the transition near a_t; the
+      thesis gives no uncertainty, so +-0.5 (20 %), a visible change of that curve, is the precision used.
+
+  - id: crack.a_t
+    quantity: transition length a_t = K_IC^2 / ((1.12 Sigma^t)^2 pi)
+    thesis: 0.007
+    unit: m
+    tolerance: {kind: relative, value: 0.25}
+    section: "3.5.3.1"
+    why: a_t goes as K_IC^2, so it carries twice the 12.5 % of the one-digit K_IC.
+
+  - id: crack.E
+    quantity: Young's modulus E of the uncracked plates (CTT identification, eq 3.10)
+    thesis: 11.6e+9
+    unit: Pa
+    tolerance: {kind: relative, value: 0.02}
+    section: "3.5.3.1"
+    why: Same elastic precision as elastic.E_over_Ecmod_kr3.5 (0.5 % seed spread, three digits printed).
+
+  - id: crack.nu
+    quantity: Poisson's ratio nu of the uncracked plates
+    thesis: 0.30
+    unit: "1"
+    tolerance: {kind: absolute, value: 0.01}
+    section: "3.5.3.1"
+    why: Same as elastic.nu_kr3.5 (two decimals, 1 % seed spread).
+
+  - id: wst_brittle.peak_over_lefm
+    quantity: peak F_h over the LEFM prediction (eq 3.20, 3.21), at the a/b farthest from 1
+    thesis: 1.0
+    unit: "1"
+    tolerance: {kind: range, low: 0.8, high: 1.2}
+    section: "3.6.2, Figure 3.13"
+    why: The thesis's own acceptance band, +-20 % for every a/b from 0.3 to 0.8.
+
+  # ---------------------------------------------------------------------------------------------------
+  # Cohesive law, interfaces and the interface model (Chapter 4; issue 5).
+  - id: wst_coh.rate_converged
+    quantity: largest relative change of F_h(delta_h) between v_h = 1 and 0.5 mm/s, over the peak F_h
+    thesis: converged
+    unit: "1"
+    tolerance: {kind: max, value: 0.02}
+    section: "4.3.2.1 (no visible change at or below 0.5 mm/s)"
+    why: '"No visible change" in a figure: about a line width, 1-2 % of the force axis.'
+
+  - id: wst_coh.size_spread_GIC
+    quantity: (max - min) / mean of G_IC over the mean radii 1, 2, 3, 4 mm
+    thesis: independent
+    unit: "1"
+    tolerance: {kind: max, value: 0.10}
+    section: "4.3.2.2"
+    why: The issue's and the thesis's criterion, a spread of at most 10 %.
+
+  - id: wst_coh.GIC_over_Gc
+    quantity: released energy per ligament area G_IC over the contact G_c (asphalt concrete)
+    thesis: 1.2
+    unit: "1"
+    tolerance: {kind: relative, value: 0.10}
+    section: "4.3.2.2, 4.4 (G_IC = 120 N/m for G_c = 100 N/m)"
+    why: G_IC itself may vary by 10 % with the particle size (wst_coh.size_spread_GIC), so 10 % here.
+
+  - id: wst_int.Fv_over_Fh_band
+    quantity: F_v/F_h during the whole interface WST, its value farthest from tan(7 deg)
+    thesis: 0.1228
+    unit: "1"
+    tolerance: {kind: range, low: 0.11, high: 0.13}
+    section: "4.4.2.2, eq 4.15"
+    why: The thesis's band of the servo-controlled ratio, 0.11-0.13.
+
+  - id: wst_int.Ei_slope
+    quantity: slope of the IM-identified E_i against the DEM input E_int
+    thesis: 1.0
+    unit: "1"
+    tolerance: {kind: absolute, value: 0.05}
+    section: "4.4.4.1, Table 4.1"
+    why: The identified values of Tables 4.1-4.4 are printed with two significant figures (+-5 %).
+
+  - id: wst_int.Sigma_slope
+    quantity: slope of the IM-identified Sigma_i against the DEM input Sigma_int
+    thesis: 1.16
+    unit: "1"
+    tolerance: {kind: absolute, value: 0.05}
+    section: "4.4.4.2, Table 4.2"
+    why: Two significant figures in Table 4.2 (and its row c disagrees with Table 4.1), so +-0.05.
+
+  - id: wst_int.G_slope
+    quantity: slope of the IM-identified G_i against the DEM input G_int
+    thesis: 1.15
+    unit: "1"
+    tolerance: {kind: absolute, value: 0.05}
+    section: "4.4.4.3, Table 4.3"
+    why: Two significant figures in Table 4.3, so +-0.05.
+
+  - id: im.converged_n
+    quantity: smallest number of IM springs above which F_h(delta_h) changes by less than 1 %
+    thesis: 20
+    unit: "1"
+    tolerance: {kind: max, value: 20}
+    section: "4.4.3.5, Figure 4.18"
+    why: The thesis finds converged results above 20 springs; converging with fewer is consistent.
+
+  - id: dtt.best_a
+    quantity: initial crack length of the direct tension test that best matches the homogeneous IM
+    thesis: 0.014
+    unit: m
+    tolerance: {kind: absolute, value: 0.001}
+    section: "4.5, Figures 4.24, 4.25"
+    why: A choice among a = 0, a -> 0 and 14 mm; agreement means the same choice.
+
+  - id: kim.K_IC
+    quantity: K_IC from eq 4.1 for F_h,max = 2.8 kN, b = 110 mm, t = 50 mm
+    thesis: 0.82e+6
+    unit: Pa m^0.5
+    tolerance: {kind: relative, value: 0.02}
+    section: "4.2, eq 4.1"
+    why: A closed formula; two significant figures printed (+-0.6 %) and f(a/b) accurate to 0.5 %.
+
+  # ---------------------------------------------------------------------------------------------------
+  # Fatigue with the L2R law (Sections 5.3-5.7; issue 6).
+  - id: fatigue.symmetry
+    quantity: largest |difference| of F_v/F_v0 between +delta_v and -delta_v over N_C
+    thesis: identical
+    unit: "1"
+    tolerance: {kind: max, value: 0.01}
+    section: "5.5.2, Figure 5.11"
+    why: The thesis's curves coincide to the resolution of its figure, about 1 % of the F_v/F_v0 axis.
+
+  - id: fatigue.Fv0_vs_beam
+    quantity: F_v0 at 150 um/m over the Euler-Bernoulli force 2 E I eps_max/(A h) (E = 11 GPa, t = 1 m)
+    thesis: 0.9933
+    unit: "1"
+    tolerance: {kind: relative, value: 0.02}
+    section: "5.5.1, 5.8.4, Table 5.1 (13,658 N against 13,750 N)"
+    why: F_v0 scales with E, which the elastic calibration reproduces to 2 %.
+
+  - id: fatigue.N04_150
+    quantity: cycles to F_v/F_v0 = 0.4 at 150 um/m, default L2R parameters, R_mean = 1.45 mm
+    thesis: 256523
+    unit: cycles
+    tolerance: {kind: relative, value: 0.2}
+    section: "5.6.4, Figure 5.21"
+    why: >-
+      Life goes as eps^-(1+beta) = eps^-4: the 2 % elastic tolerance alone moves it by 8 %, and the
+      thesis averages only three beams; 20 %.
+
+  - id: fatigue.N04_150_r2.9
+    quantity: cycles to F_v/F_v0 = 0.4 at 150 um/m, default parameters, R_mean = 2.9 mm (as printed)
+    thesis: 256523
+    unit: cycles
+    tolerance: {kind: relative, value: 0.2}
+    section: "5.5.1, 5.6.4, Figure 5.21 (mean radius printed as 2.9 mm)"
+    why: >-
+      Same precision as fatigue.N04_150. The thesis's particle counts imply 1.45 mm, so at most one of the
+      two rows can pass; the pair shows how much the resolution changes the life.
+
+  - id: fatigue.N04_115
+    quantity: cycles to F_v/F_v0 = 0.4 at 115 um/m, default L2R parameters, R_mean = 1.45 mm
+    thesis: 739703
+    unit: cycles
+    tolerance: {kind: relative, value: 0.2}
+    section: "5.6.4, Figure 5.21"
+    why: Same precision as fatigue.N04_150.
+
+  - id: fatigue.dNc_stable
+    quantity: largest relative change of the life for Delta_N_C < 1000 against Delta_N_C = 100
+    thesis: stable
+    unit: "1"
+    tolerance: {kind: max, value: 0.02}
+    section: "5.6.1.1"
+    why: The issue's criterion, within 2 % of the Delta_N_C = 100 life.
+
+  - id: fatigue.C_collapse
+    quantity: largest spread of F_v/F_v0 between the C values when plotted against N_C C
+    thesis: collapse
+    unit: "1"
+    tolerance: {kind: max, value: 0.02}
+    section: "5.6.1.2, 5.6.1.3, Figure 5.14"
+    why: 'Curves that superpose in the figure: within 1-2 % of the F_v/F_v0 axis.'
+
+  - id: fatigue.eps_collapse
+    quantity: largest spread of F_v/F_v0 between the strains when plotted against eps_max^(1+beta) N_C
+    thesis: collapse
+    unit: "1"
+    tolerance: {kind: max, value: 0.02}
+    section: "5.6.4, Figure 5.20"
+    why: As fatigue.C_collapse.
+
+  - id: fatigue.three_phases_tc
+    quantity: number of phases (curvature sign changes + 1) of F_h/F_h0(N_C) in tension-compression
+    thesis: 3
+    unit: "1"
+    tolerance: {kind: absolute, value: 0}
+    section: "5.4, Figure 5.8"
+    why: 'A count: the same three phases or not.'
+
+  # ---------------------------------------------------------------------------------------------------
+  # Fiber glass grids and interfaces (Section 5.8; issue 7).
+  - id: fiber.EI_vs_composite_theory
+    quantity: relative error |EI_DEM - EI_theory| / EI_theory of the reinforced beam, composite beam theory (eq 5.18-5.20)
+    thesis: 0.005-0.12
+    unit: "1"
+    tolerance: {kind: max, value: 0.12}
+    section: "5.8.1.1"
+    why: The thesis reports errors below 0.5 % in one place and 10-12 % in another; its worse figure.
+
+  - id: interface.Kt_range
+    quantity: fraction of the thesis's K_t range 0.47-1.63 GPa/m that our k_n,int sweep reaches
+    thesis: 1.0
+    unit: "1"
+    tolerance: {kind: min, value: 0.999}
+    section: "5.8.2, Figure 5.29"
+    why: The whole range must be reachable for the K_t sweep of the thesis.
+
+  - id: interface.Fv0_loss_Kt0.47
+    quantity: initial stiffness loss 1 - F_v0(K_t = 0.47 GPa/m) / F_v0(bonded beam)
+    thesis: 0.3
+    unit: "1"
+    tolerance: {kind: range, low: 0.25, high: 0.35}
+    section: "5.8.2.1"
+    why: '"About 0.3", one significant figure: everything that rounds to 0.3.'
+
+  - id: coupled.Fv0_R_150_Kt1.48
+    quantity: F_v0 of the reinforced beam, 150 um/m, K_t = 1.48 GPa/m (NR 13,658 N; reduction 10 %)
+    thesis: 12241
+    unit: N
+    tolerance: {kind: relative, value: 0.03}
+    section: "5.8.4, Table 5.1"
+    why: F_v0 scales with E (2 % calibration tolerance) and the thesis's beams match beam theory to 0.7 %.
+
+  - id: coupled.Fv0_R_150_Kt1.38
+    quantity: F_v0 of the reinforced beam, 150 um/m, K_t = 1.38 GPa/m (reduction 17 %)
+    thesis: 11228
+    unit: N
+    tolerance: {kind: relative, value: 0.03}
+    section: "5.8.4, Table 5.1"
+    why: As coupled.Fv0_R_150_Kt1.48.
+
+  - id: coupled.Fv0_R_135_Kt1.48
+    quantity: F_v0 of the reinforced beam, 135 um/m, K_t = 1.48 GPa/m (reduction 9 %)
+    thesis: 10945
+    unit: N
+    tolerance: {kind: relative, value: 0.03}
+    section: "5.8.4, Table 5.1"
+    why: As coupled.Fv0_R_150_Kt1.48.
+
+  - id: coupled.Fv0_R_135_Kt1.38
+    quantity: F_v0 of the reinforced beam, 135 um/m, K_t = 1.38 GPa/m (reduction 16 %)
+    thesis: 10106
+    unit: N
+    tolerance: {kind: relative, value: 0.03}
+    section: "5.8.4, Table 5.1"
+    why: As coupled.Fv0_R_150_Kt1.48.
+
+  - id: coupled.life_ratio_smooth
+    quantity: fatigue life with bars over without, smooth interface (K_t = 0.47 GPa/m)
+    thesis: 2
+    unit: "1"
+    tolerance: {kind: range, low: 1.5, high: 2.5}
+    section: "5.8.3, Figure 5.34 (the bars nearly double the life)"
+    why: '"Nearly double", one significant figure: 1.5 to 2.5.'
+
+  - id: fiber.life_ratio_stiff
+    quantity: fatigue life with bars over without, stiff interface (K_t = 1.63 GPa/m)
+    thesis: modest gain
+    unit: "1"
+    tolerance: {kind: range, low: 1.0, high: 1.5}
+    section: "5.8.3, Figure 5.34 (a modest gain, visible after F_v/F_v0 = 0.7)"
+    why: A gain (above 1) that is modest, well short of the smooth interface's doubling.

@@ -1,0 +1,213 @@
+# Shared helpers of every rule file: code versions, the campaign registry (target lists, metrics files),
+# CLI argument builders from the validated config. No physics here, and no lambdas in rules: a rule names
+# one of these functions (or a function of its own campaign file built from them).
+
+import ast
+import hashlib
+import importlib.util
+import os
+import re
+import shlex
+import sys
+from functools import lru_cache
+from pathlib import Path
+
+from snakemake.exceptions import WorkflowError
+
+
+# --- the interpreter -----------------------------------------------------------------------------------
+# Rules call `python -m dem ...`. Put the interpreter that runs Snakemake first on PATH so that `python` is
+# the one that has `dem` installed (the project's .venv), even when the venv is not activated.
+shell.prefix(f"set -euo pipefail; export PATH={shlex.quote(os.path.dirname(sys.executable))}:\"$PATH\"; ")
+
+
+# --- code version ----------------------------------------------------------------------------------------
+# Each rule has `params: code=code_version("<command>")`: a short hash of the source files that the engine
+# command can import (its module and the transitive closure of its `dem.*` imports, found statically with
+# `ast`, plus dem/__init__.py, dem/__main__.py and dem/cli.py). Snakemake reruns a job when its params
+# change (rerun trigger "params", on by default), so editing dem/laws/bond.py reruns the CTT runs but not
+# the scorecard, and editing dem/scorecard.py reruns only the scorecard. A command not yet registered in
+# dem/cli.py's COMMANDS hashes the whole package (safe: anything that changes reruns it).
+
+_DATA_SUFFIXES = (".py", ".yaml", ".yml", ".json", ".toml", ".csv", ".txt")
+
+
+@lru_cache(maxsize=None)
+def dem_root() -> Path:
+    """The directory of the `dem` package that `python -m dem` imports (found without importing it)."""
+    spec = importlib.util.find_spec("dem")
+    if spec is None or spec.origin is None:
+        raise WorkflowError("the dem package is not importable; install it (make install) or set PYTHONPATH")
+    return Path(spec.origin).resolve().parent
+
+
+def _module_file(name):
+    """dem.a.b -> dem/a/b.py or dem/a/b/__init__.py (None when it is not a module of the package)."""
+    parts = name.split(".")
+    if parts[0] != "dem":
+        return None
+    base = dem_root().joinpath(*parts[1:])
+    for p in (base.with_suffix(".py"), base / "__init__.py"):
+        if p.is_file():
+            return p
+    return None
+
+
+def _imports(path, modname):
+    """Names of the dem modules that one source file imports (absolute, relative, importlib literals)."""
+    tree = ast.parse(path.read_bytes(), filename=str(path))
+    package = modname if path.name == "__init__.py" else modname.rpartition(".")[0]
+    found = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            found.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                anchor = package.split(".")
+                anchor = anchor[: len(anchor) - node.level + 1]
+                base = ".".join(anchor + ([node.module] if node.module else []))
+            else:
+                base = node.module or ""
+            found.add(base)
+            found.update(f"{base}.{a.name}" for a in node.names)  # `from dem import laws` imports a module
+        elif (isinstance(node, ast.Call) and getattr(node.func, "attr", getattr(node.func, "id", None))
+              == "import_module" and node.args and isinstance(node.args[0], ast.Constant)
+              and isinstance(node.args[0].value, str)):
+            found.add(node.args[0].value)
+    out = set()
+    for name in found:
+        parts = name.split(".")
+        for i in range(1, len(parts) + 1):  # importing dem.a.b runs dem/__init__ and dem/a/__init__ too
+            out.add(".".join(parts[:i]))
+    return {n for n in out if _module_file(n) is not None}
+
+
+def _closure(modules):
+    todo, seen = list(modules), set()
+    while todo:
+        m = todo.pop()
+        if m in seen or _module_file(m) is None:
+            continue
+        seen.add(m)
+        todo.extend(_imports(_module_file(m), m) - seen)
+    return seen
+
+
+@lru_cache(maxsize=None)
+def _cli_commands():
+    """COMMANDS of dem/cli.py (command -> modname), read with ast so that nothing is imported."""
+    tree = ast.parse((dem_root() / "cli.py").read_bytes())
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.Assign, ast.AnnAssign)):
+            targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+            if any(getattr(t, "id", None) == "COMMANDS" for t in targets):
+                try:
+                    table = ast.literal_eval(node.value)
+                except ValueError:
+                    return {}
+                return {k: (v[0] if isinstance(v, (tuple, list)) else v) for k, v in table.items()}
+    return {}
+
+
+def _hash_files(files):
+    root = dem_root()
+    h = hashlib.sha256()
+    for p in sorted(files):
+        h.update(p.relative_to(root).as_posix().encode() + b"\0" + p.read_bytes() + b"\0")
+    return h.hexdigest()[:16]
+
+
+@lru_cache(maxsize=None)
+def code_version(command=None):
+    """Hash of the dem sources that `python -m dem <command>` can execute (whole package if unknown)."""
+    root = dem_root()
+    modname = _cli_commands().get(command) if command else None
+    if modname is None or _module_file(modname) is None:
+        files = [p for p in root.rglob("*") if p.is_file() and p.suffix in _DATA_SUFFIXES
+                 and "__pycache__" not in p.parts]
+        scope = "package"
+    else:
+        mods = _closure({modname, "dem", "dem.__main__", "dem.cli"})
+        files = [_module_file(m) for m in mods]
+        scope = command
+    return f"{scope}:{_hash_files(files)}"
+
+
+# --- campaign registry ----------------------------------------------------------------------------------
+# Each campaign file registers its final targets and its metrics file (flat JSON: scorecard row id ->
+# number). `rule all` builds every target; the scorecard reads every metrics file.
+
+CAMPAIGNS = {}
+
+
+def register_campaign(name, targets, metrics=None):
+    if name in CAMPAIGNS:
+        raise WorkflowError(f"campaign {name!r} registered twice")
+    CAMPAIGNS[name] = {"targets": list(targets), "metrics": metrics}
+
+
+def all_targets(wildcards=None):
+    out = [t for c in CAMPAIGNS.values() for t in c["targets"]]
+    return out + ["results/scorecard.csv", "results/scorecard.md"]
+
+
+def metrics_files(wildcards=None):
+    return [c["metrics"] for c in CAMPAIGNS.values() if c["metrics"]]
+
+
+# --- paths ----------------------------------------------------------------------------------------------
+
+def packing_path(name, seed="{seed}"):
+    """results/packings/{name}/seed{seed}.h5; `name` must be a key of config['packings']."""
+    if name not in config["packings"]:
+        raise WorkflowError(f"no packing named {name!r} in config key packings "
+                            f"(known: {', '.join(config['packings'])})")
+    return f"results/packings/{name}/seed{seed}.h5"
+
+
+def log_path(campaign, stem):
+    return f"results/logs/{campaign}/{stem}.log"
+
+
+def wildcard_regex(values):
+    """A wildcard constraint that matches exactly the given strings."""
+    return "|".join(re.escape(str(v)) for v in sorted(values)) or "(?!)"
+
+
+def number_tag(x):
+    """Stable, readable text of a number for file names: 1.0e10 -> '1e+10', 2.5 -> '2.5'."""
+    return f"{float(x):g}"
+
+
+# --- CLI argument builders -------------------------------------------------------------------------------
+
+def cli_args(mapping):
+    """{'e_cmod': 1e10, 'k_ratio': 1.5, 'quiet': True} -> '--e-cmod 10000000000.0 --k-ratio 1.5 --quiet'.
+
+    Floats are written with repr (round-trip exact), True gives a bare flag, False and None are omitted.
+    """
+    out = []
+    for key, value in mapping.items():
+        flag = "--" + key.replace("_", "-")
+        if value is None or value is False:
+            continue
+        if value is True:
+            out.append(flag)
+        else:
+            out.append(f"{flag} {shlex.quote(repr(value) if isinstance(value, float) else str(value))}")
+    return " ".join(out)
+
+
+def engine_args(*keys):
+    """CLI flags of the shared engine section, e.g. engine_args('thickness', 'solver')."""
+    return cli_args({k: config["engine"][k] for k in keys})
+
+
+def packing_args(wildcards):
+    """Arguments of `dem pack` for results/packings/{campaign}/seed{seed}.h5."""
+    p = config["packings"][wildcards.campaign]
+    return cli_args({"width": p["width"], "height": p["height"], "rmean": p["rmean"], "seed": int(wildcards.seed),
+                     "ratio": p["ratio"], "target_overlap": p["target_overlap"], "quiet": True})
+
+
+THREADS = config["engine"]["threads"]

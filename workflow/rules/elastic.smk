@@ -1,0 +1,135 @@
+# Elastic calibration campaign (thesis Section 3.4): constrained tensile tests (CTT) on square packings,
+#   - E versus E_cmod at k_ratio = k_fixed (Figure 3.5),
+#   - E and nu versus k_ratio at E_cmod = E_fixed (Figures 3.6, 3.7; eq 3.11, 3.12),
+# one run per (E_cmod, k_ratio, seed); aggregated to results/elastic/elastic.nc, fitted (fit.json and the
+# scorecard metrics), drawn (results/figures/elastic/), and inverted for the asphalt concrete of the later
+# chapters (results/elastic/calibration.json, an input of every campaign specified by material properties).
+
+ELASTIC = config["elastic"]
+
+
+def _elastic_points():
+    """Run tag -> (E_cmod [Pa], k_ratio): the union of both sweeps (their common point runs once)."""
+    pts = {}
+    k_fixed = ELASTIC["e_cmod_sweep"]["k_ratio"]
+    for e in ELASTIC["e_cmod_sweep"]["e_cmod"]:
+        pts.setdefault(f"ecmod{number_tag(e / 1e9)}GPa_kr{number_tag(k_fixed)}", (e, k_fixed))
+    e_fixed = ELASTIC["k_ratio_sweep"]["e_cmod"]
+    for k in ELASTIC["k_ratio_sweep"]["k_ratio"]:
+        pts.setdefault(f"ecmod{number_tag(e_fixed / 1e9)}GPa_kr{number_tag(k)}", (e_fixed, k))
+    return pts
+
+
+ELASTIC_POINTS = _elastic_points()
+
+
+def elastic_runs(wildcards=None):
+    return [f"results/elastic/runs/{tag}_seed{seed}.nc" for tag in ELASTIC_POINTS for seed in ELASTIC["seeds"]]
+
+
+def ctt_args(wildcards):
+    e_cmod, k_ratio = ELASTIC_POINTS[wildcards.point]
+    return " ".join([cli_args({"e_cmod": e_cmod, "k_ratio": k_ratio, "sigma_yy": ELASTIC["sigma_yy"]}),
+                     engine_args("solver", "thickness")])
+
+
+def calibration_input(wildcards):
+    return {"fit": "results/elastic/fit.json"} if config["calibration"]["source"] == "fit" else {}
+
+
+def calibration_args(wildcards, input):
+    c = config["calibration"]
+    source = f"--fit {input.fit}" if c["source"] == "fit" else "--thesis"
+    return f"{cli_args({'E': c['E'], 'nu': c['nu']})} {source}"
+
+
+ELASTIC_CALIBRATION = "results/elastic/calibration.json"   # later campaigns: `input: ELASTIC_CALIBRATION`
+
+
+rule elastic_ctt:
+    input:
+        packing=packing_path("elastic"),
+    output:
+        "results/elastic/runs/{point}_seed{seed}.nc",
+    params:
+        code=code_version("ctt"),
+        args=ctt_args,
+    log:
+        "results/logs/elastic/runs/{point}_seed{seed}.log",
+    threads: THREADS
+    wildcard_constraints:
+        point=wildcard_regex(ELASTIC_POINTS),
+        seed=r"\d+",
+    shell:
+        "NUMBA_NUM_THREADS={threads} python -m dem ctt --packing {input.packing} {params.args} "
+        "--out {output} > {log} 2>&1"
+
+
+rule elastic_aggregate:
+    input:
+        runs=elastic_runs,
+    output:
+        "results/elastic/elastic.nc",
+    params:
+        code=code_version("elastic-aggregate"),
+    log:
+        "results/logs/elastic/aggregate.log",
+    threads: 1
+    shell:
+        "NUMBA_NUM_THREADS={threads} python -m dem elastic-aggregate --out {output} {input.runs} > {log} 2>&1"
+
+
+rule elastic_fit:
+    input:
+        data="results/elastic/elastic.nc",
+    output:
+        fit="results/elastic/fit.json",
+        metrics="results/elastic/metrics.json",
+    params:
+        code=code_version("elastic-fit"),
+    log:
+        "results/logs/elastic/fit.log",
+    threads: 1
+    shell:
+        "NUMBA_NUM_THREADS={threads} python -m dem elastic-fit --data {input.data} --out {output.fit} "
+        "--metrics {output.metrics} > {log} 2>&1"
+
+
+rule elastic_figures:
+    input:
+        data="results/elastic/elastic.nc",
+        fit="results/elastic/fit.json",
+    output:
+        directory("results/figures/elastic"),
+    params:
+        code=code_version("elastic-figures"),
+    log:
+        "results/logs/elastic/figures.log",
+    threads: 1
+    shell:
+        "NUMBA_NUM_THREADS={threads} python -m dem elastic-figures --data {input.data} --fit {input.fit} "
+        "--outdir {output} > {log} 2>&1"
+
+
+rule elastic_calibration:
+    input:
+        unpack(calibration_input),
+    output:
+        ELASTIC_CALIBRATION,
+    params:
+        code=code_version("calibrate"),
+        args=calibration_args,
+    log:
+        "results/logs/elastic/calibration.log",
+    threads: 1
+    shell:
+        "NUMBA_NUM_THREADS={threads} python -m dem calibrate {params.args} --json > {output}.tmp 2> {log} "
+        "&& mv {output}.tmp {output}"
+
+
+register_campaign(
+    "elastic",
+    targets=["results/elastic/elastic.nc", "results/elastic/fit.json", "results/figures/elastic",
+             ELASTIC_CALIBRATION],
+    metrics="results/elastic/metrics.json",
+)
