@@ -90,7 +90,8 @@ def _message(err) -> str:
         if isinstance(v, str):
             try:
                 float(v)
-                hint = "; YAML reads numbers like 1e9 or 1.0e9 as text: write 1.0e+9"
+                hint = ("; PyYAML reads 1e9 and 1.0e9 as text: write 1.0e+9" if "e" in v.lower()
+                        else "; it is a number written as text: remove the quotes")
             except ValueError:
                 pass
         return f"{path} = {v!r}; must be of type {lim}{what}{hint}"
