@@ -39,6 +39,12 @@ include: "workflow/rules/elastic.smk"
 include: "workflow/rules/scorecard.smk"
 
 
+# Seconds of bookkeeping: on a cluster (workflow/profiles/slurm) they run where Snakemake runs.
+localrules:
+    all,
+    scorecard,
+
+
 rule all:
     default_target: True
     input:
