@@ -1,7 +1,8 @@
 """Command line: ``python -m dem <command> ...``.
 
-Each command lives in its own module exposing ``add_arguments(parser)`` and ``main(args) -> int``;
-this file only dispatches. Exit codes: 0 success, 1 failed run, 2 bad input.
+Each command lives in a module exposing ``add_arguments(parser)`` and ``main(args) -> int``; an entry
+``(module, help, prefix)`` uses ``add_<prefix>_arguments`` and ``<prefix>_main`` instead, so that one
+module can hold the related commands of a campaign. This file only dispatches. Exit codes: 0 success, 1 failed run, 2 bad input.
 """
 from __future__ import annotations
 
@@ -11,8 +12,14 @@ import sys
 
 from dem.errors import ConfigError, DivergenceError
 
-#: command name -> (module, one-line help)
+#: command name -> (module, one-line help[, function prefix])
 COMMANDS = {
+    "cracked-plate": ("dem.commands.cracked_plate", "one cracked plate in tension (thesis 3.5.3.1)", "run"),
+    "cracked-plate-aggregate": ("dem.commands.cracked_plate", "collect cracked-plate runs into one dataset",
+                                "aggregate"),
+    "cracked-plate-fit": ("dem.commands.cracked_plate", "fit strength, toughness and the energetic model",
+                          "fit"),
+    "cracked-plate-figures": ("dem.commands.cracked_plate", "draw thesis Figure 3.11", "figures"),
     "pack": ("dem.commands.pack", "generate a seeded packing (thesis Section 3.3) into HDF5"),
     "inspect": ("dem.commands.inspect", "print the statistics of a packing file"),
     "bench": ("dem.bench", "run a benchmark and print its figures"),
@@ -29,18 +36,22 @@ class _Parser(argparse.ArgumentParser):
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="python -m dem", description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
-    for name, (module, help_) in COMMANDS.items():
+    for name, (module, help_, *prefix) in COMMANDS.items():
         p = sub.add_parser(name, help=help_, description=help_)
         mod = importlib.import_module(module)
-        mod.add_arguments(p)
-        p.set_defaults(_module=mod)
+        if prefix:
+            getattr(mod, f"add_{prefix[0]}_arguments")(p)
+            p.set_defaults(_main=getattr(mod, f"{prefix[0]}_main"))
+        else:
+            mod.add_arguments(p)
+            p.set_defaults(_main=mod.main)
     return parser
 
 
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     try:
-        return int(args._module.main(args) or 0)
+        return int(args._main(args) or 0)
     except ConfigError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

@@ -1,0 +1,68 @@
+"""Uniaxial tension of bonded plates: quasi-static loading, crack weakening, determinism, CLI chain."""
+import json
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from dem.experiments.tension import uniaxial_tension
+from dem.packing import generate_packing, save_packing
+
+W, H, R = 0.024, 0.072, 0.0012
+LAW = dict(e_cmod=20e9, k_ratio=3.5, fn_max=7.2e3, fs_max=7.2e3)
+
+
+@pytest.fixture(scope="module")
+def plate():
+    return generate_packing(W, H, R, 1, progress=False)
+
+
+def test_quasi_static_peak_independent_of_rate(plate):
+    fast = uniaxial_tension(plate.particles, W, H, velocity=0.02, progress=False, **LAW)
+    slow = uniaxial_tension(plate.particles, W, H, velocity=0.01, progress=False, **LAW)
+    assert abs(slow.sigma_max - fast.sigma_max) / slow.sigma_max < 0.02
+    # strength of the order of eq 3.18 with 0.1 < alpha < 0.4 (the thesis's random packings: 0.20)
+    alpha = fast.sigma_max * R / LAW["fn_max"]
+    assert 0.1 < alpha < 0.4
+    # elastic part: a 2D modulus below E_cmod and a Poisson ratio in (0, 0.5)
+    assert 0.2 * LAW["e_cmod"] < fast.e_2d < LAW["e_cmod"] and 0.0 < fast.nu_2d < 0.5
+    # bonds broke, mostly in tension (mode I)
+    modes = fast.breaks["mode"]
+    assert len(modes) > 0 and modes.count("tension") >= modes.count("shear")
+
+
+def test_crack_weakens_and_run_is_deterministic(plate):
+    a = uniaxial_tension(plate.particles, W, H, half_crack=0.006, progress=False, **LAW)
+    b = uniaxial_tension(plate.particles, W, H, half_crack=0.006, progress=False, **LAW)
+    full = uniaxial_tension(plate.particles, W, H, half_crack=0.0, progress=False, **LAW)
+    assert a.n_cut > 0 and a.sigma_max < full.sigma_max
+    np.testing.assert_array_equal(a.stress, b.stress)
+    assert a.breaks == b.breaks
+
+
+def test_cli_chain(tmp_path, plate):
+    pk = tmp_path / "p.h5"
+    save_packing(plate, pk)
+    runs = []
+    for a in (0.0, 0.003, 0.006, 0.009):
+        out = tmp_path / f"r{a}.nc"
+        subprocess.run([sys.executable, "-m", "dem", "cracked-plate", "--packing", str(pk), "--half-crack", str(a),
+                        "--e-cmod", "20e9", "--k-ratio", "3.5", "--fn-max", "7.2e3", "--fs-max", "7.2e3",
+                        "--quiet", "--out", str(out)], check=True, capture_output=True)
+        runs.append(str(out))
+    agg = tmp_path / "cp.nc"
+    subprocess.run([sys.executable, "-m", "dem", "cracked-plate-aggregate", "--out", str(agg), *runs], check=True)
+    fit, met = tmp_path / "fit.json", tmp_path / "m.json"
+    subprocess.run([sys.executable, "-m", "dem", "cracked-plate-fit", "--data", str(agg), "--out", str(fit),
+                    "--metrics", str(met)], check=True)
+    m = json.loads(met.read_text())
+    assert set(m) >= {"crack.sigma_t", "crack.K_IC", "crack.alpha", "crack.beta", "crack.r", "crack.a_t"}
+    with xr.open_dataset(agg, engine="h5netcdf") as d:
+        assert d["sigma_max"].dims == ("seed", "a") and d["sigma_max"].attrs["units"] == "Pa"
+        assert "git_commit" in d.attrs
+    bad = subprocess.run([sys.executable, "-m", "dem", "cracked-plate", "--packing", str(pk), "--half-crack", "0.05",
+                          "--e-cmod", "20e9", "--k-ratio", "3.5", "--fn-max", "7.2e3", "--fs-max", "7.2e3",
+                          "--out", str(tmp_path / "bad.nc")], capture_output=True, text=True)
+    assert bad.returncode == 2 and "half_crack" in bad.stderr and not (tmp_path / "bad.nc").exists()
