@@ -126,8 +126,8 @@ def format_number(v) -> str:
         return ""
     if isinstance(v, str):
         return v
-    if isinstance(v, float) and v.is_integer() and abs(v) < 1e15 and abs(v) >= 1e4:
-        return str(int(v))
+    if isinstance(v, int) and not isinstance(v, bool):
+        return str(v)
     return f"{v:.6g}"
 
 
