@@ -20,6 +20,132 @@ FREE = 0  #: degree of freedom integrated from its forces
 VELOCITY = 1  #: degree of freedom driven at a prescribed velocity (0 = fixed)
 
 
+#: contacts per block of the force loop: pass 1 (geometry) fills a (BLOCK, N_GEO) buffer that stays in L1
+BLOCK = 128
+N_GEO = 8  # nx, ny, d, delta_n, a_i, a_j, vn, vt
+
+
+@njit(cache=True)
+def _geometry_block(c0, nb, x, y, vx, vy, w, r, ciu, cju, geo):
+    """Pass 1 of the force loop: kinematics and relative velocity of contacts c0 .. c0 + nb - 1."""
+    for k in range(nb):
+        c = c0 + k
+        i = ciu[c]
+        j = cju[c]
+        nx, ny, d, delta_n, a_i, a_j = kinematics(x[i], y[i], x[j], y[j], r[i], r[j])
+        vn, vt = relative_velocity(nx, ny, vx[i], vy[i], w[i], vx[j], vy[j], w[j], a_i, a_j)
+        geo[k, 0] = nx
+        geo[k, 1] = ny
+        geo[k, 2] = d
+        geo[k, 3] = delta_n
+        geo[k, 4] = a_i
+        geo[k, 5] = a_j
+        geo[k, 6] = vn
+        geo[k, 7] = vt
+
+
+@njit(cache=True)
+def _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks, fn, fs, fn_max, fs_max,
+                  mu, param, force, geo, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count):
+    """Pass 2 of the force loop: contact laws of contacts c0 .. c0 + nb - 1 and their forces on the particles.
+
+    The block is walked in runs of equal ``ci`` (the list is sorted by i): particle i's force is summed
+    in registers, starting from ``force[i]`` and stored back at the end of the run. The additions
+    happen in the same order as contact by contact, so the result is bit-identical for any order.
+    """
+    one = np.uint64(1)
+    k = np.uint64(0)
+    nbu = np.uint64(nb)
+    while k < nbu:
+        c = c0 + k
+        i = ciu[c]
+        fxi = force[i, 0]
+        fyi = force[i, 1]
+        mzi = force[i, 2]
+        while True:
+            j = cju[c]
+            nx = geo[k, 0]
+            ny = geo[k, 1]
+            delta_n = geo[k, 3]
+            a_i = geo[k, 4]
+            vt = geo[k, 7]
+            lw = law[c]
+            active = True
+            if lw == BOND:
+                f_n, f_s = bond_law.forces(kn[c], ks[c], fs[c], delta_n, vt * dt)
+                mode = bond_law.break_mode(f_n, f_s, fn_max[c], fs_max[c])
+                if mode != 0:
+                    kb = brk_count[0]
+                    if kb < brk_idx.size:
+                        brk_idx[kb] = c
+                        brk_step[kb] = step
+                        brk_mode[kb] = mode
+                        brk_x[kb] = x[i] + a_i * nx
+                        brk_y[kb] = y[i] + a_i * ny
+                        brk_count[0] = kb + 1
+                    law[c] = LINEAR
+                    f_n = linear_law.normal_force(kn[c], delta_n)
+                    f_s = 0.0
+                    active = delta_n < 0.0
+            elif lw == LINEAR:
+                if delta_n < 0.0:
+                    f_n = linear_law.normal_force(kn[c], delta_n)
+                    f_s = linear_law.shear_force(ks[c], mu[c], fs[c], vt * dt, f_n)
+                else:
+                    f_n = 0.0
+                    f_s = 0.0
+                    active = False
+            elif lw == BAR:
+                f_n = bar_law.normal_force(kn[c], geo[k, 2], param[c, 0])
+                f_s = 0.0
+            else:
+                f_n = 0.0
+                f_s = 0.0
+                active = False
+            fn[c] = f_n
+            fs[c] = f_s
+            if beta_visc > 0.0 and active:
+                m_eff = mass[i] * mass[j] / (mass[i] + mass[j])
+                f_n += 2.0 * beta_visc * math.sqrt(m_eff * kn[c]) * geo[k, 6]
+                if lw != BAR:
+                    f_s += 2.0 * beta_visc * math.sqrt(m_eff * ks[c]) * vt
+            fx = f_n * nx - f_s * ny
+            fy = f_n * ny + f_s * nx
+            fxi += fx
+            fyi += fy
+            mzi += a_i * f_s
+            force[j, 0] -= fx
+            force[j, 1] -= fy
+            force[j, 2] += geo[k, 5] * f_s
+            k += one
+            if k == nbu:
+                break
+            c += one
+            if ciu[c] != i:
+                break
+        force[i, 0] = fxi
+        force[i, 1] = fyi
+        force[i, 2] = mzi
+
+
+@njit(cache=True)
+def _contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
+                    ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param,
+                    force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, geo):
+    # unsigned indices: Numba then emits no negative-index wraparound for each array access
+    ciu = ci.view(np.uint64)
+    cju = cj.view(np.uint64)
+    m = np.uint64(ci.size)
+    bsz = np.uint64(geo.shape[0])
+    c0 = np.uint64(0)
+    while c0 < m:
+        nb = m - c0 if m - c0 < bsz else bsz
+        _geometry_block(c0, nb, x, y, vx, vy, w, r, ciu, cju, geo)
+        _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks, fn, fs, fn_max,
+                      fs_max, mu, param, force, geo, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count)
+        c0 += nb
+
+
 @njit(cache=True)
 def contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
                    ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param,
@@ -27,61 +153,15 @@ def contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
     """Update every contact's forces for one step and add them to ``force`` (n, 3): fx, fy, moment.
 
     Broken bonds are switched to the linear law and recorded in the break buffers.
+
+    The loop runs in blocks of BLOCK contacts, in two passes: geometry (the square root and the
+    divisions, independent from contact to contact) then laws and force scatter. Short loop bodies let
+    the processor overlap many contacts; the arithmetic is that of a single contact-by-contact loop.
     """
-    m = ci.size
-    for c in range(m):
-        i = ci[c]
-        j = cj[c]
-        nx, ny, d, delta_n, a_i, a_j = kinematics(x[i], y[i], x[j], y[j], r[i], r[j])
-        lw = law[c]
-        vn, vt = relative_velocity(nx, ny, vx[i], vy[i], w[i], vx[j], vy[j], w[j], a_i, a_j)
-        active = True
-        if lw == BOND:
-            f_n, f_s = bond_law.forces(kn[c], ks[c], fs[c], delta_n, vt * dt)
-            mode = bond_law.break_mode(f_n, f_s, fn_max[c], fs_max[c])
-            if mode != 0:
-                k = brk_count[0]
-                if k < brk_idx.size:
-                    brk_idx[k] = c
-                    brk_step[k] = step
-                    brk_mode[k] = mode
-                    brk_x[k] = x[i] + a_i * nx
-                    brk_y[k] = y[i] + a_i * ny
-                    brk_count[0] = k + 1
-                law[c] = LINEAR
-                f_n = linear_law.normal_force(kn[c], delta_n)
-                f_s = 0.0
-                active = delta_n < 0.0
-        elif lw == LINEAR:
-            if delta_n < 0.0:
-                f_n = linear_law.normal_force(kn[c], delta_n)
-                f_s = linear_law.shear_force(ks[c], mu[c], fs[c], vt * dt, f_n)
-            else:
-                f_n = 0.0
-                f_s = 0.0
-                active = False
-        elif lw == BAR:
-            f_n = bar_law.normal_force(kn[c], d, param[c, 0])
-            f_s = 0.0
-        else:
-            f_n = 0.0
-            f_s = 0.0
-            active = False
-        fn[c] = f_n
-        fs[c] = f_s
-        if beta_visc > 0.0 and active:
-            m_eff = mass[i] * mass[j] / (mass[i] + mass[j])
-            f_n += 2.0 * beta_visc * math.sqrt(m_eff * kn[c]) * vn
-            if lw != BAR:
-                f_s += 2.0 * beta_visc * math.sqrt(m_eff * ks[c]) * vt
-        fx = f_n * nx - f_s * ny
-        fy = f_n * ny + f_s * nx
-        force[i, 0] += fx
-        force[i, 1] += fy
-        force[i, 2] += a_i * f_s
-        force[j, 0] -= fx
-        force[j, 1] -= fy
-        force[j, 2] += a_j * f_s
+    geo = np.empty((BLOCK, N_GEO))
+    _contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
+                    ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param,
+                    force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, geo)
 
 
 @njit(cache=True)
@@ -104,6 +184,110 @@ def wall_forces(x, y, r, wnx, wny, woff, wkn, force, wall_force):
                 wall_force[k, 1] -= f * wny[k]
 
 
+@njit(cache=True, error_model="numpy")
+def _dof(f_contact, f_ext, v, mode, value, mm, alpha, dt):
+    """One degree of freedom: (new velocity, boundary work, damping dissipation) of the step."""
+    if mode == VELOCITY:
+        v_new = value
+        return v_new, -f_contact * v_new * dt, 0.0
+    f = f_contact + f_ext
+    fd = _damping(f, v, alpha)
+    v_new = v + (f + fd) / mm * dt
+    return v_new, f_ext * v_new * dt, -fd * v_new * dt
+
+
+@njit(cache=True)
+def _damping(f, v, alpha):
+    """Cundall's local damping force -alpha |f| sign(v) (0 for v == 0 or alpha == 0), without a branch on
+    the sign of v (data: such a branch mispredicts); bit-identical to the branches for finite v."""
+    if alpha > 0.0:
+        return (alpha * abs(f)) * (np.float64(v < 0.0) - np.float64(v > 0.0))
+    return 0.0
+
+
+@njit(cache=True)
+def plain_particles(f_ext, dof_mode, out):
+    """out[p] = 1 where particle p has no prescribed component and no external force, else 0."""
+    for p in range(np.uint64(out.size)):
+        plain = True
+        for k in range(3):
+            if dof_mode[p, k] == VELOCITY or f_ext[p, k] != 0.0:
+                plain = False
+        out[p] = 1 if plain else 0
+
+
+@njit(cache=True, error_model="numpy")
+def _integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_mode, dof_value,
+               x_ref, y_ref, half_skin2, energy, plain):
+    # error_model="numpy": no zero-division test on the masses (> 0 by construction of Particles)
+    moved = False
+    e0 = energy[0]
+    e1 = energy[1]
+    e2 = energy[2]
+    for p in range(np.uint64(x.size)):
+        if plain[p]:
+            # free, unloaded particle: f_ext = 0 adds nothing to f nor to the boundary work
+            m_p = mass[p]
+            f = force[p, 0]
+            v = vx[p]
+            fd = _damping(f, v, alpha)
+            v_new = v + (f + fd) / m_p * dt
+            e2 += -fd * v_new * dt
+            vx[p] = v_new
+            xp = x[p] + v_new * dt
+            x[p] = xp
+            f = force[p, 1]
+            v = vy[p]
+            fd = _damping(f, v, alpha)
+            v_new = v + (f + fd) / m_p * dt
+            e2 += -fd * v_new * dt
+            vy[p] = v_new
+            yp = y[p] + v_new * dt
+            y[p] = yp
+            f = force[p, 2]
+            v = w[p]
+            fd = _damping(f, v, alpha)
+            v_new = v + (f + fd) / inertia[p] * dt
+            e2 += -fd * v_new * dt
+            w[p] = v_new
+            th[p] += v_new * dt
+        else:
+            v_new, dw, dd = _dof(force[p, 0], f_ext[p, 0], vx[p], dof_mode[p, 0], dof_value[p, 0],
+                                 mass[p], alpha, dt)
+            if dof_mode[p, 0] != VELOCITY:
+                e2 += dd
+            e0 += abs(dw)
+            e1 += dw
+            vx[p] = v_new
+            xp = x[p] + v_new * dt
+            x[p] = xp
+            v_new, dw, dd = _dof(force[p, 1], f_ext[p, 1], vy[p], dof_mode[p, 1], dof_value[p, 1],
+                                 mass[p], alpha, dt)
+            if dof_mode[p, 1] != VELOCITY:
+                e2 += dd
+            e0 += abs(dw)
+            e1 += dw
+            vy[p] = v_new
+            yp = y[p] + v_new * dt
+            y[p] = yp
+            v_new, dw, dd = _dof(force[p, 2], f_ext[p, 2], w[p], dof_mode[p, 2], dof_value[p, 2],
+                                 inertia[p], alpha, dt)
+            if dof_mode[p, 2] != VELOCITY:
+                e2 += dd
+            e0 += abs(dw)
+            e1 += dw
+            w[p] = v_new
+            th[p] += v_new * dt
+        ddx = xp - x_ref[p]
+        ddy = yp - y_ref[p]
+        if ddx * ddx + ddy * ddy > half_skin2:
+            moved = True
+    energy[0] = e0
+    energy[1] = e1
+    energy[2] = e2
+    return moved
+
+
 @njit(cache=True)
 def integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_mode, dof_value,
               x_ref, y_ref, half_skin2, energy):
@@ -111,45 +295,14 @@ def integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_m
     more than skin / 2 since the last neighbour-list build.
 
     energy[0] += |work of the boundary|, energy[1] += work of the boundary, energy[2] += local damping
-    dissipation [J] (the boundary supplies -F_contact on a driven degree of freedom).
+    dissipation [J] (the boundary supplies -F_contact on a driven degree of freedom). The sums run in
+    registers, particle by particle, component by component; a free particle without external force
+    takes a short path that skips its zero boundary work.
     """
-    moved = False
-    for p in range(x.size):
-        for c in range(3):
-            f = force[p, c] + f_ext[p, c]
-            if c == 0:
-                v = vx[p]
-            elif c == 1:
-                v = vy[p]
-            else:
-                v = w[p]
-            if dof_mode[p, c] == VELOCITY:
-                v_new = dof_value[p, c]
-                dw = -force[p, c] * v_new * dt
-            else:
-                fd = 0.0
-                if alpha > 0.0 and v != 0.0:
-                    fd = -alpha * abs(f) if v > 0.0 else alpha * abs(f)
-                mm = mass[p] if c < 2 else inertia[p]
-                v_new = v + (f + fd) / mm * dt
-                dw = f_ext[p, c] * v_new * dt
-                energy[2] -= fd * v_new * dt
-            energy[0] += abs(dw)
-            energy[1] += dw
-            if c == 0:
-                vx[p] = v_new
-                x[p] += v_new * dt
-            elif c == 1:
-                vy[p] = v_new
-                y[p] += v_new * dt
-            else:
-                w[p] = v_new
-                th[p] += v_new * dt
-        ddx = x[p] - x_ref[p]
-        ddy = y[p] - y_ref[p]
-        if ddx * ddx + ddy * ddy > half_skin2:
-            moved = True
-    return moved
+    plain = np.empty(x.size, np.uint8)
+    plain_particles(f_ext, dof_mode, plain)
+    return _integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_mode, dof_value,
+                      x_ref, y_ref, half_skin2, energy, plain)
 
 
 @njit(cache=True)
@@ -164,14 +317,17 @@ def run_chunk(n_steps, step0, dt, alpha, beta_visc,
     Returns the number of steps done. On return ``force`` holds the contact + wall forces of the
     last step (the reaction that boundary groups report).
     """
+    geo = np.empty((BLOCK, N_GEO))
+    plain = np.empty(x.size, np.uint8)
+    plain_particles(f_ext, dof_mode, plain)  # f_ext and dof_mode do not change within a chunk
     for s in range(n_steps):
         force[:, :] = 0.0
-        contact_forces(step0 + s, dt, beta_visc, x, y, vx, vy, w, r, mass,
-                       ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param,
-                       force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count)
+        _contact_forces(step0 + s, dt, beta_visc, x, y, vx, vy, w, r, mass,
+                        ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param,
+                        force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, geo)
         wall_forces(x, y, r, wnx, wny, woff, wkn, force, wall_force)
-        if integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_mode, dof_value,
-                     x_ref, y_ref, half_skin2, energy):
+        if _integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_mode, dof_value,
+                      x_ref, y_ref, half_skin2, energy, plain):
             return s + 1
     return n_steps
 
