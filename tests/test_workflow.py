@@ -1,0 +1,202 @@
+"""The Snakemake workflow: reduced end-to-end run, thesis-scale dry run, config validation, no-op reruns and
+reruns on code changes. Each test works in a temporary copy of Snakefile, workflow/ and config/ (and, for
+the end-to-end run, of the dem package, so that a test can edit it), never in the repository itself.
+"""
+import ast
+import csv
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from dem.config import check_config, deep_merge, load_config, read_yaml
+from dem.errors import ConfigError
+
+ROOT = Path(__file__).resolve().parent.parent
+SNAKEMAKE = [sys.executable, "-m", "snakemake"]
+IGNORE = shutil.ignore_patterns("__pycache__", "*.pyc", "*.nbi", "*.nbc", ".snakemake")
+
+
+def copy_workflow(dst: Path, with_package=False) -> Path:
+    shutil.copy(ROOT / "Snakefile", dst / "Snakefile")
+    shutil.copytree(ROOT / "workflow", dst / "workflow", ignore=IGNORE)
+    shutil.copytree(ROOT / "config", dst / "config", ignore=IGNORE)
+    if with_package:
+        shutil.copytree(ROOT / "dem", dst / "dem", ignore=IGNORE)
+    return dst
+
+
+def snakemake(cwd: Path, *args, package_root: Path = ROOT, timeout=120):
+    """Run Snakemake in ``cwd`` with ``package_root`` first on PYTHONPATH (the dem that jobs import)."""
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join([str(package_root)] + [p for p in [env.get("PYTHONPATH")] if p])
+    env.setdefault("NUMBA_CACHE_DIR", str(ROOT / ".numba_cache"))
+    p = subprocess.run(SNAKEMAKE + list(args), cwd=cwd, env=env, capture_output=True, text=True,
+                       timeout=timeout)
+    p.output = p.stdout + p.stderr
+    return p
+
+
+def job_counts(output: str) -> dict:
+    """The 'Job stats' table of a Snakemake run or dry run: rule -> number of jobs (without 'total')."""
+    counts, table = {}, False
+    for line in output.splitlines():
+        if line.startswith("Job stats:"):
+            table, counts = True, {}
+            continue
+        if table:
+            m = re.match(r"^(\w+)\s+(\d+)$", line.strip())
+            if m and m.group(1) != "total":
+                counts[m.group(1)] = int(m.group(2))
+            elif m or (not line.strip() and counts):
+                table = False
+    return counts
+
+
+def logs_of(workdir: Path, n=3000) -> str:
+    out = []
+    for log in sorted((workdir / "results" / "logs").rglob("*.log")):
+        text = log.read_text(errors="replace")
+        if text.strip():
+            out.append(f"--- {log.relative_to(workdir)}\n{text[-n:]}")
+    return "\n".join(out[-6:])
+
+
+# --- configuration -------------------------------------------------------------------------------------
+
+def test_both_configs_are_valid():
+    thesis = load_config(ROOT / "config" / "config.yaml")
+    ci = load_config(ROOT / "config" / "config.yaml", ROOT / "config" / "ci.yaml")
+    assert thesis["packings"]["elastic"]["width"] == 0.32 and thesis["elastic"]["seeds"] == [1, 2, 3, 4, 5]
+    assert thesis["elastic"]["e_cmod_sweep"]["e_cmod"] == [1e9, 5e9, 10e9, 20e9, 50e9]
+    assert thesis["elastic"]["k_ratio_sweep"]["k_ratio"] == [1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5]
+    assert ci["packings"]["elastic"]["ratio"] == 1.6 and len(ci["elastic"]["seeds"]) == 2
+
+
+@pytest.mark.parametrize("overlay, message", [
+    ({"elastic": {"e_cmod_sweep": {"e_cmod": [1.0e9, 10.0]}}},
+     "elastic.e_cmod_sweep.e_cmod[1] = 10.0 Pa; must be >= 1e+06 Pa"),
+    ({"elastic": {"sigma_yy": "1e5"}}, "elastic.sigma_yy = '1e5'; must be of type number"),
+    ({"engine": {"thikness": 1.0}}, "unknown key engine.thikness"),
+    ({"engine": {"solver": "newton"}}, "engine.solver = 'newton'; must be one of 'implicit', 'explicit'"),
+    ({"calibration": {"nu": 0.6}}, "calibration.nu = 0.6; must be > 0 and < 0.5"),
+    ({"packings": {"elastic": {"width": 0.005}}}, "packings.elastic.width = 0.005 m; must exceed"),
+    ({"elastic": {"seeds": [1, 1]}}, "elastic.seeds = [1, 1]; items must be unique"),
+])
+def test_bad_values_name_the_key_value_and_range(overlay, message):
+    cfg = deep_merge(read_yaml(ROOT / "config" / "config.yaml"), overlay)
+    with pytest.raises(ConfigError) as e:
+        check_config(cfg, ROOT / "workflow" / "schemas" / "config.schema.yaml")
+    assert message in str(e.value)
+
+
+@pytest.mark.parametrize("overlay, message", [
+    ("elastic:\n  k_ratio_sweep:\n    k_ratio: [1.0, -2.0]\n", "elastic.k_ratio_sweep.k_ratio[1] = -2.0"),
+    ("elastic:\n  seedz: [1]\n", "unknown key elastic.seedz"),
+])
+def test_bad_config_fails_before_any_job_runs(tmp_path, overlay, message):
+    copy_workflow(tmp_path)
+    (tmp_path / "bad.yaml").write_text(overlay)
+    p = snakemake(tmp_path, "-j1", "--configfile", "bad.yaml")
+    assert p.returncode != 0
+    assert message in p.output
+    assert not (tmp_path / "results").exists(), "a job ran before the config was rejected"
+
+
+# --- dry runs ---------------------------------------------------------------------------------------------
+
+def test_thesis_scale_dry_run(tmp_path):
+    copy_workflow(tmp_path)
+    p = snakemake(tmp_path, "-n")
+    assert p.returncode == 0, p.output[-3000:]
+    counts = job_counts(p.output)
+    # 5 seeds; 5 E_cmod values at k_ratio = 1 and 8 k_ratio values at 10 GPa share one point: 12 points
+    assert counts["packing"] == 5 and counts["elastic_ctt"] == 60
+    for rule in ("elastic_aggregate", "elastic_fit", "elastic_figures", "elastic_calibration", "scorecard", "all"):
+        assert counts[rule] == 1
+
+
+def test_one_target_builds_only_its_chain(tmp_path):
+    copy_workflow(tmp_path)
+    # targets go before --configfile, which takes several files
+    p = snakemake(tmp_path, "-n", "-j1", "results/elastic/fit.json", "--configfile", "config/ci.yaml")
+    assert p.returncode == 0, p.output[-3000:]
+    assert job_counts(p.output) == {"packing": 2, "elastic_ctt": 10, "elastic_aggregate": 1, "elastic_fit": 1}
+
+
+# --- end to end (reduced config) ---------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def e2e(tmp_path_factory):
+    work = copy_workflow(tmp_path_factory.mktemp("e2e"), with_package=True)
+    p = snakemake(work, "-j2", "--configfile", "config/ci.yaml", package_root=work, timeout=900)
+    assert p.returncode == 0, f"{p.output[-4000:]}\n{logs_of(work)}"
+    return work
+
+
+def test_e2e_outputs_exist_and_parse(e2e):
+    import xarray as xr
+
+    res = e2e / "results"
+    with xr.open_dataset(res / "elastic" / "elastic.nc", engine="h5netcdf") as ds:
+        assert {"seed", "e_cmod", "k_ratio"} <= set(ds.dims)
+        for v in ("E", "nu"):
+            assert "units" in ds[v].attrs and "long_name" in ds[v].attrs
+        assert ds.attrs  # provenance
+    fit = json.loads((res / "elastic" / "fit.json").read_text())
+    assert {"nu_a", "nu_b", "e_c", "e_d"} <= set(fit)
+    metrics = json.loads((res / "elastic" / "metrics.json").read_text())
+    assert all(v is None or isinstance(v, (int, float)) for v in metrics.values())
+    assert isinstance(json.loads((res / "elastic" / "calibration.json").read_text()), dict)
+    assert len([f for f in (res / "figures" / "elastic").iterdir() if f.is_file()]) >= 3  # Figures 3.5-3.7
+
+    with open(res / "scorecard.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert list(rows[0]) == ["id", "quantity", "unit", "thesis", "ours", "tolerance", "status", "section"]
+    assert {r["status"] for r in rows} <= {"PASS", "FAIL", "MISSING"}
+    ref_ids = [r["id"] for r in read_yaml(e2e / "config" / "reference.yaml")["rows"]]
+    assert [r["id"] for r in rows] == ref_ids
+    elastic = {r["id"]: r["status"] for r in rows if r["id"].startswith("elastic.")}
+    assert len(elastic) == 7 and "MISSING" not in elastic.values(), elastic  # the campaign fills its rows
+    assert "PASS" in (res / "scorecard.md").read_text()  # summary line
+    for log in ("scorecard.log", "elastic/fit.log", "packings/elastic/seed1.log"):
+        assert (res / "logs" / log).exists()
+
+
+def test_second_run_does_nothing(e2e):
+    p = snakemake(e2e, "-n", "--configfile", "config/ci.yaml", package_root=e2e)
+    assert p.returncode == 0 and "Nothing to be done" in p.output, p.output[-3000:]
+
+
+def _command_module(work: Path, command: str) -> Path:
+    tree = ast.parse((work / "dem" / "cli.py").read_text())
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Assign) and any(getattr(t, "id", None) == "COMMANDS" for t in node.targets):
+            module = ast.literal_eval(node.value)[command][0]
+            return work.joinpath(*module.split(".")).with_suffix(".py")
+    raise AssertionError("no COMMANDS in dem/cli.py")
+
+
+@pytest.mark.parametrize("command, expected", [
+    ("scorecard", {"scorecard": 1, "all": 1}),
+    ("ctt", {"elastic_ctt": 10, "elastic_aggregate": 1, "elastic_fit": 1, "elastic_figures": 1,
+             "elastic_calibration": 1, "scorecard": 1, "all": 1}),
+])
+def test_code_change_reruns_what_it_affects(e2e, command, expected):
+    src = _command_module(e2e, command)
+    original = src.read_text()
+    try:
+        src.write_text(original + "\n# a change\n")
+        p = snakemake(e2e, "-n", "--configfile", "config/ci.yaml", package_root=e2e)
+        assert p.returncode == 0, p.output[-3000:]
+        assert job_counts(p.output) == expected, p.output[-3000:]
+        assert "Params have changed" in p.output
+    finally:
+        src.write_text(original)
+    p = snakemake(e2e, "-n", "--configfile", "config/ci.yaml", package_root=e2e)
+    assert "Nothing to be done" in p.output
