@@ -184,6 +184,8 @@ def add_figures_arguments(p):
     p.add_argument("--data", required=True)
     p.add_argument("--fit", required=True)
     p.add_argument("--outdir", required=True)
+    p.add_argument("--picture", default=None, help="a run (netCDF) whose broken bonds to draw")
+    p.add_argument("--packing", default=None, help="the packing of that run")
 
 
 def figures_main(args) -> int:
@@ -225,4 +227,21 @@ def figures_main(args) -> int:
     with atomic_path(out) as tmp:
         fig.savefig(tmp, dpi=130, format="png")
     plt.close(fig)
+    if args.picture:
+        from dem.packing import load_packing
+        from dem.plotting import draw_breaks
+
+        if not args.packing:
+            raise ConfigError("--picture needs --packing (the run's packing file)")
+        pk = load_packing(args.packing)
+        with xr.open_dataset(args.picture, engine="h5netcdf") as r:
+            bx, by, bm = r["break_x"].values, r["break_y"].values, r["break_mode"].values
+            a_run = float(r.attrs["half_crack"])
+        p = pk.particles
+        fig, ax = plt.subplots(figsize=(3.6, 8.5))
+        draw_breaks(ax, p.x, p.y, p.r, bx, by, bm, title=f"broken plate, 2a = {2e3 * a_run:.1f} mm")
+        fig.tight_layout()
+        with atomic_path(Path(args.outdir) / "cracked_plate_broken.png") as tmp:
+            fig.savefig(tmp, dpi=150, format="png")
+        plt.close(fig)
     return 0
