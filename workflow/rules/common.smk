@@ -83,7 +83,8 @@ def _imports(path, modname):
 
 
 def _closure(modules):
-    todo, seen = list(modules), set()
+    """Every dem module that importing ``modules`` executes (their parent packages included)."""
+    todo, seen = [".".join(m.split(".")[:i]) for m in modules for i in range(1, m.count(".") + 2)], set()
     while todo:
         m = todo.pop()
         if m in seen or _module_file(m) is None:
