@@ -20,33 +20,67 @@ FREE = 0  #: degree of freedom integrated from its forces
 VELOCITY = 1  #: degree of freedom driven at a prescribed velocity (0 = fixed)
 
 
-#: contacts per block of the force loop: pass 1 (geometry) fills a (BLOCK, N_GEO) buffer that stays in L1
+#: contacts per block of the force loop; the block's buffer (_N_ROWS rows of BLOCK) stays in L1
 BLOCK = 128
-N_GEO = 8  # nx, ny, d, delta_n, a_i, a_j, vn, vt
+# rows of the block buffer: gathered inputs (pass 1a), then the geometry (pass 1b, read by pass 2)
+# (unsigned offsets: Numba emits no negative-index wraparound for them and the loops vectorize)
+_DX, _DY, _RI, _RJ, _DVX, _DVY, _WI, _WJ = (np.uint64(k * BLOCK) for k in range(8))
+_NX, _NY, _D, _DN, _AI, _AJ, _VN, _VT = (np.uint64(k * BLOCK) for k in range(8, 16))
+_N_ROWS = 16
 
 
 @njit(cache=True)
-def _geometry_block(c0, nb, x, y, vx, vy, w, r, ciu, cju, geo):
-    """Pass 1 of the force loop: kinematics and relative velocity of contacts c0 .. c0 + nb - 1."""
+def _gather_block(c0, nb, x, y, vx, vy, w, r, ciu, cju, buf):
+    """Pass 1a: centre and velocity differences, radii and spins of contacts c0 .. c0 + nb - 1."""
     for k in range(nb):
         c = c0 + k
         i = ciu[c]
         j = cju[c]
-        nx, ny, d, delta_n, a_i, a_j = kinematics(x[i], y[i], x[j], y[j], r[i], r[j])
-        vn, vt = relative_velocity(nx, ny, vx[i], vy[i], w[i], vx[j], vy[j], w[j], a_i, a_j)
-        geo[k, 0] = nx
-        geo[k, 1] = ny
-        geo[k, 2] = d
-        geo[k, 3] = delta_n
-        geo[k, 4] = a_i
-        geo[k, 5] = a_j
-        geo[k, 6] = vn
-        geo[k, 7] = vt
+        buf[_DX + k] = x[j] - x[i]
+        buf[_DY + k] = y[j] - y[i]
+        buf[_RI + k] = r[i]
+        buf[_RJ + k] = r[j]
+        buf[_DVX + k] = vx[j] - vx[i]
+        buf[_DVY + k] = vy[j] - vy[i]
+        buf[_WI + k] = w[i]
+        buf[_WJ + k] = w[j]
+
+
+@njit(cache=True, error_model="numpy")
+def _geometry_block(nb, buf):
+    """Pass 1b: the arithmetic of :func:`dem.laws.geometry.kinematics` and ``relative_velocity``, term by
+    term (bit-identical, checked by the tests), on contiguous rows so that the compiler vectorizes the
+    square roots and divisions. Coincident centres raise ZeroDivisionError as the scalar functions do."""
+    zero = False
+    for k in range(nb):
+        dx = buf[_DX + k]
+        dy = buf[_DY + k]
+        ri = buf[_RI + k]
+        rj = buf[_RJ + k]
+        dvx = buf[_DVX + k]
+        dvy = buf[_DVY + k]
+        d = math.sqrt(dx * dx + dy * dy)
+        zero |= d == 0.0
+        nx = dx / d
+        ny = dy / d
+        delta_n = d - (ri + rj)
+        a_i = ri + 0.5 * delta_n
+        a_j = rj + 0.5 * delta_n
+        buf[_NX + k] = nx
+        buf[_NY + k] = ny
+        buf[_D + k] = d
+        buf[_DN + k] = delta_n
+        buf[_AI + k] = a_i
+        buf[_AJ + k] = a_j
+        buf[_VN + k] = dvx * nx + dvy * ny
+        buf[_VT + k] = -dvx * ny + dvy * nx - buf[_WI + k] * a_i - buf[_WJ + k] * a_j
+    if zero:
+        raise ZeroDivisionError("float division by zero (two particles with the same centre)")
 
 
 @njit(cache=True)
 def _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks, fn, fs, fn_max, fs_max,
-                  mu, param, force, geo, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count):
+                  mu, param, force, buf, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count):
     """Pass 2 of the force loop: contact laws of contacts c0 .. c0 + nb - 1 and their forces on the particles.
 
     The block is walked in runs of equal ``ci`` (the list is sorted by i): particle i's force is summed
@@ -64,11 +98,11 @@ def _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks
         mzi = force[i, 2]
         while True:
             j = cju[c]
-            nx = geo[k, 0]
-            ny = geo[k, 1]
-            delta_n = geo[k, 3]
-            a_i = geo[k, 4]
-            vt = geo[k, 7]
+            nx = buf[_NX + k]
+            ny = buf[_NY + k]
+            delta_n = buf[_DN + k]
+            a_i = buf[_AI + k]
+            vt = buf[_VT + k]
             lw = law[c]
             active = True
             if lw == BOND:
@@ -96,7 +130,7 @@ def _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks
                     f_s = 0.0
                     active = False
             elif lw == BAR:
-                f_n = bar_law.normal_force(kn[c], geo[k, 2], param[c, 0])
+                f_n = bar_law.normal_force(kn[c], buf[_D + k], param[c, 0])
                 f_s = 0.0
             else:
                 f_n = 0.0
@@ -106,7 +140,7 @@ def _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks
             fs[c] = f_s
             if beta_visc > 0.0 and active:
                 m_eff = mass[i] * mass[j] / (mass[i] + mass[j])
-                f_n += 2.0 * beta_visc * math.sqrt(m_eff * kn[c]) * geo[k, 6]
+                f_n += 2.0 * beta_visc * math.sqrt(m_eff * kn[c]) * buf[_VN + k]
                 if lw != BAR:
                     f_s += 2.0 * beta_visc * math.sqrt(m_eff * ks[c]) * vt
             fx = f_n * nx - f_s * ny
@@ -116,7 +150,7 @@ def _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks
             mzi += a_i * f_s
             force[j, 0] -= fx
             force[j, 1] -= fy
-            force[j, 2] += geo[k, 5] * f_s
+            force[j, 2] += buf[_AJ + k] * f_s
             k += one
             if k == nbu:
                 break
@@ -131,18 +165,19 @@ def _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks
 @njit(cache=True)
 def _contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
                     ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param,
-                    force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, geo):
+                    force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, buf):
     # unsigned indices: Numba then emits no negative-index wraparound for each array access
     ciu = ci.view(np.uint64)
     cju = cj.view(np.uint64)
     m = np.uint64(ci.size)
-    bsz = np.uint64(geo.shape[0])
+    bsz = np.uint64(BLOCK)
     c0 = np.uint64(0)
     while c0 < m:
         nb = m - c0 if m - c0 < bsz else bsz
-        _geometry_block(c0, nb, x, y, vx, vy, w, r, ciu, cju, geo)
+        _gather_block(c0, nb, x, y, vx, vy, w, r, ciu, cju, buf)
+        _geometry_block(nb, buf)
         _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks, fn, fs, fn_max,
-                      fs_max, mu, param, force, geo, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count)
+                      fs_max, mu, param, force, buf, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count)
         c0 += nb
 
 
@@ -158,10 +193,10 @@ def contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
     divisions, independent from contact to contact) then laws and force scatter. Short loop bodies let
     the processor overlap many contacts; the arithmetic is that of a single contact-by-contact loop.
     """
-    geo = np.empty((BLOCK, N_GEO))
+    buf = np.empty(_N_ROWS * BLOCK)
     _contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
                     ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param,
-                    force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, geo)
+                    force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, buf)
 
 
 @njit(cache=True)
@@ -317,14 +352,14 @@ def run_chunk(n_steps, step0, dt, alpha, beta_visc,
     Returns the number of steps done. On return ``force`` holds the contact + wall forces of the
     last step (the reaction that boundary groups report).
     """
-    geo = np.empty((BLOCK, N_GEO))
+    buf = np.empty(_N_ROWS * BLOCK)
     plain = np.empty(x.size, np.uint8)
     plain_particles(f_ext, dof_mode, plain)  # f_ext and dof_mode do not change within a chunk
     for s in range(n_steps):
         force[:, :] = 0.0
         _contact_forces(step0 + s, dt, beta_visc, x, y, vx, vy, w, r, mass,
                         ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param,
-                        force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, geo)
+                        force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, buf)
         wall_forces(x, y, r, wnx, wny, woff, wkn, force, wall_force)
         if _integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_mode, dof_value,
                       x_ref, y_ref, half_skin2, energy, plain):
