@@ -24,10 +24,13 @@ shell.prefix(f"set -euo pipefail; export PATH={shlex.quote(os.path.dirname(sys.e
 # --- code version ----------------------------------------------------------------------------------------
 # Each rule has `params: code=code_version("<command>")`: a short hash of the source files that the engine
 # command can import (its module and the transitive closure of its `dem.*` imports, found statically with
-# `ast`, plus dem/__init__.py, dem/__main__.py and dem/cli.py). Snakemake reruns a job when its params
-# change (rerun trigger "params", on by default), so editing dem/laws/bond.py reruns the CTT runs but not
-# the scorecard, and editing dem/scorecard.py reruns only the scorecard. A command not yet registered in
-# dem/cli.py's COMMANDS hashes the whole package (safe: anything that changes reruns it).
+# `ast`, plus dem/__init__.py and dem/__main__.py) and of the command's own entry of COMMANDS in dem/cli.py
+# (not the whole of cli.py: registering a new command reruns nothing). Snakemake reruns a job when its
+# params change (rerun trigger "params", on by default), so editing the CTT code reruns the CTT runs and
+# what depends on them but not the packings, and editing dem/scorecard.py reruns only the scorecard.
+# A command not yet registered in COMMANDS hashes the whole package (safe: any change reruns it).
+# Not covered: modules imported under computed names, and versions of numpy, numba, scipy (recorded in
+# every output's provenance instead).
 
 _DATA_SUFFIXES = (".py", ".yaml", ".yml", ".json", ".toml", ".csv", ".txt")
 
@@ -96,7 +99,7 @@ def _closure(modules):
 
 @lru_cache(maxsize=None)
 def _cli_commands():
-    """COMMANDS of dem/cli.py (command -> modname), read with ast so that nothing is imported."""
+    """COMMANDS of dem/cli.py (command -> (module, help[, prefix])), read with ast: nothing is imported."""
     tree = ast.parse((dem_root() / "cli.py").read_bytes())
     for node in ast.walk(tree):
         if isinstance(node, (ast.Assign, ast.AnnAssign)):
@@ -106,13 +109,13 @@ def _cli_commands():
                     table = ast.literal_eval(node.value)
                 except ValueError:
                     return {}
-                return {k: (v[0] if isinstance(v, (tuple, list)) else v) for k, v in table.items()}
+                return table
     return {}
 
 
-def _hash_files(files):
+def _hash_files(files, extra=""):
     root = dem_root()
-    h = hashlib.sha256()
+    h = hashlib.sha256(extra.encode() + b"\0")
     for p in sorted(files):
         h.update(p.relative_to(root).as_posix().encode() + b"\0" + p.read_bytes() + b"\0")
     return h.hexdigest()[:16]
@@ -122,16 +125,16 @@ def _hash_files(files):
 def code_version(command=None):
     """Hash of the dem sources that `python -m dem <command>` can execute (whole package if unknown)."""
     root = dem_root()
-    modname = _cli_commands().get(command) if command else None
-    if modname is None or _module_file(modname) is None:
+    entry = _cli_commands().get(command) if command else None
+    modname = entry[0] if isinstance(entry, (tuple, list)) else entry
+    if not isinstance(modname, str) or _module_file(modname) is None:
         files = [p for p in root.rglob("*") if p.is_file() and p.suffix in _DATA_SUFFIXES
                  and "__pycache__" not in p.parts]
-        scope = "package"
-    else:
-        mods = _closure({modname, "dem", "dem.__main__", "dem.cli"})
-        files = [_module_file(m) for m in mods]
-        scope = command
-    return f"{scope}:{_hash_files(files)}"
+        return f"package:{_hash_files(files)}"
+    mods = _closure({modname, "dem", "dem.__main__"}) - {"dem.cli"}
+    # the entry names the module and function prefix that run; its help text does not matter
+    dispatch = repr((entry[0], *entry[2:]) if isinstance(entry, (tuple, list)) else entry)
+    return f"{command}:{_hash_files([_module_file(m) for m in mods], dispatch)}"
 
 
 # --- campaign registry ----------------------------------------------------------------------------------
