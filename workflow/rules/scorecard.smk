@@ -2,6 +2,14 @@
 # campaigns (flat JSON, row id -> number). Rows whose campaign has not run yet show MISSING.
 # Included last by the Snakefile, after every campaign has registered its metrics file.
 
+from dem.scorecard import load_reference
+
+# A malformed reference table fails now, not after hours of campaigns.
+try:
+    load_reference(config["scorecard"]["reference"])
+except ConfigError as e:
+    raise WorkflowError(f"scorecard.reference: {e}") from None
+
 
 rule scorecard:
     input:
