@@ -1,6 +1,6 @@
 """The Snakemake workflow: reduced end-to-end run, thesis-scale dry run, config validation, no-op reruns and
-reruns on code changes. Each test works in a temporary copy of Snakefile, workflow/ and config/ (and, for
-the end-to-end run, of the dem package, so that a test can edit it), never in the repository itself.
+reruns on code changes. Each test works in a temporary copy of Snakefile, workflow/ and config/, never in the
+repository itself; the code-change test edits a copy of the dem package, never the package.
 """
 import ast
 import csv
@@ -22,12 +22,10 @@ SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 IGNORE = shutil.ignore_patterns("__pycache__", "*.pyc", "*.nbi", "*.nbc", ".snakemake")
 
 
-def copy_workflow(dst: Path, with_package=False) -> Path:
+def copy_workflow(dst: Path) -> Path:
     shutil.copy(ROOT / "Snakefile", dst / "Snakefile")
     shutil.copytree(ROOT / "workflow", dst / "workflow", ignore=IGNORE)
     shutil.copytree(ROOT / "config", dst / "config", ignore=IGNORE)
-    if with_package:
-        shutil.copytree(ROOT / "dem", dst / "dem", ignore=IGNORE)
     return dst
 
 
@@ -133,8 +131,9 @@ def test_one_target_builds_only_its_chain(tmp_path):
 
 @pytest.fixture(scope="module")
 def e2e(tmp_path_factory):
-    work = copy_workflow(tmp_path_factory.mktemp("e2e"), with_package=True)
-    p = snakemake(work, "-j2", "--configfile", "config/ci.yaml", package_root=work, timeout=900)
+    # the jobs import the repository's dem (its Numba cache stays warm); see test_code_change_... for a copy
+    work = copy_workflow(tmp_path_factory.mktemp("e2e"))
+    p = snakemake(work, "-j2", "--configfile", "config/ci.yaml", timeout=900)
     assert p.returncode == 0, f"{p.output[-4000:]}\n{logs_of(work)}"
     return work
 
@@ -169,7 +168,7 @@ def test_e2e_outputs_exist_and_parse(e2e):
 
 
 def test_second_run_does_nothing(e2e):
-    p = snakemake(e2e, "-n", "--configfile", "config/ci.yaml", package_root=e2e)
+    p = snakemake(e2e, "-n", "--configfile", "config/ci.yaml")
     assert p.returncode == 0 and "Nothing to be done" in p.output, p.output[-3000:]
 
 
@@ -187,16 +186,15 @@ def _command_module(work: Path, command: str) -> Path:
     ("ctt", {"elastic_ctt": 10, "elastic_aggregate": 1, "elastic_fit": 1, "elastic_figures": 1,
              "elastic_calibration": 1, "scorecard": 1, "all": 1}),
 ])
-def test_code_change_reruns_what_it_affects(e2e, command, expected):
-    src = _command_module(e2e, command)
-    original = src.read_text()
-    try:
-        src.write_text(original + "\n# a change\n")
-        p = snakemake(e2e, "-n", "--configfile", "config/ci.yaml", package_root=e2e)
-        assert p.returncode == 0, p.output[-3000:]
-        assert job_counts(p.output) == expected, p.output[-3000:]
-        assert "Params have changed" in p.output
-    finally:
-        src.write_text(original)
-    p = snakemake(e2e, "-n", "--configfile", "config/ci.yaml", package_root=e2e)
-    assert "Nothing to be done" in p.output
+def test_code_change_reruns_what_it_affects(e2e, tmp_path, command, expected):
+    # An identical copy of the package has the same code versions (they hash contents, not paths or times),
+    # so the finished run is up to date for it; then one edit in the copy reruns what imports the file.
+    shutil.copytree(ROOT / "dem", tmp_path / "dem", ignore=IGNORE)
+    p = snakemake(e2e, "-n", "--configfile", "config/ci.yaml", package_root=tmp_path)
+    assert "Nothing to be done" in p.output, p.output[-3000:]
+    src = _command_module(tmp_path, command)
+    src.write_text(src.read_text() + "\n# a change\n")
+    p = snakemake(e2e, "-n", "--configfile", "config/ci.yaml", package_root=tmp_path)
+    assert p.returncode == 0, p.output[-3000:]
+    assert job_counts(p.output) == expected, p.output[-3000:]
+    assert "Params have changed" in p.output
