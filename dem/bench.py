@@ -36,7 +36,8 @@ def add_arguments(parser):
     parser.add_argument("--sizes", default=None,
                         help="engine: comma-separated lattice sizes 'COLSxROWS' (default: 100x100,200x200)")
     parser.add_argument("--steps", type=int, default=1000, help="engine: explicit steps per run (default 1000)")
-    parser.add_argument("--repeat", type=int, default=3, help="runs per size; the best is reported (default 3)")
+    parser.add_argument("--repeat", type=int, default=None,
+                        help="timed runs (per size); the best is reported (default: engine 3, packing 1)")
 
 
 def machine_info() -> dict:
@@ -126,35 +127,39 @@ def case_engine(args) -> dict:
 
 
 # ---------------------------------------------------------------------------------------------- packing
+PACKING_CASE = {"width": 0.096, "height": 0.288, "r_mean": 0.0006, "seed": 1}  # thesis cracked plate
+
+
 def case_packing(args) -> dict:
     try:
         from dem.packing import generate_packing
     except ImportError as e:
         raise ConfigError(f"bench --case packing needs dem.packing.generate_packing, which is not "
-                          f"importable yet ({e})") from None
-    # warm-up on a tiny box so that JIT compilation is not timed
-    generate_packing(0.01, 0.01, 0.001, seed=1)
+                          f"importable ({e})") from None
+    generate_packing(0.01, 0.01, 0.001, seed=1, progress=False)  # JIT warm-up, not timed
     runs = []
     for _ in range(args.repeat):
         t0 = time.perf_counter()
-        packing = generate_packing(0.096, 0.288, 0.0006, seed=1)
+        packing = generate_packing(PACKING_CASE["width"], PACKING_CASE["height"], PACKING_CASE["r_mean"],
+                                   seed=PACKING_CASE["seed"], progress=False)
         wall = time.perf_counter() - t0
-        n = getattr(packing, "n", None)
-        if n is None:
-            part = packing[0] if isinstance(packing, tuple) else getattr(packing, "particles", packing)
-            n = getattr(part, "n", None) or len(part.x)
-        runs.append({"wall_s": wall, "n_particles": int(n)})
+        runs.append({"wall_s": wall, "n_particles": int(packing.particles.n)})
     best = min(runs, key=lambda r: r["wall_s"])
     best["wall_s_all"] = [r["wall_s"] for r in runs]
-    best["params"] = {"width": 0.096, "height": 0.288, "rmean": 0.0006, "seed": 1}
+    best["params"] = dict(PACKING_CASE)
+    best["stats"] = {k: v for k, v in packing.stats.items() if isinstance(v, (int, float, str, bool))}
     return best
 
 
 #: case name -> function(args) -> dict of figures
 CASES = {"engine": case_engine, "packing": case_packing}
+#: timed runs per case when --repeat is not given
+DEFAULT_REPEAT = {"engine": 3, "packing": 1}
 
 
 def main(args) -> int:
+    if args.repeat is None:
+        args.repeat = DEFAULT_REPEAT.get(args.case, 1)
     if args.repeat < 1:
         raise ConfigError(f"--repeat must be >= 1, got {args.repeat}")
     result = {"case": args.case, "machine": machine_info()}

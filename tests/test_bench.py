@@ -1,0 +1,40 @@
+"""Smoke test of ``python -m dem bench``: it runs on a tiny lattice and reports positive figures.
+
+Speed targets belong to the benchmark itself (benchmarks/README.md), never to timed tests.
+"""
+import json
+
+import numpy as np
+
+from dem import bench, cli
+
+
+def test_engine_case_runs_on_a_tiny_lattice_and_reports_positive_figures(capsys):
+    assert cli.main(["bench", "--json", "--sizes", "6x6,8x5", "--steps", "30", "--repeat", "1"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["case"] == "engine"
+    assert set(out["sizes"]) == {"36", "40"}
+    for size, fig in out["sizes"].items():
+        assert fig["n_particles"] == int(size)
+        assert fig["n_contacts"] > fig["n_particles"]  # a bonded triangular lattice: about 3 per particle
+        assert fig["steps"] == 30
+        for key in ("wall_s", "contact_steps_per_s", "particle_steps_per_s"):
+            assert fig[key] > 0
+    machine = out["machine"]
+    assert machine["cpu_model"] and machine["numba"] and machine["numba_num_threads"] >= 1
+
+
+def test_lattice_is_fully_bonded_with_fixed_bottom_and_pulled_top():
+    sim = bench.bonded_lattice(5, 4)
+    n_cols, n_rows = 5, 4
+    # interior disks of a triangular lattice touch 6 neighbours: 3 bonds per disk away from the edges
+    assert sim.c.m == (n_cols - 1) * n_rows + (2 * n_cols - 1) * (n_rows - 1)
+    assert np.all(sim.c.law == 1)
+    bottom, top = sim.groups["bottom"].index, sim.groups["top"].index
+    assert np.all(sim.dof_value[bottom] == 0.0) and np.all(sim.dof_mode[bottom] == 1)
+    assert np.all(sim.dof_value[top, 1] > 0.0)
+
+
+def test_bad_sizes_are_refused_with_exit_code_2(capsys):
+    assert cli.main(["bench", "--sizes", "12", "--steps", "5"]) == 2
+    assert "--sizes" in capsys.readouterr().err
