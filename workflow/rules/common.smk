@@ -18,7 +18,8 @@ from snakemake.exceptions import WorkflowError
 # --- the interpreter -----------------------------------------------------------------------------------
 # Rules call `python -m dem ...`. Put the interpreter that runs Snakemake first on PATH so that `python` is
 # the one that has `dem` installed (the project's .venv), even when the venv is not activated.
-shell.prefix(f"set -euo pipefail; export PATH={shlex.quote(os.path.dirname(sys.executable))}:\"$PATH\"; ")
+PYTHON_BIN = shlex.quote(os.path.dirname(sys.executable))
+shell.prefix(f"set -euo pipefail; export PATH={PYTHON_BIN}:$PATH; ")
 
 
 # --- code version ----------------------------------------------------------------------------------------
@@ -115,9 +116,10 @@ def _cli_commands():
 
 def _hash_files(files, extra=""):
     root = dem_root()
-    h = hashlib.sha256(extra.encode() + b"\0")
+    h = hashlib.sha256(extra.encode())
     for p in sorted(files):
-        h.update(p.relative_to(root).as_posix().encode() + b"\0" + p.read_bytes() + b"\0")
+        for chunk in (b"\0", p.relative_to(root).as_posix().encode(), b"\0", p.read_bytes()):
+            h.update(chunk)
     return h.hexdigest()[:16]
 
 
@@ -215,3 +217,47 @@ def packing_args(wildcards):
 
 
 THREADS = config["engine"]["threads"]
+
+
+# --- elastic campaign (elastic.smk) -----------------------------------------------------------------------
+# Later campaigns add their section below: paths, target lists and argument builders of their rules.
+
+ELASTIC = config["elastic"]
+
+
+def _elastic_points():
+    """Run tag -> (E_cmod [Pa], k_ratio): the union of both sweeps (their common point runs once)."""
+    pts = {}
+    k_fixed = ELASTIC["e_cmod_sweep"]["k_ratio"]
+    for e in ELASTIC["e_cmod_sweep"]["e_cmod"]:
+        pts.setdefault(f"ecmod{number_tag(e / 1e9)}GPa_kr{number_tag(k_fixed)}", (e, k_fixed))
+    e_fixed = ELASTIC["k_ratio_sweep"]["e_cmod"]
+    for k in ELASTIC["k_ratio_sweep"]["k_ratio"]:
+        pts.setdefault(f"ecmod{number_tag(e_fixed / 1e9)}GPa_kr{number_tag(k)}", (e_fixed, k))
+    return pts
+
+
+ELASTIC_POINTS = _elastic_points()
+
+
+def elastic_runs(wildcards=None):
+    return [f"results/elastic/runs/{tag}_seed{seed}.nc" for tag in ELASTIC_POINTS for seed in ELASTIC["seeds"]]
+
+
+def ctt_args(wildcards):
+    e_cmod, k_ratio = ELASTIC_POINTS[wildcards.point]
+    return " ".join([cli_args({"e_cmod": e_cmod, "k_ratio": k_ratio, "sigma_yy": ELASTIC["sigma_yy"]}),
+                     engine_args("solver", "thickness")])
+
+
+def calibration_input(wildcards):
+    return {"fit": "results/elastic/fit.json"} if config["calibration"]["source"] == "fit" else {}
+
+
+def calibration_args(wildcards, input):
+    c = config["calibration"]
+    source = f"--fit {input.fit}" if c["source"] == "fit" else "--thesis"
+    return f"{cli_args({'E': c['E'], 'nu': c['nu']})} {source}"
+
+
+ELASTIC_CALIBRATION = "results/elastic/calibration.json"   # later campaigns: `input: ELASTIC_CALIBRATION`

@@ -4,46 +4,7 @@
 # one run per (E_cmod, k_ratio, seed); aggregated to results/elastic/elastic.nc, fitted (fit.json and the
 # scorecard metrics), drawn (results/figures/elastic/), and inverted for the asphalt concrete of the later
 # chapters (results/elastic/calibration.json, an input of every campaign specified by material properties).
-
-ELASTIC = config["elastic"]
-
-
-def _elastic_points():
-    """Run tag -> (E_cmod [Pa], k_ratio): the union of both sweeps (their common point runs once)."""
-    pts = {}
-    k_fixed = ELASTIC["e_cmod_sweep"]["k_ratio"]
-    for e in ELASTIC["e_cmod_sweep"]["e_cmod"]:
-        pts.setdefault(f"ecmod{number_tag(e / 1e9)}GPa_kr{number_tag(k_fixed)}", (e, k_fixed))
-    e_fixed = ELASTIC["k_ratio_sweep"]["e_cmod"]
-    for k in ELASTIC["k_ratio_sweep"]["k_ratio"]:
-        pts.setdefault(f"ecmod{number_tag(e_fixed / 1e9)}GPa_kr{number_tag(k)}", (e_fixed, k))
-    return pts
-
-
-ELASTIC_POINTS = _elastic_points()
-
-
-def elastic_runs(wildcards=None):
-    return [f"results/elastic/runs/{tag}_seed{seed}.nc" for tag in ELASTIC_POINTS for seed in ELASTIC["seeds"]]
-
-
-def ctt_args(wildcards):
-    e_cmod, k_ratio = ELASTIC_POINTS[wildcards.point]
-    return " ".join([cli_args({"e_cmod": e_cmod, "k_ratio": k_ratio, "sigma_yy": ELASTIC["sigma_yy"]}),
-                     engine_args("solver", "thickness")])
-
-
-def calibration_input(wildcards):
-    return {"fit": "results/elastic/fit.json"} if config["calibration"]["source"] == "fit" else {}
-
-
-def calibration_args(wildcards, input):
-    c = config["calibration"]
-    source = f"--fit {input.fit}" if c["source"] == "fit" else "--thesis"
-    return f"{cli_args({'E': c['E'], 'nu': c['nu']})} {source}"
-
-
-ELASTIC_CALIBRATION = "results/elastic/calibration.json"   # later campaigns: `input: ELASTIC_CALIBRATION`
+# Helpers (ELASTIC_POINTS, elastic_runs, ctt_args, calibration_*): the elastic section of common.smk.
 
 
 rule elastic_ctt:
