@@ -72,9 +72,9 @@ def deposition_packing(width, height, r_mean, seed, *, ratio=1.6, thickness=1.0)
     """Small disordered packing whose contacts touch *exactly* (zero initial bond forces), for tests.
 
     Greedy sequential deposition in the box [0, width] x [0, height]: each disk (radius uniform in
-    [r_min, r_max], r_max / r_min = ratio, mean r_mean) goes to the lowest position where it touches two
-    supports (disks, the floor y = 0, the walls x = 0 and x = width) without overlap; filling stops when the
-    next disk would cross y = height. Not the thesis generator (:mod:`dem.packing`); O(n^2), keep n < ~1000.
+    [r_min, r_max], r_max / r_min = ratio, mean r_mean) goes to the lowest position inside the box where it
+    touches two disks, or a disk and the floor y = 0, without overlap (never a side wall only, so every disk
+    above the floor row has at least two bonds); filling stops when the next disk would cross y = height. Not the thesis generator (:mod:`dem.packing`); O(n^2), keep n < ~1000.
     """
     for key, v in (("width", width), ("height", height), ("r_mean", r_mean)):
         if not v > 0:
@@ -91,17 +91,17 @@ def deposition_packing(width, height, r_mean, seed, *, ratio=1.6, thickness=1.0)
         X = np.array(xs)
         Y = np.array(ys)
         Rr = np.array(rs)
-        cand = [(r, r), (width - r, r)]
+        Xa, Ya, Ra = X, Y, Rr
+        if X.size:  # the lowest free spots lie near the front: candidates from disks near the last one
+            near = Y >= ys[-1] - 6.0 * r_max
+            X, Y, Rr = X[near], Y[near], Rr[near]
+        cand = [(r, r)] if not xs else []
         if X.size:
             # disk + floor, disk + wall
             s = (r + Rr) ** 2 - (r - Y) ** 2
             ok = s >= 0
             q = np.sqrt(np.where(ok, s, 0.0))
             cand += list(zip(X[ok] + q[ok], np.full(ok.sum(), r))) + list(zip(X[ok] - q[ok], np.full(ok.sum(), r)))
-            for xw in (r, width - r):
-                s = (r + Rr) ** 2 - (xw - X) ** 2
-                ok = s >= 0
-                cand += list(zip(np.full(ok.sum(), xw), Y[ok] + np.sqrt(s[ok])))
             # disk + disk: upper intersection of the circles of radii r + R_a, r + R_b
             dx = X[None, :] - X[:, None]
             dy = Y[None, :] - Y[:, None]
@@ -121,8 +121,8 @@ def deposition_packing(width, height, r_mean, seed, *, ratio=1.6, thickness=1.0)
         C = np.array(cand)
         inside = (C[:, 0] >= r - eps) & (C[:, 0] <= width - r + eps) & (C[:, 1] >= r - eps)
         C = C[inside]
-        if X.size:
-            dd = np.hypot(C[:, 0:1] - X[None, :], C[:, 1:2] - Y[None, :]) - (Rr[None, :] + r)
+        if Xa.size:
+            dd = np.hypot(C[:, 0:1] - Xa[None, :], C[:, 1:2] - Ya[None, :]) - (Ra[None, :] + r)
             C = C[np.all(dd >= -1e-9 * r_mean, axis=1)]
         if C.size == 0:
             break

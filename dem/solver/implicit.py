@@ -29,9 +29,11 @@ exerts the opposite).
 
 The factorisation (SuperLU, :func:`scipy.sparse.linalg.splu`, symmetric mode) of the free-free block is
 kept: a new load or new prescribed values with the same stiffness and the same set of prescribed degrees
-of freedom reuse it directly; new stiffness values (damage) are solved by conjugate gradients
+of freedom reuse it directly; new stiffness values (damage, 0 < s_c) are solved by conjugate gradients
 preconditioned with the kept factorisation, refactorising when CG needs more than ``refactor_iters``
-iterations. A singular system (a floating cluster, a particle held by fewer contacts than it has free
+iterations. A contact whose scale becomes 0 (or > 0 again) changes the null space, so it triggers a new
+factorisation and the singularity checks (CG reuse is safe only while the set of stiff contacts is the
+factorised one: the null space of sum s_c K_c, K_c >= 0, depends only on which s_c are positive). A singular system (a floating cluster, a particle held by fewer contacts than it has free
 degrees of freedom, a mechanism) is refused with :class:`SingularSystemError`, never solved into a
 silently wrong force.
 """
@@ -285,8 +287,8 @@ class QuasiStaticSolver:
         """Solve K u = f for the current boundary conditions.
 
         stiffness_scale: per-contact factor on kn, ks (None: 1). method: "auto" (reuse the kept
-        factorisation directly when the stiffness is unchanged, else CG preconditioned by it, refactorising
-        when CG is slow), "direct" (always factorise a changed stiffness), "cg" (never refactorise once a
+        factorisation directly when the stiffness is unchanged, else CG preconditioned by it while the set of
+        contacts with s > 0 is unchanged, refactorising when CG is slow or that set changed), "direct" (always factorise a changed stiffness), "cg" (never refactorise once a
         factorisation exists).
         """
         if method not in ("auto", "direct", "cg"):
@@ -312,9 +314,12 @@ class QuasiStaticSolver:
             rhs = f[free] - K[free][:, pres] @ u[pres]
             kept = self._fact
             same_mask = kept is not None and kept[0] == mask_key
+            # the null space of K = sum s_c K_c (K_c >= 0) depends only on which s_c are > 0: while that
+            # set is the factorised one, no new mechanism can appear and CG may reuse the factorisation
+            same_support = same_mask and np.array_equal(kept[1] > 0, s > 0)
             if same_mask and np.array_equal(kept[1], s):
                 u_f = kept[2].solve(rhs)
-            elif same_mask and method in ("auto", "cg"):
+            elif same_support and method in ("auto", "cg"):
                 u_f, iters = self._pcg(K_ff, rhs, kept[2])
                 if u_f is None or (method == "auto" and iters > self.refactor_iters):
                     self._structural_check(s, mode == 0)
