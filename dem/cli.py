@@ -27,6 +27,12 @@ COMMANDS = {
     "pack": ("dem.commands.pack", "generate a seeded packing (thesis Section 3.3) into HDF5"),
     "inspect": ("dem.commands.inspect", "print the statistics of a packing file"),
     "bench": ("dem.bench", "run a benchmark and print its figures"),
+    "ctt": ("dem.commands.ctt", "one constrained tensile test: E and nu of a packing (thesis 3.4.1)"),
+    "elastic-aggregate": ("dem.commands.elastic", "collect CTT runs into the elastic dataset (seed, e_cmod, "
+                          "k_ratio)", "aggregate"),
+    "elastic-fit": ("dem.commands.elastic", "fit eq 3.11-3.12 per seed; write fit.json and metrics.json", "fit"),
+    "elastic-figures": ("dem.commands.elastic", "draw thesis Figures 3.5-3.7", "figures"),
+    "calibrate": ("dem.commands.calibrate", "map target (E, nu) to (E_cmod, k_ratio) by inverting the fit"),
     "scorecard": ("dem.scorecard", "compare our metrics with the thesis numbers (config/reference.yaml)"),
 }
 
