@@ -1,0 +1,91 @@
+"""Bilinear cohesive contact law (thesis Section 4.3.1, eq 4.6-4.14; Appendix C, Figure C.1).
+
+Forces f_n = k_n (1 - D) delta_n and f_s = k_s (1 - D) delta_s share one damage D (0 intact, 1 broken),
+driven by the displacement along the force direction, delta = delta_n sin(theta) + delta_s cos(theta) with
+theta = arctan(f_n / f_s) (eq 4.7, 4.8). The effective stiffness k_e (eq 4.9) and peak force f_max (eq 4.10)
+interpolate between the normal and shear values with theta; delta_e = f_max / k_e is the elastic limit,
+delta_max = 2 U_c / f_max the rupture displacement (eq 4.12) with U_c = G_c t min(R_i, R_j) (eq 4.13), and
+D(delta) = (delta_max / delta) (delta - delta_e) / (delta_max - delta_e) (eq 4.14), never decreasing, so that
+unloading and reloading follow (1 - D) k_e.
+
+Choices (the thesis is silent):
+- **Compression does not damage the contact.** Only the tensile part of the normal displacement,
+  delta_n+ = max(delta_n, 0), enters theta and delta; a compressed contact carries f_n = k_n delta_n with
+  the full stiffness (as after rupture, "only the elasticity in compression remains"), and its shear
+  f_s = k_s (1 - D) delta_s.
+- theta uses |f_s|, so that theta is in [0, pi/2] and the law is symmetric in the sign of shear.
+- If 2 U_c / f_max <= delta_e (an energy below the elastic energy) the contact is brittle: delta_max = delta_e.
+- At D = 1 the contact becomes a linear frictional contact (law (a)) with the inherited k_n, k_s.
+
+Sign convention (dem.laws): delta_n > 0 opens the contact; f_n > 0 is tension. Units: N, m, J.
+Per-contact storage: ``param[:, 0]`` accumulated shear displacement delta_s [m], ``param[:, 1]`` U_c [J].
+"""
+import math
+
+from numba import njit
+
+
+@njit(cache=True)
+def effective_stiffness(kn, ks, theta):
+    """Eq 4.9: k_e = kn ks / (kn cos^2 theta + ks sin^2 theta) [N/m]; theta = pi/2 is pure tension."""
+    c = math.cos(theta)
+    s = math.sin(theta)
+    return kn * ks / (kn * c * c + ks * s * s)
+
+
+@njit(cache=True)
+def peak_force(fn_max, fs_max, theta):
+    """Eq 4.10: f_max = fn_max fs_max / (fn_max cos^2 theta + fs_max sin^2 theta) [N]."""
+    c = math.cos(theta)
+    s = math.sin(theta)
+    return fn_max * fs_max / (fn_max * c * c + fs_max * s * s)
+
+
+@njit(cache=True)
+def damage(delta, delta_e, delta_max, d_old):
+    """Eq 4.14; never decreases. delta: displacement along the force direction [m]."""
+    if delta <= delta_e:
+        return d_old
+    if delta >= delta_max:
+        return 1.0
+    d = (delta_max / delta) * (delta - delta_e) / (delta_max - delta_e)
+    return d if d > d_old else d_old
+
+
+@njit(cache=True)
+def direction(kn, ks, delta_n, delta_s):
+    """(theta, delta): force direction [rad] and displacement along it [m] for the tensile part of delta_n."""
+    dn = delta_n if delta_n > 0.0 else 0.0
+    fn = kn * dn
+    fs = ks * abs(delta_s)
+    if fn == 0.0 and fs == 0.0:
+        return 0.5 * math.pi, 0.0
+    theta = math.atan2(fn, fs)
+    return theta, dn * math.sin(theta) + abs(delta_s) * math.cos(theta)
+
+
+@njit(cache=True)
+def forces(kn, ks, fn_max, fs_max, u_c, delta_n, delta_s, d_old):
+    """Return (f_n, f_s, D) [N, N, -] for normal displacement delta_n and shear displacement delta_s [m]."""
+    theta, delta = direction(kn, ks, delta_n, delta_s)
+    ke = effective_stiffness(kn, ks, theta)
+    fmax = peak_force(fn_max, fs_max, theta)
+    delta_e = fmax / ke
+    delta_max = 2.0 * u_c / fmax
+    if delta_max < delta_e:
+        delta_max = delta_e
+    d = damage(delta, delta_e, delta_max, d_old) if delta > 0.0 else d_old
+    if delta_max == delta_e and delta >= delta_e:
+        d = 1.0
+    f_s = ks * (1.0 - d) * delta_s
+    if delta_n > 0.0:
+        f_n = kn * (1.0 - d) * delta_n
+    else:
+        f_n = kn * delta_n
+    return f_n, f_s, d
+
+
+@njit(cache=True)
+def fracture_energy(g_c, thickness, r_i, r_j):
+    """Eq 4.13 inverted: U_c = G_c t min(R_i, R_j) [J] from G_c [J/m^2 = N/m]."""
+    return g_c * thickness * (r_i if r_i < r_j else r_j)

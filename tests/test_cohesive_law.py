@@ -1,0 +1,79 @@
+"""Cohesive bilinear law (thesis 4.3.1): energy U_c under f-delta, unload-reload on the damaged slope."""
+import math
+
+import numpy as np
+import pytest
+
+from dem.laws import cohesive
+
+KN, KR = 2e10, 4.5
+KS = KN / KR
+FN, FS = 8e3, 8e3
+UC = 100.0 * 1.0 * 1e-3  # G_c = 100 N/m, t = 1 m, R = 1 mm (eq 4.13)
+
+
+def work_along(path_n, path_s):
+    """Work of the contact force along a displacement path (trapezoid rule) and the final damage."""
+    d = 0.0
+    w = 0.0
+    f_prev = np.zeros(2)
+    for k in range(1, len(path_n)):
+        fn, fs, d = cohesive.forces(KN, KS, FN, FS, UC, path_n[k], path_s[k], d)
+        f = np.array([fn, fs])
+        w += 0.5 * np.dot(f + f_prev, [path_n[k] - path_n[k - 1], path_s[k] - path_s[k - 1]])
+        f_prev = f
+    return w, d
+
+
+@pytest.mark.parametrize("angle", [90.0, 0.0, 30.0, 60.0])  # 90: pure tension, 0: pure shear
+def test_area_under_curve_is_fracture_energy(angle):
+    th = math.radians(angle)
+    # drive along a fixed force direction: delta_n / delta_s chosen so that atan(kn dn / ks ds) = theta
+    dirn = np.array([math.sin(th) / KN, math.cos(th) / KS])
+    dirn /= np.linalg.norm(dirn)
+    ke = cohesive.effective_stiffness(KN, KS, th)
+    fmax = cohesive.peak_force(FN, FS, th)
+    dmax = 2 * UC / fmax
+    s = np.linspace(0, 1.2 * dmax / max(dirn @ [math.sin(th), math.cos(th)], 1e-12), 20_001)
+    w, d = work_along(s * dirn[0], s * dirn[1])
+    assert d == 1.0
+    assert w == pytest.approx(UC, rel=2e-4)  # trapezoid error at the two kinks, O(1/n)
+    assert fmax / ke < dmax  # softening branch exists for these numbers
+
+
+def test_unload_reload_follows_damaged_slope_and_dissipates_nothing():
+    dn_e = FN / KN
+    dmax = 2 * UC / FN
+    # load in pure tension into softening, unload to zero, reload to the same point
+    up = np.linspace(0, 0.5 * (dn_e + dmax), 2001)
+    fn, _, d1 = cohesive.forces(KN, KS, FN, FS, UC, up[-1], 0.0, 0.0)
+    assert 0 < d1 < 1
+    for x in np.linspace(up[-1], 0.0, 50):  # unloading: secant (1-D) kn, D unchanged
+        f, _, d = cohesive.forces(KN, KS, FN, FS, UC, x, 0.0, d1)
+        assert d == d1 and f == pytest.approx(KN * (1 - d1) * x, rel=1e-12)
+    path = np.concatenate([np.linspace(up[-1], 0.0, 201), np.linspace(0.0, up[-1], 201)])
+    d = d1
+    w = 0.0
+    fp = cohesive.forces(KN, KS, FN, FS, UC, path[0], 0.0, d)[0]
+    for k in range(1, path.size):
+        f, _, d = cohesive.forces(KN, KS, FN, FS, UC, path[k], 0.0, d)
+        w += 0.5 * (f + fp) * (path[k] - path[k - 1])
+        fp = f
+    assert d == d1 and abs(w) < 1e-9 * UC  # a closed elastic cycle
+    # past the previous peak, damage grows again
+    assert cohesive.forces(KN, KS, FN, FS, UC, 1.01 * up[-1], 0.0, d1)[2] > d1
+
+
+def test_compression_does_not_damage():
+    f, fs, d = cohesive.forces(KN, KS, FN, FS, UC, -1e-3, 0.0, 0.0)
+    assert d == 0.0 and f == pytest.approx(-KN * 1e-3)
+    f, fs, d = cohesive.forces(KN, KS, FN, FS, UC, -1e-6, 0.0, 0.7)
+    assert f == pytest.approx(-KN * 1e-6) and d == 0.7
+
+
+def test_eq_4_9_4_10_limits():
+    assert cohesive.effective_stiffness(KN, KS, math.pi / 2) == pytest.approx(KN)
+    assert cohesive.effective_stiffness(KN, KS, 0.0) == pytest.approx(KS)
+    assert cohesive.peak_force(1.0, 2.0, math.pi / 2) == pytest.approx(1.0)
+    assert cohesive.peak_force(1.0, 2.0, 0.0) == pytest.approx(2.0)
+    assert cohesive.fracture_energy(120.0, 1.0, 1e-3, 2e-3) == pytest.approx(0.12)
