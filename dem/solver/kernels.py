@@ -21,12 +21,14 @@ VELOCITY = 1  #: degree of freedom driven at a prescribed velocity (0 = fixed)
 
 
 #: contacts per block of the force loop; the block's buffer (_N_ROWS rows of BLOCK) stays in L1
+#: (a 4x larger block, spilling L1, measured 1.5x slower)
 BLOCK = 128
 # rows of the block buffer: gathered inputs (pass 1a), then the geometry (pass 1b, read by pass 2)
 # (unsigned offsets: Numba emits no negative-index wraparound for them and the loops vectorize)
 _DX, _DY, _RI, _RJ, _DVX, _DVY, _WI, _WJ = (np.uint64(k * BLOCK) for k in range(8))
-_NX, _NY, _D, _DN, _AI, _AJ, _VN, _VT = (np.uint64(k * BLOCK) for k in range(8, 16))
-_N_ROWS = 16
+# pass 1b overwrites its inputs in place (a smaller L1 footprint): the geometry rows alias the input rows
+_NX, _NY, _AI, _AJ, _VN, _VT, _D, _DN = _DX, _DY, _RI, _RJ, _DVX, _DVY, _WI, _WJ
+_N_ROWS = 8
 
 
 @njit(cache=True)
@@ -59,6 +61,8 @@ def _geometry_block(nb, buf):
         rj = buf[_RJ + k]
         dvx = buf[_DVX + k]
         dvy = buf[_DVY + k]
+        wi = buf[_WI + k]
+        wj = buf[_WJ + k]
         d = math.sqrt(dx * dx + dy * dy)
         zero |= d == 0.0
         nx = dx / d
@@ -73,7 +77,7 @@ def _geometry_block(nb, buf):
         buf[_AI + k] = a_i
         buf[_AJ + k] = a_j
         buf[_VN + k] = dvx * nx + dvy * ny
-        buf[_VT + k] = -dvx * ny + dvy * nx - buf[_WI + k] * a_i - buf[_WJ + k] * a_j
+        buf[_VT + k] = -dvx * ny + dvy * nx - wi * a_i - wj * a_j
     if zero:
         raise ZeroDivisionError("float division by zero (two particles with the same centre)")
 
