@@ -338,13 +338,15 @@ class Simulation:
     # ------------------------------------------------------------------ running
     def _chunk(self, n_steps) -> int:
         p, c, w = self.p, self.c, self.walls
+        # break buffers: room for every bond of the chunk (each breaks at most once), kept between chunks
         nb = max(int(np.count_nonzero(c.law == BOND)), 1)
-        brk_idx = np.zeros(nb, np.int64)
-        brk_step = np.zeros(nb, np.int64)
-        brk_mode = np.zeros(nb, np.int8)
-        brk_x = np.zeros(nb)
-        brk_y = np.zeros(nb)
-        brk_count = np.zeros(1, np.int64)
+        bufs = self.__dict__.get("_brk_buffers")
+        if bufs is None or bufs[0].size < nb:
+            bufs = (np.empty(nb, np.int64), np.empty(nb, np.int64), np.empty(nb, np.int8), np.empty(nb),
+                    np.empty(nb), np.zeros(1, np.int64))
+            self._brk_buffers = bufs
+        brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count = bufs
+        brk_count[0] = 0
         dt = self.dt
         done = kernels.run_chunk(
             n_steps, self.step, dt, self.alpha, self.beta_visc,
