@@ -56,14 +56,14 @@ rows:
       eq 3.12, not with the rounded 11 GPa (which alone would allow 4.5 %).
 
   - id: elastic.E_linear_in_Ecmod
-    quantity: R^2 of a straight line through the seed-mean E against E_cmod (k_ratio = 1)
+    quantity: R^2 of the straight line E = s E_cmod + i through every (seed, E_cmod) run at k_ratio = 1
     thesis: linear
     unit: "1"
     tolerance: {kind: min, value: 0.999}
     section: "3.4.2, Figure 3.5"
     why: >-
-      The thesis finds E proportional to E_cmod with about 0.5 % scatter; residuals of 0.5 % of E over
-      E_cmod from 1 to 50 GPa leave 1 - R^2 near 1e-4, so 0.999 still allows ten times that scatter.
+      The thesis finds E linear in E_cmod with about 0.5 % seed scatter; residuals of 0.5 % of E over
+      E_cmod in {1, 5, 10, 20, 50} GPa give 1 - R^2 of about 5e-5, so 0.999 allows four times that scatter.
 
   - id: elastic.seed_spread_E
     quantity: standard deviation over seeds of E divided by its mean, averaged over the sweep points
