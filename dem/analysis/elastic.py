@@ -32,11 +32,20 @@ _VARS = {
 
 
 # ------------------------------------------------------------------------------------------ aggregate
+def _scalar(v):
+    """An HDF5 attribute as a Python scalar (h5netcdf stores numbers as 1-element arrays)."""
+    if isinstance(v, bytes):
+        return v.decode()
+    a = np.asarray(v)
+    return a.reshape(-1)[0].item() if a.size == 1 and a.dtype.kind in "biuf" else v
+
+
 def aggregate(paths, *, command=None):
     """Dataset (seed, e_cmod, k_ratio) of E, nu, E_star, nu_star from CTT run files.
 
     Every run must use the same plane convention. A combination run twice must give the same E and nu.
     """
+    import h5py
     import xarray as xr
 
     from dem.provenance import provenance
@@ -48,16 +57,18 @@ def aggregate(paths, *, command=None):
     for p in paths:
         if not Path(p).is_file():
             raise ConfigError(f"run file {p!r}: no such file")
-        with xr.open_dataset(p, engine="h5netcdf") as ds:
-            try:
-                rec = {"seed": int(ds.attrs["seed"]), "e_cmod": float(ds.attrs["e_cmod"]),
-                       "k_ratio": float(ds.attrs["k_ratio"]), "plane": str(ds.attrs["plane"]),
-                       "solver": str(ds.attrs["solver"])}
+        try:
+            with h5py.File(p, "r") as f:  # h5py directly: much faster than xarray for 1-number files
+                at = {k: _scalar(v) for k, v in f.attrs.items()}
+                rec = {"seed": int(at["seed"]), "e_cmod": float(at["e_cmod"]), "k_ratio": float(at["k_ratio"]),
+                       "plane": str(at["plane"]), "solver": str(at["solver"]),
+                       "mean_coordination": float(at["mean_coordination"])}
                 for v in ("E", "nu", "E_star", "nu_star"):
-                    rec[v] = float(ds[v].values)
-                rec["mean_coordination"] = float(ds.attrs["mean_coordination"])
-            except KeyError as e:
-                raise ConfigError(f"run file {p!r} is not a CTT result (missing {e})") from None
+                    rec[v] = float(f[v][()])
+        except KeyError as e:
+            raise ConfigError(f"run file {p!r} is not a CTT result (missing {e})") from None
+        except OSError as e:
+            raise ConfigError(f"run file {p!r} cannot be read as netCDF/HDF5: {e}") from None
         runs.append(rec)
     planes = sorted({r["plane"] for r in runs})
     if len(planes) > 1:
@@ -191,9 +202,8 @@ def metrics(ds, fitd) -> dict:
     out["elastic.E_linear_in_Ecmod"] = r2
     e = ds["E"].values
     n = np.isfinite(e).sum(axis=0)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        rel = np.nanstd(np.where(n >= 2, e, np.nan), axis=0, ddof=1) / np.nanmean(e, axis=0)
-    rel = rel[n >= 2]
+    two = n >= 2
+    rel = np.array([np.nanstd(e[:, a, b], ddof=1) / np.nanmean(e[:, a, b]) for a, b in zip(*np.nonzero(two))])
     out["elastic.seed_spread_E"] = float(np.mean(rel)) if rel.size else None
     out["elastic.nu_independent_of_Ecmod"] = dev
     return out
