@@ -18,8 +18,9 @@ from dem.state import Walls
 RTOL = 1e-12
 
 
-def random_system(seed, n_side=11, radius=1e-3):
-    """A jittered triangular lattice of disks (n_side^2 particles, about 3 contacts each) with mixed laws."""
+def random_system(seed, n_side=11, radius=1e-3, law_p=(0.4, 0.45, 0.15)):
+    """A jittered triangular lattice of disks (n_side^2 particles, about 3 contacts each) with mixed laws
+    (probabilities law_p of LINEAR, BOND, BAR)."""
     rng = np.random.default_rng(seed)
     gx, gy = np.meshgrid(np.arange(n_side), np.arange(n_side))
     n = n_side * n_side
@@ -34,7 +35,7 @@ def random_system(seed, n_side=11, radius=1e-3):
                 jj.append(b)
     ci, cj = np.array(ii, np.int64), np.array(jj, np.int64)
     m = ci.size
-    law = rng.choice(np.array([LINEAR, BOND, BAR], np.int8), m, p=[0.4, 0.45, 0.15])
+    law = rng.choice(np.array([LINEAR, BOND, BAR], np.int8), m, p=list(law_p))
     kn = rng.uniform(0.5e8, 2e8, m)
     ks = kn / rng.uniform(1.0, 4.0, m)
     dist = np.hypot(x[cj] - x[ci], y[cj] - y[ci])
@@ -140,6 +141,23 @@ def test_run_chunk_matches_reference(seed, alpha, beta_visc):
         np.testing.assert_allclose(bk[3:], br[3:], rtol=RTOL)
     assert ref["energy"][2] > 0.0 if alpha > 0 else ref["energy"][2] == 0.0
     assert ref["energy"][0] > 0.0
+
+
+@pytest.mark.parametrize("beta_visc", [0.0, 0.03])
+def test_all_bond_blocks_match_reference(beta_visc):
+    """Blocks made only of bonds take a vectorized fast path while they hold, the general one when one
+    of their bonds breaks: here the bonds of the first block are strong, the others break on the way."""
+    s = random_system(8, law_p=(0.0, 1.0, 0.0))
+    first = slice(0, kernels.BLOCK)
+    s["fn_max"][first] = 1e12
+    s["fs_max"][first] = 1e12
+    ker, ref = copy_system(s), copy_system(s)
+    _, breaks_k = run_kernel(ker, 25, 0, 0.7, beta_visc, 1e9)
+    _, breaks_r = run_reference(ref, 25, 0, 0.7, beta_visc, 1e9)
+    assert_same(ker, ref)
+    np.testing.assert_array_equal(ker["law"], ref["law"])
+    assert np.all(ref["law"][first] == BOND) and np.any(ref["law"] == LINEAR)
+    assert [b[:3] for b in breaks_k] == [b[:3] for b in breaks_r]
 
 
 def test_run_chunk_stops_where_the_reference_stops():

@@ -28,7 +28,8 @@ BLOCK = 128
 _DX, _DY, _RI, _RJ, _DVX, _DVY, _WI, _WJ = (np.uint64(k * BLOCK) for k in range(8))
 # pass 1b overwrites its inputs in place (a smaller L1 footprint): the geometry rows alias the input rows
 _NX, _NY, _AI, _AJ, _VN, _VT, _D, _DN = _DX, _DY, _RI, _RJ, _DVX, _DVY, _WI, _WJ
-_N_ROWS = 8
+_FN, _FS = np.uint64(8 * BLOCK), np.uint64(9 * BLOCK)  # bond forces of the fast path (pass 2a)
+_N_ROWS = 10
 
 
 @njit(cache=True)
@@ -167,6 +168,68 @@ def _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks
 
 
 @njit(cache=True)
+def _intact_bonds_block(c0, nb, dt, law, kn, ks, fs, fn_max, fs_max, buf):
+    """Pass 2a, fast path of a block made only of bonds: their forces by the bond law in rows _FN, _FS.
+
+    Returns True when every contact of the block is a bond (law BOND) that holds this step; then pass
+    2b (:func:`_scatter_block`) finishes the block. Otherwise nothing outside ``buf`` was written and the
+    general pass (:func:`_forces_block`) takes the block. Branch-free, so the compiler vectorizes it.
+    """
+    all_bonds = True
+    for k in range(nb):
+        all_bonds &= law[c0 + k] == BOND
+    if not all_bonds:
+        return False
+    broken = False
+    for k in range(nb):
+        c = c0 + k
+        f_n, f_s = bond_law.forces(kn[c], ks[c], fs[c], buf[_DN + k], buf[_VT + k] * dt)
+        broken |= (f_n >= fn_max[c]) | (abs(f_s) >= fs_max[c])  # bond_law.break_mode != 0
+        buf[_FN + k] = f_n
+        buf[_FS + k] = f_s
+    return not broken
+
+
+@njit(cache=True)
+def _scatter_block(c0, nb, ciu, cju, fn, fs, force, buf):
+    """Pass 2b of the fast path: store fn, fs and add the forces to the particles (runs of equal i, as
+    in :func:`_forces_block`; same arithmetic without viscous dashpots)."""
+    one = np.uint64(1)
+    k = np.uint64(0)
+    while k < nb:
+        c = c0 + k
+        i = ciu[c]
+        fxi = force[i, 0]
+        fyi = force[i, 1]
+        mzi = force[i, 2]
+        while True:
+            j = cju[c]
+            f_n = buf[_FN + k]
+            f_s = buf[_FS + k]
+            fn[c] = f_n
+            fs[c] = f_s
+            nx = buf[_NX + k]
+            ny = buf[_NY + k]
+            fx = f_n * nx - f_s * ny
+            fy = f_n * ny + f_s * nx
+            fxi += fx
+            fyi += fy
+            mzi += buf[_AI + k] * f_s
+            force[j, 0] -= fx
+            force[j, 1] -= fy
+            force[j, 2] += buf[_AJ + k] * f_s
+            k += one
+            if k == nb:
+                break
+            c += one
+            if ciu[c] != i:
+                break
+        force[i, 0] = fxi
+        force[i, 1] = fyi
+        force[i, 2] = mzi
+
+
+@njit(cache=True)
 def _contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
                     ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param,
                     force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, buf):
@@ -180,8 +243,11 @@ def _contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
         nb = m - c0 if m - c0 < bsz else bsz
         _gather_block(c0, nb, x, y, vx, vy, w, r, ciu, cju, buf)
         _geometry_block(nb, buf)
-        _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks, fn, fs, fn_max,
-                      fs_max, mu, param, force, buf, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count)
+        if not beta_visc > 0.0 and _intact_bonds_block(c0, nb, dt, law, kn, ks, fs, fn_max, fs_max, buf):
+            _scatter_block(c0, nb, ciu, cju, fn, fs, force, buf)
+        else:
+            _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks, fn, fs, fn_max,
+                          fs_max, mu, param, force, buf, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count)
         c0 += nb
 
 
