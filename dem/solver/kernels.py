@@ -4,6 +4,17 @@ Central differences as in PFC (thesis Appendix A): forces at positions x(t) and 
 v(t - dt/2); Cundall's local damping per degree of freedom, F_d = -alpha |F| sign(v) (eq A.1); optional
 viscous contact dashpots c = 2 beta sqrt(m_eff k) (eq A.4). Kernels trust their input; validation lives
 in :mod:`dem.solver.explicit`. Units: SI.
+
+Performance layout (single-threaded; ``dem/solver/reference.py`` is the plain contact-by-contact
+version, and ``tests/test_kernel_reference.py`` holds these kernels to it):
+- the force loop runs over blocks of BLOCK contacts in passes: 1a gathers the pair differences,
+  1b computes the geometry on contiguous rows (vectorized square roots and divisions), 2 applies the
+  laws and adds the forces to the particles; a block made only of holding bonds takes a vectorized
+  pass 2a (bond law) and a plain scatter 2b;
+- forces on particle i are summed in registers over each run of equal i (the list is sorted by i);
+- indices are unsigned (no negative-index wraparound code), local damping is branch-free in the sign
+  of v, and free particles without external force take a short integration path.
+All of it keeps the arithmetic of the reference term by term: results are bit-identical.
 """
 import math
 
