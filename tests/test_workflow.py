@@ -1,6 +1,7 @@
 """The Snakemake workflow: reduced end-to-end run, thesis-scale dry run, config validation, no-op reruns and
 reruns on code changes. Each test works in a temporary copy of Snakefile, workflow/ and config/, never in the
-repository itself; the code-change test edits a copy of the dem package, never the package.
+repository itself. The end-to-end run imports a snapshot of the dem package taken when it starts, so that
+edits made to dem/ while the suite runs cannot change its code versions; the code-change test edits a copy.
 """
 import ast
 import csv
@@ -10,6 +11,7 @@ import re
 import shutil
 import subprocess
 import sys
+import types
 from pathlib import Path
 
 import pytest
@@ -131,17 +133,18 @@ def test_one_target_builds_only_its_chain(tmp_path):
 
 @pytest.fixture(scope="module")
 def e2e(tmp_path_factory):
-    # the jobs import the repository's dem (its Numba cache stays warm); see test_code_change_... for a copy
     work = copy_workflow(tmp_path_factory.mktemp("e2e"))
-    p = snakemake(work, "-j2", "--configfile", "config/ci.yaml", timeout=900)
+    snapshot = tmp_path_factory.mktemp("pkg")
+    shutil.copytree(ROOT / "dem", snapshot / "dem", ignore=IGNORE)
+    p = snakemake(work, "-j2", "--configfile", "config/ci.yaml", package_root=snapshot, timeout=900)
     assert p.returncode == 0, f"{p.output[-4000:]}\n{logs_of(work)}"
-    return work
+    return types.SimpleNamespace(dir=work, package=snapshot)
 
 
 def test_e2e_outputs_exist_and_parse(e2e):
     import xarray as xr
 
-    res = e2e / "results"
+    res = e2e.dir / "results"
     with xr.open_dataset(res / "elastic" / "elastic.nc", engine="h5netcdf") as ds:
         assert {"seed", "e_cmod", "k_ratio"} <= set(ds.dims)
         for v in ("E", "nu"):
@@ -158,17 +161,17 @@ def test_e2e_outputs_exist_and_parse(e2e):
         rows = list(csv.DictReader(f))
     assert list(rows[0]) == ["id", "quantity", "unit", "thesis", "ours", "tolerance", "status", "section"]
     assert {r["status"] for r in rows} <= {"PASS", "FAIL", "MISSING"}
-    ref_ids = [r["id"] for r in read_yaml(e2e / "config" / "reference.yaml")["rows"]]
+    ref_ids = [r["id"] for r in read_yaml(e2e.dir / "config" / "reference.yaml")["rows"]]
     assert [r["id"] for r in rows] == ref_ids
     elastic = {r["id"]: r["status"] for r in rows if r["id"].startswith("elastic.")}
     assert len(elastic) == 7 and "MISSING" not in elastic.values(), elastic  # the campaign fills its rows
-    assert "PASS" in (res / "scorecard.md").read_text()  # summary line
+    assert re.search(r"\d+ PASS, \d+ FAIL, \d+ MISSING of \d+", (res / "scorecard.md").read_text())
     for log in ("scorecard.log", "elastic/fit.log", "packings/elastic/seed1.log"):
         assert (res / "logs" / log).exists()
 
 
 def test_second_run_does_nothing(e2e):
-    p = snakemake(e2e, "-n", "--configfile", "config/ci.yaml")
+    p = snakemake(e2e.dir, "-n", "--configfile", "config/ci.yaml", package_root=e2e.package)
     assert p.returncode == 0 and "Nothing to be done" in p.output, p.output[-3000:]
 
 
@@ -189,12 +192,12 @@ def _command_module(work: Path, command: str) -> Path:
 def test_code_change_reruns_what_it_affects(e2e, tmp_path, command, expected):
     # An identical copy of the package has the same code versions (they hash contents, not paths or times),
     # so the finished run is up to date for it; then one edit in the copy reruns what imports the file.
-    shutil.copytree(ROOT / "dem", tmp_path / "dem", ignore=IGNORE)
-    p = snakemake(e2e, "-n", "--configfile", "config/ci.yaml", package_root=tmp_path)
+    shutil.copytree(e2e.package / "dem", tmp_path / "dem", ignore=IGNORE)
+    p = snakemake(e2e.dir, "-n", "--configfile", "config/ci.yaml", package_root=tmp_path)
     assert "Nothing to be done" in p.output, p.output[-3000:]
     src = _command_module(tmp_path, command)
     src.write_text(src.read_text() + "\n# a change\n")
-    p = snakemake(e2e, "-n", "--configfile", "config/ci.yaml", package_root=tmp_path)
+    p = snakemake(e2e.dir, "-n", "--configfile", "config/ci.yaml", package_root=tmp_path)
     assert p.returncode == 0, p.output[-3000:]
     assert job_counts(p.output) == expected, p.output[-3000:]
     assert "Params have changed" in p.output
