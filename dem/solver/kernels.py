@@ -25,7 +25,6 @@ from dem.laws import BAR, BOND, LINEAR
 from dem.laws import bar as bar_law
 from dem.laws import bond as bond_law
 from dem.laws import linear as linear_law
-from dem.laws.geometry import kinematics, relative_velocity
 
 FREE = 0  #: degree of freedom integrated from its forces
 VELOCITY = 1  #: degree of freedom driven at a prescribed velocity (0 = fixed)
