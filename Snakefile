@@ -13,8 +13,12 @@ from pathlib import Path
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import min_version, validate
 
-from dem.config import check_config
-from dem.errors import ConfigError
+try:
+    from dem.config import check_config
+    from dem.errors import ConfigError
+except ImportError as e:
+    raise WorkflowError(f"the dem package is not importable ({e}); run `make install`, or set PYTHONPATH "
+                        "to the repository root") from None
 
 min_version("8.20")
 
