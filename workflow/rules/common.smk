@@ -171,10 +171,6 @@ def packing_path(name, seed="{seed}"):
     return f"results/packings/{name}/seed{seed}.h5"
 
 
-def log_path(campaign, stem):
-    return f"results/logs/{campaign}/{stem}.log"
-
-
 def wildcard_regex(values):
     """A wildcard constraint that matches exactly the given strings."""
     return "|".join(re.escape(str(v)) for v in sorted(values)) or "(?!)"
@@ -223,6 +219,10 @@ THREADS = config["engine"]["threads"]
 # Later campaigns add their section below: paths, target lists and argument builders of their rules.
 
 ELASTIC = config["elastic"]
+
+#: the contact parameters of the asphalt concrete (dem calibrate): an input of every later campaign that the
+#: thesis specifies by material properties (E = 11 GPa, nu = 0.34)
+ELASTIC_CALIBRATION = "results/elastic/calibration.json"
 
 
 def _elastic_points():
