@@ -260,4 +260,3 @@ def calibration_args(wildcards, input):
     return f"{cli_args({'E': c['E'], 'nu': c['nu']})} {source}"
 
 
-ELASTIC_CALIBRATION = "results/elastic/calibration.json"   # later campaigns: `input: ELASTIC_CALIBRATION`

@@ -4,7 +4,8 @@
 # one run per (E_cmod, k_ratio, seed); aggregated to results/elastic/elastic.nc, fitted (fit.json and the
 # scorecard metrics), drawn (results/figures/elastic/), and inverted for the asphalt concrete of the later
 # chapters (results/elastic/calibration.json, an input of every campaign specified by material properties).
-# Helpers (ELASTIC_POINTS, elastic_runs, ctt_args, calibration_*): the elastic section of common.smk.
+# Helpers (ELASTIC_POINTS, elastic_runs, ctt_args, calibration_*, ELASTIC_CALIBRATION): the elastic
+# section of common.smk.
 
 
 rule elastic_ctt:
