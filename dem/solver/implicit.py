@@ -39,6 +39,7 @@ silently wrong force.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -141,6 +142,7 @@ class QuasiStaticSolver:
         self.groups: dict[str, np.ndarray] = {}
         self._build_pattern()
         self._fact = None  # (mask bytes, scale, lu, K_ff) of the kept factorisation
+        self._ffp = None   # free-free pattern of the last prescribed set
         self.n_factorisations = 0
 
     # ------------------------------------------------------------------ assembly
@@ -156,7 +158,9 @@ class QuasiStaticSolver:
         self.Ps = self.Bs[:, :, None] * self.Bs[:, None, :]
         rows = np.broadcast_to(dofs[:, :, None], (c.m, 6, 6)).ravel()
         cols = np.broadcast_to(dofs[:, None, :], (c.m, 6, 6)).ravel()
-        keys = cols.astype(np.int64) * self.ndof + rows
+        self._rows = rows.astype(np.int64)
+        self._cols = cols.astype(np.int64)
+        keys = self._cols * self.ndof + self._rows
         uniq, self._inv = np.unique(keys, return_inverse=True)
         self._indices = (uniq % self.ndof).astype(np.int32)
         col_of = uniq // self.ndof
@@ -172,6 +176,40 @@ class QuasiStaticSolver:
         vals = kn[:, None, None] * self.Pn + ks[:, None, None] * self.Ps
         data = np.bincount(self._inv.ravel(), weights=vals.ravel(), minlength=self._nnz)
         return sp.csc_matrix((data, self._indices, self._indptr), shape=(self.ndof, self.ndof))
+
+    def _free_pattern(self, mode):
+        """CSC pattern of the free-free block for a set of prescribed dofs (cached per set)."""
+        key = mode.tobytes()
+        if self._ffp is not None and self._ffp[0] == key:
+            return self._ffp
+        free = np.nonzero(mode == 0)[0]
+        nf = free.size
+        red = np.full(self.ndof, -1, np.int64)
+        red[free] = np.arange(nf)
+        rr, cc = red[self._rows], red[self._cols]
+        keep = (rr >= 0) & (cc >= 0)
+        uniq, inv = np.unique(cc[keep] * nf + rr[keep], return_inverse=True)
+        indices = (uniq % nf).astype(np.int32)
+        indptr = np.searchsorted(uniq // nf, np.arange(nf + 1)).astype(np.int32)
+        self._ffp = (key, free, keep, inv.ravel(), indices, indptr, nf)
+        return self._ffp
+
+    def _free_stiffness(self, s, mode):
+        """K_ff (CSC) for stiffness scale s (already masked) and the prescribed set of ``mode``."""
+        _, free, keep, inv, indices, indptr, nf = self._free_pattern(mode)
+        kn = s * self.c.kn
+        ks = s * self.ks_eff
+        vals = (kn[:, None, None] * self.Pn + ks[:, None, None] * self.Ps).ravel()[keep]
+        data = np.bincount(inv, weights=vals, minlength=indices.size)
+        return sp.csc_matrix((data, indices, indptr), shape=(nf, nf))
+
+    def _apply(self, s, u):
+        """K u (scaled rotations), matrix-free over the contacts."""
+        ue = u[self._dofs]
+        gn = s * self.c.kn * np.einsum("mk,mk->m", self.Bn, ue)
+        gs = s * self.ks_eff * np.einsum("mk,mk->m", self.Bs, ue)
+        loc = self.Bn * gn[:, None] + self.Bs * gs[:, None]
+        return np.bincount(self._dofs.ravel(), loc.ravel(), minlength=self.ndof)
 
     def _scale(self, scale):
         m = self.c.m
@@ -287,15 +325,14 @@ class QuasiStaticSolver:
         """Solve K u = f for the current boundary conditions.
 
         stiffness_scale: per-contact factor on kn, ks (None: 1). method: "auto" (reuse the kept
-        factorisation directly when the stiffness is unchanged, else CG preconditioned by it while the set of
-        contacts with s > 0 is unchanged, refactorising when CG is slow or that set changed), "direct" (always factorise a changed stiffness), "cg" (never refactorise once a
-        factorisation exists).
+        factorisation directly when the stiffness is unchanged, else CG preconditioned by it while the set
+        of contacts with s > 0 is unchanged, refactorising when CG is slow or that set changed), "direct"
+        (always factorise a changed stiffness), "cg" (refactorise only when CG fails or that set changed).
         """
         if method not in ("auto", "direct", "cg"):
             raise ConfigError(f"method = {method!r}; allowed: 'auto', 'direct', 'cg'")
         s = self._scale(stiffness_scale)
         L = self.l_ref
-        K = self.stiffness(stiffness_scale)
         mode = self.dof_mode.ravel()
         free = np.nonzero(mode == 0)[0]
         pres = np.nonzero(mode != 0)[0]
@@ -310,14 +347,15 @@ class QuasiStaticSolver:
         iters = 0
         refact = False
         if free.size:
-            K_ff = K[free][:, free]
-            rhs = f[free] - K[free][:, pres] @ u[pres]
             kept = self._fact
+            same_scale = kept is not None and kept[0] == mask_key and np.array_equal(kept[1], s)
+            K_ff = kept[3] if same_scale else self._free_stiffness(s, mode)
+            rhs = f[free] - self._apply(s, u)[free]   # u holds the prescribed values only here
             same_mask = kept is not None and kept[0] == mask_key
             # the null space of K = sum s_c K_c (K_c >= 0) depends only on which s_c are > 0: while that
             # set is the factorised one, no new mechanism can appear and CG may reuse the factorisation
             same_support = same_mask and np.array_equal(kept[1] > 0, s > 0)
-            if same_mask and np.array_equal(kept[1], s):
+            if same_scale:
                 u_f = kept[2].solve(rhs)
             elif same_support and method in ("auto", "cg"):
                 u_f, iters = self._pcg(K_ff, rhs, kept[2])
@@ -339,26 +377,48 @@ class QuasiStaticSolver:
                 raise SingularSystemError(f"singular or ill-conditioned stiffness: relative residual "
                                           f"{res / max(ref, 1e-300):.2e} > {RESIDUAL_TOL:g}")
             u[free] = u_f
-        return self._finish(u, s, K, iters, refact)
+        return self._finish(u, s, iters, refact)
 
     def _pcg(self, K_ff, rhs, lu):
-        M = spla.LinearOperator(K_ff.shape, matvec=lu.solve, dtype=np.float64)
-        count = [0]
+        """Conjugate gradients on K_ff u = rhs preconditioned by the kept factorisation ``lu``.
 
-        def cb(_):
-            count[0] += 1
+        Dot products are plain reductions, not BLAS calls: a multi-threaded BLAS on a busy machine makes
+        each 1-D dot product ~100 times slower than the preconditioner solve it sits next to.
+        Returns (u or None when not converged, iterations).
+        """
+        def dot(a, b):
+            return float(np.add.reduce(a * b))
+
+        x = lu.solve(rhs)
+        r = rhs - K_ff @ x
+        bnorm = math.sqrt(dot(rhs, rhs))
+        if bnorm == 0.0:
+            return np.zeros_like(rhs), 0
+        tol = self.cg_rtol * bnorm
+        z = lu.solve(r)
+        d = z.copy()
+        rz = dot(r, z)
         maxiter = max(4 * self.refactor_iters, 50)
-        try:
-            x, info = spla.cg(K_ff, rhs, x0=lu.solve(rhs), rtol=self.cg_rtol, atol=0.0, M=M,
-                              maxiter=maxiter, callback=cb)
-        except TypeError:  # SciPy < 1.12 spells rtol "tol"
-            x, info = spla.cg(K_ff, rhs, x0=lu.solve(rhs), tol=self.cg_rtol, atol=0.0, M=M,
-                              maxiter=maxiter, callback=cb)
-        if info != 0 or not np.all(np.isfinite(x)):
-            return None, count[0]
-        return x, count[0]
+        for it in range(1, maxiter + 1):
+            if math.sqrt(dot(r, r)) <= tol:
+                return x, it - 1
+            q = K_ff @ d
+            dq = dot(d, q)
+            if not dq > 0:
+                return None, it
+            alpha = rz / dq
+            x += alpha * d
+            r -= alpha * q
+            z = lu.solve(r)
+            rz_new = dot(r, z)
+            d *= rz_new / rz
+            d += z
+            rz = rz_new
+        if math.sqrt(dot(r, r)) <= tol and np.all(np.isfinite(x)):
+            return x, maxiter
+        return None, maxiter
 
-    def _finish(self, u, s, K, iters, refact):
+    def _finish(self, u, s, iters, refact):
         L = self.l_ref
         c = self.c
         ue = u[self._dofs]  # (m, 6), rotations scaled
