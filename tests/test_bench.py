@@ -38,3 +38,13 @@ def test_lattice_is_fully_bonded_with_fixed_bottom_and_pulled_top():
 def test_bad_sizes_are_refused_with_exit_code_2(capsys):
     assert cli.main(["bench", "--sizes", "12", "--steps", "5"]) == 2
     assert "--sizes" in capsys.readouterr().err
+
+
+def test_packing_case_reports_wall_time_and_particle_count(capsys, monkeypatch):
+    monkeypatch.setitem(bench.PACKING_CASE, "width", 0.01)  # a tiny box instead of the 96 mm x 288 mm plate
+    monkeypatch.setitem(bench.PACKING_CASE, "height", 0.01)
+    monkeypatch.setitem(bench.PACKING_CASE, "r_mean", 0.001)
+    assert cli.main(["bench", "--case", "packing", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["case"] == "packing" and out["wall_s"] > 0 and out["n_particles"] > 10
+    assert out["params"]["width"] == 0.01
