@@ -40,6 +40,8 @@ validate(config, SCHEMA)
 include: "workflow/rules/common.smk"
 include: "workflow/rules/packing.smk"
 include: "workflow/rules/elastic.smk"
+include: "workflow/rules/cracked_plate.smk"
+include: "workflow/rules/wst_brittle.smk"
 include: "workflow/rules/scorecard.smk"
 
 

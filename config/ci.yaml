@@ -12,6 +12,14 @@ packings:
     width: 0.048
     height: 0.048
     rmean: 0.002
+  cracked_plate:          # 24 mm x 72 mm at R_mean 1.2 mm: about 320 particles
+    width: 0.024
+    height: 0.072
+    rmean: 0.0012
+  wst_brittle:            # 60 mm square at R_mean 1.5 mm: about 500 particles
+    width: 0.06
+    height: 0.06
+    rmean: 0.0015
 
 elastic:
   seeds: [1, 2]
@@ -19,3 +27,16 @@ elastic:
     e_cmod: [1.0e+9, 1.0e+10, 5.0e+10]
   k_ratio_sweep:
     k_ratio: [1.0, 2.5, 4.5]
+
+cracked_plate:
+  seeds: [1, 2]
+  half_crack: [0.0, 0.003, 0.006, 0.009]
+
+wst_brittle:
+  seeds: [1]
+  a_over_b: [0.4, 0.6]
+  v_h: 0.02
+  groove_width: 0.009
+  groove_depth: 0.012
+  rate_check:
+    a_over_b: 0.4

@@ -17,6 +17,18 @@ packings:                 # results/packings/{name}/seed{seed}.h5 (thesis Sectio
     rmean: 0.002          # R_min 1.54 mm, R_max 2.46 mm
     ratio: 1.6
     target_overlap: 1.0e-9
+  cracked_plate:          # Section 3.5.3.1: 2b = 96 mm, 3 x 2b = 288 mm, R_mean 0.6 mm, about 20,800 particles
+    width: 0.096
+    height: 0.288
+    rmean: 0.0006
+    ratio: 1.6
+    target_overlap: 1.0e-9
+  wst_brittle:            # Section 3.6: R_mean 1.5 mm (1.15-1.85 mm), about 6,600 particles after the groove
+    width: 0.24
+    height: 0.24
+    rmean: 0.0015
+    ratio: 1.6            # the thesis's 1.85/1.15 = 1.61
+    target_overlap: 1.0e-9
 
 elastic:                  # Section 3.4: constrained tensile tests (CTT), 5 seeds per point
   seeds: [1, 2, 3, 4, 5]
@@ -27,6 +39,35 @@ elastic:                  # Section 3.4: constrained tensile tests (CTT), 5 seed
   k_ratio_sweep:          # Figures 3.6, 3.7; eq 3.11, 3.12
     e_cmod: 1.0e+10
     k_ratio: [1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5]
+
+cracked_plate:            # Section 3.5.3.1: 12 crack lengths 0 <= 2a <= 77 mm, 5 seeds (60 runs)
+  seeds: [1, 2, 3, 4, 5]
+  half_crack: [0.0, 0.0035, 0.007, 0.0105, 0.014, 0.0175, 0.021, 0.0245, 0.028, 0.0315, 0.035, 0.0385]  # m
+  e_cmod: 2.0e+10          # Pa
+  k_ratio: 3.5
+  fn_max: 7.2e+3           # N
+  fs_max: 7.2e+3           # N
+  velocity: 0.02           # m/s, relative velocity of the clamped bands (quasi-static: see rate_check)
+  stop_fraction: 0.5       # a run ends when Sigma < stop_fraction x Sigma_max after the peak
+  rate_check:              # the same plate at half the velocity: Sigma_max must change by < 2 %
+    seed: 1
+    half_crack: 0.0
+
+wst_brittle:              # Section 3.6: a/b from 0.3 to 0.8, 5 seeds; geometry in docs/rupture.md
+  seeds: [1, 2, 3, 4, 5]
+  a_over_b: [0.3, 0.4, 0.5, 0.6, 0.7, 0.8]
+  e_cmod: 2.0e+10
+  k_ratio: 3.5
+  fn_max: 6.0e+3
+  fs_max: 6.0e+3
+  v_h: 2.0e-3              # m/s opening rate (the thesis: 1e-4 m/s; ours is checked by rate_check)
+  groove_width: 0.03       # m
+  groove_depth: 0.04       # m
+  support_width: 0.008     # m
+  stop_fraction: 0.2
+  rate_check:
+    seed: 1
+    a_over_b: 0.5
 
 calibration:              # asphalt concrete of Chapters 4 and 5 -> (E_cmod, k_ratio) for later campaigns
   E: 11.0e+9               # Pa

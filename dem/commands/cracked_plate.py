@@ -55,6 +55,14 @@ def run_main(args) -> int:
                            progress=False if args.quiet else None)
     seed = int(pk.params.get("seed", pk.stats.get("seed", -1)))
     cfg = {k: v for k, v in vars(args).items() if not k.startswith("_")}
+    # elastic constants of the uncracked plate by the CTT identification (eq 3.10, implicit solve, 2D
+    # plane-stress form as in the elastic campaign): the thesis's "samples without cracks confirm eq 3.9"
+    e_ctt = nu_ctt = float("nan")
+    if args.half_crack == 0.0:
+        from dem.experiments.ctt import constrained_tensile_test
+
+        ctt = constrained_tensile_test(pk.particles, args.e_cmod, args.k_ratio, solver="implicit")
+        e_ctt, nu_ctt = ctt.E, ctt.nu
     br = res.breaks
     mode = np.array([1 if m == "tension" else 2 for m in br["mode"]], dtype=np.int8)
     ds = xr.Dataset(
@@ -65,6 +73,9 @@ def run_main(args) -> int:
             "sigma_max": ((), res.sigma_max, {"units": "Pa", "long_name": "peak nominal stress Sigma_max"}),
             "E_2d": ((), res.e_2d, {"units": "Pa", "long_name": "2D modulus dSigma/deps (elastic part)"}),
             "nu_2d": ((), res.nu_2d, {"units": "1", "long_name": "2D Poisson ratio -eps_xx/eps_yy"}),
+            "E": ((), e_ctt, {"units": "Pa", "long_name": "Young's modulus of the uncracked plate (CTT, "
+                                                       "eq 3.10, 2D plane-stress form)"}),
+            "nu": ((), nu_ctt, {"units": "1", "long_name": "Poisson's ratio of the uncracked plate (CTT)"}),
             "break_x": ("break", np.asarray(br["x"], float), {"units": "m", "long_name": "break position x"}),
             "break_y": ("break", np.asarray(br["y"], float), {"units": "m", "long_name": "break position y"}),
             "break_step": ("break", np.asarray(br["step"], np.int64), {"long_name": "step of the break"}),
@@ -101,20 +112,26 @@ def aggregate_main(args) -> int:
     for path in args.runs:
         with xr.open_dataset(path, engine="h5netcdf") as d:
             rows.append((int(d.attrs["seed"]), float(d.attrs["half_crack"]), float(d["sigma_max"]),
-                         float(d["E_2d"]), float(d["nu_2d"]), dict(d.attrs)))
+                         float(d["E_2d"]), float(d["nu_2d"]), dict(d.attrs), float(d["E"]), float(d["nu"])))
     seeds = sorted({r[0] for r in rows})
     a = sorted({r[1] for r in rows})
     smax = np.full((len(seeds), len(a)), np.nan)
     e2 = np.full_like(smax, np.nan)
     nu2 = np.full_like(smax, np.nan)
-    for s, aa, sm, e, nu, _ in rows:
+    e_ctt = np.full(len(seeds), np.nan)
+    nu_ctt = np.full(len(seeds), np.nan)
+    for s, aa, sm, e, nu, _, ec, nc in rows:
         k = (seeds.index(s), a.index(aa))
         smax[k], e2[k], nu2[k] = sm, e, nu
+        if aa == 0.0:
+            e_ctt[k[0]], nu_ctt[k[0]] = ec, nc
     first = rows[0][5]
     ds = xr.Dataset(
         {"sigma_max": (("seed", "a"), smax, {"units": "Pa", "long_name": "peak nominal stress"}),
          "E_2d": (("seed", "a"), e2, {"units": "Pa", "long_name": "2D modulus of the plate"}),
-         "nu_2d": (("seed", "a"), nu2, {"units": "1", "long_name": "2D Poisson ratio of the plate"})},
+         "nu_2d": (("seed", "a"), nu2, {"units": "1", "long_name": "2D Poisson ratio of the plate"}),
+         "E": ("seed", e_ctt, {"units": "Pa", "long_name": "Young's modulus of the uncracked plate (CTT)"}),
+         "nu": ("seed", nu_ctt, {"units": "1", "long_name": "Poisson's ratio of the uncracked plate (CTT)"})},
         coords={"seed": ("seed", np.array(seeds)), "a": ("a", np.array(a), {"units": "m",
                                                                               "long_name": "half crack length"})},
         attrs={"title": "Cracked plates in tension (thesis 3.5.3.1)",
@@ -133,6 +150,8 @@ def add_fit_arguments(p):
     p.add_argument("--metrics", required=True, help="scorecard metrics JSON")
     p.add_argument("--short-max", type=float, default=None, help="largest 'short' half crack [m]")
     p.add_argument("--long-min", type=float, default=None, help="smallest 'long' half crack [m]")
+    p.add_argument("--rate-check", nargs=2, metavar=("RUN_V.nc", "RUN_HALF_V.nc"), default=None,
+                   help="the same plate at the campaign's rate and at half of it (quasi-static check)")
 
 
 def fit_main(args) -> int:
@@ -146,6 +165,8 @@ def fit_main(args) -> int:
         smax = d["sigma_max"].values
         e2 = d["E_2d"].sel(a=a.min()).values
         nu2 = d["nu_2d"].sel(a=a.min()).values
+        e_ctt = d["E"].values
+        nu_ctt = d["nu"].values
         width = float(d.attrs["width"])
         r_mean = float(d.attrs["r_mean"])
         t = float(d.attrs["thickness"])
@@ -166,17 +187,37 @@ def fit_main(args) -> int:
     for key in ("sigma_t", "K_IC", "r", "a_t"):
         vals = np.array([f[key] for f in per_seed])
         out[f"{key}_std"] = float(np.std(vals, ddof=1)) if vals.size > 1 else float("nan")
-    out["E_2d"] = float(np.nanmean(e2))
-    out["nu_2d"] = float(np.nanmean(nu2))
+    out["E_2d_tension"] = float(np.nanmean(e2))
+    out["nu_2d_tension"] = float(np.nanmean(nu2))
+    out["E"] = float(np.nanmean(e_ctt)) if np.isfinite(e_ctt).any() else float("nan")
+    out["nu"] = float(np.nanmean(nu_ctt)) if np.isfinite(nu_ctt).any() else float("nan")
+    out["E_std"] = float(np.nanstd(e_ctt, ddof=1)) if np.isfinite(e_ctt).sum() > 1 else float("nan")
+    # E' of the LEFM comparisons (brittle WST): the CTT modulus, else the tension slope
+    out["E_2d"] = out["E"] if np.isfinite(out["E"]) else out["E_2d_tension"]
     out["n_seeds"] = int(smax.shape[0])
     out["units"] = {"sigma_t": "Pa", "K_IC": "Pa m^0.5", "a_t": "m", "alpha": "1", "beta": "1", "r": "1"}
     metrics = {"crack.sigma_t": out["sigma_t"], "crack.K_IC": out["K_IC"], "crack.alpha": out["alpha"],
                "crack.beta": out["beta"], "crack.r": out["r"], "crack.a_t": out["a_t"],
-               "crack.E": out["E_2d"], "crack.nu": out["nu_2d"]}
+               "crack.E": out["E"], "crack.nu": out["nu"]}
+    if args.rate_check:
+        out["rate_check"] = rate_change(*args.rate_check, "sigma_max")
+        metrics["crack.rate_change"] = out["rate_check"]["relative_change"]
     for path, obj in ((args.out, out), (args.metrics, metrics)):
         with atomic_path(path) as tmp:
             tmp.write_text(json.dumps(obj, indent=2, sort_keys=True) + "\n")
     return 0
+
+
+def rate_change(run_v, run_half_v, variable):
+    """Quasi-static check: |peak(v/2) - peak(v)| / peak(v/2) of two runs that differ only in the rate."""
+    import xarray as xr
+
+    peaks = []
+    for path in (run_v, run_half_v):
+        with xr.open_dataset(path, engine="h5netcdf") as d:
+            peaks.append(float(d[variable]))
+    return {"peak_v": peaks[0], "peak_half_v": peaks[1],
+            "relative_change": abs(peaks[1] - peaks[0]) / abs(peaks[1]), "runs": [str(run_v), str(run_half_v)]}
 
 
 # --------------------------------------------------------------------------- figures

@@ -102,6 +102,8 @@ def add_aggregate_arguments(p):
     p.add_argument("--crack-fit", required=True, help="fit.json of the cracked-plate campaign (beta, E_2d)")
     p.add_argument("--out", required=True)
     p.add_argument("--metrics", required=True)
+    p.add_argument("--rate-check", nargs=2, metavar=("RUN_V.nc", "RUN_HALF_V.nc"), default=None,
+                   help="the same specimen at the campaign's rate and at half of it (quasi-static check)")
     p.add_argument("runs", nargs="+")
 
 
@@ -147,9 +149,15 @@ def aggregate_main(args) -> int:
                        "does not follow from its own eq 3.19 (about 0.2 MPa m^0.5)",
                **provenance({"runs": list(args.runs), "crack_fit": args.crack_fit})},
     )
-    write_netcdf(ds, args.out)
     worst = float(mean_ratio[np.nanargmax(np.abs(mean_ratio - 1.0))])
     metrics = {"wst_brittle.peak_over_lefm": worst, "wst_brittle.K_IC": k_ic}
+    if args.rate_check:
+        from dem.commands.cracked_plate import rate_change
+
+        rc = rate_change(*args.rate_check, "f_max")
+        metrics["wst_brittle.rate_change"] = rc["relative_change"]
+        ds.attrs["rate_check"] = json.dumps(rc)
+    write_netcdf(ds, args.out)
     with atomic_path(args.metrics) as tmp:
         tmp.write_text(json.dumps(metrics, indent=2, sort_keys=True) + "\n")
     return 0

@@ -260,3 +260,73 @@ def calibration_args(wildcards, input):
     return f"{cli_args({'E': c['E'], 'nu': c['nu']})} {source}"
 
 
+
+
+# --- cracked plates (cracked_plate.smk), thesis 3.5.3.1 --------------------------------------------------
+
+CRACK = config["cracked_plate"]
+CRACK_A = {number_tag(a * 1e3): a for a in CRACK["half_crack"]}   # tag in mm -> half crack length [m]
+
+
+def cracked_plate_runs(wildcards=None):
+    return [f"results/cracked_plate/runs/a{tag}mm_seed{seed}.nc" for tag in CRACK_A for seed in CRACK["seeds"]]
+
+
+def _crack_law():
+    return {k: CRACK[k] for k in ("e_cmod", "k_ratio", "fn_max", "fs_max")}
+
+
+def cracked_plate_args(wildcards):
+    return cli_args({"half_crack": CRACK_A[wildcards.a], **_crack_law(), "velocity": CRACK["velocity"],
+                     "stop_fraction": CRACK["stop_fraction"], "quiet": True})
+
+
+def cracked_plate_half_rate_args(wildcards):
+    rc = CRACK["rate_check"]
+    return cli_args({"half_crack": rc["half_crack"], **_crack_law(), "velocity": 0.5 * CRACK["velocity"],
+                     "stop_fraction": CRACK["stop_fraction"], "quiet": True})
+
+
+def cracked_plate_rate_pair(wildcards=None):
+    """The campaign's run at the rate-check point and the same plate at half the rate."""
+    rc = CRACK["rate_check"]
+    return [f"results/cracked_plate/runs/a{number_tag(rc['half_crack'] * 1e3)}mm_seed{rc['seed']}.nc",
+            "results/cracked_plate/rate_check/half_rate.nc"]
+
+
+def cracked_plate_picture(wildcards=None):
+    """The run drawn as a broken plate (the largest crack of the first seed) and its packing."""
+    tag = max(CRACK_A, key=CRACK_A.get)
+    seed = CRACK["seeds"][0]
+    return {"run": f"results/cracked_plate/runs/a{tag}mm_seed{seed}.nc",
+            "packing": packing_path("cracked_plate", seed)}
+
+
+# --- brittle wedge-splitting tests (wst_brittle.smk), thesis 3.6 ------------------------------------------
+
+WSTB = config["wst_brittle"]
+WSTB_AB = {number_tag(x): x for x in WSTB["a_over_b"]}
+
+
+def wst_brittle_runs(wildcards=None):
+    return [f"results/wst_brittle/runs/ab{tag}_seed{seed}.nc" for tag in WSTB_AB for seed in WSTB["seeds"]]
+
+
+def _wst_brittle_common(v_h):
+    return cli_args({k: WSTB[k] for k in ("e_cmod", "k_ratio", "fn_max", "fs_max", "groove_width",
+                                          "groove_depth", "support_width", "stop_fraction")}
+                    | {"v_h": v_h, "quiet": True})
+
+
+def wst_brittle_args(wildcards):
+    return f"--a-over-b {WSTB_AB[wildcards.ab]!r} {_wst_brittle_common(WSTB['v_h'])}"
+
+
+def wst_brittle_half_rate_args(wildcards):
+    return f"--a-over-b {WSTB['rate_check']['a_over_b']!r} {_wst_brittle_common(0.5 * WSTB['v_h'])}"
+
+
+def wst_brittle_rate_pair(wildcards=None):
+    rc = WSTB["rate_check"]
+    return [f"results/wst_brittle/runs/ab{number_tag(rc['a_over_b'])}_seed{rc['seed']}.nc",
+            "results/wst_brittle/rate_check/half_rate.nc"]

@@ -12,7 +12,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 title: dem workflow configuration
 type: object
 additionalProperties: false
-required: [engine, packings, elastic, calibration, scorecard]
+required: [engine, packings, elastic, cracked_plate, wst_brittle, calibration, scorecard]
 properties:
   engine:
     description: settings shared by every engine command
@@ -87,6 +87,107 @@ properties:
             items:
               $ref: "#/$defs/k_ratio"
 
+  cracked_plate:
+    description: cracked plates in tension (thesis Section 3.5.3.1)
+    type: object
+    additionalProperties: false
+    required: [seeds, half_crack, e_cmod, k_ratio, fn_max, fs_max, velocity, stop_fraction, rate_check]
+    properties:
+      seeds:
+        $ref: "#/$defs/seeds"
+      half_crack:
+        description: half crack lengths a (each must stay below half the plate width)
+        unit: m
+        type: array
+        minItems: 3
+        uniqueItems: true
+        items:
+          type: number
+          minimum: 0
+          maximum: 1
+      e_cmod:
+        $ref: "#/$defs/e_cmod"
+      k_ratio:
+        $ref: "#/$defs/k_ratio"
+      fn_max:
+        $ref: "#/$defs/strength_force"
+      fs_max:
+        $ref: "#/$defs/strength_force"
+      velocity:
+        description: relative velocity of the clamped bands
+        unit: m/s
+        type: number
+        exclusiveMinimum: 0
+        maximum: 10
+      stop_fraction:
+        $ref: "#/$defs/stop_fraction"
+      rate_check:
+        type: object
+        additionalProperties: false
+        required: [seed, half_crack]
+        properties:
+          seed:
+            type: integer
+            minimum: 0
+          half_crack:
+            unit: m
+            type: number
+            minimum: 0
+            maximum: 1
+
+  wst_brittle:
+    description: brittle wedge-splitting tests against LEFM (thesis Section 3.6)
+    type: object
+    additionalProperties: false
+    required: [seeds, a_over_b, e_cmod, k_ratio, fn_max, fs_max, v_h, groove_width, groove_depth,
+               support_width, stop_fraction, rate_check]
+    properties:
+      seeds:
+        $ref: "#/$defs/seeds"
+      a_over_b:
+        description: initial crack ratios a/b (a and b measured from the load line)
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items:
+          type: number
+          exclusiveMinimum: 0
+          exclusiveMaximum: 1
+      e_cmod:
+        $ref: "#/$defs/e_cmod"
+      k_ratio:
+        $ref: "#/$defs/k_ratio"
+      fn_max:
+        $ref: "#/$defs/strength_force"
+      fs_max:
+        $ref: "#/$defs/strength_force"
+      v_h:
+        description: opening rate of the loading groups
+        unit: m/s
+        type: number
+        exclusiveMinimum: 0
+        maximum: 10
+      groove_width:
+        $ref: "#/$defs/length"
+      groove_depth:
+        $ref: "#/$defs/length"
+      support_width:
+        $ref: "#/$defs/length"
+      stop_fraction:
+        $ref: "#/$defs/stop_fraction"
+      rate_check:
+        type: object
+        additionalProperties: false
+        required: [seed, a_over_b]
+        properties:
+          seed:
+            type: integer
+            minimum: 0
+          a_over_b:
+            type: number
+            exclusiveMinimum: 0
+            exclusiveMaximum: 1
+
   calibration:
     description: target material of the later chapters, mapped to contact parameters by `dem calibrate`
     type: object
@@ -125,9 +226,13 @@ $defs:
       One entry per specimen family; later campaigns add theirs here.
     type: object
     additionalProperties: false
-    required: [elastic]
+    required: [elastic, cracked_plate, wst_brittle]
     properties:
       elastic:
+        $ref: "#/$defs/packing"
+      cracked_plate:
+        $ref: "#/$defs/packing"
+      wst_brittle:
         $ref: "#/$defs/packing"
 
   packing:
@@ -180,6 +285,25 @@ $defs:
     type: number
     minimum: 1.0e+6
     maximum: 1.0e+13
+
+  strength_force:
+    description: contact strength as a force (eq 3.5 bond)
+    unit: N
+    type: number
+    exclusiveMinimum: 0
+    maximum: 1.0e+9
+
+  stop_fraction:
+    description: a run ends when the load has fallen below this fraction of its peak
+    type: number
+    exclusiveMinimum: 0
+    exclusiveMaximum: 1
+
+  length:
+    unit: m
+    type: number
+    exclusiveMinimum: 0
+    maximum: 10
 
   k_ratio:
     description: stiffness ratio k_ratio = kn/ks

@@ -1,0 +1,97 @@
+# Cracked plates in tension (thesis Section 3.5.3.1): 2b x 3(2b) plates with a central crack 2a, pulled by
+# clamped bands; Sigma_max(seed, a) aggregated to results/cracked_plate/cracked_plate.nc, fitted
+# (strength, toughness, energetic model, alpha, beta: fit.json and the scorecard metrics) and drawn
+# (Figure 3.11 and a broken plate). A second run of one plate at half the loading rate is the
+# quasi-static check. Helpers (CRACK, cracked_plate_*): the cracked-plate section of common.smk.
+
+
+rule cracked_plate_run:
+    input:
+        packing=packing_path("cracked_plate"),
+    output:
+        "results/cracked_plate/runs/a{a}mm_seed{seed}.nc",
+    params:
+        code=code_version("cracked-plate"),
+        args=cracked_plate_args,
+    log:
+        "results/logs/cracked_plate/runs/a{a}mm_seed{seed}.log",
+    threads: THREADS
+    wildcard_constraints:
+        a=wildcard_regex(CRACK_A),
+        seed=r"\d+",
+    shell:
+        "NUMBA_NUM_THREADS={threads} python -m dem cracked-plate --packing {input.packing} {params.args} "
+        "--out {output} > {log} 2>&1"
+
+
+rule cracked_plate_half_rate:
+    input:
+        packing=packing_path("cracked_plate", CRACK["rate_check"]["seed"]),
+    output:
+        "results/cracked_plate/rate_check/half_rate.nc",
+    params:
+        code=code_version("cracked-plate"),
+        args=cracked_plate_half_rate_args,
+    log:
+        "results/logs/cracked_plate/rate_check.log",
+    threads: THREADS
+    shell:
+        "NUMBA_NUM_THREADS={threads} python -m dem cracked-plate --packing {input.packing} {params.args} "
+        "--out {output} > {log} 2>&1"
+
+
+rule cracked_plate_aggregate:
+    input:
+        runs=cracked_plate_runs,
+    output:
+        "results/cracked_plate/cracked_plate.nc",
+    params:
+        code=code_version("cracked-plate-aggregate"),
+    log:
+        "results/logs/cracked_plate/aggregate.log",
+    threads: 1
+    shell:
+        "NUMBA_NUM_THREADS={threads} python -m dem cracked-plate-aggregate --out {output} {input.runs} "
+        "> {log} 2>&1"
+
+
+rule cracked_plate_fit:
+    input:
+        data="results/cracked_plate/cracked_plate.nc",
+        rate=cracked_plate_rate_pair,
+    output:
+        fit="results/cracked_plate/fit.json",
+        metrics="results/cracked_plate/metrics.json",
+    params:
+        code=code_version("cracked-plate-fit"),
+    log:
+        "results/logs/cracked_plate/fit.log",
+    threads: 1
+    shell:
+        "NUMBA_NUM_THREADS={threads} python -m dem cracked-plate-fit --data {input.data} --out {output.fit} "
+        "--metrics {output.metrics} --rate-check {input.rate} > {log} 2>&1"
+
+
+rule cracked_plate_figures:
+    input:
+        unpack(cracked_plate_picture),
+        data="results/cracked_plate/cracked_plate.nc",
+        fit="results/cracked_plate/fit.json",
+    output:
+        directory("results/figures/cracked_plate"),
+    params:
+        code=code_version("cracked-plate-figures"),
+    log:
+        "results/logs/cracked_plate/figures.log",
+    threads: 1
+    shell:
+        "NUMBA_NUM_THREADS={threads} python -m dem cracked-plate-figures --data {input.data} --fit {input.fit} "
+        "--picture {input.run} --packing {input.packing} --outdir {output} > {log} 2>&1"
+
+
+register_campaign(
+    "cracked_plate",
+    targets=["results/cracked_plate/cracked_plate.nc", "results/cracked_plate/fit.json",
+             "results/figures/cracked_plate"],
+    metrics="results/cracked_plate/metrics.json",
+)
