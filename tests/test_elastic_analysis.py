@@ -82,7 +82,7 @@ def test_fit_recovers_coefficients_and_seed_spread(runs):
     m = metrics(ds, f)
     assert m["elastic.nu_kr3.5"] == pytest.approx(A * np.log(3.5) + B)
     assert m["elastic.E_over_Ecmod_kr4.5"] == pytest.approx(C * np.log(4.5) + D)
-    assert m["elastic.E_linear_in_Ecmod"] < 1.0      # seeds scatter about the line
+    assert m["elastic.E_linear_in_Ecmod"] == pytest.approx(1.0, abs=1e-12)   # the seed means are on a line
     assert m["elastic.seed_spread_E"] == pytest.approx(0.01, rel=1e-6)
     assert m["elastic.nu_independent_of_Ecmod"] == pytest.approx(0.0, abs=1e-12)
     # the thesis's own numbers through the same evaluation: eq 3.11 at 3.5 gives 0.297, eq 3.12 0.582

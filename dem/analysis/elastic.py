@@ -174,8 +174,8 @@ def metrics(ds, fitd) -> dict:
     """Scorecard rows (flat, numbers; null where the data do not allow it).
 
     elastic.nu_kr3.5, elastic.E_over_Ecmod_kr3.5, elastic.nu_kr4.5, elastic.E_over_Ecmod_kr4.5: our fit at
-    k_ratio 3.5 and 4.5. elastic.E_linear_in_Ecmod: R^2 of the straight line E = s E_cmod + i through every
-    (seed, E_cmod) run at k_ratio = 1. elastic.seed_spread_E: relative standard deviation of E across seeds
+    k_ratio 3.5 and 4.5. elastic.E_linear_in_Ecmod: R^2 of the straight line E = s E_cmod + i through the
+    seed-mean E at each E_cmod, k_ratio = 1 (linearity; the seed scatter is the next metric). elastic.seed_spread_E: relative standard deviation of E across seeds
     (ddof = 1), averaged over every (E_cmod, k_ratio) run by two or more seeds, as a fraction.
     elastic.nu_independent_of_Ecmod: max over the E_cmod sweep (k_ratio = 1) of |nu(E_cmod) - mean nu|,
     nu being the seed mean [-]; 0 means independent.
@@ -190,11 +190,11 @@ def metrics(ds, fitd) -> dict:
     dev = None
     if k1.size:
         sub = ds.isel(k_ratio=int(k1[0]))
-        e = sub["E"].values  # (seed, e_cmod)
-        ec = np.broadcast_to(sub.e_cmod.values[None, :], e.shape)
-        ok = np.isfinite(e)
-        if np.unique(ec[ok]).size >= 2:
-            r2 = _linfit(ec[ok], e[ok])[2]
+        e_m = sub["E"].mean("seed", skipna=True).values  # seed means: linearity, not seed scatter
+        ec = sub.e_cmod.values
+        ok = np.isfinite(e_m)
+        if ok.sum() >= 2:
+            r2 = _linfit(ec[ok], e_m[ok])[2]
         nu_m = sub["nu"].mean("seed", skipna=True).values
         nu_m = nu_m[np.isfinite(nu_m)]
         if nu_m.size >= 2:

@@ -60,10 +60,10 @@ def moduli_from_ctt(sigma_xx, sigma_yy, eps_yy, plane="stress"):
     # Eq 3.9 of the thesis prints nu* = nu / (1 - nu^2) for plane strain; Hooke's law gives nu / (1 - nu)
     # (and E* = E / (1 - nu^2)), so "strain" uses the standard relation and "strain-thesis" the printed
     # one. The default "stress" reports the 2D moduli themselves: a layer of disks is a 2D medium and the
-    # model says nothing about out-of-plane strain. Measured on the thesis-scale CTT (5 x 6,900 disks):
-    # the 2D reading gives nu = 0.096 at k_ratio 1 and 0.348 at 4.5 against eq 3.11's 0.091 and 0.339,
-    # while the standard plane-strain reading would give 0.088 and 0.258: the thesis's coefficients are
-    # 2D (plane-stress form) values.
+    # model says nothing about out-of-plane strain. Measured on the thesis-scale CTT (5 x ~6,900 disks,
+    # seed means): the 2D reading gives nu = 0.095 at k_ratio 1 and 0.349 at 4.5 against eq 3.11's 0.091
+    # and 0.339, while the standard plane-strain reading would give 0.087 and 0.259: the thesis's
+    # coefficients are 2D (plane-stress form) values.
     if plane == "stress":
         nu = nu_s
     elif plane == "strain":
