@@ -19,7 +19,10 @@ from snakemake.exceptions import WorkflowError
 # Rules call `python -m dem ...`. Put the interpreter that runs Snakemake first on PATH so that `python` is
 # the one that has `dem` installed (the project's .venv), even when the venv is not activated.
 PYTHON_BIN = shlex.quote(os.path.dirname(sys.executable))
-shell.prefix(f"set -euo pipefail; export PATH={PYTHON_BIN}:$PATH; ")
+# BLAS threads: one per job (Snakemake parallelises across jobs; a multi-threaded OpenBLAS on a busy machine
+# slows the sparse solvers' vector operations by orders of magnitude). Override by exporting them.
+shell.prefix(f"set -euo pipefail; export PATH={PYTHON_BIN}:$PATH; "
+             "export OPENBLAS_NUM_THREADS=${{OPENBLAS_NUM_THREADS:-1}} OMP_NUM_THREADS=${{OMP_NUM_THREADS:-1}}; ")
 
 
 # --- code version ----------------------------------------------------------------------------------------
