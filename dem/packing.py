@@ -64,17 +64,21 @@ DEFAULTS = {
     "placement_radius_factor": 0.5,    # radii used for the non-overlapping placement [-] (Potyondy)
     "alpha": 0.7,                      # local damping during relaxation [-] (Appendix A.2)
     "e_cmod": 1e9,                     # generation contact modulus [Pa]; geometry does not depend on it
-    "relax_ratio": 1e-3,               # unbalanced force ratio ending each relaxation [-]
+    "relax_ratio": 1e-2,               # unbalanced force ratio ending each relaxation [-]
     "relax_min_steps": 50,             # minimum steps per relaxation
     "relax_max_steps": 20000,          # maximum steps per relaxation
     "initial_relax_ratio": 1e-3,       # unbalanced force ratio ending the initial relaxation [-]
     "initial_relax_max_steps": 200000,  # maximum steps of the initial relaxation
     "max_iterations": 1000,            # maximum scaling iterations per round
     "max_rounds": 10,                  # maximum (scaling, floater) rounds
+    "collapse_fraction": 0.1,          # h_r below this times h_r^T after a shrink: unjammed, step back
+    "max_backtracks": 50,              # maximum such step-backs
     "min_contacts": 3,                 # a floater has fewer contacts than this (thesis 3.3.2)
     "count_wall_contacts": True,       # walls count as contacts for floaters
     "floater_growth": 1e-3,            # floater growth step / radius [-]
     "floater_max_radius_factor": 1.0,  # floater radius cap / scaled R_max [-]
+    "max_removed_fraction": 0.02,      # floaters that cannot be fixed within the cap may be removed, at
+                                       # most this fraction of N (else ConfigError) [-]
 }
 
 _KEYS = ("width", "height", "r_mean", "seed") + tuple(DEFAULTS)
@@ -90,6 +94,7 @@ class Packing:
     height: float
     params: dict = field(default_factory=dict)
     stats: dict = field(default_factory=dict)
+    history: dict = field(default_factory=dict)  # per scaling iteration: h_r, X_R, relaxation steps
 
 
 # ------------------------------------------------------------------------------------------------ checks
@@ -169,9 +174,13 @@ def validate_params(width, height, r_mean, seed, **options) -> dict:
         raise ConfigError(f"alpha = {alpha!r}; local damping must be in (0, 1)")
     p["e_cmod"] = _positive("e_cmod", p["e_cmod"], "Pa")
     p["relax_ratio"] = _positive("relax_ratio", p["relax_ratio"], "")
+    cf = p["collapse_fraction"] = _positive("collapse_fraction", p["collapse_fraction"], "", allow_zero=True)
+    if cf >= 1.0 - tol:
+        raise ConfigError(f"collapse_fraction = {cf!r}; must be >= 0 and < 1 - tolerance = {1 - tol:g}")
     p["initial_relax_ratio"] = _positive("initial_relax_ratio", p["initial_relax_ratio"], "")
     for k, lo in (("relax_min_steps", 0), ("relax_max_steps", 1), ("initial_relax_max_steps", 1),
-                  ("max_iterations", 1), ("max_rounds", 1), ("min_contacts", 1)):
+                  ("max_iterations", 1), ("max_rounds", 1), ("min_contacts", 1),
+                  ("max_backtracks", 0)):
         p[k] = _integer(k, p[k], lo)
     if p["relax_min_steps"] > p["relax_max_steps"]:
         raise ConfigError(f"relax_min_steps = {p['relax_min_steps']} must be <= relax_max_steps = "
@@ -182,6 +191,10 @@ def validate_params(width, height, r_mean, seed, **options) -> dict:
     g = p["floater_growth"] = _positive("floater_growth", p["floater_growth"], "")
     if g > 0.1:
         raise ConfigError(f"floater_growth = {g!r}; must be > 0 and <= 0.1 (radius step / radius)")
+    mr = p["max_removed_fraction"] = _positive("max_removed_fraction", p["max_removed_fraction"], "",
+                                               allow_zero=True)
+    if mr > 0.5:
+        raise ConfigError(f"max_removed_fraction = {mr!r}; must be >= 0 and <= 0.5")
     fm = p["floater_max_radius_factor"] = _positive("floater_max_radius_factor",
                                                     p["floater_max_radius_factor"], "")
     if fm < 1.0:
@@ -316,13 +329,29 @@ class _Relaxer:
         self.rebuild()
 
     def rebuild(self):
-        """New Verlet list (pairs with gap <= skin), masses and time step after moves or radius changes."""
+        """New Verlet list (pairs with gap <= skin), stiffnesses, masses and time step."""
         self.ci, self.cj = detection.candidate_pairs(self.x, self.y, self.r, self.skin)
+        self.kpair = pk.pair_stiffness(self.r, self.ci, self.cj, self.kn)
         self.mass = self.rho_t * np.pi * self.r**2
-        self.dt = pk.time_step(self.r, self.mass, self.ci, self.cj, self.kn, self.kn, self.width,
-                               self.height, self.skin, 0.8)
+        self.dt = pk.time_step(self.mass, self.ci, self.cj, self.kpair, self.kn, 0.8)
         self.x_ref = self.x.copy()
         self.y_ref = self.y.copy()
+
+    def scaled(self, factor):
+        """All radii were just multiplied by ``factor``. A shrink keeps the Verlet list valid (gaps only
+        open) and eq 3.5 stiffnesses unchanged; masses scale by factor^2 and the time step by factor.
+        A growth rebuilds."""
+        if factor > 1.0:
+            self.rebuild()
+        else:
+            self.mass *= factor * factor
+            self.dt *= factor
+
+    def overlap_ratio(self):
+        """h_r (eq 3.6) from the Verlet list; equal to :func:`overlap_ratio` while the list is valid."""
+        ov = pk.pair_overlaps(self.x, self.y, self.r, self.ci, self.cj)
+        ov = ov[ov > 0.0]
+        return float(np.mean(ov) / np.mean(self.r)) if ov.size else 0.0
 
     def relax(self, ratio, min_steps, max_steps, check_every=25):
         """Step until the mean unbalanced force over the mean contact force < ratio (after at least
@@ -333,7 +362,7 @@ class _Relaxer:
             want = min(check_every, max_steps - done)
             k, moved, s_unb, s_fc, n_act = pk.relax_chunk(
                 want, self.dt, self.alpha, self.x, self.y, self.vx, self.vy, self.r, self.mass,
-                self.ci, self.cj, self.kn, self.kn, self.width, self.height, self.x_ref, self.y_ref,
+                self.ci, self.cj, self.kpair, self.kn, self.width, self.height, self.x_ref, self.y_ref,
                 half_skin2, self.force)
             done += k
             if moved:
@@ -397,10 +426,14 @@ def _eliminate_floaters(x, y, r, width, height, params, delta_target, r_cap):
         cnt = pk_count(i, x, y, r, nb, width, height, use_walls)
         if cnt >= min_c:
             continue
-        code = pk.eliminate_floater(int(i), x, y, r, nb, width, height, use_walls, kn, kn,
-                                    params["rho"] * math.pi * r[i] ** 2 * params["thickness"],
-                                    params["alpha"], delta_target, params["floater_growth"], r_cap,
-                                    min_c, 100000, 0.5 * search)
+        mass = params["rho"] * math.pi * r[i] ** 2 * params["thickness"]
+        for growth in (params["floater_growth"], 0.1 * params["floater_growth"],
+                       0.01 * params["floater_growth"]):
+            code = pk.eliminate_floater(int(i), x, y, r, nb, width, height, use_walls, kn, kn, mass,
+                                        params["alpha"], delta_target, growth, r_cap, min_c, 100000,
+                                        0.5 * search)
+            if code not in (3, 4):  # 3, 4: shrinking failed; retry with a finer growth step
+                break
         if code == 0:
             fixed += 1
         else:
@@ -437,45 +470,74 @@ def generate_packing(width, height, r_mean, seed, *, ratio=1.6, target_overlap=1
     r = rng.uniform(r_min, r_max, n) if r_max > r_min else np.full(n, r_min)
     pf = params["placement_radius_factor"]
     x, y = _place(pf * r, W, H, rng)
+    timing = {"placement_s": time.perf_counter() - t0}
     # the placed disks fit inside the box at pf * r; expanded about their centres to r they overlap each
     # other and may cross the walls, which push them back during the first relaxation.
     relaxer = _Relaxer(x, y, r, W, H, params)
     bar = _Progress(progress)
-    relaxer.relax(params["initial_relax_ratio"], 0, params["initial_relax_max_steps"])
+    t1 = time.perf_counter()
+    steps_total = relaxer.relax(params["initial_relax_ratio"], 0, params["initial_relax_max_steps"])
+    timing["initial_relaxation_s"] = time.perf_counter() - t1
+    timing["initial_relaxation_steps"] = steps_total
+    timing["scaling_s"] = 0.0
+    timing["floaters_s"] = 0.0
     h_initial = overlap_ratio(x, y, r)
     iterations = 0
     rounds = 0
     fixed_total = 0
     removed_total = 0
+    backtracks = 0
     scale = 1.0  # product of all X_R
-    history = []
+    history = {"h_r": [], "x_r": [], "steps": [], "timing": timing}
     while True:
         rounds += 1
         if rounds > params["max_rounds"]:
             raise ConfigError(f"packing did not converge in max_rounds = {params['max_rounds']} rounds of "
                               f"scaling and floater elimination (h_r = {h_r:.3e}, target {h_t:.3e})")
         # ---- stress control, eq 3.6-3.8
+        t1 = time.perf_counter()
         it_round = 0
+        step_factor = 1.0
+        saved = None
         while True:
-            h_r = overlap_ratio(x, y, r)
-            history.append(h_r)
-            if abs(h_r - h_t) / h_t < tol:  # eq 3.8
+            h_r = relaxer.overlap_ratio()
+            if (saved is not None and h_r < params["collapse_fraction"] * h_t
+                    and backtracks < params["max_backtracks"]):
+                # Safeguard (not in the thesis): the last shrink unjammed the assembly. Eq 3.7 would then
+                # grow radii by only eta * h_r^T per iteration, far too little to jam it again, so go back
+                # to the state before that shrink and take half the step.
+                x[:], y[:], r[:], scale, h_r = saved
+                relaxer.stop()
+                relaxer.rebuild()
+                step_factor *= 0.5
+                backtracks += 1
+            if abs(h_r - h_t) / h_t < tol:  # eq 3.8 (with |.|)
                 break
             it_round += 1
             iterations += 1
             if it_round > params["max_iterations"]:
                 raise ConfigError(f"stress control did not reach h_r within tolerance {tol} of "
                                   f"{h_t:.3e} in max_iterations = {params['max_iterations']} "
-                                  f"(h_r = {h_r:.3e}); raise max_iterations or eta")
-            x_r = params["eta"] * (h_t - h_r) + 1.0  # eq 3.7
+                                  f"(h_r = {h_r:.3e}); raise max_iterations or relax more (relax_ratio)")
+            x_r = step_factor * params["eta"] * (h_t - h_r) + 1.0  # eq 3.7
+            saved = (x.copy(), y.copy(), r.copy(), scale, h_r) if h_r > h_t else None
             r *= x_r
             scale *= x_r
-            relaxer.rebuild()
-            relaxer.relax(params["relax_ratio"], params["relax_min_steps"], params["relax_max_steps"])
+            relaxer.scaled(x_r)
+            k = relaxer.relax(params["relax_ratio"], params["relax_min_steps"], params["relax_max_steps"])
+            steps_total += k
+            history["h_r"].append(h_r)
+            history["x_r"].append(x_r)
+            history["steps"].append(k)
+            if step_factor < 1.0 and h_r > h_t:
+                step_factor = min(1.0, 2.0 * step_factor)
             bar.update(f"h_r={h_r:.2e}")
         # ---- floater elimination, 3.3.2 (others frozen; positions and radii edited in place)
+        t2 = time.perf_counter()
+        timing["scaling_s"] += t2 - t1
         relaxer.stop()
         r_cap = params["floater_max_radius_factor"] * r_max * scale
+        min_c = params["min_contacts"]
         _, _, ov = contact_pairs(x, y, r)
         delta_target = float(np.mean(ov)) if ov.size else h_t * float(np.mean(r))
         for _ in range(100):
@@ -483,12 +545,20 @@ def generate_packing(width, height, r_mean, seed, *, ratio=1.6, target_overlap=1
             fixed_total += fixed
             if removed.any():
                 removed_total += int(removed.sum())
+                if removed_total > params["max_removed_fraction"] * n:
+                    raise ConfigError(
+                        f"floater elimination would remove {removed_total} of {n} particles (more than "
+                        f"max_removed_fraction = {params['max_removed_fraction']:g}): floaters cannot "
+                        f"reach min_contacts = {min_c} contacts within the radius cap "
+                        f"{r_cap:.4g} m (count_wall_contacts = {params['count_wall_contacts']}); count "
+                        f"wall contacts, lower min_contacts or raise floater_max_radius_factor")
                 keep = ~removed
                 x, y, r = x[keep].copy(), y[keep].copy(), r[keep].copy()
                 relaxer = _Relaxer(x, y, r, W, H, params)
             if fixed == 0 and not removed.any():
                 break
         relaxer.rebuild()
+        timing["floaters_s"] += time.perf_counter() - t2
         h_r = overlap_ratio(x, y, r)
         bar.update(f"floaters fixed {fixed_total}, h_r={h_r:.2e}")
         if abs(h_r - h_t) / h_t < tol:
@@ -505,17 +575,23 @@ def generate_packing(width, height, r_mean, seed, *, ratio=1.6, target_overlap=1
         "r_max_bound": r_max * scale,
         "iterations": iterations,
         "rounds": rounds,
-        "relaxation_steps": int(relaxer.steps),
+        "relaxation_steps": int(steps_total),
+        "n_backtracks": backtracks,
         "n_floaters_fixed": fixed_total,
         "n_removed": removed_total,
         "wall_time_s": time.perf_counter() - t0,
     })
     particles = Particles(x.copy(), y.copy(), r.copy(), params["thickness"], params["rho"])
-    return Packing(particles, W, H, params, stats)
+    return Packing(particles, W, H, params, stats, history)
 
 
 # ------------------------------------------------------------------------------------------------ files
 _NON_DETERMINISTIC = ("wall_time_s",)
+_STAT_KEYS = ("n_particles", "n_contacts", "n_wall_contacts", "mean_coordination", "overlap_ratio",
+              "max_overlap_ratio", "n_floaters", "solid_fraction", "porosity", "r_mean_achieved",
+              "r_min_achieved", "r_max_achieved", "max_wall_overlap", "seed", "initial_overlap_ratio",
+              "radius_scale", "r_min_bound", "r_max_bound", "iterations", "rounds", "relaxation_steps",
+              "n_backtracks", "n_floaters_fixed", "n_removed")
 
 
 def save_packing(packing: Packing, path, config=None, command=None):
@@ -552,9 +628,7 @@ def load_packing(path) -> Packing:
     params = json.loads(attrs["params_json"]) if "params_json" in attrs else {}
     width = float(attrs.get("width", params.get("width", np.nan)))
     height = float(attrs.get("height", params.get("height", np.nan)))
-    stat_keys = set(packing_statistics(np.zeros(0), np.zeros(0), np.ones(0), 1.0, 1.0)) | {
-        "seed", "initial_overlap_ratio", "radius_scale", "r_min_bound", "r_max_bound", "iterations", "rounds",
-        "relaxation_steps", "n_floaters_fixed", "n_removed"}
+    stat_keys = set(_STAT_KEYS)
     stats = {k: (v.item() if isinstance(v, np.generic) else v) for k, v in attrs.items() if k in stat_keys}
     particles = Particles(arrays["x"], arrays["y"], arrays["r"], float(params.get("thickness", 1.0)),
                           float(params.get("rho", 2400.0)))

@@ -176,7 +176,9 @@ def eliminate_floater(i, x, y, r, nb, width, height, use_walls, kn_pp, kn_w, mas
     with too few contacts and the first with enough, each trial relaxed from the enough-contact position,
     until the mean overlap is within 1 % of delta_target. Writes x[i], y[i], r[i] on success.
     Returns 0 on success, 1 if the radius would exceed r_cap, 2 if the particle moved more than
-    max_move (the neighbour list would be stale), 3 if relaxation did not converge.
+    max_move (the neighbour list would be stale), 3 if relaxation did not converge, 4 if shrinking lost
+    contacts before the mean overlap came down to 10 delta_target (a floater wedged between two nearly
+    opposite neighbours; the caller retries with a finer growth step).
     """
     x0 = x[i]
     y0 = y[i]
@@ -227,6 +229,8 @@ def eliminate_floater(i, x, y, r, nb, width, height, use_walls, kn_pp, kn_w, mas
                                                 kn_pp, kn_w, 0.0)
     if count < min_contacts:
         return 3
+    if s_ovl / count > 10.0 * delta_target:
+        return 4
     x[i] = x_hi
     y[i] = y_hi
     r[i] = r_hi
@@ -235,19 +239,28 @@ def eliminate_floater(i, x, y, r, nb, width, height, use_walls, kn_pp, kn_w, mas
 
 # ---------------------------------------------------------------------------------------------- relaxation
 @njit(cache=True)
-def time_step(r, mass, ci, cj, kn_pp, kn_w, width, height, skin, safety):
-    """safety * min over particles of sqrt(m / sum of kn over its Verlet candidates and nearby walls) [s].
+def pair_stiffness(r, ci, cj, kn_pp):
+    """kn of each listed pair [N/m]: eq 3.5, kn_pp * 2 min(r_i, r_j) / (r_i + r_j) with kn_pp = E_cmod t.
+    Unchanged when all radii are scaled by the same factor."""
+    out = np.empty(ci.size)
+    for c in range(ci.size):
+        ri = r[ci[c]]
+        rj = r[cj[c]]
+        out[c] = kn_pp * 2.0 * min(ri, rj) / (ri + rj)
+    return out
+
+
+@njit(cache=True)
+def time_step(mass, ci, cj, kpair, kn_w, safety):
+    """safety * min over particles of sqrt(m / (sum of kn over its Verlet candidates + 2 kn_wall)) [s].
 
     Only normal springs act during generation (mu = 0: no shear force, no moment), so rotation is not
     integrated and the translational bound is the only one (thesis A.3)."""
-    n = r.size
+    n = mass.size
     ksum = np.zeros(n)
     for c in range(ci.size):
-        i = ci[c]
-        j = cj[c]
-        k = kn_pp * 2.0 * min(r[i], r[j]) / (r[i] + r[j])  # eq 3.5
-        ksum[i] += k
-        ksum[j] += k
+        ksum[ci[c]] += kpair[c]
+        ksum[cj[c]] += kpair[c]
     dt = np.inf
     for p in range(n):
         kk = ksum[p] + 2.0 * kn_w  # at most two walls at a corner
@@ -258,21 +271,22 @@ def time_step(r, mass, ci, cj, kn_pp, kn_w, width, height, skin, safety):
 
 
 @njit(cache=True)
-def relax_chunk(n_steps, dt, alpha, x, y, vx, vy, r, mass, ci, cj, kn_pp, kn_w, width, height,
+def relax_chunk(n_steps, dt, alpha, x, y, vx, vy, r, mass, ci, cj, kpair, kn_w, width, height,
                 x_ref, y_ref, half_skin2, force):
     """Frictionless relaxation (thesis 3.3: f_s = 0) of disks among fixed walls, explicit central
     differences with Cundall local damping F_d = -alpha |F| sign(v) per component (eq A.1).
 
-    Normal springs only: f = kn * overlap with kn from eq 3.5 (kn_pp = E_cmod * t), walls kn_w * overlap.
+    Normal springs only: f = kpair * overlap (kpair from eq 3.5), walls kn_w * overlap.
     Runs up to n_steps; stops early (after the step) when a particle has moved more than skin / 2 since
     the Verlet list (ci, cj) was built. Returns (steps done, rebuild needed, sum |F| over particles,
-    sum of contact forces, number of loaded contacts) of the last step's forces.
+    sum of contact forces, number of loaded contacts), the sums from the last step's forces.
     """
     n = x.size
     sum_unb = 0.0
     sum_fc = 0.0
     n_act = 0
     for s in range(n_steps):
+        last = s == n_steps - 1
         for p in range(n):
             force[p, 0] = 0.0
             force[p, 1] = 0.0
@@ -283,18 +297,21 @@ def relax_chunk(n_steps, dt, alpha, x, y, vx, vy, r, mass, ci, cj, kn_pp, kn_w, 
             j = cj[c]
             dx = x[j] - x[i]
             dy = y[j] - y[i]
-            d = math.sqrt(dx * dx + dy * dy)
-            ov = r[i] + r[j] - d
-            if ov > 0.0 and d > 0.0:
-                f = kn_pp * 2.0 * min(r[i], r[j]) / (r[i] + r[j]) * ov
-                fx = f * dx / d
-                fy = f * dy / d
-                force[i, 0] -= fx
-                force[i, 1] -= fy
-                force[j, 0] += fx
-                force[j, 1] += fy
-                sum_fc += f
-                n_act += 1
+            d2 = dx * dx + dy * dy
+            rs = r[i] + r[j]
+            if d2 < rs * rs:
+                d = math.sqrt(d2)
+                if d > 0.0:
+                    f = kpair[c] * (rs - d)
+                    g = f / d
+                    fx = g * dx
+                    fy = g * dy
+                    force[i, 0] -= fx
+                    force[i, 1] -= fy
+                    force[j, 0] += fx
+                    force[j, 1] += fy
+                    sum_fc += f
+                    n_act += 1
         moved = False
         sum_unb = 0.0
         for p in range(n):
@@ -312,23 +329,22 @@ def relax_chunk(n_steps, dt, alpha, x, y, vx, vy, r, mass, ci, cj, kn_pp, kn_w, 
             ov = y[p] + r[p] - height
             if ov > 0.0:
                 fy -= kn_w * ov
-            sum_unb += math.sqrt(fx * fx + fy * fy)
+            if last:
+                sum_unb += math.sqrt(fx * fx + fy * fy)
             v = vx[p]
-            fd = 0.0
             if v > 0.0:
-                fd = -alpha * abs(fx)
+                fx -= alpha * abs(fx)
             elif v < 0.0:
-                fd = alpha * abs(fx)
-            v += (fx + fd) / mass[p] * dt
+                fx += alpha * abs(fx)
+            v += fx / mass[p] * dt
             vx[p] = v
             x[p] += v * dt
             v = vy[p]
-            fd = 0.0
             if v > 0.0:
-                fd = -alpha * abs(fy)
+                fy -= alpha * abs(fy)
             elif v < 0.0:
-                fd = alpha * abs(fy)
-            v += (fy + fd) / mass[p] * dt
+                fy += alpha * abs(fy)
+            v += fy / mass[p] * dt
             vy[p] = v
             y[p] += v * dt
             ddx = x[p] - x_ref[p]

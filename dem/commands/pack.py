@@ -34,6 +34,12 @@ def add_arguments(parser):
     parser.add_argument("--quiet", action="store_true", help="no progress bar, no summary")
 
 
+_FLAGS = {"width": "--width", "height": "--height", "r_mean": "--rmean", "seed": "--seed", "ratio": "--ratio",
+          "target_overlap": "--target-overlap", "eta": "--eta", "tolerance": "--tolerance",
+          "thickness": "--thickness", "rho": "--rho", "solid_fraction": "--solid-fraction",
+          "n_particles": "--n-particles", "box": "--width/--height"}
+
+
 def _parse_set(items) -> dict:
     from dem.packing import DEFAULTS
 
@@ -67,8 +73,15 @@ def main(args) -> int:
     out = Path(args.out)
     if out.exists() and out.is_dir():
         raise ConfigError(f"--out {args.out!r} is a directory; give a file name")
-    packing = generate_packing(args.width, args.height, args.rmean, args.seed,
-                               progress=False if args.quiet else None, **options)
+    try:
+        packing = generate_packing(args.width, args.height, args.rmean, args.seed,
+                                   progress=False if args.quiet else None, **options)
+    except ConfigError as e:
+        msg = str(e)
+        key = msg.split(" ", 1)[0]
+        if key in _FLAGS:  # name the command-line flag as well as the key
+            msg = f"{_FLAGS[key]}: {msg}"
+        raise ConfigError(msg) from None
     save_packing(packing, out)
     if not args.quiet:
         s = packing.stats
