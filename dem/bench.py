@@ -123,7 +123,10 @@ def case_engine(args) -> dict:
         best = min(runs, key=lambda r: r["wall_s"])
         best["wall_s_all"] = [r["wall_s"] for r in runs]
         out[str(n_cols * n_rows)] = best
-    return {"sizes": out}
+    return {"single_threaded": True,  # the explicit kernels are serial (no prange), whatever NUMBA_NUM_THREADS
+            "command": "python -m dem bench --case engine" + (f" --sizes {args.sizes}" if args.sizes else "")
+            + f" --steps {args.steps} --repeat {args.repeat}",
+            "sizes": out}
 
 
 # ---------------------------------------------------------------------------------------------- packing
