@@ -269,9 +269,10 @@ def contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
 
     Broken bonds are switched to the linear law and recorded in the break buffers.
 
-    The loop runs in blocks of BLOCK contacts, in two passes: geometry (the square root and the
-    divisions, independent from contact to contact) then laws and force scatter. Short loop bodies let
-    the processor overlap many contacts; the arithmetic is that of a single contact-by-contact loop.
+    The loop runs in blocks of BLOCK contacts, in passes: gather, geometry (the square roots and
+    divisions, vectorized), then laws and force scatter (vectorized bond law for a block whose contacts
+    are all bonds that hold). Short loop bodies let the processor overlap many contacts; the arithmetic
+    is that of a single contact-by-contact loop (:func:`dem.solver.reference.contact_forces`).
     """
     buf = np.empty(_N_ROWS * BLOCK)
     _contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
