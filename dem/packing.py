@@ -24,15 +24,27 @@ Steps, all frictionless (f_s = 0: contact material mu = 0) with Cundall local da
    then shrinks until its mean overlap equals the assembly's; repeated until none is left. *Choice*:
    walls count as contacts (``count_wall_contacts=True``), as in PFC where a ball-wall contact is a
    contact: a disk held by two disks and a wall is stable. A floater would exceed R_max (the scaled upper
-   bound of the distribution, times ``floater_max_radius_factor``) is removed (``stats['n_removed']``),
-   which keeps every radius in the distribution's bounds. Then h_r is checked again; if it left the
+   bound of the distribution, times ``floater_max_radius_factor``) is removed (``stats['n_removed']``,
+   typically 0-2), which keeps every radius in the distribution's bounds. Then h_r is checked again; if it left the
    tolerance, steps 3-4 are repeated (``max_rounds``).
 
-Relaxation: the explicit :class:`~dem.solver.explicit.Simulation` with walls, mu = 0 and local damping
-``alpha``; after each scaling it runs until the mean unbalanced force over the mean contact force falls
-below ``relax_ratio`` (at least ``relax_min_steps``, at most ``relax_max_steps`` steps). The generation
+Relaxation: a dedicated Numba kernel (:func:`dem.packing_kernels.relax_chunk`) doing what
+:class:`~dem.solver.explicit.Simulation` would do with mu = 0 (central differences, walls, Cundall local
+damping ``alpha``) without the rotations, shear springs and bond logic that are all zero here. After
+each scaling it runs until the mean unbalanced force over the mean contact force falls below
+``relax_ratio`` (at least ``relax_min_steps``, at most ``relax_max_steps`` steps). *Choice, measured*:
+far from the target ~150-300 steps reach 1e-2, but close to h_r^T the assembly is at the edge of
+jamming and relaxation slows down (thousands of steps, often never reaching 1e-2 for 20,000 disks);
+since each iteration starts from the previous state, capping the steps per iteration just makes the
+shrink more gradual, and eq 3.7's feedback corrects the h_r it measures. If a shrink unjams the assembly
+(h_r < ``collapse_fraction`` h_r^T), the state before it is restored and the step halved (a safeguard not
+in the thesis: eq 3.7 alone would regrow radii by only eta h_r^T per iteration). The generation
 stiffness ``e_cmod`` does not change the geometry: with linear springs the dynamics is scale-free (time
 unit sqrt(m/k)), so it only fixes the time unit.
+
+Floaters that cannot reach 3 contacts below the radius cap are removed, at most ``max_removed_fraction``
+of N (else ConfigError: removing a disk can make its neighbours floaters, and without wall contacts
+this erodes the packing from the walls inwards).
 
 Units: SI (m, kg/m^3). The box is [0, width] x [0, height].
 """
@@ -66,13 +78,15 @@ DEFAULTS = {
     "e_cmod": 1e9,                     # generation contact modulus [Pa]; geometry does not depend on it
     "relax_ratio": 1e-2,               # unbalanced force ratio ending each relaxation [-]
     "relax_min_steps": 50,             # minimum steps per relaxation
-    "relax_max_steps": 20000,          # maximum steps per relaxation
-    "initial_relax_ratio": 1e-3,       # unbalanced force ratio ending the initial relaxation [-]
+    "relax_max_steps": 2000,           # maximum steps per relaxation (see module docstring)
+    "final_relax_max_steps": 0,        # steps settling the assembly once h_r is within tolerance (0: off)
+    "verlet_skin": 0.2,                # Verlet skin of the relaxation / r_mean [-]
+    "initial_relax_ratio": 1e-2,       # unbalanced force ratio ending the initial relaxation [-]
     "initial_relax_max_steps": 200000,  # maximum steps of the initial relaxation
     "max_iterations": 1000,            # maximum scaling iterations per round
     "max_rounds": 10,                  # maximum (scaling, floater) rounds
     "collapse_fraction": 0.1,          # h_r below this times h_r^T after a shrink: unjammed, step back
-    "max_backtracks": 50,              # maximum such step-backs
+    "max_backtracks": 5,               # maximum such step-backs
     "min_contacts": 3,                 # a floater has fewer contacts than this (thesis 3.3.2)
     "count_wall_contacts": True,       # walls count as contacts for floaters
     "floater_growth": 1e-3,            # floater growth step / radius [-]
@@ -174,11 +188,15 @@ def validate_params(width, height, r_mean, seed, **options) -> dict:
         raise ConfigError(f"alpha = {alpha!r}; local damping must be in (0, 1)")
     p["e_cmod"] = _positive("e_cmod", p["e_cmod"], "Pa")
     p["relax_ratio"] = _positive("relax_ratio", p["relax_ratio"], "")
+    sk = p["verlet_skin"] = _positive("verlet_skin", p["verlet_skin"], "")
+    if sk > 1.0:
+        raise ConfigError(f"verlet_skin = {sk!r}; must be > 0 and <= 1 (skin / r_mean)")
     cf = p["collapse_fraction"] = _positive("collapse_fraction", p["collapse_fraction"], "", allow_zero=True)
     if cf >= 1.0 - tol:
         raise ConfigError(f"collapse_fraction = {cf!r}; must be >= 0 and < 1 - tolerance = {1 - tol:g}")
     p["initial_relax_ratio"] = _positive("initial_relax_ratio", p["initial_relax_ratio"], "")
     for k, lo in (("relax_min_steps", 0), ("relax_max_steps", 1), ("initial_relax_max_steps", 1),
+                  ("final_relax_max_steps", 0),
                   ("max_iterations", 1), ("max_rounds", 1), ("min_contacts", 1),
                   ("max_backtracks", 0)):
         p[k] = _integer(k, p[k], lo)
@@ -321,7 +339,7 @@ class _Relaxer:
         self.kn = params["e_cmod"] * params["thickness"]  # eq 3.5 prefactor; walls take the same kn
         self.alpha = params["alpha"]
         self.rho_t = params["rho"] * params["thickness"]
-        self.skin = 0.2 * params["r_mean"]
+        self.skin = params["verlet_skin"] * params["r_mean"]
         self.vx = np.zeros_like(x)
         self.vy = np.zeros_like(x)
         self.force = np.zeros((x.size, 2))
@@ -368,7 +386,7 @@ class _Relaxer:
             if moved:
                 self.rebuild()
                 continue
-            unbalanced = (s_unb / self.x.size) / (s_fc / n_act) if n_act else 0.0
+            unbalanced = (s_unb / self.x.size) / (s_fc / n_act) if s_fc > 0.0 else 0.0
             if done >= min_steps and unbalanced < ratio:
                 break
         self.steps += done
@@ -470,6 +488,10 @@ def generate_packing(width, height, r_mean, seed, *, ratio=1.6, target_overlap=1
     r = rng.uniform(r_min, r_max, n) if r_max > r_min else np.full(n, r_min)
     pf = params["placement_radius_factor"]
     x, y = _place(pf * r, W, H, rng)
+    # number the particles row by row (rows 4 r_mean high, by x within a row): neighbours get nearby
+    # indices, so the relaxation's pair loop reads memory in order (cache locality, ~1.3x faster)
+    order = np.lexsort((x, np.floor(y / (4.0 * params["r_mean"]))))
+    x, y, r = x[order], y[order], r[order]
     timing = {"placement_s": time.perf_counter() - t0}
     # the placed disks fit inside the box at pf * r; expanded about their centres to r they overlap each
     # other and may cross the walls, which push them back during the first relaxation.
@@ -499,6 +521,7 @@ def generate_packing(width, height, r_mean, seed, *, ratio=1.6, target_overlap=1
         it_round = 0
         step_factor = 1.0
         saved = None
+        settled = False
         while True:
             h_r = relaxer.overlap_ratio()
             if (saved is not None and h_r < params["collapse_fraction"] * h_t
@@ -511,8 +534,15 @@ def generate_packing(width, height, r_mean, seed, *, ratio=1.6, target_overlap=1
                 relaxer.rebuild()
                 step_factor *= 0.5
                 backtracks += 1
+                settled = False
             if abs(h_r - h_t) / h_t < tol:  # eq 3.8 (with |.|)
-                break
+                if settled or params["final_relax_max_steps"] == 0:
+                    break
+                # the capped relaxations leave the assembly moving; settle it before accepting h_r
+                steps_total += relaxer.relax(params["relax_ratio"], 0, params["final_relax_max_steps"])
+                settled = True
+                continue
+            settled = False
             it_round += 1
             iterations += 1
             if it_round > params["max_iterations"]:
@@ -520,6 +550,7 @@ def generate_packing(width, height, r_mean, seed, *, ratio=1.6, target_overlap=1
                                   f"{h_t:.3e} in max_iterations = {params['max_iterations']} "
                                   f"(h_r = {h_r:.3e}); raise max_iterations or relax more (relax_ratio)")
             x_r = step_factor * params["eta"] * (h_t - h_r) + 1.0  # eq 3.7
+            # the state before a shrink from above the target, to go back to if that shrink unjams
             saved = (x.copy(), y.copy(), r.copy(), scale, h_r) if h_r > h_t else None
             r *= x_r
             scale *= x_r
