@@ -158,3 +158,31 @@ def test_scaling_law_eq_3_7(packings):
         assert np.allclose(xr, 0.1 * (1e-9 - h) + 1.0, rtol=0, atol=1e-15)
         assert math.prod(xr) == pytest.approx(pk.stats["radius_scale"], rel=1e-12)
     assert h[0] > 1e-3  # the initial assembly is strongly overlapping (Figure 3.3a: 1.37e-2)
+
+
+def test_relaxation_kernel_matches_explicit_simulation():
+    """The dedicated frictionless relaxation (no rotation, normal springs, walls, local damping) moves the
+    disks exactly as the generic explicit engine does with mu = 0 and the same time step."""
+    from dem.packing import _place, _Relaxer, validate_params
+    from dem.solver.explicit import ContactMaterial, Simulation
+    from dem.state import Particles, Walls
+
+    side = 0.01
+    params = validate_params(side, side, 1e-3, 1)
+    rng = np.random.default_rng(0)
+    r = rng.uniform(0.77e-3, 1.23e-3, 24)
+    x, y = _place(0.5 * r, side, side, rng)  # placed at half size, expanded: strongly overlapping
+    pre = _Relaxer(x, y, r, side, side, params)
+    pre.relax(1e-2, 0, 20000)  # settle first: the violent first steps outrun any Verlet skin
+    r *= 1.002  # then compress a little
+    rel = _Relaxer(x.copy(), y.copy(), r.copy(), side, side, params)
+    sim = Simulation(Particles(x.copy(), y.copy(), r.copy(), 1.0, 2400.0),
+                     walls=Walls.box(side, side, kn=params["e_cmod"]),
+                     materials=ContactMaterial(params["e_cmod"], 1.0, 0.0), alpha=0.7, dt=rel.dt,
+                     progress=False, ke_runaway_factor=np.inf, record_every=0)
+    rel.relax(1e-300, 300, 300)
+    sim.run(300)
+    moved = np.hypot(rel.x - x, rel.y - y)
+    assert moved.max() > 1e-7  # it did move
+    assert np.allclose(rel.x, sim.p.x, rtol=0, atol=1e-12)
+    assert np.allclose(rel.y, sim.p.y, rtol=0, atol=1e-12)
