@@ -115,9 +115,15 @@ def test_thesis_scale_dry_run(tmp_path):
     p = snakemake(tmp_path, "-n")
     assert p.returncode == 0, p.output[-3000:]
     counts = job_counts(p.output)
-    # 5 seeds; 5 E_cmod values at k_ratio = 1 and 8 k_ratio values at 10 GPa share one point: 12 points
-    assert counts["packing"] == 5 and counts["elastic_ctt"] == 60
-    for rule in ("elastic_aggregate", "elastic_fit", "elastic_figures", "elastic_calibration", "scorecard", "all"):
+    # 5 seeds of 3 packing families (elastic, cracked plate, brittle WST)
+    assert counts["packing"] == 15
+    # 5 E_cmod values at k_ratio = 1 and 8 k_ratio values at 10 GPa share one point: 12 points x 5 seeds
+    assert counts["elastic_ctt"] == 60
+    # 12 crack lengths x 5 seeds (thesis 3.5.3.1); 6 a/b x 5 seeds (thesis 3.6)
+    assert counts["cracked_plate_run"] == 60 and counts["wst_brittle_run"] == 30
+    for rule in ("elastic_aggregate", "elastic_fit", "elastic_figures", "elastic_calibration",
+                 "cracked_plate_half_rate", "cracked_plate_aggregate", "cracked_plate_fit", "cracked_plate_figures",
+                 "wst_brittle_half_rate", "wst_brittle_aggregate", "wst_brittle_figures", "scorecard", "all"):
         assert counts[rule] == 1
 
 
