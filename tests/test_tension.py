@@ -14,20 +14,53 @@ W, H, R = 0.024, 0.072, 0.0012
 LAW = dict(e_cmod=20e9, k_ratio=3.5, fn_max=7.2e3, fs_max=7.2e3)
 
 
+def static_tension_moduli(plate, eps=1e-5):
+    """E_2D and nu_2D of the clamped-band tension test at equilibrium (the same bands and eps_xx fit): the
+    bands are displaced by eps * L0 and the plate is relaxed until the unbalanced force ratio is 1e-7."""
+    from dem.bonding import make_bonds
+    from dem.solver.explicit import ContactMaterial, Simulation
+    from dem.specimens.cracks import band
+
+    p = plate.particles.copy()
+    bonds = make_bonds(p, LAW["e_cmod"], LAW["k_ratio"], fn_max=LAW["fn_max"], fs_max=LAW["fs_max"])
+    sim = Simulation(p, bonds, materials=ContactMaterial(LAW["e_cmod"], LAW["k_ratio"]), progress=False)
+    bt = 4.0 * p.r.max()
+    bot, top = band(p, "y", "min", bt), band(p, "y", "max", bt)
+    sim.add_group("bottom", bot)
+    sim.add_group("top", top)
+    l0 = p.y[top].mean() - p.y[bot].mean()
+    x0 = p.x.copy()
+    n_ramp = 2000
+    sim.fix("bottom")
+    sim.set_velocity("top", vx=0.0, vy=eps * l0 / (n_ramp * sim.dt), omega=0.0)
+    sim.run(n_ramp)
+    sim.fix("top")
+    sim.run_until_equilibrium(1e-7, max_steps=400_000)
+    stress = -sim.reaction("top")[1] / (W * p.thickness)
+    strain = (sim.displacement("top")[1] - sim.displacement("bottom")[1]) / l0
+    mid = np.abs(plate.particles.y - 0.5 * H) <= 0.25 * H
+    eps_xx = np.polyfit(x0[mid], p.x[mid] - x0[mid], 1)[0]
+    return stress / strain, -eps_xx / strain
+
+
 @pytest.fixture(scope="module")
 def plate():
     return generate_packing(W, H, R, 1, progress=False)
 
 
 def test_quasi_static_peak_independent_of_rate(plate):
-    fast = uniaxial_tension(plate.particles, W, H, velocity=0.02, progress=False, **LAW)
-    slow = uniaxial_tension(plate.particles, W, H, velocity=0.01, progress=False, **LAW)
+    fast = uniaxial_tension(plate.particles, W, H, velocity=0.01, progress=False, **LAW)
+    slow = uniaxial_tension(plate.particles, W, H, velocity=0.005, progress=False, **LAW)
     assert abs(slow.sigma_max - fast.sigma_max) / slow.sigma_max < 0.02
     # strength of the order of eq 3.18 with 0.1 < alpha < 0.4 (the thesis's random packings: 0.20)
     alpha = fast.sigma_max * R / LAW["fn_max"]
     assert 0.1 < alpha < 0.4
-    # elastic part: a 2D modulus below E_cmod and a Poisson ratio in (0, 0.5)
-    assert 0.2 * LAW["e_cmod"] < fast.e_2d < LAW["e_cmod"] and 0.0 < fast.nu_2d < 0.5
+    # elastic part: a 2D modulus below E_cmod and a 2D Poisson ratio in (0, 1), equal to the quasi-static
+    # answer (relaxed to equilibrium) of the same boundary conditions
+    assert 0.2 * LAW["e_cmod"] < fast.e_2d < LAW["e_cmod"] and 0.0 < fast.nu_2d < 1.0
+    e_imp, nu_imp = static_tension_moduli(plate)
+    assert fast.e_2d == pytest.approx(e_imp, rel=0.05)
+    assert fast.nu_2d == pytest.approx(nu_imp, abs=0.05)
     # bonds broke, mostly in tension (mode I)
     modes = fast.breaks["mode"]
     assert len(modes) > 0 and modes.count("tension") >= modes.count("shear")

@@ -26,7 +26,7 @@ def add_run_arguments(p: argparse.ArgumentParser):
     p.add_argument("--k-ratio", type=float, required=True, help="kn/ks [-]")
     p.add_argument("--fn-max", type=float, required=True, help="normal bond strength [N]")
     p.add_argument("--fs-max", type=float, required=True, help="shear bond strength [N]")
-    p.add_argument("--velocity", type=float, default=0.02, help="relative velocity of the clamped bands [m/s]")
+    p.add_argument("--velocity", type=float, default=0.01, help="relative velocity of the clamped bands [m/s]")
     p.add_argument("--alpha", type=float, default=0.7, help="local damping [-]")
     p.add_argument("--mu", type=float, default=0.5, help="friction of broken contacts [-]")
     p.add_argument("--stop-fraction", type=float, default=0.5, help="stop when Sigma < this x Sigma_max")

@@ -9,7 +9,8 @@ Nominal stress Sigma = (F_top - F_bottom) / 2 / (W t) with F the y-reaction of t
 width and t the thickness; nominal strain eps = (u_top - u_bottom) / L0 with L0 the distance between the
 band centroids. The run stops when, after the peak, Sigma has fallen below ``stop_fraction`` x Sigma_max.
 Uncracked plates also give the 2D modulus E_2D = dSigma/deps and Poisson's ratio nu_2D = -eps_xx/eps_yy
-from the elastic part (eps_xx from the mean x of the particles of the left and right edges at mid-height).
+from the elastic part; eps_xx is the least-squares slope of u_x against x over the particles of the middle
+half of the plate (edge particles alone are too few and too loosely held to measure it).
 Units: SI.
 """
 from __future__ import annotations
@@ -52,7 +53,7 @@ def _check(name, value, cond, allowed):
 
 
 def uniaxial_tension(particles: Particles, width, height, *, e_cmod, k_ratio, fn_max, fs_max, half_crack=0.0,
-                     velocity=0.02, band_thickness=None, alpha=0.7, mu=0.5, beta_visc=0.0, bond_gap=None,
+                     velocity=0.01, band_thickness=None, alpha=0.7, mu=0.5, beta_visc=0.0, bond_gap=None,
                      record_every=200, stop_fraction=0.5, elastic_fraction=0.4, max_steps=2_000_000,
                      dt_safety=0.8, progress=None) -> TensionResult:
     """Pull a bonded plate in y until it breaks; returns its Sigma(eps) curve and the peak.
@@ -80,17 +81,14 @@ def uniaxial_tension(particles: Particles, width, height, *, e_cmod, k_ratio, fn
     coordination = sim.coordination_number(bonded_only=True)
     bot = cracks.band(p, "y", "min", band_thickness)
     top = cracks.band(p, "y", "max", band_thickness)
-    mid = np.abs(p.y - 0.5 * height) <= 0.1 * height
-    left = np.nonzero(mid & (p.x - p.r <= p.x.min() - p.r.min() + 2 * r_max))[0]
-    right = np.nonzero(mid & (p.x + p.r >= p.x.max() + p.r.min() - 2 * r_max))[0]
+    mid = np.nonzero(np.abs(p.y - 0.5 * height) <= 0.25 * height)[0]
+    x_mid0 = p.x[mid].copy()
     sim.add_group("bottom", bot)
     sim.add_group("top", top)
-    sim.add_group("left", left)
-    sim.add_group("right", right)
     sim.set_velocity("bottom", vx=0.0, vy=-0.5 * velocity, omega=0.0)
     sim.set_velocity("top", vx=0.0, vy=0.5 * velocity, omega=0.0)
     l0 = float(np.mean(p.y[top]) - np.mean(p.y[bot]))
-    w0 = float(np.mean(p.x[right]) - np.mean(p.x[left]))
+    lateral_series = []
     area = width * p.thickness
 
     def series():
@@ -99,12 +97,13 @@ def uniaxial_tension(particles: Particles, width, height, *, e_cmod, k_ratio, fn
         fy_b = np.asarray(h["bottom.fy"])
         stress = (fy_b - fy_t) / 2.0 / area  # the bands pull: the plate's reaction on the top band is -y
         strain = (np.asarray(h["top.uy"]) - np.asarray(h["bottom.uy"])) / l0
-        lateral = (np.asarray(h["right.ux"]) - np.asarray(h["left.ux"])) / w0
-        return np.asarray(h["step"]), strain, stress, lateral
+        return np.asarray(h["step"]), strain, stress, np.asarray(lateral_series[:strain.size])
 
     state = {"peak": 0.0}
 
     def stop(s):
+        # called right after each record (check_every = record_every): the lateral strain of that record
+        lateral_series.append(float(np.polyfit(x_mid0, s.p.x[mid] - x_mid0, 1)[0]))
         _, _, stress, _ = series()
         if stress.size == 0:
             return False
