@@ -15,6 +15,7 @@ import sys
 
 import numpy as np
 
+from dem.commands import require_positive
 from dem.errors import ConfigError
 
 
@@ -43,10 +44,7 @@ def run_main(args) -> int:
     from dem.packing import load_packing
     from dem.provenance import provenance
 
-    for key in ("e_cmod", "k_ratio", "fn_max", "fs_max", "velocity"):
-        v = getattr(args, key)
-        if not v > 0:
-            raise ConfigError(f"--{key.replace('_', '-')} = {v!r}; it must be > 0")
+    require_positive(args, "e_cmod", "k_ratio", "fn_max", "fs_max", "velocity")
     pk = load_packing(args.packing)
     res = uniaxial_tension(pk.particles, pk.width, pk.height, e_cmod=args.e_cmod, k_ratio=args.k_ratio,
                            fn_max=args.fn_max, fs_max=args.fs_max, half_crack=args.half_crack,

@@ -17,6 +17,7 @@ import sys
 
 import numpy as np
 
+from dem.commands import require_positive
 from dem.errors import ConfigError
 
 
@@ -56,10 +57,7 @@ def run_main(args) -> int:
     from dem.provenance import provenance
     from dem.specimens.wst import WSTGeometry
 
-    for key in ("e_cmod", "k_ratio", "fn_max", "fs_max", "v_h"):
-        v = getattr(args, key)
-        if not v > 0:
-            raise ConfigError(f"--{key.replace('_', '-')} = {v!r}; it must be > 0")
+    require_positive(args, "e_cmod", "k_ratio", "fn_max", "fs_max", "v_h")
     pk = load_packing(args.packing)
     g = WSTGeometry(width=args.width or pk.width, height=args.height or pk.height, groove_width=args.groove_width,
                     groove_depth=args.groove_depth, support_width=args.support_width)
