@@ -18,7 +18,6 @@ import sys
 import numpy as np
 
 from dem.commands import require_positive
-from dem.errors import ConfigError
 
 
 def _geometry_args(p):
