@@ -47,7 +47,7 @@ cracked_plate:            # Section 3.5.3.1: 12 crack lengths 0 <= 2a <= 77 mm, 
   k_ratio: 3.5
   fn_max: 7.2e+3           # N
   fs_max: 7.2e+3           # N
-  velocity: 0.02           # m/s, relative velocity of the clamped bands (quasi-static: see rate_check)
+  velocity: 0.01           # m/s, relative velocity of the clamped bands (quasi-static: see rate_check)
   stop_fraction: 0.5       # a run ends when Sigma < stop_fraction x Sigma_max after the peak
   rate_check:              # the same plate at half the velocity: Sigma_max must change by < 2 %
     seed: 1

@@ -157,6 +157,26 @@ rows:
     section: "3.5.3.1"
     why: Same as elastic.nu_kr3.5 (two decimals, 1 % seed spread).
 
+  - id: crack.rate_change
+    quantity: relative change of Sigma_max of one plate when the loading velocity is halved
+    thesis: quasi-static
+    unit: "1"
+    tolerance: {kind: max, value: 0.02}
+    section: "3.5.3.1, Appendix A.4 (quasi-static loading)"
+    why: >-
+      The thesis's plates are loaded quasi-statically (Appendix A.4) without a stated rate; issue 4 asks
+      that halving ours changes the peak by less than 2 %, which is the precision of crack.sigma_t.
+
+  - id: wst_brittle.rate_change
+    quantity: relative change of F_h,max of one brittle WST when the opening rate is halved
+    thesis: quasi-static
+    unit: "1"
+    tolerance: {kind: max, value: 0.02}
+    section: "3.6.1 (v_h = 1e-4 m/s promises a quasi-static system)"
+    why: >-
+      The thesis's 1e-4 m/s is beyond our time budget; ours must be as quasi-static, i.e. halving it must
+      leave the peak within 2 % (ten times finer than the +-20 % LEFM band it is compared with).
+
   - id: wst_brittle.peak_over_lefm
     quantity: peak F_h over the LEFM prediction (eq 3.20, 3.21), at the a/b farthest from 1
     thesis: 1.0
