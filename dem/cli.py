@@ -65,7 +65,7 @@ def main(argv=None) -> int:
     except ConfigError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
-    except DivergenceError as e:
+    except (DivergenceError, RuntimeError) as e:  # a run that diverged or did not reach its goal
         print(f"run failed: {e}", file=sys.stderr)
         return 1
 
