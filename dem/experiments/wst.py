@@ -83,13 +83,19 @@ def run_brittle_wst(particles: Particles, geometry: WSTGeometry, a_over_b, *, e_
         _, dh, fh, _ = series()
         if fh.size == 0:
             return False
+        if dh[-1] >= delta_max:
+            return True
+        # the post-peak drop counts only once bonds have broken: before that, F_h can dip while the
+        # elastic response of a long ligament builds up (seen at a/b >= 0.7 on thesis-size specimens)
         fmax = float(fh.max())
-        return (fmax > 0 and fh[-1] < stop_fraction * fmax) or dh[-1] >= delta_max
+        return fmax > 0 and fh[-1] < stop_fraction * fmax and len(s.breaks["step"]) > 0
 
     t0 = time.perf_counter()
     done = sim.run_until(stop, max_steps, check_every=record_every, desc="wst")
     wall = time.perf_counter() - t0
     step, dh, fh, fv = series()
+    if done and not sim.breaks["step"]:
+        raise RuntimeError(f"wst: the opening reached delta_max = {delta_max:.4g} m without any bond breaking")
     if not done:
         raise RuntimeError(f"wst: no post-peak drop within {max_steps} steps (F_h,max so far {fh.max(initial=0):.4g} N)")
     k = int(np.argmax(fh))
