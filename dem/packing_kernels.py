@@ -292,26 +292,45 @@ def relax_chunk(n_steps, dt, alpha, x, y, vx, vy, r, mass, ci, cj, kpair, kn_w, 
             force[p, 1] = 0.0
         sum_fc = 0.0
         n_act = 0
-        for c in range(ci.size):
-            i = ci[c]
-            j = cj[c]
-            dx = x[j] - x[i]
-            dy = y[j] - y[i]
-            d2 = dx * dx + dy * dy
-            rs = r[i] + r[j]
-            if d2 < rs * rs:
-                d = math.sqrt(d2)
-                if d > 0.0:
-                    f = kpair[c] * (rs - d)
-                    g = f / d
-                    fx = g * dx
-                    fy = g * dy
-                    force[i, 0] -= fx
-                    force[i, 1] -= fy
-                    force[j, 0] += fx
-                    force[j, 1] += fy
-                    sum_fc += f
-                    n_act += 1
+        # the list is sorted by i: particle i's force is summed in registers over its run of contacts
+        # (the additions keep their order, so the result is the same as contact by contact); unsigned
+        # indices spare Numba's negative-index wraparound on every access
+        ciu = ci.view(np.uint64)
+        cju = cj.view(np.uint64)
+        m = np.uint64(ci.size)
+        one = np.uint64(1)
+        c = np.uint64(0)
+        while c < m:
+            i = ciu[c]
+            xi = x[i]
+            yi = y[i]
+            ri = r[i]
+            fxi = force[i, 0]
+            fyi = force[i, 1]
+            while True:
+                j = cju[c]
+                dx = x[j] - xi
+                dy = y[j] - yi
+                d2 = dx * dx + dy * dy
+                rs = ri + r[j]
+                if d2 < rs * rs:
+                    d = math.sqrt(d2)
+                    if d > 0.0:
+                        f = kpair[c] * (rs - d)
+                        g = f / d
+                        fx = g * dx
+                        fy = g * dy
+                        fxi -= fx
+                        fyi -= fy
+                        force[j, 0] += fx
+                        force[j, 1] += fy
+                        sum_fc += f
+                        n_act += 1
+                c += one
+                if c == m or ciu[c] != i:
+                    break
+            force[i, 0] = fxi
+            force[i, 1] = fyi
         moved = False
         sum_unb = 0.0
         for p in range(n):
