@@ -351,18 +351,13 @@ def relax_chunk(n_steps, dt, alpha, x, y, vx, vy, r, mass, ci, cj, kpair, kn_w, 
             if last:
                 sum_unb += math.sqrt(fx * fx + fy * fy)
             v = vx[p]
-            if v > 0.0:
-                fx -= alpha * abs(fx)
-            elif v < 0.0:
-                fx += alpha * abs(fx)
+            # local damping without a branch on the sign of v (it mispredicts in motion); same values
+            fx -= alpha * abs(fx) * np.sign(v)
             v += fx / mass[p] * dt
             vx[p] = v
             x[p] += v * dt
             v = vy[p]
-            if v > 0.0:
-                fy -= alpha * abs(fy)
-            elif v < 0.0:
-                fy += alpha * abs(fy)
+            fy -= alpha * abs(fy) * np.sign(v)
             v += fy / mass[p] * dt
             vy[p] = v
             y[p] += v * dt
