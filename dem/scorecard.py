@@ -21,8 +21,7 @@ import math
 import sys
 from pathlib import Path
 
-import yaml
-
+from dem.config import read_yaml
 from dem.errors import ConfigError
 from dem.io import atomic_path
 
@@ -89,14 +88,7 @@ def parse_reference(doc, source="reference") -> list[dict]:
 
 
 def load_reference(path) -> list[dict]:
-    try:
-        with open(path) as f:
-            doc = yaml.safe_load(f)
-    except OSError as e:
-        raise ConfigError(f"cannot read reference file {path}: {e.strerror}") from None
-    except yaml.YAMLError as e:
-        raise ConfigError(f"{path} is not valid YAML: {e}") from None
-    return parse_reference(doc, str(path))
+    return parse_reference(read_yaml(path), str(path))
 
 
 def load_metrics(paths) -> dict:
