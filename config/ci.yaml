@@ -38,5 +38,7 @@ wst_brittle:
   v_h: 0.02
   groove_width: 0.009
   groove_depth: 0.012
+  load_line_depth: 0.006
+  plate_height: 0.006
   rate_check:
     a_over_b: 0.4

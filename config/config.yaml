@@ -48,6 +48,7 @@ cracked_plate:            # Section 3.5.3.1: 12 crack lengths 0 <= 2a <= 77 mm, 
   fn_max: 7.2e+3           # N
   fs_max: 7.2e+3           # N
   velocity: 0.01           # m/s, relative velocity of the clamped bands (quasi-static: see rate_check)
+  ends: clamped            # clamped | free: x and rotation of the loaded bands held or free (docs/rupture.md)
   stop_fraction: 0.5       # a run ends when Sigma < stop_fraction x Sigma_max after the peak
   rate_check:              # the same plate at half the velocity: Sigma_max must change by < 2 %
     seed: 1
@@ -64,7 +65,10 @@ wst_brittle:              # Section 3.6: a/b from 0.3 to 0.8, 5 seeds; geometry 
   groove_width: 0.03       # m
   groove_depth: 0.04       # m
   support_width: 0.008     # m
-  stop_fraction: 0.2
+  loading: load_line       # load_line | groove_face (docs/rupture.md)
+  load_line_depth: 0.02    # m below the top face: the middle of the groove faces
+  plate_height: 0.009      # m, each loading group: about 3 particle diameters of the groove face
+  stop_fraction: 0.35       # ends a run after the unstable drop (a residual ~0.27 F_max follows: docs/rupture.md)
   rate_check:
     seed: 1
     a_over_b: 0.5

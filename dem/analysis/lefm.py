@@ -72,7 +72,8 @@ def fit_cracked_plate(a, sigma_max, b, *, short_max=None, long_min=None, r0=2.0)
     toughness (a >= long_min, least squares of Sigma_max against K_IC / (sqrt(pi a) F)). Defaults: a first
     joint fit of the energetic model gives a_t; short cracks are a <= a_t / 2, long cracks a >= 2 a_t
     (falling back to the smallest / three largest crack lengths when a class is empty).
-    Returns a dict with sigma_t, K_IC, r, a_t and the crack classes used.
+    Returns a dict with sigma_t, K_IC, r, a_t, the crack classes used, and joint_sigma_t, joint_K_IC,
+    joint_r: the three parameters of the energetic model fitted together on all the points.
     """
     a = np.asarray(a, dtype=float).ravel()
     s = np.asarray(sigma_max, dtype=float).ravel()
@@ -80,13 +81,15 @@ def fit_cracked_plate(a, sigma_max, b, *, short_max=None, long_min=None, r0=2.0)
     a, s = a[ok], s[ok]
     if a.size < 3:
         raise ValueError(f"need at least 3 (a, Sigma_max) points, got {a.size}")
-    if short_max is None or long_min is None:
-        st0 = float(np.max(s))
-        long_ = a > np.median(a)
-        k0 = float(np.mean(s[long_] * np.sqrt(np.pi * a[long_]) * tada_F(a[long_] / b)))
-        p, _ = optimize.curve_fit(lambda aa, st, kk, rr: energetic_strength(st, kk, rr, aa, b), a, s,
+    st0 = float(np.max(s))
+    long0 = a > np.median(a)
+    k0 = float(np.mean(s[long0] * np.sqrt(np.pi * a[long0]) * tada_F(a[long0] / b)))
+    # joint least-squares fit of the energetic model (Sigma^t, K_IC, r together): used for the crack classes
+    # and reported next to the asymptotic identification (which is the thesis's procedure, 3.5.3.1)
+    joint, _ = optimize.curve_fit(lambda aa, st, kk, rr: energetic_strength(st, kk, rr, aa, b), a, s,
                                   p0=(st0, k0, r0), bounds=([0, 0, 0.2], [np.inf, np.inf, 50.0]))
-        at0 = transition_length(p[0], p[1])
+    if short_max is None or long_min is None:
+        at0 = transition_length(joint[0], joint[1])
         short_max = 0.5 * at0 if short_max is None else short_max
         long_min = 2.0 * at0 if long_min is None else long_min
     short = a <= short_max
@@ -102,7 +105,8 @@ def fit_cracked_plate(a, sigma_max, b, *, short_max=None, long_min=None, r0=2.0)
                                    bounds=(0.2, 50.0), method="bounded")
     return {"sigma_t": sigma_t, "K_IC": k_ic, "r": float(res.x), "a_t": float(transition_length(sigma_t, k_ic)),
             "short_max": float(short_max), "long_min": float(long_min),
-            "n_short": int(np.count_nonzero(short)), "n_long": int(np.count_nonzero(long_))}
+            "n_short": int(np.count_nonzero(short)), "n_long": int(np.count_nonzero(long_)),
+            "joint_sigma_t": float(joint[0]), "joint_K_IC": float(joint[1]), "joint_r": float(joint[2])}
 
 
 # --------------------------------------------------------------------------- wedge splitting (eq 3.20, 3.21)

@@ -31,6 +31,8 @@ def add_run_arguments(p: argparse.ArgumentParser):
     p.add_argument("--alpha", type=float, default=0.7, help="local damping [-]")
     p.add_argument("--mu", type=float, default=0.5, help="friction of broken contacts [-]")
     p.add_argument("--stop-fraction", type=float, default=0.5, help="stop when Sigma < this x Sigma_max")
+    p.add_argument("--ends", choices=("clamped", "free"), default="clamped",
+                   help="loaded bands: clamped (x, rotation held) or free (only y prescribed)")
     p.add_argument("--record-every", type=int, default=200, help="steps between records")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--out", required=True, help="output netCDF")
@@ -50,7 +52,7 @@ def run_main(args) -> int:
                            fn_max=args.fn_max, fs_max=args.fs_max, half_crack=args.half_crack,
                            velocity=args.velocity, alpha=args.alpha, mu=args.mu,
                            stop_fraction=args.stop_fraction, record_every=args.record_every,
-                           progress=False if args.quiet else None)
+                           ends=args.ends, progress=False if args.quiet else None)
     seed = int(pk.params.get("seed", pk.stats.get("seed", -1)))
     cfg = {k: v for k, v in vars(args).items() if not k.startswith("_")}
     # elastic constants of the uncracked plate by the CTT identification (eq 3.10, implicit solve, 2D

@@ -29,6 +29,13 @@ def _geometry_args(p):
     p.add_argument("--groove-width", type=float, default=d.groove_width, help="groove width [m]")
     p.add_argument("--groove-depth", type=float, default=d.groove_depth, help="groove depth [m]")
     p.add_argument("--support-width", type=float, default=d.support_width, help="bottom support width [m]")
+    p.add_argument("--loading", choices=("load_line", "groove_face"), default=d.loading,
+                   help="loading groups: short groups at the load line (arms free to rotate) or the whole "
+                        "groove faces, rigid")
+    p.add_argument("--load-line-depth", type=float, default=None,
+                   help="load line depth below the top face [m] (default: half the groove depth)")
+    p.add_argument("--plate-height", type=float, default=None,
+                   help="height of each load-line group [m] (default: 6 mean radii)")
 
 
 def add_run_arguments(p):
@@ -59,7 +66,8 @@ def run_main(args) -> int:
     require_positive(args, "e_cmod", "k_ratio", "fn_max", "fs_max", "v_h")
     pk = load_packing(args.packing)
     g = WSTGeometry(width=args.width or pk.width, height=args.height or pk.height, groove_width=args.groove_width,
-                    groove_depth=args.groove_depth, support_width=args.support_width)
+                    groove_depth=args.groove_depth, support_width=args.support_width, loading=args.loading,
+                    load_line_depth=args.load_line_depth, plate_height=args.plate_height)
     res = run_brittle_wst(pk.particles, g, args.a_over_b, e_cmod=args.e_cmod, k_ratio=args.k_ratio,
                           fn_max=args.fn_max, fs_max=args.fs_max, v_h=args.v_h, alpha=args.alpha,
                           stop_fraction=args.stop_fraction, record_every=args.record_every,

@@ -1,8 +1,10 @@
 """Uniaxial tension of a (cracked) bonded plate by prescribed boundary velocity (thesis 3.5.3.1, Fig. 3.10).
 
 Boundary realisation (a choice; the thesis only says "a tension stress Sigma is applied"): the particles of
-a band at the bottom and at the top of the plate are clamped (x and rotation held) and moved apart along y
-at -v/2 and +v/2, so the plate is loaded symmetrically and the crack stays at rest in the middle. The plate
+a band at the bottom and at the top of the plate are moved apart along y at -v/2 and +v/2, so the plate is
+loaded symmetrically and the crack stays at rest in the middle. ``ends="clamped"`` (default) also holds
+their x motion and rotation (grips); ``ends="free"`` leaves x and rotation free (a uniform displacement
+along y only, closer to the remote uniform stress that Tada's F(a/b) assumes). The plate
 is 3 times as tall as it is wide so that the clamped ends do not disturb the crack (thesis, after [112, 113]).
 
 Nominal stress Sigma = (F_top - F_bottom) / 2 / (W t) with F the y-reaction of the band [N], W the plate
@@ -55,17 +57,19 @@ def _check(name, value, cond, allowed):
 def uniaxial_tension(particles: Particles, width, height, *, e_cmod, k_ratio, fn_max, fs_max, half_crack=0.0,
                      velocity=0.01, band_thickness=None, alpha=0.7, mu=0.5, beta_visc=0.0, bond_gap=None,
                      record_every=200, stop_fraction=0.5, elastic_fraction=0.4, max_steps=2_000_000,
-                     dt_safety=0.8, progress=None) -> TensionResult:
+                     dt_safety=0.8, ends="clamped", progress=None) -> TensionResult:
     """Pull a bonded plate in y until it breaks; returns its Sigma(eps) curve and the peak.
 
     velocity: relative velocity of the two bands [m/s] (each moves at velocity/2).
     band_thickness: height of the clamped bands [m] (default 2 x the largest diameter).
     elastic_fraction: E_2D and nu_2D are fitted on the part of the curve below this fraction of Sigma_max.
+    ends: "clamped" (x and rotation of the bands held) or "free" (only y prescribed).
     """
     import time
 
     _check("velocity", velocity, velocity > 0, "the loading velocity must be > 0 m/s")
     _check("stop_fraction", stop_fraction, 0 < stop_fraction < 1, "allowed: 0 < stop_fraction < 1")
+    _check("ends", ends, ends in ("clamped", "free"), "allowed: 'clamped', 'free'")
     _check("half_crack", half_crack, 0 <= half_crack < 0.5 * width,
            f"the half crack length must be >= 0 m and < half the plate width {0.5 * width} m")
     p = particles.copy()
@@ -85,8 +89,13 @@ def uniaxial_tension(particles: Particles, width, height, *, e_cmod, k_ratio, fn
     x_mid0 = p.x[mid].copy()
     sim.add_group("bottom", bot)
     sim.add_group("top", top)
-    sim.set_velocity("bottom", vx=0.0, vy=-0.5 * velocity, omega=0.0)
-    sim.set_velocity("top", vx=0.0, vy=0.5 * velocity, omega=0.0)
+    held = 0.0 if ends == "clamped" else None
+    sim.set_velocity("bottom", vx=held, vy=-0.5 * velocity, omega=held)
+    sim.set_velocity("top", vx=held, vy=0.5 * velocity, omega=held)
+    if ends == "free":  # one particle of the bottom band keeps x, so the plate cannot drift sideways
+        anchor = bot[np.argmin(np.abs(p.x[bot] - 0.5 * width))]
+        sim.add_group("anchor", [anchor])
+        sim.set_velocity("anchor", vx=0.0)
     l0 = float(np.mean(p.y[top]) - np.mean(p.y[bot]))
     lateral_series = []
     area = width * p.thickness

@@ -1,8 +1,10 @@
-"""Wedge-splitting test, brittle bonded material (thesis 3.6): opening of two rigid loading groups at v_h.
+"""Wedge-splitting test, brittle bonded material (thesis 3.6): opening of two loading groups at v_h.
 
 The specimen is :func:`dem.specimens.wst.build_wst`; the loading groups move apart horizontally at
-+-v_h/2 (relative opening rate v_h), with their vertical motion and rotation held (the thesis's brittle WST
-is loaded by two circular walls on the groove); the support under the ligament blocks vertical motion.
++-v_h/2 (relative opening rate v_h). With ``geometry.loading == "load_line"`` (default) only their
+horizontal velocity is prescribed (the thesis's brittle WST is loaded by two circular walls on the groove,
+which push horizontally and let the arms rotate); with ``"groove_face"`` the groups are rigid (vertical
+motion and rotation held too). The support under the ligament blocks vertical motion.
 The run stops once F_h has fallen below ``stop_fraction`` x F_h,max after the peak, or at ``delta_max``.
 Units: SI.
 """
@@ -67,8 +69,9 @@ def run_brittle_wst(particles: Particles, geometry: WSTGeometry, a_over_b, *, e_
     sim.add_group("right", spec.right)
     sim.add_group("support", spec.support)
     v = v_h * time_scale
-    sim.set_velocity("left", vx=-0.5 * v, vy=0.0, omega=0.0)
-    sim.set_velocity("right", vx=0.5 * v, vy=0.0, omega=0.0)
+    rigid = geometry.loading == "groove_face"
+    sim.set_velocity("left", vx=-0.5 * v, vy=0.0 if rigid else None, omega=0.0 if rigid else None)
+    sim.set_velocity("right", vx=0.5 * v, vy=0.0 if rigid else None, omega=0.0 if rigid else None)
     sim.fix("support", x=False, y=True, rotation=False)
     delta_max = 0.05 * spec.b if delta_max is None else delta_max
 

@@ -6,9 +6,17 @@ choice and a keyword:
 - The packing fills [0, W] x [0, H].
 - **Groove**: a rectangular slot of width ``groove_width`` and depth ``groove_depth`` at the top centre;
   the particles whose centres lie in it are removed.
-- **Loading groups** ("plates"): the particles whose surface lies within ``plate_reach`` of a groove face,
-  over the groove depth, left and right. They move apart horizontally (the wedge action) and are rigid
-  (all their degrees of freedom are prescribed).
+- **Loading groups** ("plates"), chosen by ``loading``:
+
+  * ``"load_line"`` (default): the particles whose surface lies within ``plate_reach`` of a groove face and
+    whose centre lies within ``plate_height``/2 of the load-line height ``height - load_line_depth``
+    (default: the middle of the groove face). Only their horizontal velocity is prescribed; their vertical
+    motion and rotation stay free, so the two arms can rotate about the crack tip as they do on the
+    thesis's circular loading walls (3.6.1) or the rollers of a wedge.
+  * ``"groove_face"``: the particles within ``plate_reach`` of a groove face over the whole groove depth,
+    rigid (every degree of freedom prescribed). This was our first realisation; it holds the groove faces
+    parallel, so the arms cannot rotate: it adds a clamping moment, tears bonds off at the lower corner of
+    the rigid group and raised the peak to 1.1-4.9 x the LEFM value (docs/rupture.md). Kept for comparison.
 - **Load line**: the mean height of the loading groups, y_L. Following the compact-tension formulas of
   eq 3.20-3.21 (K_I = F_h / (t sqrt(b)) g(a/b)), **b is the distance from the load line to the bottom
   face** and **the crack length a is measured from the load line**. The starter crack is the segment
@@ -39,6 +47,9 @@ class WSTGeometry:
     groove_depth: float = 0.04
     plate_reach: float | None = None  # default: one largest particle diameter
     support_width: float = 0.008
+    loading: str = "load_line"  #: "load_line" | "groove_face" (see the module docstring)
+    load_line_depth: float | None = None  # [m] below the top face; default: groove_depth / 2
+    plate_height: float | None = None  # [m] height of a load-line group; default: 6 mean radii
 
     def validate(self):
         for k in ("width", "height", "groove_width", "groove_depth", "support_width"):
@@ -47,6 +58,15 @@ class WSTGeometry:
                 raise ConfigError(f"wst.{k} = {v!r} m; it must be > 0")
         if not self.groove_width < 0.5 * self.width:
             raise ConfigError(f"wst.groove_width = {self.groove_width!r} m must be < half the width {self.width / 2} m")
+        if self.loading not in ("load_line", "groove_face"):
+            raise ConfigError(f"wst.loading = {self.loading!r}; allowed: 'load_line', 'groove_face'")
+        for k in ("load_line_depth", "plate_height", "plate_reach"):
+            v = getattr(self, k)
+            if v is not None and not v > 0:
+                raise ConfigError(f"wst.{k} = {v!r} m; it must be > 0 (or omitted for the default)")
+        if self.load_line_depth is not None and not self.load_line_depth < self.groove_depth:
+            raise ConfigError(f"wst.load_line_depth = {self.load_line_depth!r} m must be < the groove depth "
+                              f"{self.groove_depth!r} m (the load acts on the groove faces)")
         if not self.groove_depth < 0.5 * self.height:
             raise ConfigError(f"wst.groove_depth = {self.groove_depth!r} m must be < half the height "
                               f"{self.height / 2} m")
@@ -90,11 +110,15 @@ def build_wst(particles: Particles, contacts: Contacts, geometry: WSTGeometry, a
     p, c = remove_particles(p0, contacts, ~in_groove)
     reach = 2.0 * float(p.r.max()) if g.plate_reach is None else g.plate_reach
     upper = p.y > g.height - g.groove_depth
+    if g.loading == "load_line":
+        depth = 0.5 * g.groove_depth if g.load_line_depth is None else g.load_line_depth
+        half = 0.5 * (6.0 * float(p.r.mean()) if g.plate_height is None else g.plate_height)
+        upper &= np.abs(p.y - (g.height - depth)) <= half
     left = np.nonzero(upper & (p.x < xc) & (xc - 0.5 * g.groove_width - (p.x + p.r) <= reach))[0]
     right = np.nonzero(upper & (p.x > xc) & ((p.x - p.r) - (xc + 0.5 * g.groove_width) <= reach))[0]
     if left.size < 2 or right.size < 2:
         raise ConfigError(f"wst: the loading groups hold {left.size} and {right.size} particles; "
-                          "increase plate_reach or the groove depth")
+                          "increase wst.plate_reach, wst.plate_height or the groove depth")
     y_l = float(0.5 * (p.y[left].mean() + p.y[right].mean()))
     b = y_l - float(np.min(p.y - p.r))
     if not 0.0 < a_over_b < 1.0:

@@ -281,13 +281,13 @@ def _crack_law():
 
 def cracked_plate_args(wildcards):
     return cli_args({"half_crack": CRACK_A[wildcards.a], **_crack_law(), "velocity": CRACK["velocity"],
-                     "stop_fraction": CRACK["stop_fraction"], "quiet": True})
+                     "ends": CRACK["ends"], "stop_fraction": CRACK["stop_fraction"], "quiet": True})
 
 
 def cracked_plate_half_rate_args(wildcards):
     rc = CRACK["rate_check"]
     return cli_args({"half_crack": rc["half_crack"], **_crack_law(), "velocity": 0.5 * CRACK["velocity"],
-                     "stop_fraction": CRACK["stop_fraction"], "quiet": True})
+                     "ends": CRACK["ends"], "stop_fraction": CRACK["stop_fraction"], "quiet": True})
 
 
 def cracked_plate_rate_pair(wildcards=None):
@@ -317,7 +317,8 @@ def wst_brittle_runs(wildcards=None):
 
 def _wst_brittle_common(v_h):
     return cli_args({k: WSTB[k] for k in ("e_cmod", "k_ratio", "fn_max", "fs_max", "groove_width",
-                                          "groove_depth", "support_width", "stop_fraction")}
+                                          "groove_depth", "support_width", "loading", "load_line_depth",
+                                          "plate_height", "stop_fraction")}
                     | {"v_h": v_h, "quiet": True})
 
 

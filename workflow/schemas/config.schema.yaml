@@ -91,7 +91,7 @@ properties:
     description: cracked plates in tension (thesis Section 3.5.3.1)
     type: object
     additionalProperties: false
-    required: [seeds, half_crack, e_cmod, k_ratio, fn_max, fs_max, velocity, stop_fraction, rate_check]
+    required: [seeds, half_crack, e_cmod, k_ratio, fn_max, fs_max, velocity, ends, stop_fraction, rate_check]
     properties:
       seeds:
         $ref: "#/$defs/seeds"
@@ -113,6 +113,11 @@ properties:
         $ref: "#/$defs/strength_force"
       fs_max:
         $ref: "#/$defs/strength_force"
+      ends:
+        description: >-
+          the loaded end bands: clamped (x and rotation held, grips) or free (only the axial velocity
+          prescribed, closer to the remote uniform stress of Tada's F(a/b)); see docs/rupture.md
+        enum: [clamped, free]
       velocity:
         description: relative velocity of the clamped bands
         unit: m/s
@@ -140,7 +145,7 @@ properties:
     type: object
     additionalProperties: false
     required: [seeds, a_over_b, e_cmod, k_ratio, fn_max, fs_max, v_h, groove_width, groove_depth,
-               support_width, stop_fraction, rate_check]
+               support_width, loading, load_line_depth, plate_height, stop_fraction, rate_check]
     properties:
       seeds:
         $ref: "#/$defs/seeds"
@@ -172,6 +177,18 @@ properties:
       groove_depth:
         $ref: "#/$defs/length"
       support_width:
+        $ref: "#/$defs/length"
+      loading:
+        description: >-
+          loading groups: load_line (short groups on the groove faces at the load line, only their horizontal
+          velocity prescribed, the arms free to rotate) or groove_face (the whole groove faces rigid; our first
+          realisation, kept for comparison: it clamps the arms, see docs/rupture.md)
+        enum: [load_line, groove_face]
+      load_line_depth:
+        description: depth of the load line below the top face (load_line loading; must be < groove_depth)
+        $ref: "#/$defs/length"
+      plate_height:
+        description: height of each load-line loading group (load_line loading)
         $ref: "#/$defs/length"
       stop_fraction:
         $ref: "#/$defs/stop_fraction"
