@@ -75,6 +75,21 @@ def test_crack_weakens_and_run_is_deterministic(plate):
     assert a.breaks == b.breaks
 
 
+def test_free_ends_are_softer_than_grips(plate):
+    """Holding x and rotation of the loaded bands adds kinematic constraints, so the clamped plate cannot be
+    softer than the one loaded along y only (minimum potential energy); both stay close (the plate is 3x as
+    tall as wide), and an unknown end condition is refused by name."""
+    from dem.errors import ConfigError
+
+    clamped = uniaxial_tension(plate.particles, W, H, ends="clamped", progress=False, **LAW)
+    free = uniaxial_tension(plate.particles, W, H, ends="free", progress=False, **LAW)
+    assert free.e_2d <= clamped.e_2d
+    assert free.e_2d == pytest.approx(clamped.e_2d, rel=0.10)
+    assert free.sigma_max == pytest.approx(clamped.sigma_max, rel=0.10)
+    with pytest.raises(ConfigError, match="ends"):
+        uniaxial_tension(plate.particles, W, H, ends="glued", progress=False, **LAW)
+
+
 def test_cli_chain(tmp_path, plate):
     pk = tmp_path / "p.h5"
     save_packing(plate, pk)

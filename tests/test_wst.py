@@ -38,6 +38,21 @@ def test_specimen_geometry(packing):
     assert not np.any(sides & (y_cross > yc_low + 1e-12) & (y_cross < L))
     with pytest.raises(ConfigError, match="a_over_b"):
         build_wst(p, bonds, GEOM, 0.02)
+    # load-line loading (default): short groups around y = H - groove_depth/2; the rigid groove-face
+    # variant spans the whole groove depth
+    half = 0.5 * 6.0 * q.r.mean()
+    for grp in (s.left, s.right):
+        assert np.all(np.abs(q.y[grp] - (L - 0.5 * GEOM.groove_depth)) <= half + 1e-12)
+    assert s.load_line == pytest.approx(L - 0.5 * GEOM.groove_depth, abs=R)
+    from dataclasses import replace
+
+    face = build_wst(p, bonds, replace(GEOM, loading="groove_face"), 0.5)
+    assert face.left.size > s.left.size
+    assert np.ptp(face.particles.y[face.left]) > 0.6 * GEOM.groove_depth
+    with pytest.raises(ConfigError, match="wst.loading"):
+        build_wst(p, bonds, replace(GEOM, loading="wedge"), 0.5)
+    with pytest.raises(ConfigError, match="load_line_depth"):
+        build_wst(p, bonds, replace(GEOM, load_line_depth=2 * GEOM.groove_depth), 0.5)
 
 
 def test_brittle_split_breaks_the_ligament(packing):
