@@ -152,3 +152,63 @@ def wst_lefm_curve(k_ic, e_prime, b, a0, a_max=None, n=200, thickness=1.0, coeff
     f = wst_peak_force(k_ic, a, b, thickness)
     d = wst_opening(f, e_prime, a / b, thickness, coefficients)
     return np.concatenate([[0.0], d]), np.concatenate([[0.0], f])
+
+
+# ------------------------------------------------------------- asphalt-concrete WST, Section 4.2 (eq 4.1, 4.2)
+# Eq 4.1 is not eq 3.20: K_I = F_h f(a/b) / (t sqrt(b)) with the disk-shaped compact-tension polynomial
+# (0.76, 4.8, -11.58, 11.43, -4.08) of Kim's tests (ASTM D7313's form), no sqrt(a) factor. Kept separate.
+DCT_COEFF = (0.76, 4.8, -11.58, 11.43, -4.08)
+
+
+def wst_f_eq41(ab):
+    """Geometry factor f(a/b) of eq 4.1 [-]: (2 + x)/(1 - x)^1.5 (0.76 + 4.8x - 11.58x^2 + 11.43x^3 - 4.08x^4)."""
+    x = np.asarray(ab, dtype=float)
+    if np.any((x < 0) | (x >= 1)):
+        raise ValueError(f"a/b must be in [0, 1), got {x!r}")
+    c = DCT_COEFF
+    poly = c[0] + c[1] * x + c[2] * x**2 + c[3] * x**3 + c[4] * x**4
+    return (2.0 + x) / (1.0 - x) ** 1.5 * poly
+
+
+def k_eq41(force, a, b, thickness):
+    """Eq 4.1: K_I = F_h f(a/b) / (t sqrt(b)) [Pa m^0.5]; force [N], a, b, thickness [m]."""
+    return np.asarray(force, dtype=float) * wst_f_eq41(np.asarray(a, dtype=float) / b) / (thickness * np.sqrt(b))
+
+
+def force_eq41(k, a, b, thickness):
+    """Eq 4.1 inverted: the F_h [N] at which K_I = k [Pa m^0.5]."""
+    return k * thickness * np.sqrt(b) / wst_f_eq41(np.asarray(a, dtype=float) / b)
+
+
+def compliance_eq41(ab, e_modulus, thickness, a0_over_b=None, gamma=1.0, n=2001):
+    """Load-line compliance S(a/b) [m/N] from the energy method (eq 2.27) with eq 4.1 and G = Gamma K^2/E (4.2).
+
+    G t da = F^2 dS / 2 with K = F f / (t sqrt(b)) gives dS/d(a/b) = 2 Gamma f(a/b)^2 / (t E). Choices (the
+    thesis only names eq 2.28): the uncracked compliance is neglected (S(0) = 0, the crack-free body rigid),
+    eq 4.1 is integrated from a/b = 0 although it is fitted for longer cracks, and Gamma applies to the crack
+    growth beyond a0 only (below a0_over_b the body is linear elastic, Gamma = 1; a0_over_b None: everywhere).
+    """
+    x = np.atleast_1d(np.asarray(ab, dtype=float))
+    xs = np.linspace(0.0, float(x.max()), n)
+    if a0_over_b is not None:  # a grid node on a0, where the integrand jumps by the factor Gamma
+        xs = np.union1d(xs, [min(float(a0_over_b), float(x.max()))])
+    g = np.ones_like(xs) if a0_over_b is None else np.where(xs > a0_over_b, gamma, 1.0)
+    if a0_over_b is None:
+        g = g * gamma
+    integrand = 2.0 * g * wst_f_eq41(xs) ** 2 / (thickness * e_modulus)
+    s = np.concatenate([[0.0], np.cumsum(0.5 * (integrand[1:] + integrand[:-1]) * np.diff(xs))])
+    return np.interp(x, xs, s)
+
+
+def lefm_gamma_curve(k_ic, e_modulus, b, a0, thickness, gamma=1.0, a_max=None, n=300):
+    """LEFM F_h-delta_h curve of a WST with G = Gamma K^2/E (thesis 4.2, eq 4.1, 4.2, 2.27).
+
+    The elastic line S(a0) F up to the peak F(a0) = force_eq41(K_IC, a0), then crack growth a0 -> a_max at
+    K_I = K_IC: F(a) from eq 4.1, delta = S(a) F with S from compliance_eq41 (Gamma beyond a0).
+    Released energy from a0 to a: Gamma K_IC^2 / E t (a - a0). Returns (delta_h [m], F_h [N], a [m]).
+    """
+    a_max = 0.9 * b if a_max is None else a_max
+    a = np.linspace(a0, a_max, n)
+    f = force_eq41(k_ic, a, b, thickness)
+    s = compliance_eq41(a / b, e_modulus, thickness, a0_over_b=a0 / b, gamma=gamma, n=max(4 * n, 2001))
+    return np.concatenate([[0.0], s * f]), np.concatenate([[0.0], f]), np.concatenate([[0.0], a])
