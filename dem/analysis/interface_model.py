@@ -90,9 +90,10 @@ class IM:
             raise ValueError(f"IM.x_f = {self.x_f!r} m; must be >= 0")
         if not 0 <= self.wedge_angle < math.pi:
             raise ValueError(f"IM.wedge_angle = {self.wedge_angle!r} rad; must be in [0, pi)")
-        if not self.load_height > self.H - self.a:
-            raise ValueError(f"IM.y_f = {self.load_height!r} m; the load point must lie above the ligament "
-                             f"(y_f > H - a = {self.H - self.a!r} m)")
+        y_top = (self.H - self.a) * (1.0 - 0.5 / self.n_springs)
+        if not self.load_height > y_top:
+            raise ValueError(f"IM.y_f = {self.load_height!r} m; the load point must lie above the top spring "
+                             f"(y_f > (H - a)(1 - 1/(2n)) = {y_top!r} m)")
         if not self.delta_max > self.delta_e:
             raise ValueError(f"IM: delta_max = 2 G_i/Sigma_i = {self.delta_max:.4g} m must exceed delta_e = "
                              f"Sigma_i/(E_i/w_i) = {self.delta_e:.4g} m (raise G_i or E_i/w_i, or lower Sigma_i)")
