@@ -34,6 +34,13 @@ COMMANDS = {
     "elastic-figures": ("dem.commands.elastic", "draw thesis Figures 3.5-3.7", "figures"),
     "calibrate": ("dem.commands.calibrate", "map target (E, nu) to (E_cmod, k_ratio) by inverting the fit"),
     "scorecard": ("dem.scorecard", "compare our metrics with the thesis numbers (config/reference.yaml)"),
+    "im-fit": ("dem.commands.interface_model", "fit the interface model IM to an F_h-delta_h curve (thesis 4.4.3)",
+               "fit"),
+    "im-convergence": ("dem.commands.interface_model", "IM convergence in the number of springs (Figure 4.18)",
+                       "convergence"),
+    "im-experiments": ("dem.commands.interface_model", "IM of Kim's and Gharbi's WSTs, LEFM limits (4.2, 4.6, App. D)",
+                       "experiments"),
+    "im-figures": ("dem.commands.interface_model", "draw Figures 4.18-4.21, 4.26, D.1 (IM)", "figures"),
 }
 
 
