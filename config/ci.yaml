@@ -40,3 +40,10 @@ wst_brittle:
   groove_depth: 0.012
   rate_check:
     a_over_b: 0.4
+
+interface_model:          # seconds: a coarse convergence study and shorter forward curves
+  n_steps: 600
+  convergence:
+    n_values: [2, 5, 10, 20, 40]
+    n_ref: 100
+    n_points: 200

@@ -76,3 +76,52 @@ calibration:              # asphalt concrete of Chapters 4 and 5 -> (E_cmod, k_r
 
 scorecard:
   reference: config/reference.yaml
+
+interface_model:          # Section 4.4.3 interface model (IM), 4.2 LEFM limits, 4.5 DTT, 4.6 and App. D (no DEM)
+  n_springs: 72           # IM resolution n of Sections 4.4.4 and 4.6
+  vertical_force: wedge   # F_v = F_h tan(wedge/2) (wedge) | F_h tan(theta) (opening_angle, the literal 4.4.3.3) | none
+  wedge_angle_deg: 14.0   # deg, full wedge angle (Sections 4.4.1, 4.4.2.2)
+  x_f: 0.028              # m, horizontal lever of F_v: half the 56 mm groove (not stated in the thesis)
+  compression_factor: 1.0 # compressive / tensile spring stiffness (compression never damages a spring)
+  n_steps: 2000           # imposed openings of each forward curve (uniform to 3 delta_max, then geometric)
+  fit_campaigns: [wst_interface, dtt]   # results/{campaign}/curves/{curve}.nc -> results/{campaign}/im_fit/{curve}.json
+  convergence:            # Figure 4.18: H = 200 mm, 2 w_i = 4 mm, a = 56 mm, E_i = 2e6 Pa, 1.4e4 Pa, 15 N/m
+    H: 0.2
+    a: 0.056
+    t: 1.0
+    w_i: 0.002
+    E_i: 2.0e+6
+    Sigma_i: 1.4e+4
+    G_i: 15.0
+    n_values: [2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27,
+               28, 29, 30, 40, 50, 72, 100, 200]
+    n_ref: 1000           # the reference resolution
+    n_points: 400         # openings from 0 to 6 delta_max
+    tolerance: 0.01       # converged: relative L2 and peak differences to n_ref both <= 1 % (row im.converged_n)
+  kim:                    # Appendix D
+    H: 0.11
+    a: 0.0275
+    t: 0.05
+    w_i: 0.004
+    E_i_over_w_i: 3.4e+11
+    Sigma_i: 2.48e+6
+    G_i: 238.0
+  gharbi:                 # Tables 4.5 (geometry) and 4.6 (IM parameters)
+    P6: {H: 0.242, a: 0.0546, W: 0.198, t: 0.151, E_i_over_w_i: 0.75e+9, Sigma_i: 0.85e+5, G_i: 155.0}
+    P7: {H: 0.233, a: 0.0546, W: 0.186, t: 0.151, E_i_over_w_i: 1.5e+9, Sigma_i: 0.70e+5, G_i: 105.0}
+    P8: {H: 0.232, a: 0.0546, W: 0.186, t: 0.125, E_i_over_w_i: 0.75e+9, Sigma_i: 1.20e+5, G_i: 220.0}
+  lefm:                   # Section 4.2: eq 4.1 and G = Gamma K^2 / E (eq 4.2)
+    F_max: 2800.0         # N, peak of Kim's test
+    b: 0.11               # m
+    a: 0.0275             # m (a/b = 0.25, the IM's a of App. D)
+    t: 0.05               # m
+    E: 11.0e+9            # Pa, not stated for Kim's mixture: the asphalt concrete of Chapter 4 (a choice)
+    gammas: [1.0, 6.0]
+    a_max_over_b: 0.9     # crack growth of the LEFM curve from a/b = 0.25 to 0.9
+  dtt:                    # Section 4.5 homogeneous IM: H = 220 mm, E_int = 1e6 Pa, 1.4e4 Pa, 5 N/m
+    H: 0.22
+    t: 1.0
+    w_i: 0.002
+    E_i: 1.0e+6
+    Sigma_i: 1.4e+4
+    G_i: 5.0

@@ -333,3 +333,25 @@ def wst_brittle_rate_pair(wildcards=None):
     rc = WSTB["rate_check"]
     return [f"results/wst_brittle/runs/ab{number_tag(rc['a_over_b'])}_seed{rc['seed']}.nc",
             "results/wst_brittle/rate_check/half_rate.nc"]
+
+
+# --- interface model (interface_model.smk), thesis 4.4.3, 4.2, 4.5, 4.6, App. D ------------------------------
+
+if "interface_model" not in config:
+    raise WorkflowError("config key interface_model is missing (see config/config.yaml)")
+IM_CFG = config["interface_model"]
+IM_DIR = "results/interface_model"
+
+
+def im_spec_args(wildcards=None):
+    """--spec with the JSON of the config section interface_model (a change of any key reruns the IM rules)."""
+    import json
+
+    return f"--spec {shlex.quote(json.dumps(IM_CFG, sort_keys=True))}"
+
+
+def im_fit_args(wildcards=None):
+    """Arguments of `dem im-fit` from the config: the IM's resolution and load-point choices."""
+    return cli_args({"n_springs": IM_CFG["n_springs"], "x_f": float(IM_CFG["x_f"]),
+                     "vertical_force": IM_CFG["vertical_force"], "wedge_angle_deg": float(IM_CFG["wedge_angle_deg"]),
+                     "compression_factor": float(IM_CFG["compression_factor"])})

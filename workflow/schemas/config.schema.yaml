@@ -219,6 +219,140 @@ properties:
         type: string
         pattern: "\\.ya?ml$"
 
+  interface_model:
+    description: interface model IM (thesis 4.4.3), LEFM limits (4.2), homogeneous IM (4.5), experiments (4.6, App. D)
+    type: object
+    additionalProperties: false
+    required: [n_springs, vertical_force, wedge_angle_deg, x_f, compression_factor, n_steps, fit_campaigns,
+               convergence, kim, gharbi, lefm, dtt]
+    properties:
+      n_springs:
+        description: IM resolution n (thesis 72)
+        type: integer
+        minimum: 2
+        maximum: 100000
+      vertical_force:
+        description: F_v = F_h tan(wedge/2) (wedge), F_h tan(theta) (opening_angle) or 0 (none)
+        enum: [wedge, opening_angle, none]
+      wedge_angle_deg:
+        description: full wedge angle (thesis 14 deg)
+        unit: deg
+        type: number
+        minimum: 0
+        exclusiveMaximum: 180
+      x_f:
+        description: horizontal lever of F_v from the crack plane
+        unit: m
+        type: number
+        minimum: 0
+        maximum: 10
+      compression_factor:
+        description: compressive / tensile stiffness of a spring
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1.0e+6
+      n_steps:
+        description: imposed openings of each forward IM curve
+        type: integer
+        minimum: 10
+        maximum: 10000000
+      fit_campaigns:
+        description: campaigns whose results/{campaign}/curves/{curve}.nc rule im_fit may fit
+        type: array
+        uniqueItems: true
+        items:
+          type: string
+          pattern: "^[A-Za-z0-9_]+$"
+      convergence:
+        description: convergence in n with the parameters of Figure 4.18
+        type: object
+        additionalProperties: false
+        required: [H, a, t, w_i, E_i, Sigma_i, G_i, n_values, n_ref, n_points, tolerance]
+        properties:
+          H: {$ref: "#/$defs/im_length"}
+          a: {$ref: "#/$defs/im_crack"}
+          t: {$ref: "#/$defs/im_length"}
+          w_i: {$ref: "#/$defs/im_length"}
+          E_i: {$ref: "#/$defs/im_modulus"}
+          Sigma_i: {$ref: "#/$defs/im_strength"}
+          G_i: {$ref: "#/$defs/im_energy"}
+          n_values:
+            description: numbers of springs compared with n_ref
+            type: array
+            minItems: 2
+            uniqueItems: true
+            items:
+              type: integer
+              minimum: 2
+              maximum: 100000
+          n_ref:
+            description: reference number of springs (> every n_values)
+            type: integer
+            minimum: 3
+            maximum: 100000
+          n_points:
+            type: integer
+            minimum: 10
+            maximum: 1000000
+          tolerance:
+            description: relative L2 and peak differences below which n is converged
+            type: number
+            exclusiveMinimum: 0
+            exclusiveMaximum: 1
+      kim:
+        $ref: "#/$defs/im_case"
+      gharbi:
+        description: named WSTs of Gharbi (Tables 4.5, 4.6)
+        type: object
+        minProperties: 1
+        additionalProperties:
+          $ref: "#/$defs/im_case"
+      lefm:
+        description: Section 4.2, eq 4.1 and G = Gamma K^2/E
+        type: object
+        additionalProperties: false
+        required: [F_max, b, a, t, E, gammas, a_max_over_b]
+        properties:
+          F_max:
+            description: peak force of the test
+            unit: N
+            type: number
+            exclusiveMinimum: 0
+            maximum: 1.0e+9
+          b: {$ref: "#/$defs/im_length"}
+          a: {$ref: "#/$defs/im_length"}
+          t: {$ref: "#/$defs/im_length"}
+          E:
+            description: Young's modulus of the LEFM curve (not stated in the thesis for Kim's mixture)
+            unit: Pa
+            type: number
+            minimum: 1.0e+6
+            maximum: 1.0e+12
+          gammas:
+            description: factors Gamma of G = Gamma K^2/E (eq 4.2)
+            type: array
+            minItems: 1
+            items:
+              type: number
+              exclusiveMinimum: 0
+              maximum: 1000
+          a_max_over_b:
+            type: number
+            exclusiveMinimum: 0
+            exclusiveMaximum: 1
+      dtt:
+        description: homogeneous IM of the direct tension test (Section 4.5)
+        type: object
+        additionalProperties: false
+        required: [H, t, w_i, E_i, Sigma_i, G_i]
+        properties:
+          H: {$ref: "#/$defs/im_length"}
+          t: {$ref: "#/$defs/im_length"}
+          w_i: {$ref: "#/$defs/im_length"}
+          E_i: {$ref: "#/$defs/im_modulus"}
+          Sigma_i: {$ref: "#/$defs/im_strength"}
+          G_i: {$ref: "#/$defs/im_energy"}
+
 $defs:
   packings:
     description: >-
@@ -310,3 +444,65 @@ $defs:
     type: number
     exclusiveMinimum: 0
     maximum: 100
+
+  im_case:
+    description: one IM specimen (geometry and the identified IM parameters)
+    type: object
+    additionalProperties: false
+    required: [H, a, t, Sigma_i, G_i]
+    properties:
+      H: {$ref: "#/$defs/im_length"}
+      a: {$ref: "#/$defs/im_crack"}
+      t: {$ref: "#/$defs/im_length"}
+      W: {$ref: "#/$defs/im_length"}
+      w_i: {$ref: "#/$defs/im_length"}
+      E_i_over_w_i:
+        description: interface stiffness E_i/w_i
+        unit: Pa/m
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1.0e+16
+      E_i: {$ref: "#/$defs/im_modulus"}
+      Sigma_i: {$ref: "#/$defs/im_strength"}
+      G_i: {$ref: "#/$defs/im_energy"}
+      x_f:
+        unit: m
+        type: number
+        minimum: 0
+        maximum: 10
+      vertical_force:
+        enum: [wedge, opening_angle, none]
+
+  im_length:
+    unit: m
+    type: number
+    exclusiveMinimum: 0
+    maximum: 10
+
+  im_crack:
+    description: initial crack length a, from the top
+    unit: m
+    type: number
+    minimum: 0
+    maximum: 10
+
+  im_modulus:
+    description: interface modulus E_i
+    unit: Pa
+    type: number
+    exclusiveMinimum: 0
+    maximum: 1.0e+12
+
+  im_strength:
+    description: interface strength Sigma_i
+    unit: Pa
+    type: number
+    exclusiveMinimum: 0
+    maximum: 1.0e+10
+
+  im_energy:
+    description: interface energy release rate G_i
+    unit: N/m
+    type: number
+    exclusiveMinimum: 0
+    maximum: 1.0e+6
