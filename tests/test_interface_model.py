@@ -49,10 +49,10 @@ def test_kernel_equals_python_reference():
 
 def test_force_and_moment_balance_hold_along_the_curve():
     im = replace(FIG418, n_springs=30)
-    c = imod.im_curve(im, n_steps=300)
+    c = imod.im_curve(im, n_steps=120)
     _, cv = im.mode_c
     y = im.y_springs
-    for k in (20, int(np.argmax(c.F_h)), 200):  # elastic, peak, softening
+    for k in (1, int(np.argmax(c.F_h)), 40, 90):  # rising, peak, softening, tail
         _, _, kappa_before = imod.im_path_reference(c.delta_h[:k], im)  # the history before step k
         dj = c.delta_h[k] - (im.load_height - y) * c.tan_theta[k]      # eq 4.20
         f = np.array([imod._spring_force(dd, kk, im.k_i, im.k_i, im.f_max, im.delta_e, im.delta_max)
