@@ -127,6 +127,9 @@ def test_linear_relation_table_4_2():
     assert exact["stderr"] == pytest.approx(0, abs=1e-9)
     with pytest.raises(ValueError):
         imod.linear_relation([1.0], [1.0])
+    # Table 4.3 as (G_int, G_i) pairs: 872 / 751 through the origin
+    pairs = [(1, 1.5), (5, 6.0), (10, 11.8), (15, 17.5), (20, 23.0)]
+    assert imod.slope_from_pairs(pairs)["slope"] == pytest.approx(872.0 / 751, rel=1e-12)
 
 
 def test_bad_parameters_name_the_key():

@@ -491,7 +491,8 @@ def fit_im(delta_h, F_h, H, a, t, n_springs=72, *, x_f=DEFAULT_X_F, y_f=None, ve
     trf). p0: optional (E_i/w_i, Sigma_i, G_i) start (default from the initial slope, the peak and the area).
     w_i [m], if given, adds E_i = (E_i/w_i) w_i to the result.
     Returns dict(E_i_over_w_i [Pa/m], Sigma_i [Pa], G_i [N/m], residual (RMS of the scaled residuals),
-    std_* (1-sigma from the Jacobian), n_springs, peak_data, peak_model, success, nfev, p0).
+    std_* (1-sigma from the Jacobian), n_springs, peak_data, peak_model, success, nfev, p0, and the fitted
+    curve model_delta_h [m], model_F_h [N] for figures).
     """
     from scipy import optimize
 
@@ -534,11 +535,13 @@ def fit_im(delta_h, F_h, H, a, t, n_springs=72, *, x_f=DEFAULT_X_F, y_f=None, ve
     except np.linalg.LinAlgError:
         std_log = np.full(3, np.nan)
     im = IM(H=H, a=a, t=t, E_i_over_w_i=e_w, Sigma_i=s, G_i=g, **base)
+    best = im_curve(im, grid)
     out = {"E_i_over_w_i": float(e_w), "Sigma_i": float(s), "G_i": float(g),
            "residual": float(np.sqrt(np.mean(r**2))),
            "std_E_i_over_w_i": float(e_w * std_log[0]), "std_Sigma_i": float(s * std_log[1]),
            "std_G_i": float(g * std_log[2]), "n_springs": int(n_springs), "peak_data": scale,
-           "peak_model": im_curve(im, grid).peak, "success": bool(sol.success), "nfev": int(sol.nfev),
+           "peak_model": best.peak, "success": bool(sol.success), "nfev": int(sol.nfev),
+           "model_delta_h": grid.tolist(), "model_F_h": best.F_h.tolist(),
            "p0": [float(v) for v in p0], "H": H, "a": a, "t": t, "x_f": x_f, "y_f": im.load_height,
            "vertical_force": vertical_force}
     if w_i is not None:
@@ -578,3 +581,12 @@ def linear_relation(x, y, through_origin=True):
     ss = float(np.sum((y - y.mean()) ** 2))
     r2 = 1.0 - float(r @ r) / ss if ss > 0 else 1.0
     return {"slope": s, "stderr": se, "intercept": b, "intercept_stderr": bse, "r2": r2, "n": int(x.size)}
+
+
+def slope_from_pairs(pairs, through_origin=True):
+    """linear_relation of (DEM input, IM output) pairs, e.g. [(8e5, 8.1e5), (8e6, 7.9e6), ...]."""
+    pairs = [tuple(p) for p in pairs]
+    if any(len(p) != 2 for p in pairs):
+        raise ValueError("pairs must be (DEM input, IM output) tuples")
+    x, y = (np.array([p[k] for p in pairs], float) for k in (0, 1))
+    return linear_relation(x, y, through_origin=through_origin)
