@@ -418,6 +418,14 @@ class QuasiStaticSolver:
             return x, maxiter
         return None, maxiter
 
+    def relative_displacements(self, sol: StaticSolution):
+        """(delta_n, delta_s) [m] of every contact for the displacement increment of ``sol``, with the
+        linearised kinematics of the module docstring (also for contacts that carry no stiffness)."""
+        u = np.array(sol.u, dtype=np.float64)
+        u[:, ROT] *= self.l_ref
+        ue = u.ravel()[self._dofs]
+        return np.einsum("mk,mk->m", self.Bn, ue), np.einsum("mk,mk->m", self.Bs, ue)
+
     def _finish(self, u, s, iters, refact):
         L = self.l_ref
         c = self.c
