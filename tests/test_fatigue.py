@@ -56,9 +56,10 @@ def test_forward_converges_to_adaptive(beam):
     err_a = [abs(_run(beam, tol=tol, **common)[0].cycles_to_stop / n_ref - 1) for tol in (0.04, 0.01)]
     assert err_f[1] < err_f[0] and err_a[1] < err_a[0]
     assert err_f[1] < 0.015 and err_a[1] < 0.025
-    # the thesis's literal start (eq 5.9 at N = 1, then jumps) converges too, from the documented overshoot
+    # the thesis's literal start (eq 5.9 at N = 1, then jumps of dN_C): its first jump is worth
+    # (1 + dN_C/3)^3 ~ 42,900 cycles at dN_C = 100 (dem.fatigue), more than this beam's life at C = 1e10
     lit, _ = _run(beam, integrator="forward", dn_cycles=100.0, **common)
-    assert abs(lit.cycles_to_stop / n_ref - 1) < 0.05
+    assert lit.cycles_to_stop < 0.8 * n_ref
 
 
 def test_adaptive_collapses_in_c_and_forward_drifts(beam):
