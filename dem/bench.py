@@ -11,6 +11,12 @@ Cases are registered in :data:`CASES` (name -> function(args) -> dict of figures
   particle_steps_per_s = particles x steps / wall time; the best of ``--repeat`` runs is reported.
 - ``packing``: wall time of ``dem.packing.generate_packing(0.096, 0.288, 0.0006, seed=1)``, the
   thesis's cracked plate (about 20,800 particles).
+- ``fatigue4pb``: one thesis-scale 4PB fatigue beam (630 mm x 100 mm, mean radius 1.45 mm, seed 1, about
+  8,000 particles; :mod:`dem.experiments.fatigue4pb` with its defaults: C = 1e9, alpha = -2, beta = 3,
+  150 um/m) from N_C = 0 to F_v/F_v0 = 0.4 with each integrator of ``--integrators`` (default: adaptive,
+  tol ``--tol`` 0.02, and forward, dN_C ``--dn-cycles`` 100). Figures per integrator: wall_s (the
+  integration alone: packing generation and the first factorisation's setup are timed apart),
+  n_solves, n_factorisations, cycles_to_0.4.
 """
 from __future__ import annotations
 
@@ -36,6 +42,12 @@ def add_arguments(parser):
     parser.add_argument("--sizes", default=None,
                         help="engine: comma-separated lattice sizes 'COLSxROWS' (default: 100x100,200x200)")
     parser.add_argument("--steps", type=int, default=1000, help="engine: explicit steps per run (default 1000)")
+    parser.add_argument("--integrators", default="adaptive,forward",
+                        help="fatigue4pb: comma-separated integrators (default: adaptive,forward)")
+    parser.add_argument("--tol", type=float, default=0.02,
+                        help="fatigue4pb: largest damage increment per adaptive step (default 0.02)")
+    parser.add_argument("--dn-cycles", type=float, default=100.0,
+                        help="fatigue4pb: cycle jump of the forward integrator (default 100)")
     parser.add_argument("--repeat", type=int, default=None,
                         help="timed runs (per size); the best is reported (default: engine 3, packing 1)")
 
@@ -154,8 +166,48 @@ def case_packing(args) -> dict:
     return best
 
 
+# ---------------------------------------------------------------------------------------------- fatigue4pb
+FATIGUE_CASE = {"length": 0.63, "height": 0.1, "r_mean": 0.00145, "seed": 1, "e_cmod": 20e9, "k_ratio": 4.5,
+                "eps_max": 150e-6}
+
+
+def case_fatigue4pb(args) -> dict:
+    from dem.experiments.fatigue4pb import setup_4pb
+    from dem.fatigue import INTEGRATORS, FatigueParams, run_fatigue
+    from dem.packing import generate_packing
+
+    names = [s.strip() for s in args.integrators.split(",") if s.strip()]
+    for n in names:
+        if n not in INTEGRATORS:
+            raise ConfigError(f"--integrators item {n!r}; allowed: {', '.join(INTEGRATORS)}")
+    fc = FATIGUE_CASE
+    t0 = time.perf_counter()
+    packing = generate_packing(fc["length"], fc["height"], fc["r_mean"], seed=fc["seed"], progress=False)
+    packing_s = time.perf_counter() - t0
+    out = {"single_threaded": True, "params": dict(fc), "packing_s": packing_s,
+           "command": f"python -m dem bench --case fatigue4pb --integrators {args.integrators} --tol {args.tol} "
+                      f"--dn-cycles {args.dn_cycles}", "integrators": {}}
+    for name in names:
+        t0 = time.perf_counter()
+        problem, info = setup_4pb(packing.particles, e_cmod=fc["e_cmod"], k_ratio=fc["k_ratio"],
+                                  eps_max=fc["eps_max"])
+        setup_s = time.perf_counter() - t0
+        params = FatigueParams(integrator=name, tol=args.tol, dn_cycles=args.dn_cycles)
+        res = run_fatigue(problem, params)
+        out["integrators"][name] = {
+            "wall_s": res.wall_s, "setup_s": setup_s, "n_solves": res.n_solves,
+            "n_factorisations": res.n_factorisations, "cg_iterations": res.cg_iterations,
+            "cycles_to_0.4": res.cycles_to_stop, "stopped_by": res.stopped_by, "F_v0_N": float(res.force[0]),
+            "n_broken_end": int(res.n_broken[-1]), "tol": args.tol if name == "adaptive" else None,
+            "dn_cycles": args.dn_cycles if name == "forward" else None}
+        out["n_particles"] = int(info["n_particles"])
+        out["n_contacts"] = int(info["n_contacts"])
+        out["support_counts"] = info["support_counts"]
+    return out
+
+
 #: case name -> function(args) -> dict of figures
-CASES = {"engine": case_engine, "packing": case_packing}
+CASES = {"engine": case_engine, "packing": case_packing, "fatigue4pb": case_fatigue4pb}
 #: timed runs per case when --repeat is not given
 DEFAULT_REPEAT = {"engine": 3, "packing": 1}
 
@@ -175,6 +227,10 @@ def main(args) -> int:
                 print(f"{args.case} n={n}: {r['n_contacts']} contacts, {r['wall_s']:.3f} s, "
                       f"{r['contact_steps_per_s']:.3e} contact-steps/s, "
                       f"{r['particle_steps_per_s']:.3e} particle-steps/s")
+        elif "integrators" in result:
+            for n, r in result["integrators"].items():
+                print(f"{args.case} {n}: {r['wall_s']:.2f} s, {r['n_solves']} solves, "
+                      f"cycles_to_0.4 = {r['cycles_to_0.4']:.6g}")
         else:
             print(f"{args.case}: {result.get('n_particles')} particles, {result['wall_s']:.2f} s")
         print(f"machine: {result['machine']['cpu_model']}, numba {result['machine']['numba']}, "

@@ -34,6 +34,12 @@ COMMANDS = {
     "elastic-figures": ("dem.commands.elastic", "draw thesis Figures 3.5-3.7", "figures"),
     "calibrate": ("dem.commands.calibrate", "map target (E, nu) to (E_cmod, k_ratio) by inverting the fit"),
     "scorecard": ("dem.scorecard", "compare our metrics with the thesis numbers (config/reference.yaml)"),
+    "fatigue-4pb": ("dem.commands.fatigue", "one 4-point-bending fatigue test, L2R law (thesis 5.5-5.7)",
+                    "run4pb"),
+    "fatigue-tc": ("dem.commands.fatigue", "one tension-compression fatigue test, L2R law (thesis 5.4)", "runtc"),
+    "fatigue-aggregate": ("dem.commands.fatigue", "collect fatigue runs; write the dataset and metrics.json",
+                          "aggregate"),
+    "fatigue-figures": ("dem.commands.fatigue", "draw thesis Figures 5.8-5.24 (fatigue)", "figures"),
 }
 
 
