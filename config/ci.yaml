@@ -20,6 +20,14 @@ packings:
     width: 0.06
     height: 0.06
     rmean: 0.0015
+  fatigue4pb:             # a 0.4-scale beam (252 mm x 40 mm) at R_mean 2 mm: about 680 particles
+    width: 0.252
+    height: 0.04
+    rmean: 0.002
+  fatigue_tc:             # 128 mm x 32 mm at R_mean 2 mm: about 300 particles
+    width: 0.128
+    height: 0.032
+    rmean: 0.002
 
 elastic:
   seeds: [1, 2]
@@ -40,3 +48,29 @@ wst_brittle:
   groove_depth: 0.012
   rate_check:
     a_over_b: 0.4
+
+fatigue:                  # the coarse beam, 10 times faster damage (C), coarse steps; a chain check only
+  c: 1.0e+10
+  tol: 0.1
+  beam:
+    span: 0.08
+    overhang: 0.006
+    support_length: 0.004
+    support_band: 0.004
+    zone_length: 0.004
+    zone_height: 0.006
+  coarse_packing: null
+  forward_start: jump
+  sweeps:
+    dn_cycles: [1000.0, 2000.0]
+    c: [1.0e+10, 4.0e+10]
+    c_forward: []
+    alpha: [-2.0]
+    beta: [3.0]
+    eps_max: [1.15e-4, 1.5e-4]
+  calibration:
+    c: 8.7e+9
+    seeds: [1]
+    eps_max: [1.5e-4]
+  tc:
+    seeds: [1]

@@ -29,6 +29,24 @@ packings:                 # results/packings/{name}/seed{seed}.h5 (thesis Sectio
     rmean: 0.0015
     ratio: 1.6            # the thesis's 1.85/1.15 = 1.61
     target_overlap: 1.0e-9
+  fatigue4pb:             # Section 5.5: 630 mm x 100 mm beam; R_mean 1.45 mm gives the thesis's ~8,300 particles
+    width: 0.63           # (the printed 2.9 mm would be the mean diameter: docs/fatigue.md)
+    height: 0.1
+    rmean: 0.00145
+    ratio: 1.6
+    target_overlap: 1.0e-9
+  fatigue4pb_r2.9:        # the same beam at the printed R_mean = 2.9 mm (about 2,000 particles)
+    width: 0.63
+    height: 0.1
+    rmean: 0.0029
+    ratio: 1.6
+    target_overlap: 1.0e-9
+  fatigue_tc:             # Section 5.4: 320 mm long bar (0.048 mm = 150 um/m), width 80 mm (our choice)
+    width: 0.32
+    height: 0.08
+    rmean: 0.002
+    ratio: 1.6
+    target_overlap: 1.0e-9
 
 elastic:                  # Section 3.4: constrained tensile tests (CTT), 5 seeds per point
   seeds: [1, 2, 3, 4, 5]
@@ -68,6 +86,44 @@ wst_brittle:              # Section 3.6: a/b from 0.3 to 0.8, 5 seeds; geometry 
   rate_check:
     seed: 1
     a_over_b: 0.5
+
+fatigue:                  # Sections 5.4-5.7: L2R contact damage (docs/fatigue.md); one run = one netCDF file
+  e_cmod: 2.0e+10          # Pa (the thesis's E_cmod for E = 11 GPa, nu = 0.34)
+  k_ratio: 4.5
+  young: 11.0e+9           # Pa, E of the beam-theory force that F_v0 is compared with
+  c: 1.0e+9                # L2R defaults (Section 5.6)
+  alpha: -2.0
+  beta: 3.0
+  eps_max: 1.5e-4          # 150 um/m -> delta_v = 100 um (eq 5.15)
+  integrator: adaptive     # adaptive (exact step) | forward (eq 5.11, fixed dn_cycles)
+  tol: 0.02                # adaptive: largest damage increment per step
+  dn_cycles: 100.0         # forward: cycle jump Delta_N_C
+  forward_start: cycle1    # forward: cycle1 (eq 5.9 at N = 1, the thesis) | jump
+  stop_ratio: 0.4          # runs end at F/F0 = 0.4 (the fatigue life of Section 5.7)
+  residual_stiffness: 1.0e-6   # stiffness scale of D = 1 contacts (0: refuse singular systems)
+  beam:                    # Section 5.5.1 (lengths in m)
+    span: 0.2              # A
+    overhang: 0.015        # supports at 15, 215, 415, 615 mm
+    support_length: 0.01   # support group along the beam
+    support_band: 0.006    # support group across the neutral axis (our choice: several particles each)
+    zone_length: 0.01      # damage-free zone around each support, along x
+    zone_height: 0.015     # ... and across y
+  seed: 1                  # packing seed of every sweep run
+  symmetry: true           # also run -delta_v (Section 5.5.2)
+  coarse_packing: fatigue4pb_r2.9   # the default run again on this packing (R_mean 2.9 mm); null: none
+  sweeps:                  # Section 5.6; each value replaces the default, the others stay
+    dn_cycles: [100.0, 500.0, 1000.0, 2000.0, 4000.0]   # forward integrator (Figure 5.13a)
+    c: [1.0e+9, 1.0e+10, 2.0e+10, 4.0e+10]              # Figures 5.13b, 5.14
+    c_forward: [1.0e+10, 4.0e+10]                        # the C sweep with the forward integrator too
+    alpha: [-1.0, -1.5, -2.0, -2.5]                      # Figure 5.16
+    beta: [2.8, 3.0, 3.2, 3.4]                           # Figure 5.18
+    eps_max: [1.15e-4, 1.35e-4, 1.5e-4]                  # Figures 5.20, 5.21
+  calibration:             # Section 5.7: three beams per strain, fatigue life averaged at equal F/F0
+    c: 8.7e+8
+    seeds: [1, 2, 3]
+    eps_max: [1.15e-4, 1.35e-4, 1.5e-4]
+  tc:                      # Section 5.4: three samples
+    seeds: [1, 2, 3]
 
 calibration:              # asphalt concrete of Chapters 4 and 5 -> (E_cmod, k_ratio) for later campaigns
   E: 11.0e+9               # Pa

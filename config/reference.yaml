@@ -338,7 +338,10 @@ rows:
     why: As fatigue.C_collapse.
 
   - id: fatigue.three_phases_tc
-    quantity: number of phases (curvature sign changes + 1) of F_h/F_h0(N_C) in tension-compression
+    quantity: >-
+      phases of F_h/F_h0(N_C) in tension-compression, counted as the thesis does: 2 (the convex L2R law,
+      phases I and II) + the convex-to-concave changes of the smoothed curvature, most common over the
+      samples (dem.experiments.tension_compression.curvature_phases)
     thesis: 3
     unit: "1"
     tolerance: {kind: absolute, value: 0}

@@ -123,7 +123,7 @@ class ImplicitProblem:
 
     def solve(self, scale):
         """(delta_n, delta_s [m] per contact, measured force [N], |fn| + |fs| per contact [N])."""
-        sol = self.solver.solve(scale, method=self.method)
+        sol = self.solver.solve(scale, method=self.method, warm_start=True)
         self.last = sol
         dn, ds = self.solver.relative_displacements(sol)
         return dn, ds, float(self.measure(sol)), np.abs(sol.fn) + np.abs(sol.fs)

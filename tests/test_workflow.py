@@ -115,8 +115,9 @@ def test_thesis_scale_dry_run(tmp_path):
     p = snakemake(tmp_path, "-n")
     assert p.returncode == 0, p.output[-3000:]
     counts = job_counts(p.output)
-    # 5 seeds of 3 packing families (elastic, cracked plate, brittle WST)
-    assert counts["packing"] == 15
+    # 5 seeds of 3 packing families (elastic, cracked plate, brittle WST); fatigue: 3 beams, the 2.9 mm beam,
+    # 3 tension-compression bars
+    assert counts["packing"] == 15 + 7
     # 5 E_cmod values at k_ratio = 1 and 8 k_ratio values at 10 GPa share one point: 12 points x 5 seeds
     assert counts["elastic_ctt"] == 60
     # 12 crack lengths x 5 seeds (thesis 3.5.3.1); 6 a/b x 5 seeds (thesis 3.6)

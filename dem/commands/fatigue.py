@@ -78,9 +78,13 @@ def _params(args):
 
 
 def _load(args):
-    from dem.commands.ctt import read_packing
+    from dem.packing import load_packing
 
-    pk, seed = read_packing(args.packing)
+    if not Path(args.packing).is_file():
+        raise ConfigError(f"--packing {str(args.packing)!r}: no such file")
+    pk = load_packing(args.packing)
+    seed = pk.params.get("seed", pk.stats.get("seed"))
+    seed = int(seed) if seed is not None else -1
     p = pk.particles
     if args.thickness is not None:
         if not (args.thickness > 0 and math.isfinite(args.thickness)):

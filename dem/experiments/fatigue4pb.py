@@ -26,6 +26,11 @@ from dem.fatigue import FatigueParams, ImplicitProblem, run_fatigue
 from dem.specimens.beam import DRIVEN, SUPPORT_NAMES, delta_v_from_strain, four_point_bending_layout
 
 BACKENDS = ("implicit", "explicit")
+#: implicit solver settings of the fatigue runs (measured on the 8,050-particle beam, 150 damage steps:
+#: 21.4 s CPU with the solver defaults cg_rtol 1e-12 / refactor_iters 25, 11.5 s with these; F/F0 within
+#: 1e-4). A SuperLU factorisation costs ~0.12-0.24 s there and one preconditioner solve ~6-10 ms, so
+#: refactorising once CG needs more than 8 iterations pays.
+SOLVER_OPTIONS = {"cg_rtol": 1e-10, "refactor_iters": 8}
 
 
 def bonded_contacts(particles, e_cmod, k_ratio, bond_gap=None):
@@ -155,7 +160,7 @@ def setup_4pb(particles, *, e_cmod, k_ratio, eps_max=150e-6, direction=1.0, back
     if backend == "implicit":
         from dem.solver.implicit import QuasiStaticSolver
 
-        s = QuasiStaticSolver(particles, c)
+        s = QuasiStaticSolver(particles, c, **SOLVER_OPTIONS)
         for name, idx in groups.items():
             s.add_group(name, idx)
         for name in SUPPORT_NAMES:

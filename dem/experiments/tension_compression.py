@@ -18,7 +18,7 @@ import math
 import numpy as np
 
 from dem.errors import ConfigError
-from dem.experiments.fatigue4pb import prune_loose
+from dem.experiments.fatigue4pb import SOLVER_OPTIONS, prune_loose
 from dem.fatigue import FatigueParams, ImplicitProblem, run_fatigue
 from dem.specimens.beam import tension_compression_layout
 
@@ -32,7 +32,7 @@ def setup_tc(particles, *, e_cmod, k_ratio, eps_max=150e-6, direction=1.0, bond_
     p, c, n_removed = prune_loose(particles, e_cmod, k_ratio, bond_gap)
     lay = tension_compression_layout(p, c, band=band)
     dh = float(direction) * eps_max * lay["length"]
-    s = QuasiStaticSolver(p, c)
+    s = QuasiStaticSolver(p, c, **SOLVER_OPTIONS)
     s.add_group("left", lay["left"])
     s.add_group("right", lay["right"])
     s.add_group("pin", [lay["pin"]])

@@ -142,6 +142,7 @@ class QuasiStaticSolver:
         self.groups: dict[str, np.ndarray] = {}
         self._build_pattern()
         self._fact = None  # (mask bytes, scale, lu, K_ff) of the kept factorisation
+        self._last = None  # (mask bytes, free-dof solution) of the last solve, for warm starts
         self._ffp = None   # free-free pattern of the last prescribed set
         self.n_factorisations = 0
 
@@ -321,13 +322,16 @@ class QuasiStaticSolver:
         return lu
 
     # ------------------------------------------------------------------ solve
-    def solve(self, stiffness_scale=None, *, method="auto") -> StaticSolution:
+    def solve(self, stiffness_scale=None, *, method="auto", warm_start=False) -> StaticSolution:
         """Solve K u = f for the current boundary conditions.
 
         stiffness_scale: per-contact factor on kn, ks (None: 1). method: "auto" (reuse the kept
         factorisation directly when the stiffness is unchanged, else CG preconditioned by it while the set
         of contacts with s > 0 is unchanged, refactorising when CG is slow or that set changed), "direct"
         (always factorise a changed stiffness), "cg" (refactorise only when CG fails or that set changed).
+        warm_start: start conjugate gradients from the previous solution with the same prescribed set
+        (instead of the kept factorisation's solution): fewer iterations when the stiffness changes a little
+        between solves (the fatigue integrator, :mod:`dem.fatigue`); the stopping test is the same.
         """
         if method not in ("auto", "direct", "cg"):
             raise ConfigError(f"method = {method!r}; allowed: 'auto', 'direct', 'cg'")
@@ -358,7 +362,10 @@ class QuasiStaticSolver:
             if same_scale:
                 u_f = kept[2].solve(rhs)
             elif same_support and method in ("auto", "cg"):
-                u_f, iters = self._pcg(K_ff, rhs, kept[2])
+                x0 = None
+                if warm_start and self._last is not None and self._last[0] == mask_key:
+                    x0 = self._last[1].copy()
+                u_f, iters = self._pcg(K_ff, rhs, kept[2], x0)
                 if u_f is None or (method == "auto" and iters > self.refactor_iters):
                     self._structural_check(s, mode == 0)
                     lu = self._factorise(K_ff)
@@ -377,9 +384,10 @@ class QuasiStaticSolver:
                 raise SingularSystemError(f"singular or ill-conditioned stiffness: relative residual "
                                           f"{res / max(ref, 1e-300):.2e} > {RESIDUAL_TOL:g}")
             u[free] = u_f
+            self._last = (mask_key, u_f.copy())
         return self._finish(u, s, iters, refact)
 
-    def _pcg(self, K_ff, rhs, lu):
+    def _pcg(self, K_ff, rhs, lu, x0=None):
         """Conjugate gradients on K_ff u = rhs preconditioned by the kept factorisation ``lu``.
 
         Dot products are plain reductions, not BLAS calls: a multi-threaded BLAS on a busy machine makes
@@ -389,7 +397,7 @@ class QuasiStaticSolver:
         def dot(a, b):
             return float(np.add.reduce(a * b))
 
-        x = lu.solve(rhs)
+        x = lu.solve(rhs) if x0 is None else x0
         r = rhs - K_ff @ x
         bnorm = math.sqrt(dot(rhs, rhs))
         if bnorm == 0.0:

@@ -111,10 +111,14 @@ def four_point_bending_layout(particles, contacts, *, length=0.63, height=0.1, s
 def tension_compression_layout(particles, contacts, *, band=None):
     """Ends and pin of the tension-compression bar (module docstring). Returns a dict left, right (indices),
     pin, length, width [m], contact_x, contact_y [m]."""
-    from dem.experiments.ctt import boundary_groups
-
-    groups, ext = boundary_groups(particles, band)
     p = particles
+    if band is None:
+        band = 0.5 * float(np.mean(p.r))
+    _positive("band", band)
+    ext = {"x_min": float(np.min(p.x - p.r)), "x_max": float(np.max(p.x + p.r)),
+           "y_min": float(np.min(p.y - p.r)), "y_max": float(np.max(p.y + p.r))}
+    groups = {"left": np.nonzero(p.x - p.r <= ext["x_min"] + band)[0],
+              "right": np.nonzero(p.x + p.r >= ext["x_max"] - band)[0]}
     xm = 0.5 * (ext["x_min"] + ext["x_max"])
     ym = 0.5 * (ext["y_min"] + ext["y_max"])
     c = contacts

@@ -12,7 +12,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 title: dem workflow configuration
 type: object
 additionalProperties: false
-required: [engine, packings, elastic, cracked_plate, wst_brittle, calibration, scorecard]
+required: [engine, packings, elastic, cracked_plate, wst_brittle, calibration, scorecard, fatigue]
 properties:
   engine:
     description: settings shared by every engine command
@@ -188,6 +188,131 @@ properties:
             exclusiveMinimum: 0
             exclusiveMaximum: 1
 
+  fatigue:
+    description: L2R fatigue campaigns, tension-compression and 4-point bending (thesis Sections 5.4-5.7)
+    type: object
+    additionalProperties: false
+    required: [e_cmod, k_ratio, young, c, alpha, beta, eps_max, integrator, tol, dn_cycles, forward_start,
+               stop_ratio, residual_stiffness, beam, seed, symmetry, coarse_packing, sweeps, calibration, tc]
+    properties:
+      e_cmod:
+        $ref: "#/$defs/e_cmod"
+      k_ratio:
+        $ref: "#/$defs/k_ratio"
+      young:
+        description: E of the beam-theory force F = 2 E I eps_max / (A h) compared with F_v0
+        unit: Pa
+        type: number
+        minimum: 1.0e+6
+        maximum: 1.0e+12
+      c:
+        $ref: "#/$defs/l2r_c"
+      alpha:
+        $ref: "#/$defs/l2r_alpha"
+      beta:
+        $ref: "#/$defs/l2r_beta"
+      eps_max:
+        $ref: "#/$defs/fatigue_strain"
+      integrator:
+        enum: [adaptive, forward]
+      tol:
+        description: adaptive integrator, largest damage increment per step
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1
+      dn_cycles:
+        $ref: "#/$defs/dn_cycles"
+      forward_start:
+        enum: [cycle1, jump]
+      stop_ratio:
+        description: runs end at F/F0 <= stop_ratio
+        type: number
+        exclusiveMinimum: 0
+        exclusiveMaximum: 1
+      residual_stiffness:
+        description: stiffness scale of fully damaged contacts (0 refuses singular systems)
+        type: number
+        minimum: 0
+        exclusiveMaximum: 1
+      beam:
+        type: object
+        additionalProperties: false
+        required: [span, overhang, support_length, support_band, zone_length, zone_height]
+        properties:
+          span:
+            $ref: "#/$defs/length"
+          overhang:
+            unit: m
+            type: number
+            minimum: 0
+            maximum: 10
+          support_length:
+            $ref: "#/$defs/length"
+          support_band:
+            $ref: "#/$defs/length"
+          zone_length:
+            $ref: "#/$defs/length"
+          zone_height:
+            $ref: "#/$defs/length"
+      seed:
+        type: integer
+        minimum: 0
+      symmetry:
+        type: boolean
+      coarse_packing:
+        description: a packings entry on which the default run is repeated (the 2.9 mm radius), or null
+        type: [string, "null"]
+      sweeps:
+        type: object
+        additionalProperties: false
+        required: [dn_cycles, c, c_forward, alpha, beta, eps_max]
+        properties:
+          dn_cycles:
+            type: array
+            items:
+              $ref: "#/$defs/dn_cycles"
+          c:
+            type: array
+            items:
+              $ref: "#/$defs/l2r_c"
+          c_forward:
+            type: array
+            items:
+              $ref: "#/$defs/l2r_c"
+          alpha:
+            type: array
+            items:
+              $ref: "#/$defs/l2r_alpha"
+          beta:
+            type: array
+            items:
+              $ref: "#/$defs/l2r_beta"
+          eps_max:
+            type: array
+            items:
+              $ref: "#/$defs/fatigue_strain"
+      calibration:
+        type: object
+        additionalProperties: false
+        required: [c, seeds, eps_max]
+        properties:
+          c:
+            $ref: "#/$defs/l2r_c"
+          seeds:
+            $ref: "#/$defs/seeds"
+          eps_max:
+            type: array
+            minItems: 1
+            items:
+              $ref: "#/$defs/fatigue_strain"
+      tc:
+        type: object
+        additionalProperties: false
+        required: [seeds]
+        properties:
+          seeds:
+            $ref: "#/$defs/seeds"
+
   calibration:
     description: target material of the later chapters, mapped to contact parameters by `dem calibrate`
     type: object
@@ -226,8 +351,14 @@ $defs:
       One entry per specimen family; later campaigns add theirs here.
     type: object
     additionalProperties: false
-    required: [elastic, cracked_plate, wst_brittle]
+    required: [elastic, cracked_plate, wst_brittle, fatigue4pb, fatigue4pb_r2.9, fatigue_tc]
     properties:
+      fatigue4pb:
+        $ref: "#/$defs/packing"
+      fatigue4pb_r2.9:
+        $ref: "#/$defs/packing"
+      fatigue_tc:
+        $ref: "#/$defs/packing"
       elastic:
         $ref: "#/$defs/packing"
       cracked_plate:
@@ -310,3 +441,33 @@ $defs:
     type: number
     exclusiveMinimum: 0
     maximum: 100
+
+  l2r_c:
+    description: L2R parameter C (eq 5.6)
+    type: number
+    exclusiveMinimum: 0
+    maximum: 1.0e+30
+
+  l2r_alpha:
+    description: L2R parameter alpha (eq 5.3), < 1
+    type: number
+    minimum: -20
+    exclusiveMaximum: 1
+
+  l2r_beta:
+    description: L2R parameter beta (eq 5.2), > -1
+    type: number
+    exclusiveMinimum: -1
+    maximum: 20
+
+  fatigue_strain:
+    description: strain amplitude eps_max (e.g. 1.5e-4 = 150 um/m)
+    type: number
+    exclusiveMinimum: 0
+    maximum: 0.01
+
+  dn_cycles:
+    description: cycle jump Delta_N_C of the forward integrator (eq 5.11)
+    type: number
+    minimum: 1
+    maximum: 1.0e+9
