@@ -150,3 +150,30 @@ def test_bad_input_names_the_key(beam):
         setup_4pb(beam, layout=dict(LAYOUT, support_band=1e-5, support_length=1e-5), **MAT)
     with pytest.raises(ConfigError, match="eps_max"):
         setup_4pb(beam, layout=LAYOUT, eps_max=-1.0, **MAT)
+
+
+def test_warm_start_and_determinism(beam):
+    """Warm-started CG gives the same solution as a cold one; the same run twice is bit-identical."""
+    prob, _ = setup_4pb(beam, layout=LAYOUT, **MAT)
+    s = prob.solver
+    s.solve(np.ones(prob.m))
+    scale = np.linspace(0.7, 1.0, prob.m)
+    cold = s.solve(scale, warm_start=False)
+    warm = s.solve(scale * (1 + 1e-12), warm_start=True)
+    assert np.max(np.abs(warm.fn - cold.fn)) <= 1e-8 * np.max(np.abs(cold.fn))
+    a, _ = _run(beam, c=1e10, tol=0.1, stop_ratio=0.6)
+    b, _ = _run(beam, c=1e10, tol=0.1, stop_ratio=0.6)
+    assert np.array_equal(a.ratio, b.ratio) and np.array_equal(a.damage, b.damage)
+
+
+def test_curvature_phases_counts_like_the_thesis():
+    from dem.experiments.tension_compression import curvature_phases
+    from dem.laws import l2r
+
+    n = np.linspace(0.0, 4.0 / (3.0 * 1e9 * 1.5e-4**4), 300)
+    single = [1.0 - l2r.damage_constant_strain(v, 1.5e-4, 1e9, -2.0, 3.0) for v in n]
+    assert curvature_phases(n, single) == (2, [])          # L2R alone: phases I and II
+    x = np.linspace(0.0, 1.0, 300)
+    three = 1.0 - 0.4 * x ** (1 / 3) - 0.5 * x**4          # fast, stable, then accelerating decrease
+    ph, where = curvature_phases(x, three)
+    assert ph == 3 and 0.2 < where[0] < 0.9
