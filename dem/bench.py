@@ -195,7 +195,7 @@ def case_fatigue4pb(args) -> dict:
         params = FatigueParams(integrator=name, tol=args.tol, dn_cycles=args.dn_cycles)
         res = run_fatigue(problem, params)
         out["integrators"][name] = {
-            "wall_s": res.wall_s, "setup_s": setup_s, "n_solves": res.n_solves,
+            "wall_s": res.wall_s, "cpu_s": res.cpu_s, "setup_s": setup_s, "n_solves": res.n_solves,
             "n_factorisations": res.n_factorisations, "cg_iterations": res.cg_iterations,
             "cycles_to_0.4": res.cycles_to_stop, "stopped_by": res.stopped_by, "F_v0_N": float(res.force[0]),
             "n_broken_end": int(res.n_broken[-1]), "tol": args.tol if name == "adaptive" else None,

@@ -149,6 +149,7 @@ class FatigueResult:
     n_factorisations: int = 0
     cg_iterations: int = 0
     wall_s: float = 0.0
+    cpu_s: float = 0.0                                # process CPU time of the integration [s]
     params: FatigueParams = None
 
     def cycles_at(self, ratio):
@@ -181,6 +182,7 @@ def run_fatigue(problem, params: FatigueParams, damage=None, progress=None) -> F
     """
     params.validate()
     t0 = time.perf_counter()
+    c0 = time.process_time()
     m = problem.m
     d = np.zeros(m) if damage is None else np.array(damage, dtype=np.float64)
     active = np.asarray(problem.active, bool)
@@ -270,5 +272,5 @@ def run_fatigue(problem, params: FatigueParams, damage=None, progress=None) -> F
         cycles_to_stop=_crossing(n_arr, ratio_arr, params.stop_ratio), stopped_by=stopped_by,
         snapshots=snaps, damage=d, eps0=eps0, n_solves=n_solves,
         n_factorisations=getattr(solver, "n_factorisations", 0) - fact0, cg_iterations=cg_its,
-        wall_s=time.perf_counter() - t0, params=params)
+        wall_s=time.perf_counter() - t0, cpu_s=time.process_time() - c0, params=params)
     return res

@@ -161,14 +161,14 @@ def run4pb_main(args) -> int:
     extra = {"delta_v": info["delta_v"], "F_beam_theory": f_eb,
              "F_timoshenko": timoshenko_force(args.young, 0.34, p.thickness, h, a, args.eps_max),
              **{f"support{k + 1}_count": n for k, n in enumerate(info["support_counts"])},
-             "n_damage_free": info["n_damage_free"], "wall_s": res.wall_s}
+             "n_damage_free": info["n_damage_free"], "wall_s": res.wall_s, "cpu_s": res.cpu_s}
     ds = _dataset(res, info, args, seed, "4-point-bending fatigue test, L2R (thesis Section 5.5)", "fatigue-4pb",
                   extra)
     ds.attrs.update({k: v for k, v in layout.items()})
     write_netcdf(ds, args.out)
     print(f"wrote {args.out}: F_v0 = {res.force[0]:.6g} N ({res.force[0] / f_eb:.4f} of beam theory), "
           f"N(F/F0={params.stop_ratio}) = {res.cycles_to_stop:.6g}, {res.n_solves} solves, "
-          f"{res.wall_s:.1f} s, supports {info['support_counts']}, stopped by {res.stopped_by}", file=sys.stderr)
+          f"{res.wall_s:.1f} s ({res.cpu_s:.1f} s CPU), supports {info['support_counts']}, stopped by {res.stopped_by}", file=sys.stderr)
     return 0 if res.stopped_by == "stop_ratio" else 1
 
 
@@ -264,6 +264,9 @@ def fatigue_metrics(runs, spec, young=11e9):
     cs = {float(k): v for k, v in (spec.get("c") or {}).items()}
     if len(cs) >= 2:
         m["fatigue.C_collapse"] = collapse_spread([_curve(get(t)) for t in cs.values()], list(cs))
+    cf = {float(k): v for k, v in (spec.get("c_forward") or {}).items()}
+    if len(cf) >= 2:   # the thesis's scheme: the collapse is only approximate (Figure 5.14a)
+        m["fatigue.C_collapse_forward"] = collapse_spread([_curve(get(t)) for t in cf.values()], list(cf))
     es = {float(k): v for k, v in (spec.get("eps") or {}).items()}
     if len(es) >= 2:
         beta = float(get(next(iter(es.values()))).attrs["beta"])
@@ -399,6 +402,8 @@ def figures_main(args) -> int:
         for k, d in sorted(cs.items()):
             axs[1].plot(d["n_cycles"], d["ratio"], label=f"C = {k:g}")
             axs[2].plot(d["n_cycles"] * k, d["ratio"], label=f"C = {k:g}")
+        for k, d in sorted(group("c_forward").items()):
+            axs[2].plot(d["n_cycles"] * k, d["ratio"], ":", label=f"C = {k:g}, forward")
         for ax, xl, t in zip(axs, ("$N_C$", "$N_C$", "$N_C C$"), ("5.13a", "5.13b", "5.14a")):
             ax.set_xlabel(xl)
             ax.set_ylabel("$F_v/F_{v0}$")
