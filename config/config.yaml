@@ -113,6 +113,7 @@ fatigue:                  # Sections 5.4-5.7: L2R contact damage (docs/fatigue.m
   coarse_packing: fatigue4pb_r2.9   # the default run again on this packing (R_mean 2.9 mm); null: none
   sweeps:                  # Section 5.6; each value replaces the default, the others stay
     dn_cycles: [100.0, 500.0, 1000.0, 2000.0, 4000.0]   # forward integrator (Figure 5.13a)
+    dn_cycles_jump: [500.0, 1000.0, 2000.0, 4000.0]     # the same, forward_start: jump (docs/fatigue.md)
     c: [1.0e+9, 1.0e+10, 2.0e+10, 4.0e+10]              # Figures 5.13b, 5.14
     c_forward: [1.0e+10, 4.0e+10]                        # the C sweep with the forward integrator too
     alpha: [-1.0, -1.5, -2.0, -2.5]                      # Figure 5.16

@@ -261,6 +261,10 @@ def fatigue_metrics(runs, spec, young=11e9):
             m[f"fatigue.dNc{k:g}.life_over_dNc100"] = float(get(t)["cycles_to_stop"]) / n100
         if spec.get("default"):
             m["fatigue.forward100_over_adaptive"] = n100 / m["fatigue.N04_150"]
+    if spec.get("default"):
+        for k, t in (spec.get("dnc_jump") or {}).items():
+            m[f"fatigue.dNc{float(k):g}_jump.life_over_adaptive"] = (float(get(t)["cycles_to_stop"])
+                                                                    / m["fatigue.N04_150"])
     cs = {float(k): v for k, v in (spec.get("c") or {}).items()}
     if len(cs) >= 2:
         m["fatigue.C_collapse"] = collapse_spread([_curve(get(t)) for t in cs.values()], list(cs))
@@ -396,6 +400,8 @@ def figures_main(args) -> int:
         fig, axs = plt.subplots(1, 3, figsize=(13, 3.8))
         for k, d in sorted(dnc.items()):
             axs[0].plot(d["n_cycles"], d["ratio"], label=f"forward, $\\Delta N_C$ = {k:g}")
+        for k, d in sorted(group("dnc_jump").items()):
+            axs[0].plot(d["n_cycles"], d["ratio"], ":", label=f"forward (jump start), $\\Delta N_C$ = {k:g}")
         if spec.get("default") in runs:
             d = runs[spec["default"]]
             axs[0].plot(d["n_cycles"], d["ratio"], "k--", label=f"adaptive, tol {d.attrs['tol']:g}")

@@ -265,9 +265,13 @@ properties:
       sweeps:
         type: object
         additionalProperties: false
-        required: [dn_cycles, c, c_forward, alpha, beta, eps_max]
+        required: [dn_cycles, dn_cycles_jump, c, c_forward, alpha, beta, eps_max]
         properties:
           dn_cycles:
+            type: array
+            items:
+              $ref: "#/$defs/dn_cycles"
+          dn_cycles_jump:
             type: array
             items:
               $ref: "#/$defs/dn_cycles"
