@@ -43,6 +43,7 @@ include: "workflow/rules/elastic.smk"
 include: "workflow/rules/cracked_plate.smk"
 include: "workflow/rules/wst_brittle.smk"
 include: "workflow/rules/interface_model.smk"
+include: "workflow/rules/fatigue.smk"
 include: "workflow/rules/scorecard.smk"
 
 

@@ -41,6 +41,12 @@ COMMANDS = {
     "im-experiments": ("dem.commands.interface_model", "IM of Kim's and Gharbi's WSTs, LEFM limits (4.2, 4.6, App. D)",
                        "experiments"),
     "im-figures": ("dem.commands.interface_model", "draw Figures 4.18-4.21, 4.26, D.1 (IM)", "figures"),
+    "fatigue-4pb": ("dem.commands.fatigue", "one 4-point-bending fatigue test, L2R law (thesis 5.5-5.7)",
+                    "run4pb"),
+    "fatigue-tc": ("dem.commands.fatigue", "one tension-compression fatigue test, L2R law (thesis 5.4)", "runtc"),
+    "fatigue-aggregate": ("dem.commands.fatigue", "collect fatigue runs; write the dataset and metrics.json",
+                          "aggregate"),
+    "fatigue-figures": ("dem.commands.fatigue", "draw thesis Figures 5.8-5.24 (fatigue)", "figures"),
 }
 
 
