@@ -77,3 +77,44 @@ def test_eq_4_9_4_10_limits():
     assert cohesive.peak_force(1.0, 2.0, math.pi / 2) == pytest.approx(1.0)
     assert cohesive.peak_force(1.0, 2.0, 0.0) == pytest.approx(2.0)
     assert cohesive.fracture_energy(120.0, 1.0, 1e-3, 2e-3) == pytest.approx(0.12)
+
+
+@pytest.mark.parametrize("angle", [90.0, 60.0, 20.0])  # 90: pure tension; 60, 20: mixed mode (force direction)
+def test_engine_two_particles_dissipate_u_c(angle):
+    """Through the explicit engine (kernels + Simulation): particle j driven away from a fixed particle i
+    along a fixed force direction; the work of the driving force until rupture equals U_c (eq 4.12-4.13),
+    the contact is then reported broken and follows the linear law."""
+    from dem.laws import COHESIVE, LINEAR
+    from dem.solver.explicit import Simulation
+    from dem.state import Contacts, Particles
+
+    r = 1e-3
+    p = Particles(np.array([0.0, 2 * r]), np.array([0.0, 0.0]), np.array([r, r]), thickness=1.0)
+    c = Contacts([0], [1], COHESIVE, [KN], [KS], fn_max=[FN], fs_max=[FS])
+    c.param[0, 1] = UC
+    sim = Simulation(p, c, alpha=0.0, dt=1e-7, record_every=1, check_every=10_000, progress=False)
+    sim.add_group("i", [0])
+    sim.add_group("j", [1])
+    th = math.radians(angle)
+    # displacement direction of j (normal = +x, tangential = +y) that keeps the force angle at theta
+    u = np.array([math.sin(th) / KN, math.cos(th) / KS])
+    u /= np.linalg.norm(u)
+    fmax = cohesive.peak_force(FN, FS, th)
+    dmax = 2 * UC / fmax
+    s_end = 1.3 * dmax / (u @ [math.sin(th), math.cos(th)])
+    n = 4000
+    v = s_end / (n * sim.dt)
+    sim.fix("i")
+    sim.set_velocity("j", vx=v * u[0], vy=v * u[1], omega=0.0)
+    sim.run(n)
+    h = sim.history_arrays()
+    fx, fy = h["j.fx"], h["j.fy"]  # force of the contact on j
+    ux, uy = h["j.ux"], h["j.uy"]
+    # work done by the driver against the contact: -int F_contact . du (trapezoid)
+    w = -np.sum(0.5 * (fx[1:] + fx[:-1]) * np.diff(ux) + 0.5 * (fy[1:] + fy[:-1]) * np.diff(uy))
+    w -= 0.5 * (fx[0] * ux[0] + fy[0] * uy[0])  # first recorded step from the rest state
+    assert w == pytest.approx(UC, rel=5e-3)
+    assert sim.c.law[0] == LINEAR and sim.c.damage[0] == 1.0
+    assert len(sim.breaks["step"]) == 1
+    assert sim.breaks["mode"][0] == ("tension" if angle > 45.0 else "shear")
+    assert abs(fx[-1]) + abs(fy[-1]) == 0.0

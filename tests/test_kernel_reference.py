@@ -1,7 +1,7 @@
 """The Numba kernels of the explicit step against the pure-Python reference (dem/solver/reference.py).
 
 Random small systems mixing every law (LINEAR open and closed, BOND intact and breaking in tension and
-in shear, BAR), walls, fixed and driven degrees of freedom, external forces, local and viscous damping.
+in shear, BAR, COHESIVE intact, softening, unloading and rupturing), walls, fixed and driven degrees of freedom, external forces, local and viscous damping.
 The optimized loop works in blocks of contacts and in runs of equal i; the systems hold more contacts
 than one block so the block edges are crossed.
 """
@@ -10,7 +10,7 @@ import math
 import numpy as np
 import pytest
 
-from dem.laws import BAR, BOND, BREAK_SHEAR, BREAK_TENSION, LINEAR
+from dem.laws import BAR, BOND, BREAK_SHEAR, BREAK_TENSION, COHESIVE, LINEAR
 from dem.laws.geometry import kinematics, relative_velocity
 from dem.solver import kernels, reference
 from dem.state import Walls
@@ -18,9 +18,11 @@ from dem.state import Walls
 RTOL = 1e-12
 
 
-def random_system(seed, n_side=11, radius=1e-3, law_p=(0.4, 0.45, 0.15)):
+def random_system(seed, n_side=11, radius=1e-3, law_p=(0.4, 0.45, 0.15), cohesive_p=0.0):
     """A jittered triangular lattice of disks (n_side^2 particles, about 3 contacts each) with mixed laws
-    (probabilities law_p of LINEAR, BOND, BAR)."""
+    (probabilities law_p of LINEAR, BOND, BAR; then a fraction cohesive_p of all contacts is COHESIVE,
+    with strengths and energies spread so that within a few steps some soften, some rupture, some hold,
+    and some start damaged)."""
     rng = np.random.default_rng(seed)
     gx, gy = np.meshgrid(np.arange(n_side), np.arange(n_side))
     n = n_side * n_side
@@ -53,6 +55,18 @@ def random_system(seed, n_side=11, radius=1e-3, law_p=(0.4, 0.45, 0.15)):
     mu = rng.uniform(0.2, 0.8, m)
     param = np.zeros((m, 4))
     param[:, 0] = dist * rng.uniform(0.99, 1.01, m)  # bar rest lengths
+    damage = np.zeros(m)
+    coh = rng.random(m) < cohesive_p
+    if coh.any():
+        law[coh] = COHESIVE
+        nc = int(coh.sum())
+        # peak forces around the initial forces, U_c from brittle (delta_max ~ delta_e) to ductile
+        f0 = np.abs(kn * delta0)[coh] + 1.0
+        fn_max[coh] = f0 * rng.uniform(0.3, 3.0, nc)
+        fs_max[coh] = f0 * rng.uniform(0.3, 3.0, nc)
+        param[coh, 0] = rng.normal(0.0, 2e-7, nc)  # accumulated shear displacement
+        param[coh, 1] = 0.5 * fn_max[coh] ** 2 / kn[coh] * rng.uniform(0.5, 20.0, nc)  # U_c
+        damage[coh] = np.where(rng.random(nc) < 0.3, rng.uniform(0.0, 0.9, nc), 0.0)
     mass = 2400.0 * np.pi * r * r
     inertia = 0.5 * mass * r * r
     v_scale = 0.05
@@ -76,7 +90,7 @@ def random_system(seed, n_side=11, radius=1e-3, law_p=(0.4, 0.45, 0.15)):
     return dict(x=x, y=y, th=th, vx=vx, vy=vy, w=w, r=r, mass=mass, inertia=inertia,
                 force=np.zeros((n, 3)), f_ext=f_ext, dof_mode=dof_mode, dof_value=dof_value,
                 ci=ci, cj=cj, law=law, kn=kn, ks=ks, fn=fn, fs=fs, fn_max=fn_max, fs_max=fs_max, mu=mu,
-                param=param, wnx=walls.nx, wny=walls.ny, woff=walls.offset, wkn=walls.kn,
+                param=param, damage=damage, wnx=walls.nx, wny=walls.ny, woff=walls.offset, wkn=walls.kn,
                 wall_force=np.zeros((walls.n, 2)), x_ref=x.copy(), y_ref=y.copy(), energy=np.zeros(3), dt=dt)
 
 
@@ -84,7 +98,7 @@ def copy_system(s):
     return {k: (v.copy() if isinstance(v, np.ndarray) else v) for k, v in s.items()}
 
 
-STATE = ("x", "y", "th", "vx", "vy", "w", "force", "fn", "fs", "wall_force", "energy")
+STATE = ("x", "y", "th", "vx", "vy", "w", "force", "fn", "fs", "wall_force", "energy", "param", "damage")
 
 
 def assert_same(a, b, keys=STATE):
@@ -94,14 +108,14 @@ def assert_same(a, b, keys=STATE):
 
 
 def run_kernel(s, n_steps, step0, alpha, beta_visc, half_skin2):
-    nb = max(int(np.count_nonzero(s["law"] == BOND)), 1)
+    nb = max(int(np.count_nonzero((s["law"] == BOND) | (s["law"] == COHESIVE))), 1)
     buf = dict(brk_idx=np.zeros(nb, np.int64), brk_step=np.zeros(nb, np.int64), brk_mode=np.zeros(nb, np.int8),
                brk_x=np.zeros(nb), brk_y=np.zeros(nb), brk_count=np.zeros(1, np.int64))
     done = kernels.run_chunk(
         n_steps, step0, s["dt"], alpha, beta_visc, s["x"], s["y"], s["th"], s["vx"], s["vy"], s["w"], s["r"],
         s["mass"], s["inertia"], s["force"], s["f_ext"], s["dof_mode"], s["dof_value"],
         s["ci"], s["cj"], s["law"], s["kn"], s["ks"], s["fn"], s["fs"], s["fn_max"], s["fs_max"], s["mu"],
-        s["param"], s["wnx"], s["wny"], s["woff"], s["wkn"], s["wall_force"], s["x_ref"], s["y_ref"],
+        s["param"], s["damage"], s["wnx"], s["wny"], s["woff"], s["wkn"], s["wall_force"], s["x_ref"], s["y_ref"],
         half_skin2, s["energy"], buf["brk_idx"], buf["brk_step"], buf["brk_mode"], buf["brk_x"], buf["brk_y"],
         buf["brk_count"])
     k = int(buf["brk_count"][0])
@@ -116,7 +130,7 @@ def run_reference(s, n_steps, step0, alpha, beta_visc, half_skin2):
         n_steps, step0, s["dt"], alpha, beta_visc, s["x"], s["y"], s["th"], s["vx"], s["vy"], s["w"], s["r"],
         s["mass"], s["inertia"], s["force"], s["f_ext"], s["dof_mode"], s["dof_value"],
         s["ci"], s["cj"], s["law"], s["kn"], s["ks"], s["fn"], s["fs"], s["fn_max"], s["fs_max"], s["mu"],
-        s["param"], s["wnx"], s["wny"], s["woff"], s["wkn"], s["wall_force"], s["x_ref"], s["y_ref"],
+        s["param"], s["damage"], s["wnx"], s["wny"], s["woff"], s["wkn"], s["wall_force"], s["x_ref"], s["y_ref"],
         half_skin2, s["energy"], breaks)
     return done, breaks
 
@@ -178,7 +192,7 @@ def test_contact_forces_and_integrate_alone_match_reference():
     bufs = (np.zeros(nb, np.int64), np.zeros(nb, np.int64), np.zeros(nb, np.int8), np.zeros(nb), np.zeros(nb),
             np.zeros(1, np.int64))
     common = ("x", "y", "vx", "vy", "w", "r", "mass", "ci", "cj", "law", "kn", "ks", "fn", "fs", "fn_max", "fs_max",
-              "mu", "param", "force")
+              "mu", "param", "damage", "force")
     kernels.contact_forces(3, s["dt"], 0.01, *(ker[k] for k in common), *bufs)
     reference.contact_forces(3, s["dt"], 0.01, *(ref[k] for k in common), [])
     assert_same(ker, ref, ("force", "fn", "fs"))
@@ -195,7 +209,7 @@ def test_contact_order_does_not_change_the_result():
     s = random_system(7)
     perm = np.random.default_rng(0).permutation(s["ci"].size)
     shuffled = copy_system(s)
-    for k in ("ci", "cj", "law", "kn", "ks", "fn", "fs", "fn_max", "fs_max", "mu", "param"):
+    for k in ("ci", "cj", "law", "kn", "ks", "fn", "fs", "fn_max", "fs_max", "mu", "param", "damage"):
         shuffled[k] = s[k][perm].copy()
     ref = copy_system(shuffled)
     run_kernel(shuffled, 10, 0, 0.7, 0.0, 1e9)
@@ -237,5 +251,28 @@ def test_coincident_centres_raise_as_the_scalar_law_does():
     with pytest.raises(ZeroDivisionError):
         kernels.contact_forces(0, 1e-6, 0.0, x, y, z, z, z, r, np.ones(2), np.array([0]), np.array([1]),
                                np.array([BOND], np.int8), one, one, np.zeros(1), np.zeros(1), one, one, one,
-                               np.zeros((1, 4)), np.zeros((2, 3)), np.zeros(1, np.int64), np.zeros(1, np.int64),
+                               np.zeros((1, 4)), np.zeros(1), np.zeros((2, 3)), np.zeros(1, np.int64), np.zeros(1, np.int64),
                                np.zeros(1, np.int8), np.zeros(1), np.zeros(1), np.zeros(1, np.int64))
+
+
+@pytest.mark.parametrize("seed, alpha, beta_visc", [(11, 0.7, 0.0), (12, 0.3, 0.03)])
+def test_cohesive_contacts_match_reference(seed, alpha, beta_visc):
+    """Cohesive contacts among the other laws: damage, shear accumulator and ruptures bit-identical."""
+    s = random_system(seed, law_p=(0.3, 0.4, 0.3), cohesive_p=0.5)
+    coh0 = s["law"] == COHESIVE
+    assert s["ci"].size > 2 * kernels.BLOCK and coh0.sum() > 60
+    ker, ref = copy_system(s), copy_system(s)
+    done_k, breaks_k = run_kernel(ker, 30, 0, alpha, beta_visc, 1e9)
+    done_r, breaks_r = run_reference(ref, 30, 0, alpha, beta_visc, 1e9)
+    assert done_k == done_r == 30
+    assert_same(ker, ref)
+    np.testing.assert_array_equal(ker["law"], ref["law"])
+    np.testing.assert_array_equal(ker["damage"], ref["damage"])
+    assert [b[:3] for b in breaks_k] == [b[:3] for b in breaks_r]
+    # the system exercises what it claims: ruptures (switched to LINEAR), growing damage, intact contacts
+    ruptured = coh0 & (ref["law"] == LINEAR)
+    still = coh0 & (ref["law"] == COHESIVE)
+    assert ruptured.any() and np.all(ref["damage"][ruptured] == 1.0)
+    assert np.any(ref["damage"][still] > s["damage"][still]) and np.any(ref["damage"][still] == 0.0)
+    assert {b[0] for b in breaks_r if coh0[b[0]]} == set(np.nonzero(ruptured)[0])
+    assert np.all(ref["damage"][coh0] >= s["damage"][coh0])  # damage never decreases

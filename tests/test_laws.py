@@ -31,7 +31,7 @@ def one_step(xj, vj=(0.0, 0.0), wi=0.0, wj=0.0, law=BOND, fs0=0.0, fn_max=np.inf
     bi = np.zeros(1, np.int64); bs = np.zeros(1, np.int64); bm = np.zeros(1, np.int8)
     bx = np.zeros(1); by = np.zeros(1); bc = np.zeros(1, np.int64)
     kernels.contact_forces(7, dt, 0.0, x, y, vx, vy, w, rr, mass, c.i, c.j, c.law, c.kn, c.ks, c.fn, c.fs,
-                           c.fn_max, c.fs_max, c.mu, c.param, force, bi, bs, bm, bx, by, bc)
+                           c.fn_max, c.fs_max, c.mu, c.param, c.damage, force, bi, bs, bm, bx, by, bc)
     return c, force, (bi, bs, bm, bx, by, bc)
 
 

@@ -6,7 +6,7 @@ rescaled packing), so the potential energy is computed from the positions.
 import numpy as np
 from numba import njit
 
-from dem.laws import BAR, BOND, LINEAR
+from dem.laws import BAR, BOND, COHESIVE, LINEAR
 from dem.laws.geometry import kinematics
 
 
@@ -24,6 +24,10 @@ def potential_energy(x, y, r, ci, cj, law, kn, ks, fs, param, wnx, wny, woff, wk
         elif lw == LINEAR:
             if delta_n < 0.0:
                 e += 0.5 * kn[c] * delta_n * delta_n
+        elif lw == COHESIVE:
+            # undamaged spring (an upper bound of the secant (1 - D) kn energy): this feeds only the
+            # energy budget of the divergence check
+            e += 0.5 * kn[c] * delta_n * delta_n
         elif lw == BAR:
             s = d - param[c, 0]
             e += 0.5 * kn[c] * s * s

@@ -19,7 +19,7 @@ import numpy as np
 
 from dem import detection
 from dem.errors import DivergenceError
-from dem.laws import BOND, BREAK_SHEAR, BREAK_TENSION, LINEAR
+from dem.laws import BOND, BREAK_SHEAR, BREAK_TENSION, COHESIVE, LINEAR
 from dem.solver import energy as _energy
 from dem.solver import kernels
 from dem.solver.kernels import FREE, VELOCITY
@@ -287,7 +287,7 @@ class Simulation:
     def strain_energy(self) -> float:
         """Energy in the contact springs from the forces of the last step [J]."""
         c = self.c
-        return float(kernels.strain_energy(c.law, c.kn, c.ks, c.fn, c.fs))
+        return float(kernels.strain_energy(c.law, c.kn, c.ks, c.fn, c.fs, c.damage))
 
     def potential_energy(self) -> float:
         """Elastic energy of the current configuration (contacts and walls), from the geometry [J]."""
@@ -338,8 +338,8 @@ class Simulation:
     # ------------------------------------------------------------------ running
     def _chunk(self, n_steps) -> int:
         p, c, w = self.p, self.c, self.walls
-        # break buffers: room for every bond of the chunk (each breaks at most once), kept between chunks
-        nb = max(int(np.count_nonzero(c.law == BOND)), 1)
+        # break buffers: room for every bond and cohesive contact of the chunk (each breaks at most once), kept between chunks
+        nb = max(int(np.count_nonzero((c.law == BOND) | (c.law == COHESIVE))), 1)
         bufs = self.__dict__.get("_brk_buffers")
         if bufs is None or bufs[0].size < nb:
             bufs = (np.empty(nb, np.int64), np.empty(nb, np.int64), np.empty(nb, np.int8), np.empty(nb),
@@ -352,7 +352,7 @@ class Simulation:
             n_steps, self.step, dt, self.alpha, self.beta_visc,
             p.x, p.y, p.theta, p.vx, p.vy, p.omega, p.r, self._mass, self._inertia,
             self.force, self.f_ext, self.dof_mode, self.dof_value,
-            c.i, c.j, c.law, c.kn, c.ks, c.fn, c.fs, c.fn_max, c.fs_max, c.mu, c.param,
+            c.i, c.j, c.law, c.kn, c.ks, c.fn, c.fs, c.fn_max, c.fs_max, c.mu, c.param, c.damage,
             w.nx, w.ny, w.offset, w.kn, self.wall_force,
             self._x_ref, self._y_ref, (0.5 * self.skin) ** 2, self.energy,
             brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count)

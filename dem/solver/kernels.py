@@ -12,6 +12,8 @@ version, and ``tests/test_kernel_reference.py`` holds these kernels to it):
   laws and adds the forces to the particles; a block made only of holding bonds takes a vectorized
   pass 2a (bond law) and a plain scatter 2b;
 - forces on particle i are summed in registers over each run of equal i (the list is sorted by i);
+- cohesive contacts (law COHESIVE, :mod:`dem.laws.cohesive`) take the general pass 2; a block holding
+  one never takes the bond fast path, so the bonded path does the same work as before;
 - indices are unsigned (no negative-index wraparound code), local damping is branch-free in the sign
   of v, and free particles without external force take a short integration path.
 All of it keeps the arithmetic of the reference term by term: results are bit-identical.
@@ -21,9 +23,10 @@ import math
 import numpy as np
 from numba import njit
 
-from dem.laws import BAR, BOND, LINEAR
+from dem.laws import BAR, BOND, BREAK_SHEAR, BREAK_TENSION, COHESIVE, LINEAR
 from dem.laws import bar as bar_law
 from dem.laws import bond as bond_law
+from dem.laws import cohesive as cohesive_law
 from dem.laws import linear as linear_law
 
 FREE = 0  #: degree of freedom integrated from its forces
@@ -94,8 +97,16 @@ def _geometry_block(nb, buf):
 
 
 @njit(cache=True)
+def cohesive_mode(kn, ks, delta_n, delta_s):
+    """Break mode recorded for a cohesive contact reaching D = 1: BREAK_TENSION when the tensile normal
+    force dominates the undamaged force direction (theta >= 45 deg, eq 4.8), else BREAK_SHEAR."""
+    dn = delta_n if delta_n > 0.0 else 0.0
+    return BREAK_TENSION if kn * dn >= ks * abs(delta_s) else BREAK_SHEAR
+
+
+@njit(cache=True)
 def _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks, fn, fs, fn_max, fs_max,
-                  mu, param, force, buf, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count):
+                  mu, param, damage, force, buf, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count):
     """Pass 2 of the force loop: contact laws of contacts c0 .. c0 + nb - 1 and their forces on the particles.
 
     The block is walked in runs of equal ``ci`` (the list is sorted by i): particle i's force is summed
@@ -147,6 +158,25 @@ def _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks
             elif lw == BAR:
                 f_n = bar_law.normal_force(kn[c], buf[_D + k], param[c, 0])
                 f_s = 0.0
+            elif lw == COHESIVE:
+                delta_s = param[c, 0] + vt * dt
+                param[c, 0] = delta_s
+                f_n, f_s, d = cohesive_law.forces(kn[c], ks[c], fn_max[c], fs_max[c], param[c, 1], delta_n,
+                                                  delta_s, damage[c])
+                damage[c] = d
+                if d >= 1.0:
+                    kb = brk_count[0]
+                    if kb < brk_idx.size:
+                        brk_idx[kb] = c
+                        brk_step[kb] = step
+                        brk_mode[kb] = cohesive_mode(kn[c], ks[c], delta_n, delta_s)
+                        brk_x[kb] = x[i] + a_i * nx
+                        brk_y[kb] = y[i] + a_i * ny
+                        brk_count[0] = kb + 1
+                    law[c] = LINEAR
+                    f_n = linear_law.normal_force(kn[c], delta_n)
+                    f_s = 0.0
+                    active = delta_n < 0.0
             else:
                 f_n = 0.0
                 f_s = 0.0
@@ -241,7 +271,7 @@ def _scatter_block(c0, nb, ciu, cju, fn, fs, force, buf):
 
 @njit(cache=True)
 def _contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
-                    ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param,
+                    ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage,
                     force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, buf):
     # unsigned indices: Numba then emits no negative-index wraparound for each array access
     ciu = ci.view(np.uint64)
@@ -257,17 +287,19 @@ def _contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
             _scatter_block(c0, nb, ciu, cju, fn, fs, force, buf)
         else:
             _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks, fn, fs, fn_max,
-                          fs_max, mu, param, force, buf, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count)
+                          fs_max, mu, param, damage, force, buf, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count)
         c0 += nb
 
 
 @njit(cache=True)
 def contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
-                   ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param,
+                   ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage,
                    force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count):
     """Update every contact's forces for one step and add them to ``force`` (n, 3): fx, fy, moment.
 
-    Broken bonds are switched to the linear law and recorded in the break buffers.
+    Broken bonds, and cohesive contacts whose damage reaches D = 1 (thesis 4.3.1.4), are switched to the
+    linear law and recorded in the break buffers. A cohesive contact accumulates its shear displacement
+    in ``param[c, 0]`` and keeps its damage in ``damage[c]`` (never decreasing).
 
     The loop runs in blocks of BLOCK contacts, in passes: gather, geometry (the square roots and
     divisions, vectorized), then laws and force scatter (vectorized bond law for a block whose contacts
@@ -276,7 +308,7 @@ def contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
     """
     buf = np.empty(_N_ROWS * BLOCK)
     _contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
-                    ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param,
+                    ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage,
                     force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, buf)
 
 
@@ -424,7 +456,7 @@ def integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_m
 @njit(cache=True)
 def run_chunk(n_steps, step0, dt, alpha, beta_visc,
               x, y, th, vx, vy, w, r, mass, inertia, force, f_ext, dof_mode, dof_value,
-              ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param,
+              ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage,
               wnx, wny, woff, wkn, wall_force,
               x_ref, y_ref, half_skin2, energy,
               brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count):
@@ -439,7 +471,7 @@ def run_chunk(n_steps, step0, dt, alpha, beta_visc,
     for s in range(n_steps):
         force[:, :] = 0.0
         _contact_forces(step0 + s, dt, beta_visc, x, y, vx, vy, w, r, mass,
-                        ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param,
+                        ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage,
                         force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, buf)
         wall_forces(x, y, r, wnx, wny, woff, wkn, force, wall_force)
         if _integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_mode, dof_value,
@@ -470,12 +502,19 @@ def stiffness_per_particle(n, ci, cj, law, kn, ks, r, wnx, wkn):
 
 
 @njit(cache=True)
-def strain_energy(law, kn, ks, fn, fs):
-    """Elastic energy stored in the contact springs [J]: sum of fn^2/(2 kn) + fs^2/(2 ks)."""
+def strain_energy(law, kn, ks, fn, fs, damage):
+    """Elastic energy stored in the contact springs [J]: sum of fn^2/(2 kn) + fs^2/(2 ks).
+
+    A cohesive contact (eq 4.6) of damage D < 1 stores fn^2 / (2 (1 - D) kn) in tension (fn > 0) and
+    fs^2 / (2 (1 - D) ks) in shear: its springs are the secant (1 - D) kn, (1 - D) ks.
+    """
     e = 0.0
     for c in range(law.size):
+        soft = 1.0
+        if law[c] == COHESIVE and damage[c] < 1.0:
+            soft = 1.0 - damage[c]
         if kn[c] > 0.0:
-            e += 0.5 * fn[c] * fn[c] / kn[c]
+            e += 0.5 * fn[c] * fn[c] / (kn[c] * (soft if fn[c] > 0.0 else 1.0))
         if ks[c] > 0.0:
-            e += 0.5 * fs[c] * fs[c] / ks[c]
+            e += 0.5 * fs[c] * fs[c] / (ks[c] * soft)
     return e

@@ -12,9 +12,10 @@ from __future__ import annotations
 
 import math
 
-from dem.laws import BAR, BOND, LINEAR
+from dem.laws import BAR, BOND, BREAK_SHEAR, BREAK_TENSION, COHESIVE, LINEAR
 from dem.laws import bar as bar_law
 from dem.laws import bond as bond_law
+from dem.laws import cohesive as cohesive_law
 from dem.laws import linear as linear_law
 from dem.laws import geometry
 
@@ -28,13 +29,20 @@ _break_mode = bond_law.break_mode.py_func
 _linear_normal = linear_law.normal_force.py_func
 _linear_shear = linear_law.shear_force.py_func
 _bar_normal = bar_law.normal_force.py_func
+_cohesive_forces = cohesive_law.forces.py_func
+
+
+def _cohesive_mode(kn, ks, delta_n, delta_s):
+    """BREAK_TENSION when the tensile normal force dominates the force direction, else BREAK_SHEAR."""
+    return BREAK_TENSION if kn * max(delta_n, 0.0) >= ks * abs(delta_s) else BREAK_SHEAR
 
 
 def contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass, ci, cj, law, kn, ks, fn, fs, fn_max, fs_max,
-                   mu, param, force, breaks):
-    """Add every contact's force to ``force`` (n, 3); update law, fn, fs in place.
+                   mu, param, damage, force, breaks):
+    """Add every contact's force to ``force`` (n, 3); update law, fn, fs, param, damage in place.
 
-    ``breaks`` (a list) gets one ``(contact, step, mode, x, y)`` per bond that breaks.
+    ``breaks`` (a list) gets one ``(contact, step, mode, x, y)`` per bond that breaks and per cohesive
+    contact whose damage reaches 1 (it then follows the linear law (a), thesis 4.3.1.4).
     """
     for c in range(len(ci)):
         i, j = int(ci[c]), int(cj[c])
@@ -60,6 +68,19 @@ def contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass, ci, cj, law, k
         elif lw == BAR:
             f_n = _bar_normal(kn[c], d, param[c, 0])
             f_s = 0.0
+        elif lw == COHESIVE:
+            delta_s = param[c, 0] + vt * dt
+            param[c, 0] = delta_s
+            f_n, f_s, dmg = _cohesive_forces(kn[c], ks[c], fn_max[c], fs_max[c], param[c, 1], delta_n, delta_s,
+                                             damage[c])
+            damage[c] = dmg
+            if dmg >= 1.0:
+                breaks.append((c, step, _cohesive_mode(kn[c], ks[c], delta_n, delta_s), x[i] + a_i * nx,
+                               y[i] + a_i * ny))
+                law[c] = LINEAR
+                f_n = _linear_normal(kn[c], delta_n)
+                f_s = 0.0
+                active = delta_n < 0.0
         else:
             f_n, f_s, active = 0.0, 0.0, False
         fn[c] = f_n
@@ -129,14 +150,14 @@ def integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_m
 
 
 def run_steps(n_steps, step0, dt, alpha, beta_visc, x, y, th, vx, vy, w, r, mass, inertia, force, f_ext,
-              dof_mode, dof_value, ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param,
+              dof_mode, dof_value, ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage,
               wnx, wny, woff, wkn, wall_force, x_ref, y_ref, half_skin2, energy, breaks):
     """Reference of :func:`dem.solver.kernels.run_chunk`: returns the number of steps done (it stops after
     the step in which a particle moved more than skin / 2)."""
     for s in range(n_steps):
         force[:, :] = 0.0
         contact_forces(step0 + s, dt, beta_visc, x, y, vx, vy, w, r, mass, ci, cj, law, kn, ks, fn, fs,
-                       fn_max, fs_max, mu, param, force, breaks)
+                       fn_max, fs_max, mu, param, damage, force, breaks)
         wall_forces(x, y, r, wnx, wny, woff, wkn, force, wall_force)
         if integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_mode, dof_value,
                      x_ref, y_ref, half_skin2, energy):
