@@ -20,6 +20,22 @@ packings:
     width: 0.06
     height: 0.06
     rmean: 0.0015
+  wst_coh_r1:             # cohesive WST checks: 60 mm squares at R_mean 2 and 3 mm (only r1, r2 used)
+    width: 0.06
+    height: 0.06
+    rmean: 0.002
+  wst_coh_r2:
+    width: 0.06
+    height: 0.06
+    rmean: 0.003
+  wst_coh_block:
+    width: 0.03
+    height: 0.03
+    rmean: 0.002
+  wst_interface:          # 60 mm x 66 mm at R_mean 2 mm: about 250 particles
+    width: 0.06
+    height: 0.066
+    rmean: 0.002
 
 elastic:
   seeds: [1, 2]
@@ -40,3 +56,42 @@ wst_brittle:
   groove_depth: 0.012
   rate_check:
     a_over_b: 0.4
+
+wst_cohesive:
+  geometry:
+    crack_length: 0.02
+    groove_width: 0.012
+    groove_depth: 0.012
+  servo:
+    servo_every: 5
+  record_every: 50
+  rate_check:
+    v_h: [0.1, 0.05]
+  size_check:
+    packings: [wst_coh_r1, wst_coh_r2]
+    seeds: [1]
+    v_h: 0.1
+  ac_calibration:
+    wst_packing: wst_coh_r1
+    v_h: 0.1
+
+wst_interface:
+  seeds: [1]
+  v_h: 0.05
+  geometry:
+    crack_length: 0.02
+    groove_width: 0.012
+    groove_depth: 0.012
+  default:
+    w_i: 0.003
+  sweeps:
+    E: {key: E, values: [8.0e+5, 8.0e+6]}
+    Sigma: {key: sigma, values: [1.4e+4]}
+    G: {key: g_c, values: [5.0]}
+    w: {key: w_i, values: [0.003], E: 1.0e+6}
+  record_every: 50
+  dtt:
+    crack_length: [0.0, 0.008]
+    w_i: 0.003
+    pin_height: 0.008
+    seeds: [1]

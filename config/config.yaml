@@ -29,6 +29,42 @@ packings:                 # results/packings/{name}/seed{seed}.h5 (thesis Sectio
     rmean: 0.0015
     ratio: 1.6            # the thesis's 1.85/1.15 = 1.61
     target_overlap: 1.0e-9
+  wst_coh_r1:             # Section 4.3.2: 200 mm x 200 mm cohesive WST, R_mean 1, 2, 3, 4 mm
+    width: 0.2
+    height: 0.2
+    rmean: 0.001
+    ratio: 1.6
+    target_overlap: 1.0e-9
+  wst_coh_r2:
+    width: 0.2
+    height: 0.2
+    rmean: 0.002
+    ratio: 1.6
+    target_overlap: 1.0e-9
+  wst_coh_r3:
+    width: 0.2
+    height: 0.2
+    rmean: 0.003
+    ratio: 1.6
+    target_overlap: 1.0e-9
+  wst_coh_r4:
+    width: 0.2
+    height: 0.2
+    rmean: 0.004
+    ratio: 1.6
+    target_overlap: 1.0e-9
+  wst_coh_block:          # AC strength calibration: direct tension of an uncracked 100 mm square block
+    width: 0.1
+    height: 0.1
+    rmean: 0.001
+    ratio: 1.6
+    target_overlap: 1.0e-9
+  wst_interface:          # Section 4.4.4: W = 200 mm, H = 220 mm, R_mean 1 mm, R_max/R_min 1.6 (also the DTT)
+    width: 0.2
+    height: 0.22
+    rmean: 0.001
+    ratio: 1.6
+    target_overlap: 1.0e-9
 
 elastic:                  # Section 3.4: constrained tensile tests (CTT), 5 seeds per point
   seeds: [1, 2, 3, 4, 5]
@@ -68,6 +104,77 @@ wst_brittle:              # Section 3.6: a/b from 0.3 to 0.8, 5 seeds; geometry 
   rate_check:
     seed: 1
     a_over_b: 0.5
+
+wst_cohesive:             # Section 4.3.2: preliminary checks of the cohesive law on a homogeneous WST; geometry and
+                          # boundary conditions in docs/cohesive.md (a from the top face; servo of eq 4.15)
+  material:               # contact values of 4.3.2 (E = 5.4 GPa, nu = 0.34 in the thesis)
+    e_cmod: 1.0e+10
+    k_ratio: 4.5
+    sigma: 5.0e+4          # Pa, sigma_n = sigma_s
+    g_c: 0.3               # N/m
+  geometry:
+    crack_length: 0.056    # m from the top face (the 4.4.4 value; Figure 4.5 gives none)
+    groove_width: 0.03
+    groove_depth: 0.028
+    support_width: 0.008
+  servo:
+    eta: 0.5
+    servo_every: 1
+    servo_k: sum
+  stop_fraction: 0.02
+  record_every: 200
+  rate_check:             # Figure 4.6: one specimen at every rate (the thesis: R_mean = 1 mm)
+    packing: wst_coh_r1
+    seed: 1
+    v_h: [0.01, 0.005, 0.001, 0.0005]
+  size_check:             # Figure 4.7: G_IC against R_mean, 3 specimens each, at one rate
+    packings: [wst_coh_r1, wst_coh_r2, wst_coh_r3, wst_coh_r4]
+    seeds: [1, 2, 3]
+    v_h: 0.005
+  ac_calibration:         # measured Sigma^t / sigma_n (DTT of a block) and G_IC / G_c (WST) of the AC law
+    reference_sigma: 4.0e+6  # Pa, the contact values the ratios are measured at (thesis 4.4.2.1)
+    reference_g_c: 100.0
+    Sigma_t: 2.0e+6          # Pa, AC target tensile strength (thesis 4.4.4)
+    G_IC: 120.0              # N/m, AC target energy release rate
+    dtt_packing: wst_coh_block
+    wst_packing: wst_coh_r2
+    seeds: [1]
+    v_h: 0.005
+
+wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); 3 specimens per point
+  packing: wst_interface
+  seeds: [1, 2, 3]
+  v_h: 0.005               # m/s, chosen from wst_cohesive.rate_check (docs/cohesive.md)
+  geometry:
+    crack_length: 0.056
+    groove_width: 0.03
+    groove_depth: 0.028
+    support_width: 0.008
+    interface_rule: both
+  default:                 # the interface of 4.4.4 (E_int material modulus; sigma, G_c contact values)
+    E: 8.0e+5
+    k_ratio: 1.0
+    sigma: 1.4e+4
+    g_c: 5.5
+    w_i: 0.002
+  sweeps:                  # each sweep changes one key of the default (w: also E, Table 4.4)
+    E: {key: E, values: [8.0e+5, 8.0e+6, 8.0e+7]}
+    Sigma: {key: sigma, values: [6.0e+3, 1.0e+4, 1.4e+4, 1.8e+4, 2.2e+4]}
+    G: {key: g_c, values: [1.0, 5.0, 10.0, 15.0, 20.0]}
+    w: {key: w_i, values: [0.002, 0.004, 0.006, 0.008], E: 1.0e+6}
+  stop_fraction: 0.02
+  record_every: 200
+  im_fit: false            # true once dem/analysis/interface_model.py is merged: adds the IM fits and the
+                           # tables/slopes of Tables 4.1-4.4 to the default target
+  dtt:                     # Section 4.5: a = 0, a -> 0 (one diameter: one row of bonds) and 14 mm
+    crack_length: [0.0, 0.002, 0.014]
+    E: 1.0e+6
+    sigma: 1.4e+4
+    g_c: 5.0
+    w_i: 0.002
+    grip: mid
+    pin_height: 0.004
+    seeds: [1, 2, 3]
 
 calibration:              # asphalt concrete of Chapters 4 and 5 -> (E_cmod, k_ratio) for later campaigns
   E: 11.0e+9               # Pa

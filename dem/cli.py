@@ -34,6 +34,15 @@ COMMANDS = {
     "elastic-figures": ("dem.commands.elastic", "draw thesis Figures 3.5-3.7", "figures"),
     "calibrate": ("dem.commands.calibrate", "map target (E, nu) to (E_cmod, k_ratio) by inverting the fit"),
     "scorecard": ("dem.scorecard", "compare our metrics with the thesis numbers (config/reference.yaml)"),
+    "wst-cohesive": ("dem.commands.wst_cohesive", "one cohesive WST or DTT, with or without interface "
+                     "(thesis 4.3.2, 4.4, 4.5)", "run"),
+    "wst-cohesive-mean": ("dem.commands.wst_cohesive", "mean F_h(delta_h) curve of cohesive runs", "mean"),
+    "wst-cohesive-checks": ("dem.commands.wst_cohesive", "loading-rate and particle-size checks (thesis 4.3.2)",
+                            "checks"),
+    "wst-cohesive-calibrate": ("dem.commands.wst_cohesive", "AC contact strength and energy from measured "
+                               "Sigma^t/sigma_n and G_IC/G_c", "calibrate"),
+    "wst-cohesive-figures": ("dem.commands.wst_cohesive", "draw thesis Figures 4.6, 4.7, 4.12-4.14b, 4.19-4.23, "
+                             "4.25 (DEM side)", "figures"),
 }
 
 

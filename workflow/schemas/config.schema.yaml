@@ -188,6 +188,106 @@ properties:
             exclusiveMinimum: 0
             exclusiveMaximum: 1
 
+  wst_cohesive:
+    description: cohesive WST preliminary checks and AC calibration (thesis 4.3.2; docs/cohesive.md)
+    type: object
+    additionalProperties: false
+    required: [material, geometry, servo, stop_fraction, record_every, rate_check, size_check, ac_calibration]
+    properties:
+      material:
+        $ref: "#/$defs/cohesive_contact"
+      geometry:
+        $ref: "#/$defs/cohesive_geometry"
+      servo:
+        $ref: "#/$defs/cohesive_servo"
+      stop_fraction:
+        $ref: "#/$defs/stop_fraction"
+      record_every:
+        $ref: "#/$defs/record_every"
+      rate_check:
+        type: object
+        additionalProperties: false
+        required: [packing, seed, v_h]
+        properties:
+          packing: {type: string}
+          seed: {type: integer, minimum: 0}
+          v_h:
+            type: array
+            minItems: 2
+            uniqueItems: true
+            items: {$ref: "#/$defs/opening_rate"}
+      size_check:
+        type: object
+        additionalProperties: false
+        required: [packings, seeds, v_h]
+        properties:
+          packings:
+            type: array
+            minItems: 2
+            uniqueItems: true
+            items: {type: string}
+          seeds:
+            $ref: "#/$defs/seeds"
+          v_h:
+            $ref: "#/$defs/opening_rate"
+      ac_calibration:
+        type: object
+        additionalProperties: false
+        required: [reference_sigma, reference_g_c, Sigma_t, G_IC, dtt_packing, wst_packing, seeds, v_h]
+        properties:
+          reference_sigma: {$ref: "#/$defs/cohesive_strength"}
+          reference_g_c: {$ref: "#/$defs/cohesive_energy"}
+          Sigma_t: {$ref: "#/$defs/cohesive_strength"}
+          G_IC: {$ref: "#/$defs/cohesive_energy"}
+          dtt_packing: {type: string}
+          wst_packing: {type: string}
+          seeds: {$ref: "#/$defs/seeds"}
+          v_h: {$ref: "#/$defs/opening_rate"}
+
+  wst_interface:
+    description: interface WST sweeps (thesis 4.4.4, Tables 4.1-4.4) and direct tension tests (4.5)
+    type: object
+    additionalProperties: false
+    required: [packing, seeds, v_h, geometry, default, sweeps, stop_fraction, record_every, im_fit, dtt]
+    properties:
+      packing: {type: string}
+      seeds: {$ref: "#/$defs/seeds"}
+      v_h: {$ref: "#/$defs/opening_rate"}
+      geometry:
+        $ref: "#/$defs/cohesive_geometry"
+      default:
+        $ref: "#/$defs/interface_point"
+      sweeps:
+        type: object
+        additionalProperties: false
+        properties:
+          E: {$ref: "#/$defs/interface_sweep"}
+          Sigma: {$ref: "#/$defs/interface_sweep"}
+          G: {$ref: "#/$defs/interface_sweep"}
+          w: {$ref: "#/$defs/interface_sweep"}
+      stop_fraction: {$ref: "#/$defs/stop_fraction"}
+      record_every: {$ref: "#/$defs/record_every"}
+      im_fit:
+        description: add the IM fits (python -m dem im-fit, needs dem/analysis/interface_model.py) to the target
+        type: boolean
+      dtt:
+        type: object
+        additionalProperties: false
+        required: [crack_length, E, sigma, g_c, w_i, grip, pin_height, seeds]
+        properties:
+          crack_length:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {type: number, minimum: 0, maximum: 10}
+          E: {$ref: "#/$defs/interface_modulus"}
+          sigma: {$ref: "#/$defs/cohesive_strength"}
+          g_c: {$ref: "#/$defs/cohesive_energy"}
+          w_i: {$ref: "#/$defs/length"}
+          grip: {enum: [mid, edges]}
+          pin_height: {$ref: "#/$defs/length"}
+          seeds: {$ref: "#/$defs/seeds"}
+
   calibration:
     description: target material of the later chapters, mapped to contact parameters by `dem calibrate`
     type: object
@@ -233,6 +333,18 @@ $defs:
       cracked_plate:
         $ref: "#/$defs/packing"
       wst_brittle:
+        $ref: "#/$defs/packing"
+      wst_coh_r1:
+        $ref: "#/$defs/packing"
+      wst_coh_r2:
+        $ref: "#/$defs/packing"
+      wst_coh_r3:
+        $ref: "#/$defs/packing"
+      wst_coh_r4:
+        $ref: "#/$defs/packing"
+      wst_coh_block:
+        $ref: "#/$defs/packing"
+      wst_interface:
         $ref: "#/$defs/packing"
 
   packing:
@@ -310,3 +422,98 @@ $defs:
     type: number
     exclusiveMinimum: 0
     maximum: 100
+
+  opening_rate:
+    description: opening rate v_h of the loading groups
+    unit: m/s
+    type: number
+    exclusiveMinimum: 0
+    maximum: 10
+
+  record_every:
+    description: steps between two recorded points of a curve
+    type: integer
+    minimum: 1
+    maximum: 1000000
+
+  cohesive_strength:
+    description: cohesive contact strength sigma_n = sigma_s (eq 4.11) or a material tensile strength
+    unit: Pa
+    type: number
+    exclusiveMinimum: 0
+    maximum: 1.0e+10
+
+  cohesive_energy:
+    description: energy release rate G_c (eq 4.13) or G_IC
+    unit: N/m
+    type: number
+    exclusiveMinimum: 0
+    maximum: 1.0e+6
+
+  interface_modulus:
+    description: Young's modulus of the interface band E_int (converted to E_cmod by eq 3.12)
+    unit: Pa
+    type: number
+    exclusiveMinimum: 0
+    maximum: 1.0e+12
+
+  cohesive_contact:
+    type: object
+    additionalProperties: false
+    required: [e_cmod, k_ratio, sigma, g_c]
+    properties:
+      e_cmod: {$ref: "#/$defs/e_cmod"}
+      k_ratio: {$ref: "#/$defs/k_ratio"}
+      sigma: {$ref: "#/$defs/cohesive_strength"}
+      g_c: {$ref: "#/$defs/cohesive_energy"}
+
+  cohesive_geometry:
+    description: WST geometry (docs/cohesive.md); crack_length a from the top face
+    type: object
+    additionalProperties: false
+    required: [crack_length, groove_width, groove_depth, support_width]
+    properties:
+      crack_length: {$ref: "#/$defs/length"}
+      groove_width: {$ref: "#/$defs/length"}
+      groove_depth: {$ref: "#/$defs/length"}
+      support_width: {$ref: "#/$defs/length"}
+      interface_rule: {enum: [both, either]}
+
+  cohesive_servo:
+    description: vertical servo of the loading plates (eq 4.15)
+    type: object
+    additionalProperties: false
+    required: [eta, servo_every, servo_k]
+    properties:
+      eta: {type: number, exclusiveMinimum: 0, maximum: 2}
+      servo_every: {type: integer, minimum: 1, maximum: 10000}
+      servo_k: {enum: [sum, contact]}
+
+  interface_point:
+    type: object
+    additionalProperties: false
+    required: [E, k_ratio, sigma, g_c, w_i]
+    properties:
+      E: {$ref: "#/$defs/interface_modulus"}
+      k_ratio: {$ref: "#/$defs/k_ratio"}
+      sigma: {$ref: "#/$defs/cohesive_strength"}
+      g_c: {$ref: "#/$defs/cohesive_energy"}
+      w_i: {$ref: "#/$defs/length"}
+
+  interface_sweep:
+    description: one key of the default interface point takes each value (others may be overridden)
+    type: object
+    additionalProperties: false
+    required: [key, values]
+    properties:
+      key: {enum: [E, sigma, g_c, w_i]}
+      values:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {type: number, exclusiveMinimum: 0}
+      E: {$ref: "#/$defs/interface_modulus"}
+      k_ratio: {$ref: "#/$defs/k_ratio"}
+      sigma: {$ref: "#/$defs/cohesive_strength"}
+      g_c: {$ref: "#/$defs/cohesive_energy"}
+      w_i: {$ref: "#/$defs/length"}

@@ -1,0 +1,229 @@
+"""Cohesive wedge-splitting test with the vertical servo of eq 4.15, and the direct tension test (thesis
+4.3.2, 4.4.2.2, 4.5). Contacts follow the bilinear cohesive law (:mod:`dem.laws.cohesive`).
+
+WST boundary conditions (4.4.2.2): the two loading plates (rigid particle groups, rotation held) open at
++-v_h / 2 horizontally (relative rate v_h); their common vertical velocity is set by the servo of eq 4.15,
+
+    v_v = eta (F_v - F_h tan(phi / 2)) / (k_n dt_s),    phi = 14 deg (the wedge angle), eta = 0.5,
+
+so that F_v / F_h stays at tan 7 deg = 0.1228. F_h = (F_x,left - F_x,right) / 2 is the horizontal force the
+specimen opposes to the plates, F_v = (F_y,left + F_y,right) / 2 the upward force of the specimen on the
+plates (the wedge pushes the specimen down). Choices (the thesis is silent):
+
+- k_n, "the stiffness between the loading plates and the AC particles": ``servo_k = "contact"``
+  takes the mean normal stiffness of one contact between a plate and the rest of the specimen (the
+  thesis wording, a wall-particle contact in PFC: measured unstable, the plate meets many contacts); ``"sum"`` (default) the sum over those contacts of one plate
+  (the largest stiffness the plate can meet: a servo that never overshoots, but measured too slow to
+  follow the rotation of the halves: F_v/F_h left the band).
+- The servo is updated every ``servo_every`` steps; dt_s in eq 4.15 is that interval (servo_every x dt).
+- The support (8 mm wide, bottom centre) blocks vertical motion only.
+- The opening velocity ramps linearly from 0 to v_h over ``ramp_steps`` steps: rigid plates started
+  at v_h hit the stiff AC with an impact force rho c v_h A (measured: 4.8 kN at 50 mm/s on a 60 mm
+  specimen, above the interface's peak), which a ramp of a few wave transit times removes.
+
+The run stops when F_h has fallen below ``stop_fraction`` x F_h,max after the peak (and after some
+contact has ruptured), or when delta_h reaches ``delta_max``.
+
+DTT (4.5): the two pins (or face grips) open at +-v_h / 2 horizontally; their vertical motion is held,
+their particles' rotations are free (the pins let the halves rotate). Units: SI.
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from dem.errors import ConfigError
+from dem.laws import COHESIVE
+from dem.solver.explicit import ContactMaterial, Simulation
+from dem.specimens.wst_interface import CohesiveSpecimen
+from dem.state import Contacts
+
+WEDGE_HALF_ANGLE = math.radians(7.0)  #: eq 4.15: tan(14 deg / 2)
+
+
+@dataclass
+class CohesiveMaterial:
+    """Contact parameters of the cohesive law: E_cmod [Pa], k_ratio [-], sigma_n, sigma_s [Pa] (eq 4.11),
+    G_c [N/m] (eq 4.13), mu [-] (friction after rupture)."""
+
+    e_cmod: float
+    k_ratio: float
+    sigma_n: float
+    sigma_s: float
+    g_c: float
+    mu: float = 0.5
+
+    def validate(self, name="material"):
+        for k in ("e_cmod", "k_ratio", "sigma_n", "sigma_s", "g_c"):
+            v = getattr(self, k)
+            if not (isinstance(v, (int, float)) and v > 0 and math.isfinite(v)):
+                raise ConfigError(f"{name}.{k} = {v!r}; it must be a finite number > 0")
+        if not self.mu >= 0:
+            raise ConfigError(f"{name}.mu = {self.mu!r}; it must be >= 0")
+
+
+def cohesive_contacts(p, ci, cj, interface, ac: CohesiveMaterial, itf: CohesiveMaterial | None) -> Contacts:
+    """Cohesive contacts (law COHESIVE) for the pairs: kn, ks by eq 3.5, fn_max, fs_max by eq 4.11,
+    U_c = G_c t min(R_i, R_j) (eq 4.13) in param[:, 1], param[:, 0] = 0 (no shear displacement yet)."""
+    m = ci.size
+    mats = [ac, itf if itf is not None else ac]
+    sel = np.asarray(interface, bool).astype(np.int64)
+
+    def pick(k):
+        return np.array([getattr(mats[0], k), getattr(mats[1], k)])[sel]
+
+    r_min = np.minimum(p.r[ci], p.r[cj])
+    kn = pick("e_cmod") * p.thickness * 2.0 * r_min / (p.r[ci] + p.r[cj])
+    area = 2.0 * p.thickness * r_min
+    c = Contacts(ci, cj, COHESIVE, kn, kn / pick("k_ratio"), fn_max=pick("sigma_n") * area,
+                 fs_max=pick("sigma_s") * area, mu=pick("mu"), material=sel.astype(np.int16))
+    c.param[:, 1] = pick("g_c") * p.thickness * r_min
+    return c
+
+
+@dataclass
+class CohesiveResult:
+    step: np.ndarray
+    delta_h: np.ndarray   #: relative horizontal displacement of the loading groups [m]
+    force_h: np.ndarray   #: F_h [N]
+    force_v: np.ndarray   #: F_v [N] (WST: the servo-controlled vertical force; DTT: 0)
+    uy_plates: np.ndarray  #: mean vertical displacement of the loading groups [m]
+    f_max: float
+    n_particles: int
+    n_contacts: int
+    n_interface_contacts: int
+    n_cut: int
+    n_ruptured: int
+    dt: float
+    n_steps: int
+    wall_s: float
+    k_servo: float = 0.0
+    breaks: dict = field(default_factory=dict)
+    particles: object = None
+
+
+def _series(sim):
+    h = sim.history
+    fh = 0.5 * (np.asarray(h["left.fx"]) - np.asarray(h["right.fx"]))
+    fv = 0.5 * (np.asarray(h["left.fy"]) + np.asarray(h["right.fy"]))
+    dh = np.asarray(h["right.ux"]) - np.asarray(h["left.ux"])
+    uy = 0.5 * (np.asarray(h["left.uy"]) + np.asarray(h["right.uy"]))
+    return np.asarray(h["step"]), dh, fh, fv, uy
+
+
+SERVO_K = ("contact", "sum")
+
+
+def _plate_stiffness(sim, group, mode="contact"):
+    """Mean (mode "contact") or sum (mode "sum") of kn over the contacts between the group and the other
+    particles [N/m]."""
+    c = sim.c
+    inside = np.zeros(sim.p.n, bool)
+    inside[group] = True
+    cross = inside[c.i] ^ inside[c.j]
+    if not cross.any():
+        raise ConfigError("wst: a loading plate has no contact with the specimen")
+    return float(np.mean(c.kn[cross]) if mode == "contact" else np.sum(c.kn[cross]))
+
+
+def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMaterial | None, *, test="wst",
+                 v_h=1e-3, eta=0.5, servo=True, servo_every=1, servo_k="sum", ramp_steps=2000, alpha=0.7, record_every=200, stop_fraction=0.02,
+                 delta_max=None, max_steps=20_000_000, progress=None) -> CohesiveResult:
+    """Open a cohesive WST (servo of eq 4.15) or DTT specimen at v_h [m/s] until rupture."""
+    if test not in ("wst", "dtt"):
+        raise ConfigError(f"test = {test!r}; allowed: wst, dtt")
+    if not (v_h > 0 and math.isfinite(v_h)):
+        raise ConfigError(f"v_h = {v_h!r} m/s; the opening rate must be > 0")
+    if not 0 < stop_fraction < 1:
+        raise ConfigError(f"stop_fraction = {stop_fraction!r}; allowed: 0 < stop_fraction < 1")
+    if not eta > 0:
+        raise ConfigError(f"eta = {eta!r}; the servo factor of eq 4.15 must be > 0")
+    if int(ramp_steps) < 0:
+        raise ConfigError(f"ramp_steps = {ramp_steps!r}; it must be an integer >= 0")
+    if servo_k not in SERVO_K:
+        raise ConfigError(f"servo_k = {servo_k!r}; allowed: {', '.join(SERVO_K)}")
+    if int(servo_every) < 1:
+        raise ConfigError(f"servo_every = {servo_every!r}; it must be an integer >= 1")
+    ac.validate("ac")
+    if itf is not None:
+        itf.validate("interface")
+    p = spec.particles
+    ci, cj = spec.pairs
+    contacts = cohesive_contacts(p, ci, cj, spec.interface_contact, ac, itf)
+    mats = [ContactMaterial(ac.e_cmod, ac.k_ratio, ac.mu)]
+    if itf is not None:
+        mats.append(ContactMaterial(itf.e_cmod, itf.k_ratio, itf.mu))
+    else:
+        mats.append(mats[0])
+    sim = Simulation(p, contacts, materials=mats, alpha=alpha, record_every=record_every, progress=progress)
+    sim.add_group("left", spec.left)
+    sim.add_group("right", spec.right)
+    if test == "wst":
+        sim.add_group("support", spec.support)
+        sim.fix("support", x=False, y=True, rotation=False)
+        sim.set_velocity("left", vx=0.0, vy=0.0, omega=0.0)
+        sim.set_velocity("right", vx=0.0, vy=0.0, omega=0.0)
+        k_servo = 0.5 * (_plate_stiffness(sim, spec.left, servo_k) + _plate_stiffness(sim, spec.right, servo_k))
+    else:
+        for name in ("left", "right"):
+            idx = sim.groups[name].index
+            sim.dof_mode[idx, 2] = 0  # rotations free (FREE)
+        sim.set_velocity("left", vx=0.0, vy=0.0)
+        sim.set_velocity("right", vx=0.0, vy=0.0)
+        k_servo = 0.0
+    if delta_max is None:
+        delta_max = 0.05 * spec.ligament
+    tan_w = math.tan(WEDGE_HALF_ANGLE)
+    dt_servo = int(servo_every) * sim.dt
+    n_coh0 = contacts.m
+
+    state = {"fmax": 0.0, "ramped": False}
+    step0 = sim.step
+    ramp = max(int(ramp_steps), 1)
+
+    def stop(s):
+        if not state["ramped"]:  # opening velocity ramped up from 0 (no impact of the rigid plates)
+            frac = min(1.0, (s.step - step0) / ramp)
+            s.set_velocity("left", vx=-0.5 * v_h * frac)
+            s.set_velocity("right", vx=0.5 * v_h * frac)
+            state["ramped"] = frac >= 1.0
+        if test == "wst" and servo:
+            fxl, fyl, _ = s.reaction("left")
+            fxr, fyr, _ = s.reaction("right")
+            fh = 0.5 * (fxl - fxr)
+            fv = 0.5 * (fyl + fyr)
+            vv = eta * (fv - fh * tan_w) / (k_servo * dt_servo)  # eq 4.15
+            s.set_velocity("left", vy=vv)
+            s.set_velocity("right", vy=vv)
+        h = s.history
+        if not h["step"]:
+            return False
+        dh = h["right.ux"][-1] - h["left.ux"][-1]
+        if dh >= delta_max:
+            return True
+        fh = 0.5 * (h["left.fx"][-1] - h["right.fx"][-1])
+        state["fmax"] = max(state["fmax"], fh)
+        return state["fmax"] > 0 and fh < stop_fraction * state["fmax"] and len(s.breaks["step"]) > 0
+
+    t0 = time.perf_counter()
+    check = int(servo_every) if test == "wst" and servo else min(int(servo_every) * 10, 100)
+    done = sim.run_until(stop, max_steps, check_every=check, desc=test)
+    wall = time.perf_counter() - t0
+    step, dh, fh, fv, uy = _series(sim)
+    if not done:
+        raise RuntimeError(f"{test}: no complete rupture within {max_steps} steps (delta_h = {dh[-1]:.4g} m, "
+                           f"F_h = {fh[-1]:.4g} N of F_h,max {fh.max(initial=0):.4g} N)")
+    n_rupt = len(sim.breaks["step"])
+    return CohesiveResult(step, dh, fh, fv, uy, float(fh.max(initial=0.0)), p.n, n_coh0,
+                          int(np.count_nonzero(spec.interface_contact)), spec.n_cut, n_rupt, sim.dt, sim.step, wall,
+                          k_servo, {k: list(v) for k, v in sim.breaks.items()}, p)
+
+
+def released_energy(delta_h, force_h) -> float:
+    """Area under F_h(delta_h) [J] (trapezoid rule, from the origin)."""
+    d = np.concatenate([[0.0], np.asarray(delta_h, float)])
+    f = np.concatenate([[0.0], np.asarray(force_h, float)])
+    return float(np.sum(0.5 * (f[1:] + f[:-1]) * np.diff(d)))

@@ -1,0 +1,108 @@
+"""Cohesive WST / DTT specimens and runs (thesis 4.3.2, 4.4, 4.5) on a tiny packing."""
+import math
+
+import numpy as np
+import pytest
+
+from dem.experiments import wst_cohesive as W
+from dem.packing import generate_packing
+from dem.specimens import cracks
+from dem.specimens.wst_interface import InterfaceGeometry, build_dtt, build_wst_interface
+
+GEOM = dict(width=0.04, height=0.044, crack_length=0.014, w_i=0.002, groove_width=0.008, groove_depth=0.008,
+            support_width=0.008)
+AC = W.CohesiveMaterial(2e10, 4.5, 4e6, 4e6, 100.0)
+ITF = W.CohesiveMaterial(1e6, 1.0, 1.4e4, 1.4e4, 5.5)
+
+
+@pytest.fixture(scope="module")
+def packing():
+    return generate_packing(0.04, 0.044, 0.0012, seed=3)
+
+
+def test_interface_band_and_crack(packing):
+    g = InterfaceGeometry(**GEOM)
+    spec = build_wst_interface(packing.particles, g)
+    p = spec.particles
+    ci, cj = spec.pairs
+    xc = 0.5 * g.width
+    y_tip = g.height - g.crack_length
+    band = p.material == 1
+    assert band.any() and np.all(np.abs(p.x[band] - xc) <= g.w_i) and np.all(p.y[band] <= y_tip)
+    crossing = (p.x[ci] - xc) * (p.x[cj] - xc) < 0
+    # every contact bridging the plane below the tip is an interface contact (no AC bridge) ...
+    assert np.all(spec.interface_contact[crossing & (np.minimum(p.y[ci], p.y[cj]) <= y_tip)])
+    # ... and so is every contact of two band particles; the others are AC
+    both = band[ci] & band[cj]
+    assert np.all(spec.interface_contact[both])
+    assert not np.any(spec.interface_contact[~both & ~crossing])
+    # no contact crosses the starter crack (groove bottom to tip)
+    from dem.state import Contacts
+
+    c = Contacts(ci, cj, 0, np.zeros(ci.size), np.zeros(ci.size))
+    cross = cracks.crossing_contacts(p, c, (xc, g.height - g.groove_depth), (xc, y_tip))
+    assert not cross.any() and spec.n_cut > 0
+    assert spec.ligament == pytest.approx(y_tip - float(np.min(p.y - p.r)))
+    assert spec.left.size >= 2 and spec.right.size >= 2 and spec.support.size >= 1
+
+
+def test_cohesive_contact_parameters(packing):
+    spec = build_wst_interface(packing.particles, InterfaceGeometry(**GEOM))
+    p = spec.particles
+    ci, cj = spec.pairs
+    c = W.cohesive_contacts(p, ci, cj, spec.interface_contact, AC, ITF)
+    rmin = np.minimum(p.r[ci], p.r[cj])
+    itf = spec.interface_contact
+    e = np.where(itf, ITF.e_cmod, AC.e_cmod)
+    np.testing.assert_allclose(c.kn, e * p.thickness * 2 * rmin / (p.r[ci] + p.r[cj]), rtol=1e-14)  # eq 3.5
+    np.testing.assert_allclose(c.kn / c.ks, np.where(itf, ITF.k_ratio, AC.k_ratio), rtol=1e-14)
+    np.testing.assert_allclose(c.fn_max, np.where(itf, ITF.sigma_n, AC.sigma_n) * 2 * p.thickness * rmin)  # 4.11
+    np.testing.assert_allclose(c.param[:, 1], np.where(itf, ITF.g_c, AC.g_c) * p.thickness * rmin)  # eq 4.13
+    assert np.all(c.param[:, 0] == 0.0) and np.all(c.damage == 0.0)
+
+
+def test_dtt_grips(packing):
+    g = InterfaceGeometry(**{**GEOM, "crack_length": 0.0, "pin_height": 0.006})
+    mid = build_dtt(packing.particles, g, grip="mid")
+    edges = build_dtt(packing.particles, g, grip="edges")
+    assert mid.n_cut == 0 and 0 < mid.left.size < edges.left.size
+    assert np.all(np.abs(mid.particles.y[mid.left] - 0.022) <= 0.003)
+    # the band runs over the whole height when a = 0
+    band = mid.particles.material == 1
+    assert mid.particles.y[band].max() > 0.04
+
+
+def test_servo_drives_the_wedge_ratio_and_the_crack_follows_the_interface(packing):
+    """Eq 4.15 drives F_v/F_h towards tan 7 deg (compared with plates held vertically); the ruptured
+    contacts all lie in the band (1000 times weaker than the AC)."""
+    g = InterfaceGeometry(**GEOM)
+    weak = W.CohesiveMaterial(1e6, 1.0, 1.4e4, 1.4e4, 1.0)  # G_c = 1 N/m: contacts rupture early
+    tan7 = math.tan(math.radians(7.0))
+    err = {}
+    for servo in (True, False):
+        spec = build_wst_interface(packing.particles, g)
+        res = W.run_cohesive(spec, AC, weak, v_h=0.02, servo=servo, record_every=50,
+                             delta_max=1.5e-4 if servo else 5e-5, progress=False)
+        fh, fv = res.force_h, res.force_v
+        keep = (fh > 0.3 * fh.max()) & (res.delta_h < 5e-5)
+        err[servo] = float(np.median(np.abs(fv[keep] / fh[keep] - tan7)))
+        if servo:
+            assert res.n_ruptured > 0
+            bx = np.asarray(res.breaks["x"])
+            assert np.all(np.abs(bx - 0.5 * g.width) <= g.w_i + spec.particles.r.max())
+    # tiny, fast specimen: the plate forces carry dynamic noise; the median error is what the servo controls
+    assert err[True] < 0.05 and err[True] < 0.1 * err[False], err
+
+
+def test_released_energy_trapezoid():
+    d = np.array([1.0, 2.0, 3.0])
+    f = np.array([2.0, 2.0, 0.0])
+    # from the origin: 0.5*2*1 + 2*1 + 0.5*2*1
+    assert W.released_energy(d, f) == pytest.approx(4.0)
+
+
+def test_bad_input_names_the_key(packing):
+    with pytest.raises(Exception, match="crack_length"):
+        build_wst_interface(packing.particles, InterfaceGeometry(**{**GEOM, "crack_length": 0.004}))
+    with pytest.raises(Exception, match="sigma_n"):
+        W.CohesiveMaterial(1e9, 1.0, -1.0, 1.0, 1.0).validate("ac")

@@ -1,0 +1,433 @@
+# Cohesive wedge-splitting tests (thesis Chapter 4; docs/cohesive.md):
+#   wst_cohesive: the preliminary checks of 4.3.2 (loading rate, particle size) and the measured strength
+#     and energy calibration of the AC cohesive law (Sigma^t vs sigma_n by a DTT, G_IC vs G_c by a WST);
+#   wst_interface: the interface WST of 4.4.4 (default point and the sweeps of Tables 4.1-4.4, mean curves
+#     per point) and the direct tension tests of 4.5.
+# The interface-model (IM) fits of the mean curves (`python -m dem im-fit`, dem/analysis/interface_model.py,
+# another branch) and the tables/slopes built on them join the default target only when
+# config wst_interface.im_fit is true (set it once that module is merged).
+# Helpers (WSTC_*, WSTI_*) are in this file: they are used nowhere else.
+
+WSTC = config["wst_cohesive"]
+WSTI = config["wst_interface"]
+
+
+def _wstc_common(v_h):
+    m, g, s = WSTC["material"], WSTC["geometry"], WSTC["servo"]
+    return cli_args({"ac_e_cmod": m["e_cmod"], "ac_k_ratio": m["k_ratio"], "ac_sigma": m["sigma"],
+                     "ac_g_c": m["g_c"], "w_i": 0.0, **g, **s, "v_h": v_h, "stop_fraction": WSTC["stop_fraction"],
+                     "record_every": WSTC["record_every"], "quiet": True})
+
+
+WSTC_RATES = {number_tag(v * 1e3): v for v in WSTC["rate_check"]["v_h"]}  # tag in mm/s
+
+
+def wstc_rate_runs(wildcards=None):
+    return [f"results/wst_cohesive/rate/v{tag}mm_s.nc" for tag in WSTC_RATES]
+
+
+def wstc_size_runs(wildcards=None):
+    sc = WSTC["size_check"]
+    return [f"results/wst_cohesive/size/{pk}_seed{seed}.nc" for pk in sc["packings"] for seed in sc["seeds"]]
+
+
+def wstc_rate_args(wildcards):
+    return _wstc_common(WSTC_RATES[wildcards.v])
+
+
+def wstc_size_args(wildcards):
+    return _wstc_common(WSTC["size_check"]["v_h"])
+
+
+def wstc_rate_packing(wildcards):
+    rc = WSTC["rate_check"]
+    return packing_path(rc["packing"], rc["seed"])
+
+
+def wstc_size_packing(wildcards):
+    return packing_path(wildcards.pk, wildcards.seed)
+
+
+# --- AC calibration (measured Sigma^t / sigma_n and G_IC / G_c at the reference contact values) ---------
+WSTC_AC = WSTC["ac_calibration"]
+
+
+def _ac_reference_args():
+    return cli_args({"ac_sigma": WSTC_AC["reference_sigma"], "ac_g_c": WSTC_AC["reference_g_c"]})
+
+
+def wstc_ac_dtt_args(wildcards):
+    return " ".join([_ac_reference_args(), cli_args({"test": "dtt", "grip": "edges", "crack_length": 0.0, "w_i": 0.0, "v_h": WSTC_AC["v_h"],
+                     "stop_fraction": WSTC["stop_fraction"], "record_every": WSTC["record_every"],
+                     "quiet": True})])
+
+
+def wstc_ac_wst_args(wildcards):
+    g, s = WSTC["geometry"], WSTC["servo"]
+    return " ".join([_ac_reference_args(), cli_args({"w_i": 0.0, **g, **s, "v_h": WSTC_AC["v_h"], "stop_fraction": WSTC["stop_fraction"],
+                     "record_every": WSTC["record_every"], "quiet": True})])
+
+
+def wstc_ac_runs(wildcards=None):
+    return {"dtt": [f"results/wst_cohesive/ac/dtt_seed{s}.nc" for s in WSTC_AC["seeds"]],
+            "wst": [f"results/wst_cohesive/ac/wst_seed{s}.nc" for s in WSTC_AC["seeds"]]}
+
+
+def wstc_ac_calibrate_args(wildcards):
+    return cli_args({"target_sigma": WSTC_AC["Sigma_t"], "target_gic": WSTC_AC["G_IC"]})
+
+
+# --- interface WST points ------------------------------------------------------------------------------
+
+def _wsti_points():
+    """Point tag -> interface parameters; the union of the sweeps (a common point runs once)."""
+    pts, members = {}, {}
+    d = WSTI["default"]
+    for name, sw in WSTI["sweeps"].items():
+        for v in sw["values"]:
+            p = dict(d)
+            p.update({k: sw[k] for k in ("E", "k_ratio", "sigma", "g_c", "w_i") if k in sw})
+            p[sw["key"]] = v
+            tag = (f"E{number_tag(p['E'])}_S{number_tag(p['sigma'])}_G{number_tag(p['g_c'])}"
+                   f"_w{number_tag(p['w_i'] * 1e3)}mm")
+            pts.setdefault(tag, p)
+            members.setdefault(name, []).append(tag)
+    return pts, members
+
+
+WSTI_POINTS, WSTI_SWEEPS = _wsti_points()
+
+
+def _elastic_fit_args(input):
+    return f"--fit {input.fit}" if config["calibration"]["source"] == "fit" else "--thesis-fit"
+
+
+def wsti_fit_input(wildcards):
+    return {"fit": "results/elastic/fit.json"} if config["calibration"]["source"] == "fit" else {}
+
+
+def wsti_run_args(wildcards, input):
+    p = WSTI_POINTS[wildcards.point]
+    g = WSTI["geometry"]
+    s = WSTC["servo"]
+    return " ".join([cli_args({"int_E": p["E"], "int_k_ratio": p["k_ratio"], "int_sigma": p["sigma"],
+                               "int_g_c": p["g_c"], "w_i": p["w_i"], **g, **s, "v_h": WSTI["v_h"],
+                               "stop_fraction": WSTI["stop_fraction"], "record_every": WSTI["record_every"],
+                               "quiet": True}), _elastic_fit_args(input)])
+
+
+def wsti_point_runs(wildcards):
+    return [f"results/wst_interface/{wildcards.point}/seed{s}.nc" for s in WSTI["seeds"]]
+
+
+def wsti_means(wildcards=None):
+    return [f"results/wst_interface/{tag}/mean_curve.nc" for tag in WSTI_POINTS]
+
+
+def wsti_point_metrics(wildcards=None):
+    return [f"results/wst_interface/{tag}/point.json" for tag in WSTI_POINTS]
+
+
+def wsti_default_runs(wildcards=None):
+    d = WSTI["default"]
+    tag = (f"E{number_tag(d['E'])}_S{number_tag(d['sigma'])}_G{number_tag(d['g_c'])}"
+           f"_w{number_tag(d['w_i'] * 1e3)}mm")
+    if tag not in WSTI_POINTS:
+        tag = next(iter(WSTI_POINTS))
+    return [f"results/wst_interface/{tag}/seed{s}.nc" for s in WSTI["seeds"]]
+
+
+def wsti_sweep_figure_args(wildcards=None):
+    return " ".join(f"{name}=results/wst_interface/{tag}/mean_curve.nc"
+                    for name, tags in WSTI_SWEEPS.items() for tag in tags)
+
+
+# --- DTT ------------------------------------------------------------------------------------------------
+DTT = WSTI["dtt"]
+DTT_A = {number_tag(a * 1e3): a for a in DTT["crack_length"]}
+
+
+def dtt_runs(wildcards=None):
+    return [f"results/dtt/a{tag}mm_seed{s}.nc" for tag in DTT_A for s in DTT["seeds"]]
+
+
+def dtt_args(wildcards, input):
+    return " ".join([cli_args({"test": "dtt", "grip": DTT["grip"], "pin_height": DTT["pin_height"],
+                               "crack_length": DTT_A[wildcards.a], "int_E": DTT["E"],
+                               "int_k_ratio": WSTI["default"]["k_ratio"], "int_sigma": DTT["sigma"],
+                               "int_g_c": DTT["g_c"], "w_i": DTT["w_i"], "v_h": WSTI["v_h"],
+                               "interface_rule": WSTI["geometry"]["interface_rule"],
+                               "stop_fraction": WSTI["stop_fraction"], "record_every": WSTI["record_every"],
+                               "quiet": True}), _elastic_fit_args(input)])
+
+
+# ======================================================================================================
+rule wst_coh_rate_run:
+    input:
+        packing=wstc_rate_packing,
+    output:
+        "results/wst_cohesive/rate/v{v}mm_s.nc",
+    params:
+        code=code_version("wst-cohesive"),
+        args=wstc_rate_args,
+    log:
+        "results/logs/wst_cohesive/rate/v{v}mm_s.log",
+    threads: THREADS
+    wildcard_constraints:
+        v=wildcard_regex(WSTC_RATES),
+    shell:
+        "NUMBA_NUM_THREADS={threads} python -m dem wst-cohesive --packing {input.packing} {params.args} "
+        "--out {output} > {log} 2>&1"
+
+
+rule wst_coh_size_run:
+    input:
+        packing=wstc_size_packing,
+    output:
+        "results/wst_cohesive/size/{pk}_seed{seed}.nc",
+    params:
+        code=code_version("wst-cohesive"),
+        args=wstc_size_args,
+    log:
+        "results/logs/wst_cohesive/size/{pk}_seed{seed}.log",
+    threads: THREADS
+    wildcard_constraints:
+        pk=wildcard_regex(WSTC["size_check"]["packings"]),
+        seed=r"\d+",
+    shell:
+        "NUMBA_NUM_THREADS={threads} python -m dem wst-cohesive --packing {input.packing} {params.args} "
+        "--out {output} > {log} 2>&1"
+
+
+rule wst_coh_checks:
+    input:
+        rate=wstc_rate_runs,
+        sizes=wstc_size_runs,
+    output:
+        checks="results/wst_cohesive/checks.json",
+        metrics="results/wst_cohesive/metrics_checks.json",
+    params:
+        code=code_version("wst-cohesive-checks"),
+    log:
+        "results/logs/wst_cohesive/checks.log",
+    threads: 1
+    shell:
+        "python -m dem wst-cohesive-checks --rate {input.rate} --size {input.sizes} --out {output.checks} "
+        "--metrics {output.metrics} > {log} 2>&1"
+
+
+rule wst_coh_ac_dtt:
+    input:
+        packing=packing_path(WSTC_AC["dtt_packing"]),
+        calibration=ELASTIC_CALIBRATION,
+    output:
+        "results/wst_cohesive/ac/dtt_seed{seed}.nc",
+    params:
+        code=code_version("wst-cohesive"),
+        args=wstc_ac_dtt_args,
+    log:
+        "results/logs/wst_cohesive/ac/dtt_seed{seed}.log",
+    threads: THREADS
+    wildcard_constraints:
+        seed=r"\d+",
+    shell:
+        "NUMBA_NUM_THREADS={threads} python -m dem wst-cohesive --packing {input.packing} "
+        "--ac-elastic {input.calibration} {params.args} --out {output} > {log} 2>&1"
+
+
+rule wst_coh_ac_wst:
+    input:
+        packing=packing_path(WSTC_AC["wst_packing"]),
+        calibration=ELASTIC_CALIBRATION,
+    output:
+        "results/wst_cohesive/ac/wst_seed{seed}.nc",
+    params:
+        code=code_version("wst-cohesive"),
+        args=wstc_ac_wst_args,
+    log:
+        "results/logs/wst_cohesive/ac/wst_seed{seed}.log",
+    threads: THREADS
+    wildcard_constraints:
+        seed=r"\d+",
+    shell:
+        "NUMBA_NUM_THREADS={threads} python -m dem wst-cohesive --packing {input.packing} "
+        "--ac-elastic {input.calibration} {params.args} --out {output} > {log} 2>&1"
+
+
+rule wst_coh_ac_calibrate:
+    input:
+        unpack(wstc_ac_runs),
+        calibration=ELASTIC_CALIBRATION,
+    output:
+        contact="results/wst_cohesive/ac_contact.json",
+        metrics="results/wst_cohesive/metrics_ac.json",
+    params:
+        code=code_version("wst-cohesive-calibrate"),
+        args=wstc_ac_calibrate_args,
+    log:
+        "results/logs/wst_cohesive/ac_calibrate.log",
+    threads: 1
+    shell:
+        "python -m dem wst-cohesive-calibrate --dtt {input.dtt} --wst {input.wst} "
+        "--calibration {input.calibration} {params.args} --out {output.contact} --metrics {output.metrics} "
+        "> {log} 2>&1"
+
+
+rule wst_coh_metrics:
+    input:
+        checks="results/wst_cohesive/metrics_checks.json",
+        ac="results/wst_cohesive/metrics_ac.json",
+    output:
+        "results/wst_cohesive/metrics.json",
+    params:
+        code=code_version("wst-cohesive-checks"),
+    threads: 1
+    run:
+        import json
+
+        from dem.io import atomic_path
+
+        merged = {}
+        for path in (input.checks, input.ac):
+            merged.update(json.loads(Path(path).read_text()))
+        with atomic_path(output[0]) as tmp:
+            tmp.write_text(json.dumps(merged, indent=2, sort_keys=True) + "\n")
+
+
+rule wst_int_run:
+    input:
+        unpack(wsti_fit_input),
+        packing=packing_path(WSTI["packing"]),
+        ac="results/wst_cohesive/ac_contact.json",
+    output:
+        "results/wst_interface/{point}/seed{seed}.nc",
+    params:
+        code=code_version("wst-cohesive"),
+        args=wsti_run_args,
+    log:
+        "results/logs/wst_interface/{point}/seed{seed}.log",
+    threads: THREADS
+    wildcard_constraints:
+        point=wildcard_regex(WSTI_POINTS),
+        seed=r"\d+",
+    shell:
+        "NUMBA_NUM_THREADS={threads} python -m dem wst-cohesive --packing {input.packing} --ac-contact {input.ac} "
+        "{params.args} --out {output} > {log} 2>&1"
+
+
+rule wst_int_mean:
+    input:
+        wsti_point_runs,
+    output:
+        curve="results/wst_interface/{point}/mean_curve.nc",
+        metrics="results/wst_interface/{point}/point.json",
+    params:
+        code=code_version("wst-cohesive-mean"),
+    log:
+        "results/logs/wst_interface/{point}/mean.log",
+    threads: 1
+    wildcard_constraints:
+        point=wildcard_regex(WSTI_POINTS),
+    shell:
+        "python -m dem wst-cohesive-mean --out {output.curve} --metrics {output.metrics} {input} > {log} 2>&1"
+
+
+rule wst_int_metrics:
+    input:
+        wsti_point_metrics,
+    output:
+        "results/wst_interface/metrics.json",
+    params:
+        code=code_version("wst-cohesive-mean"),
+    threads: 1
+    run:
+        import json
+        import math
+
+        from dem.io import atomic_path
+
+        tan7 = math.tan(math.radians(7.0))
+        pts = [json.loads(Path(p).read_text()) for p in input]
+        out = {}
+        for suffix in ("", "_after_half_peak"):
+            lo = min(p[f"fv_over_fh_min{suffix}"] for p in pts)
+            hi = max(p[f"fv_over_fh_max{suffix}"] for p in pts)
+            out[f"wst_int.Fv_over_Fh_band{suffix}"] = lo if abs(lo - tan7) > abs(hi - tan7) else hi
+            out[f"wst_int.Fv_over_Fh_min{suffix}"] = lo
+            out[f"wst_int.Fv_over_Fh_max{suffix}"] = hi
+        with atomic_path(output[0]) as tmp:
+            tmp.write_text(json.dumps(out, indent=2, sort_keys=True) + "\n")
+
+
+rule dtt_run:
+    input:
+        unpack(wsti_fit_input),
+        packing=packing_path(WSTI["packing"], "{seed}"),
+        ac="results/wst_cohesive/ac_contact.json",
+    output:
+        "results/dtt/a{a}mm_seed{seed}.nc",
+    params:
+        code=code_version("wst-cohesive"),
+        args=dtt_args,
+    log:
+        "results/logs/dtt/a{a}mm_seed{seed}.log",
+    threads: THREADS
+    wildcard_constraints:
+        a=wildcard_regex(DTT_A),
+        seed=r"\d+",
+    shell:
+        "NUMBA_NUM_THREADS={threads} python -m dem wst-cohesive --packing {input.packing} --ac-contact {input.ac} "
+        "{params.args} --out {output} > {log} 2>&1"
+
+
+rule wst_cohesive_figures:
+    input:
+        rate=wstc_rate_runs,
+        sizes=wstc_size_runs,
+        default=wsti_default_runs,
+        means=wsti_means,
+        dtt=dtt_runs,
+    output:
+        directory("results/figures/wst_cohesive"),
+    params:
+        code=code_version("wst-cohesive-figures"),
+        sweep=wsti_sweep_figure_args,
+    log:
+        "results/logs/wst_cohesive/figures.log",
+    threads: 1
+    shell:
+        "python -m dem wst-cohesive-figures --outdir {output} --rate {input.rate} --size {input.sizes} "
+        "--default-runs {input.default} --sweep {params.sweep} --dtt {input.dtt} > {log} 2>&1"
+
+
+# --- IM fits: need `python -m dem im-fit` (dem/analysis/interface_model.py, another branch) -------------
+if WSTI["im_fit"]:
+
+    rule wst_int_im_fit:
+        input:
+            "results/wst_interface/{point}/mean_curve.nc",
+        output:
+            "results/wst_interface/{point}/im_fit.json",
+        params:
+            code=code_version("im-fit"),
+        log:
+            "results/logs/wst_interface/{point}/im_fit.log",
+        threads: 1
+        wildcard_constraints:
+            point=wildcard_regex(WSTI_POINTS),
+        shell:
+            "python -m dem im-fit --curve {input} --out {output} > {log} 2>&1"
+
+
+register_campaign(
+    "wst_cohesive",
+    targets=["results/wst_cohesive/checks.json", "results/wst_cohesive/ac_contact.json"],
+    metrics="results/wst_cohesive/metrics.json",
+)
+
+register_campaign(
+    "wst_interface",
+    targets=wsti_means() + dtt_runs() + ["results/figures/wst_cohesive"]
+    + ([f"results/wst_interface/{tag}/im_fit.json" for tag in WSTI_POINTS] if WSTI["im_fit"] else []),
+    metrics="results/wst_interface/metrics.json",
+)
