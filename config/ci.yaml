@@ -77,6 +77,7 @@ wst_cohesive:
 
 wst_interface:
   seeds: [1]
+  default_seeds: [1]
   v_h: 0.05
   geometry:
     crack_length: 0.02

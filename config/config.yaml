@@ -59,10 +59,10 @@ packings:                 # results/packings/{name}/seed{seed}.h5 (thesis Sectio
     rmean: 0.001
     ratio: 1.6
     target_overlap: 1.0e-9
-  wst_interface:          # Section 4.4.4: W = 200 mm, H = 220 mm, R_mean 1 mm, R_max/R_min 1.6 (also the DTT)
-    width: 0.2
-    height: 0.22
-    rmean: 0.001
+  wst_interface:          # Section 4.4.4: W = 200 mm, H = 220 mm, R_max/R_min 1.6 (also the DTT). The thesis's
+    width: 0.2            # R_mean = 1 mm costs 8 x (4 x the particles, half the time step): about 2.5 h per
+    height: 0.22          # run at 1 mm/s; we run R_mean = 2 mm (docs/cohesive.md)
+    rmean: 0.002
     ratio: 1.6
     target_overlap: 1.0e-9
 
@@ -123,13 +123,13 @@ wst_cohesive:             # Section 4.3.2: preliminary checks of the cohesive la
     servo_k: sum
   stop_fraction: 0.02
   record_every: 200
-  rate_check:             # Figure 4.6: one specimen at every rate (the thesis: R_mean = 1 mm)
-    packing: wst_coh_r1
+  rate_check:             # Figure 4.6: one specimen at every rate (the thesis: R_mean = 1 mm; ours 2 mm, 8 x cheaper)
+    packing: wst_coh_r2
     seed: 1
     v_h: [0.01, 0.005, 0.001, 0.0005]
   size_check:             # Figure 4.7: G_IC against R_mean, 3 specimens each, at one rate
     packings: [wst_coh_r1, wst_coh_r2, wst_coh_r3, wst_coh_r4]
-    seeds: [1, 2, 3]
+    seeds: [1, 2, 3]      # (R = 1 mm: about 640 s of CPU per run at 5 mm/s, 3 runs)
     v_h: 0.005
   ac_calibration:         # measured Sigma^t / sigma_n (DTT of a block) and G_IC / G_c (WST) of the AC law
     reference_sigma: 4.0e+6  # Pa, the contact values the ratios are measured at (thesis 4.4.2.1)
@@ -141,10 +141,11 @@ wst_cohesive:             # Section 4.3.2: preliminary checks of the cohesive la
     seeds: [1]
     v_h: 0.005
 
-wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); 3 specimens per point
+wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); campaign design and costs in docs/cohesive.md
   packing: wst_interface
-  seeds: [1, 2, 3]
-  v_h: 0.005               # m/s, chosen from wst_cohesive.rate_check (docs/cohesive.md)
+  seeds: [1]               # sweep points: 1 specimen (the thesis: 3; 3 x the cost, docs/cohesive.md)
+  default_seeds: [1, 2, 3]  # the default point (Figures 4.12-4.14): 3 specimens
+  v_h: 0.01                # m/s: measured 20 vs 10 mm/s on this specimen (docs/cohesive.md)
   geometry:
     crack_length: 0.056
     groove_width: 0.03
@@ -174,7 +175,7 @@ wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); 3 spe
     w_i: 0.002
     grip: mid
     pin_height: 0.004
-    seeds: [1, 2, 3]
+    seeds: [1]
 
 calibration:              # asphalt concrete of Chapters 4 and 5 -> (E_cmod, k_ratio) for later campaigns
   E: 11.0e+9               # Pa

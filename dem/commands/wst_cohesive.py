@@ -517,3 +517,86 @@ def figures_main(args) -> int:
         fig.tight_layout()
         _save(fig, out / "fig4_25_dtt.png")
     return 0
+
+
+# ------------------------------------------------------------------------------------------------ IM tables
+def add_table_arguments(p):
+    p.add_argument("--points", nargs="+", required=True, metavar="SWEEP=MEAN.nc=IM_FIT.json",
+                   help="per sweep point: the sweep name (E, Sigma, G, w), its mean curve and its IM fit "
+                        "(python -m dem im-fit: keys E_i_over_w_i, Sigma_i, G_i)")
+    p.add_argument("--dtt", nargs="*", default=[], help="DTT runs (Section 4.5)")
+    p.add_argument("--dtt-reference", default=None, help="IM fit whose Sigma_i the DTT peak stresses are "
+                   "compared with (the WST point of the DTT's interface)")
+    p.add_argument("--outdir", required=True, help="results/wst_interface: tables (CSV)")
+    p.add_argument("--metrics", required=True)
+
+
+def slope_through_origin(x, y) -> float:
+    """Least-squares slope of y = s x [-]."""
+    x = np.asarray(x, float)
+    y = np.asarray(y, float)
+    return float(np.dot(x, y) / np.dot(x, x))
+
+
+def table_main(args) -> int:
+    """Tables 4.1-4.4 (DEM inputs against IM outputs) and their linear relations; DTT best crack length."""
+    import csv
+
+    import xarray as xr
+
+    from dem.io import atomic_path
+
+    rows = []
+    for item in args.points:
+        name, mean, fit = item.split("=")
+        with xr.open_dataset(mean, engine="h5netcdf") as d:
+            a = dict(d.attrs)
+        f = json.loads(Path(fit).read_text())
+        w_i = float(a["w_i"])
+        rows.append({"sweep": name, "E_int": float(a["int_E"]), "Sigma_int": float(a["int_sigma"]),
+                     "G_int": float(a["int_g_c"]), "w_i": w_i, "E_i_over_w_i": float(f["E_i_over_w_i"]),
+                     "E_i": float(f["E_i_over_w_i"]) * w_i, "Sigma_i": float(f["Sigma_i"]), "G_i": float(f["G_i"])})
+    out = Path(args.outdir)
+    out.mkdir(parents=True, exist_ok=True)
+    cols = ["sweep", "E_int", "Sigma_int", "G_int", "w_i", "E_i", "E_i_over_w_i", "Sigma_i", "G_i"]
+    for name, table in (("E", "table4_1"), ("Sigma", "table4_2"), ("G", "table4_3"), ("w", "table4_4")):
+        sel = [r for r in rows if r["sweep"] == name]
+        with atomic_path(out / f"{table}.csv") as tmp:
+            with open(tmp, "w", newline="") as fh:
+                w = csv.DictWriter(fh, fieldnames=cols)
+                w.writeheader()
+                w.writerows(sel)
+    metrics = {}
+    by = {n: [r for r in rows if r["sweep"] == n] for n in ("E", "Sigma", "G", "w")}
+    if by["E"]:
+        metrics["wst_int.Ei_slope"] = slope_through_origin([r["E_int"] for r in by["E"]], [r["E_i"] for r in by["E"]])
+    if by["Sigma"]:
+        metrics["wst_int.Sigma_slope"] = slope_through_origin([r["Sigma_int"] for r in by["Sigma"]],
+                                                              [r["Sigma_i"] for r in by["Sigma"]])
+    if by["G"]:
+        metrics["wst_int.G_slope"] = slope_through_origin([r["G_int"] for r in by["G"]], [r["G_i"] for r in by["G"]])
+    if len(by["w"]) >= 2:
+        w_sorted = sorted(by["w"], key=lambda r: r["w_i"])
+        metrics["wst_int.G_change_thin_to_thick"] = w_sorted[-1]["G_i"] / w_sorted[0]["G_i"] - 1.0
+        # stiffness inversely proportional to thickness: slope of E_i/w_i against 1/w_i through the origin,
+        # over the E_int of the sweep (1.0 means E_i = E_int at every thickness)
+        metrics["wst_int.stiffness_vs_inverse_thickness"] = slope_through_origin(
+            [r["E_int"] / r["w_i"] for r in w_sorted], [r["E_i_over_w_i"] for r in w_sorted])
+    if args.dtt and args.dtt_reference:
+        sigma_ref = float(json.loads(Path(args.dtt_reference).read_text())["Sigma_i"])
+        by_a = {}
+        for r in args.dtt:
+            c = _read_curve(r)
+            by_a.setdefault(float(c["attrs"]["a"]), []).append(c)
+        peaks = {}
+        for a_, cs in by_a.items():
+            grid, fh, _, _ = mean_curve(cs)
+            peaks[a_] = float(fh.max()) / (float(cs[0]["attrs"]["H"]) * float(cs[0]["attrs"]["t"]))
+        best = min(peaks, key=lambda a_: abs(peaks[a_] - sigma_ref))
+        metrics["dtt.best_a"] = best
+        for k, v in sorted(peaks.items()):
+            metrics[f"dtt.peak_stress_a{k * 1e3:g}mm"] = v
+        metrics["dtt.Sigma_i_reference"] = sigma_ref
+    with atomic_path(args.metrics) as tmp:
+        tmp.write_text(json.dumps(metrics, indent=2, sort_keys=True) + "\n")
+    return 0

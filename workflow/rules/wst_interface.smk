@@ -116,8 +116,20 @@ def wsti_run_args(wildcards, input):
                                "quiet": True}), _elastic_fit_args(input)])
 
 
+def _wsti_default_tag():
+    d = WSTI["default"]
+    tag = (f"E{number_tag(d['E'])}_S{number_tag(d['sigma'])}_G{number_tag(d['g_c'])}"
+           f"_w{number_tag(d['w_i'] * 1e3)}mm")
+    return tag if tag in WSTI_POINTS else next(iter(WSTI_POINTS))
+
+
+def _wsti_seeds(tag):
+    """The default point runs default_seeds (thesis: 3 specimens), the other sweep points run seeds."""
+    return WSTI["default_seeds"] if tag == _wsti_default_tag() else WSTI["seeds"]
+
+
 def wsti_point_runs(wildcards):
-    return [f"results/wst_interface/{wildcards.point}/seed{s}.nc" for s in WSTI["seeds"]]
+    return [f"results/wst_interface/{wildcards.point}/seed{s}.nc" for s in _wsti_seeds(wildcards.point)]
 
 
 def wsti_means(wildcards=None):
@@ -129,12 +141,8 @@ def wsti_point_metrics(wildcards=None):
 
 
 def wsti_default_runs(wildcards=None):
-    d = WSTI["default"]
-    tag = (f"E{number_tag(d['E'])}_S{number_tag(d['sigma'])}_G{number_tag(d['g_c'])}"
-           f"_w{number_tag(d['w_i'] * 1e3)}mm")
-    if tag not in WSTI_POINTS:
-        tag = next(iter(WSTI_POINTS))
-    return [f"results/wst_interface/{tag}/seed{s}.nc" for s in WSTI["seeds"]]
+    tag = _wsti_default_tag()
+    return [f"results/wst_interface/{tag}/seed{s}.nc" for s in _wsti_seeds(tag)]
 
 
 def wsti_sweep_figure_args(wildcards=None):
@@ -417,6 +425,46 @@ if WSTI["im_fit"]:
             point=wildcard_regex(WSTI_POINTS),
         shell:
             "python -m dem im-fit --curve {input} --out {output} > {log} 2>&1"
+
+
+    def wsti_table_points(wildcards=None):
+        return {"mean": wsti_means(), "fit": [f"results/wst_interface/{tag}/im_fit.json" for tag in WSTI_POINTS]}
+
+    def wsti_table_args(wildcards=None):
+        return " ".join(f"{name}=results/wst_interface/{tag}/mean_curve.nc=results/wst_interface/{tag}/im_fit.json"
+                        for name, tags in WSTI_SWEEPS.items() for tag in tags)
+
+    def wsti_dtt_reference(wildcards=None):
+        # the WST point of the DTT's interface: the thickness sweep's point with the DTT's w_i, else the default
+        for tag in WSTI_SWEEPS.get("w", []):
+            if abs(WSTI_POINTS[tag]["w_i"] - DTT["w_i"]) < 1e-12:
+                return f"results/wst_interface/{tag}/im_fit.json"
+        return wsti_default_runs()[0].rsplit("/", 1)[0] + "/im_fit.json"
+
+    rule wst_int_table:
+        input:
+            unpack(wsti_table_points),
+            dtt=dtt_runs,
+            dtt_reference=wsti_dtt_reference,
+        output:
+            tables=[f"results/wst_interface/table4_{k}.csv" for k in (1, 2, 3, 4)],
+            metrics="results/wst_interface/metrics_im.json",
+        params:
+            code=code_version("wst-interface-table"),
+            points=wsti_table_args,
+        log:
+            "results/logs/wst_interface/table.log",
+        threads: 1
+        shell:
+            "python -m dem wst-interface-table --points {params.points} --dtt {input.dtt} "
+            "--dtt-reference {input.dtt_reference} --outdir results/wst_interface --metrics {output.metrics} "
+            "> {log} 2>&1"
+
+    register_campaign(
+        "wst_interface_im",
+        targets=[f"results/wst_interface/table4_{k}.csv" for k in (1, 2, 3, 4)],
+        metrics="results/wst_interface/metrics_im.json",
+    )
 
 
 register_campaign(

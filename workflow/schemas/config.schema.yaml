@@ -248,10 +248,12 @@ properties:
     description: interface WST sweeps (thesis 4.4.4, Tables 4.1-4.4) and direct tension tests (4.5)
     type: object
     additionalProperties: false
-    required: [packing, seeds, v_h, geometry, default, sweeps, stop_fraction, record_every, im_fit, dtt]
+    required: [packing, seeds, default_seeds, v_h, geometry, default, sweeps, stop_fraction, record_every, im_fit,
+               dtt]
     properties:
       packing: {type: string}
       seeds: {$ref: "#/$defs/seeds"}
+      default_seeds: {$ref: "#/$defs/seeds"}
       v_h: {$ref: "#/$defs/opening_rate"}
       geometry:
         $ref: "#/$defs/cohesive_geometry"
