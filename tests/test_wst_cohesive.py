@@ -106,3 +106,54 @@ def test_bad_input_names_the_key(packing):
         build_wst_interface(packing.particles, InterfaceGeometry(**{**GEOM, "crack_length": 0.004}))
     with pytest.raises(Exception, match="sigma_n"):
         W.CohesiveMaterial(1e9, 1.0, -1.0, 1.0, 1.0).validate("ac")
+
+
+def _curve_file(path, d, f, **attrs):
+    import xarray as xr
+
+    from dem.io import write_netcdf
+
+    base = {"H": 0.22, "a": 0.056, "w_i": 0.002, "t": 1.0, "W": 0.2, "ligament": 0.164}
+    write_netcdf(xr.Dataset({"F_h": ("step", f), "delta_h": ("step", d), "F_v": ("step", 0.1228 * f)},
+                            attrs={**base, **attrs}), path)
+    return str(path)
+
+
+def test_mean_curve_and_rate_change(tmp_path):
+    from dem.commands.wst_cohesive import _read_curve, mean_curve, rate_change
+
+    d = np.linspace(1e-5, 1e-3, 50)
+    f = 500.0 * np.sin(np.pi * d / 1e-3) + 1.0
+    a = _read_curve(_curve_file(tmp_path / "a.nc", d, f))
+    b = _read_curve(_curve_file(tmp_path / "b.nc", d, 1.1 * f))
+    grid, fh, _, each = mean_curve([a, b])
+    np.testing.assert_allclose(fh, 1.05 * np.interp(grid, np.r_[0, d], np.r_[0, f]), rtol=1e-12)
+    assert rate_change(a, a) == 0.0
+    assert rate_change(a, b) == pytest.approx(0.1 * f.max() / (1.1 * f.max()), rel=1e-3)
+
+
+def test_table_slopes_from_im_fits(tmp_path):
+    """Slopes through the origin of the IM outputs against the DEM inputs (Tables 4.1-4.3)."""
+    import argparse
+    import json
+
+    from dem.commands.wst_cohesive import table_main
+
+    d = np.linspace(1e-5, 1e-3, 20)
+    f = np.ones_like(d)
+    points = []
+    for k, (name, e, s, g) in enumerate([("E", 8e5, 1.4e4, 5.5), ("E", 8e6, 1.4e4, 5.5), ("Sigma", 8e5, 6e3, 5.5),
+                                         ("Sigma", 8e5, 2.2e4, 5.5), ("G", 8e5, 1.4e4, 1.0),
+                                         ("G", 8e5, 1.4e4, 20.0)]):
+        mean = _curve_file(tmp_path / f"m{k}.nc", d, f, int_E=e, int_sigma=s, int_g_c=g)
+        fit = tmp_path / f"f{k}.json"
+        fit.write_text(json.dumps({"E_i_over_w_i": e / 0.002, "Sigma_i": 1.16 * s, "G_i": 1.15 * g}))
+        points.append(f"{name}={mean}={fit}")
+    args = argparse.Namespace(points=points, dtt=[], dtt_reference=None, outdir=str(tmp_path / "out"),
+                              metrics=str(tmp_path / "m.json"))
+    assert table_main(args) == 0
+    m = json.loads((tmp_path / "m.json").read_text())
+    assert m["wst_int.Ei_slope"] == pytest.approx(1.0)
+    assert m["wst_int.Sigma_slope"] == pytest.approx(1.16)
+    assert m["wst_int.G_slope"] == pytest.approx(1.15)
+    assert (tmp_path / "out" / "table4_2.csv").read_text().count("\n") == 3
