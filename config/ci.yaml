@@ -79,6 +79,7 @@ wst_interface:
   seeds: [1]
   default_seeds: [1]
   v_h: 0.05
+  ramp_opening: 1.0e-5
   geometry:
     crack_length: 0.02
     groove_width: 0.012

@@ -146,6 +146,7 @@ wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); campa
   seeds: [1]               # sweep points: 1 specimen (the thesis: 3; 3 x the cost, docs/cohesive.md)
   default_seeds: [1, 2, 3]  # the default point (Figures 4.12-4.14): 3 specimens
   v_h: 0.01                # m/s: measured 20 vs 10 mm/s on this specimen (docs/cohesive.md)
+  ramp_opening: 4.0e-5     # m: the opening rate ramps up until delta_h = 40 um (inertia M v^2/(2 d), docs)
   geometry:
     crack_length: 0.056
     groove_width: 0.03

@@ -70,6 +70,8 @@ def add_run_arguments(p):
     p.add_argument("--servo-every", type=int, default=1, help="steps between servo updates")
     p.add_argument("--servo-k", choices=("sum", "contact"), default="sum", help="k_n of eq 4.15")
     p.add_argument("--ramp-steps", type=int, default=2000, help="steps over which the opening rate ramps up")
+    p.add_argument("--ramp-opening", type=float, default=None,
+                   help="ramp up until the opening reaches this [m] (overrides --ramp-steps)")
     p.add_argument("--alpha", type=float, default=0.7, help="local damping [-]")
     p.add_argument("--stop-fraction", type=float, default=0.02, help="stop when F_h < this x F_h,max")
     p.add_argument("--delta-max", type=float, default=None, help="largest opening [m] (default 5 %% of H - a)")
@@ -180,7 +182,8 @@ def run_main(args) -> int:
     else:
         spec = build_dtt(pk.particles, g, grip=args.grip)
     res = run_cohesive(spec, ac, itf, test=args.test, v_h=args.v_h, eta=args.eta, servo_every=args.servo_every,
-                       servo_k=args.servo_k, ramp_steps=args.ramp_steps, alpha=args.alpha, record_every=args.record_every,
+                       servo_k=args.servo_k, ramp_steps=args.ramp_steps,
+                       ramp_opening=args.ramp_opening, alpha=args.alpha, record_every=args.record_every,
                        stop_fraction=args.stop_fraction, delta_max=args.delta_max, max_steps=args.max_steps,
                        progress=False if args.quiet else None)
     p = res.particles

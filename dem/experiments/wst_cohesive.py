@@ -17,9 +17,11 @@ plates (the wedge pushes the specimen down). Choices (the thesis is silent):
   follow the rotation of the halves: F_v/F_h left the band).
 - The servo is updated every ``servo_every`` steps; dt_s in eq 4.15 is that interval (servo_every x dt).
 - The support (8 mm wide, bottom centre) blocks vertical motion only.
-- The opening velocity ramps linearly from 0 to v_h over ``ramp_steps`` steps: rigid plates started
-  at v_h hit the stiff AC with an impact force rho c v_h A (measured: 4.8 kN at 50 mm/s on a 60 mm
-  specimen, above the interface's peak), which a ramp of a few wave transit times removes.
+- The opening velocity ramps linearly from 0 to v_h over ``ramp_steps`` steps, or until the opening
+  reaches ``ramp_opening`` [m] when that is given: rigid plates started at v_h hit the stiff AC with an
+  impact force rho c v_h A (measured: 4.8 kN at 50 mm/s on a 60 mm specimen, above the interface's
+  peak); then setting the halves (mass M) in motion over a ramp of opening d costs about M v_h^2 / (2 d)
+  (measured: about 1 kN at 20 mm/s with a 2,000-step ramp on the 200 x 220 mm specimen).
 
 The run stops when F_h has fallen below ``stop_fraction`` x F_h,max after the peak (and after some
 contact has ruptured), or when delta_h reaches ``delta_max``.
@@ -130,7 +132,7 @@ def _plate_stiffness(sim, group, mode="contact"):
 
 
 def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMaterial | None, *, test="wst",
-                 v_h=1e-3, eta=0.5, servo=True, servo_every=1, servo_k="sum", ramp_steps=2000, alpha=0.7, record_every=200, stop_fraction=0.02,
+                 v_h=1e-3, eta=0.5, servo=True, servo_every=1, servo_k="sum", ramp_steps=2000, ramp_opening=None, alpha=0.7, record_every=200, stop_fraction=0.02,
                  delta_max=None, max_steps=20_000_000, progress=None) -> CohesiveResult:
     """Open a cohesive WST (servo of eq 4.15) or DTT specimen at v_h [m/s] until rupture."""
     if test not in ("wst", "dtt"):
@@ -183,6 +185,10 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     state = {"fmax": 0.0, "ramped": False}
     step0 = sim.step
     ramp = max(int(ramp_steps), 1)
+    if ramp_opening is not None:  # the ramp ends when the opening reaches ramp_opening
+        if not ramp_opening >= 0:
+            raise ConfigError(f"ramp_opening = {ramp_opening!r} m; it must be >= 0")
+        ramp = max(int(math.ceil(2.0 * ramp_opening / (v_h * sim.dt))), 1)
 
     def stop(s):
         if not state["ramped"]:  # opening velocity ramped up from 0 (no impact of the rigid plates)

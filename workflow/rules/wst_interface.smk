@@ -112,6 +112,7 @@ def wsti_run_args(wildcards, input):
     s = WSTC["servo"]
     return " ".join([cli_args({"int_E": p["E"], "int_k_ratio": p["k_ratio"], "int_sigma": p["sigma"],
                                "int_g_c": p["g_c"], "w_i": p["w_i"], **g, **s, "v_h": WSTI["v_h"],
+                               "ramp_opening": WSTI["ramp_opening"],
                                "stop_fraction": WSTI["stop_fraction"], "record_every": WSTI["record_every"],
                                "quiet": True}), _elastic_fit_args(input)])
 
@@ -164,6 +165,7 @@ def dtt_args(wildcards, input):
                                "crack_length": DTT_A[wildcards.a], "int_E": DTT["E"],
                                "int_k_ratio": WSTI["default"]["k_ratio"], "int_sigma": DTT["sigma"],
                                "int_g_c": DTT["g_c"], "w_i": DTT["w_i"], "v_h": WSTI["v_h"],
+                               "ramp_opening": WSTI["ramp_opening"],
                                "interface_rule": WSTI["geometry"]["interface_rule"],
                                "stop_fraction": WSTI["stop_fraction"], "record_every": WSTI["record_every"],
                                "quiet": True}), _elastic_fit_args(input)])

@@ -248,12 +248,18 @@ properties:
     description: interface WST sweeps (thesis 4.4.4, Tables 4.1-4.4) and direct tension tests (4.5)
     type: object
     additionalProperties: false
-    required: [packing, seeds, default_seeds, v_h, geometry, default, sweeps, stop_fraction, record_every, im_fit,
+    required: [packing, seeds, default_seeds, v_h, ramp_opening, geometry, default, sweeps, stop_fraction, record_every, im_fit,
                dtt]
     properties:
       packing: {type: string}
       seeds: {$ref: "#/$defs/seeds"}
       default_seeds: {$ref: "#/$defs/seeds"}
+      ramp_opening:
+        description: the opening rate ramps up from 0 until delta_h reaches this (no inertial spike)
+        unit: m
+        type: number
+        minimum: 0
+        maximum: 0.1
       v_h: {$ref: "#/$defs/opening_rate"}
       geometry:
         $ref: "#/$defs/cohesive_geometry"
