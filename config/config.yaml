@@ -122,6 +122,9 @@ wst_cohesive:             # Section 4.3.2: preliminary checks of the cohesive la
     servo_every: 1
     servo_k: sum
   stop_fraction: 0.02
+  delta_max: 1.0e-4        # m: the checks end at delta_h = 100 um: measured (R 2 mm, 10 mm/s) F_h falls to 7 % of
+                          # its peak by then, then stays at about 8 % (the halves pivot on the support and press
+                          # at the bottom: friction, not fracture), so G_IC integrated further grows without end
   record_every: 200
   rate_check:             # Figure 4.6: one specimen at every rate (the thesis: R_mean = 1 mm; ours 2 mm, 8 x cheaper)
     packing: wst_coh_r2

@@ -115,8 +115,12 @@ def test_thesis_scale_dry_run(tmp_path):
     p = snakemake(tmp_path, "-n")
     assert p.returncode == 0, p.output[-3000:]
     counts = job_counts(p.output)
-    # 5 seeds of 3 packing families (elastic, cracked plate, brittle WST)
-    assert counts["packing"] == 15
+    # 5 seeds of 3 packing families (elastic, cracked plate, brittle WST); cohesive WST (issue 5): 4 radii x 3
+    # seeds, the AC block (1 seed) and the interface specimen (3 seeds)
+    assert counts["packing"] == 15 + 16
+    # issue 5: 4 rates, 4 radii x 3 seeds, 16 interface points (+2 seeds at the default), 3 DTT crack lengths
+    assert counts["wst_coh_rate_run"] == 4 and counts["wst_coh_size_run"] == 12
+    assert counts["wst_int_run"] == 18 and counts["wst_int_mean"] == 16 and counts["dtt_run"] == 3
     # 5 E_cmod values at k_ratio = 1 and 8 k_ratio values at 10 GPa share one point: 12 points x 5 seeds
     assert counts["elastic_ctt"] == 60
     # 12 crack lengths x 5 seeds (thesis 3.5.3.1); 6 a/b x 5 seeds (thesis 3.6)

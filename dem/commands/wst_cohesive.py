@@ -480,7 +480,9 @@ def figures_main(args) -> int:
             draw_breaks(ax, r["x"].values, r["y"].values, r["r"].values, r["break_x"].values, r["break_y"].values,
                         r["break_mode"].values, title="interface WST after the test (thesis Figure 4.14b)")
             itf = r["material"].values == 1
-            ax.plot(r["x"].values[itf] * 1e3, r["y"].values[itf] * 1e3, ",", color="C2")
+            ax.plot(r["x"].values[itf] * 1e3, r["y"].values[itf] * 1e3, "o", color="C2", ms=1.5,
+                    label="interface particles")
+            ax.legend(fontsize=7, loc="lower right")
             fig.tight_layout()
             _save(fig, out / "fig4_14b_broken.png")
     sweeps = {}

@@ -16,6 +16,7 @@ def _wstc_common(v_h):
     m, g, s = WSTC["material"], WSTC["geometry"], WSTC["servo"]
     return cli_args({"ac_e_cmod": m["e_cmod"], "ac_k_ratio": m["k_ratio"], "ac_sigma": m["sigma"],
                      "ac_g_c": m["g_c"], "w_i": 0.0, **g, **s, "v_h": v_h, "stop_fraction": WSTC["stop_fraction"],
+                     "delta_max": WSTC["delta_max"],
                      "record_every": WSTC["record_every"], "quiet": True})
 
 
@@ -411,6 +412,10 @@ rule wst_cohesive_figures:
 
 
 # --- IM fits: need `python -m dem im-fit` (dem/analysis/interface_model.py, another branch) -------------
+if WSTI["im_fit"] and not (dem_root() / "analysis" / "interface_model.py").is_file():
+    raise WorkflowError("config wst_interface.im_fit is true but dem/analysis/interface_model.py (the IM and "
+                        "`python -m dem im-fit`) is not in this checkout; set im_fit: false")
+
 if WSTI["im_fit"]:
 
     rule wst_int_im_fit:

@@ -192,8 +192,11 @@ properties:
     description: cohesive WST preliminary checks and AC calibration (thesis 4.3.2; docs/cohesive.md)
     type: object
     additionalProperties: false
-    required: [material, geometry, servo, stop_fraction, record_every, rate_check, size_check, ac_calibration]
+    required: [material, geometry, servo, stop_fraction, delta_max, record_every, rate_check, size_check,
+               ac_calibration]
     properties:
+      delta_max:
+        $ref: "#/$defs/length"
       material:
         $ref: "#/$defs/cohesive_contact"
       geometry:
