@@ -132,8 +132,8 @@ wst_cohesive:             # Section 4.3.2: preliminary checks of the cohesive la
     v_h: [0.01, 0.005, 0.001, 0.0005]
   size_check:             # Figure 4.7: G_IC against R_mean, 3 specimens each, at one rate
     packings: [wst_coh_r1, wst_coh_r2, wst_coh_r3, wst_coh_r4]
-    seeds: [1, 2, 3]      # (R = 1 mm: about 640 s of CPU per run at 5 mm/s, 3 runs)
-    v_h: 0.005
+    seeds: [1, 2, 3]      # (R = 1 mm: about 135 s of CPU per run at 10 mm/s to delta_max, 3 runs)
+    v_h: 0.01              # m/s: the campaign budget (docs/cohesive.md); the rate check tells its error
   ac_calibration:         # measured Sigma^t / sigma_n (DTT of a block) and G_IC / G_c (WST) of the AC law
     reference_sigma: 4.0e+6  # Pa, the contact values the ratios are measured at (thesis 4.4.2.1)
     reference_g_c: 100.0
@@ -143,6 +143,7 @@ wst_cohesive:             # Section 4.3.2: preliminary checks of the cohesive la
     wst_packing: wst_coh_r2
     seeds: [1]
     v_h: 0.005
+    delta_max: 4.0e-4      # m, WST end (the contact G_c/sigma is 4 x that of the checks; see delta_max above)
 
 wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); campaign design and costs in docs/cohesive.md
   packing: wst_interface

@@ -65,7 +65,8 @@ def wstc_ac_dtt_args(wildcards):
 
 def wstc_ac_wst_args(wildcards):
     g, s = WSTC["geometry"], WSTC["servo"]
-    return " ".join([_ac_reference_args(), cli_args({"w_i": 0.0, **g, **s, "v_h": WSTC_AC["v_h"], "stop_fraction": WSTC["stop_fraction"],
+    return " ".join([_ac_reference_args(), cli_args({"w_i": 0.0, **g, **s, "v_h": WSTC_AC["v_h"],
+                     "delta_max": WSTC_AC["delta_max"], "stop_fraction": WSTC["stop_fraction"],
                      "record_every": WSTC["record_every"], "quiet": True})])
 
 

@@ -236,8 +236,9 @@ properties:
       ac_calibration:
         type: object
         additionalProperties: false
-        required: [reference_sigma, reference_g_c, Sigma_t, G_IC, dtt_packing, wst_packing, seeds, v_h]
+        required: [reference_sigma, reference_g_c, Sigma_t, G_IC, dtt_packing, wst_packing, seeds, v_h, delta_max]
         properties:
+          delta_max: {$ref: "#/$defs/length"}
           reference_sigma: {$ref: "#/$defs/cohesive_strength"}
           reference_g_c: {$ref: "#/$defs/cohesive_energy"}
           Sigma_t: {$ref: "#/$defs/cohesive_strength"}
