@@ -47,6 +47,17 @@ COMMANDS = {
     "fatigue-aggregate": ("dem.commands.fatigue", "collect fatigue runs; write the dataset and metrics.json",
                           "aggregate"),
     "fatigue-figures": ("dem.commands.fatigue", "draw thesis Figures 5.8-5.24 (fatigue)", "figures"),
+    "wst-cohesive": ("dem.commands.wst_cohesive", "one cohesive WST or DTT, with or without interface "
+                     "(thesis 4.3.2, 4.4, 4.5)", "run"),
+    "wst-cohesive-mean": ("dem.commands.wst_cohesive", "mean F_h(delta_h) curve of cohesive runs", "mean"),
+    "wst-cohesive-checks": ("dem.commands.wst_cohesive", "loading-rate and particle-size checks (thesis 4.3.2)",
+                            "checks"),
+    "wst-cohesive-calibrate": ("dem.commands.wst_cohesive", "AC contact strength and energy from measured "
+                               "Sigma^t/sigma_n and G_IC/G_c", "calibrate"),
+    "wst-interface-table": ("dem.commands.wst_cohesive", "Tables 4.1-4.4 and slopes from the IM fits; DTT "
+                            "best crack length (thesis 4.4.4, 4.5)", "table"),
+    "wst-cohesive-figures": ("dem.commands.wst_cohesive", "draw thesis Figures 4.6, 4.7, 4.12-4.14b, 4.19-4.23, "
+                             "4.25 (DEM side)", "figures"),
 }
 
 

@@ -116,8 +116,12 @@ def test_thesis_scale_dry_run(tmp_path):
     assert p.returncode == 0, p.output[-3000:]
     counts = job_counts(p.output)
     # 5 seeds of 3 packing families (elastic, cracked plate, brittle WST); fatigue: 3 beams, the 2.9 mm beam,
-    # 3 tension-compression bars
-    assert counts["packing"] == 15 + 7
+    # 3 tension-compression bars; cohesive WST (issue 5): 4 radii x 3 seeds, the AC block (1 seed) and the
+    # interface specimen (3 seeds)
+    assert counts["packing"] == 15 + 7 + 16
+    # issue 5: 4 rates, 4 radii x 3 seeds, 16 interface points (+2 seeds at the default), 3 DTT crack lengths
+    assert counts["wst_coh_rate_run"] == 4 and counts["wst_coh_size_run"] == 12
+    assert counts["wst_int_run"] == 18 and counts["wst_int_mean"] == 16 and counts["dtt_run"] == 3
     # 5 E_cmod values at k_ratio = 1 and 8 k_ratio values at 10 GPa share one point: 12 points x 5 seeds
     assert counts["elastic_ctt"] == 60
     # 12 crack lengths x 5 seeds (thesis 3.5.3.1); 6 a/b x 5 seeds (thesis 3.6)
@@ -194,7 +198,10 @@ def _command_module(work: Path, command: str) -> Path:
 @pytest.mark.parametrize("command, expected", [
     ("scorecard", {"scorecard": 1, "all": 1}),
     ("ctt", {"elastic_ctt": 10, "elastic_aggregate": 1, "elastic_fit": 1, "elastic_figures": 1,
-             "elastic_calibration": 1, "scorecard": 1, "all": 1}),
+             "elastic_calibration": 1, "scorecard": 1, "all": 1,
+             # issue 5: the cohesive campaigns take the AC contact parameters from the elastic calibration
+             "wst_coh_ac_dtt": 1, "wst_coh_ac_wst": 1, "wst_coh_ac_calibrate": 1, "wst_coh_metrics": 1,
+             "dtt_run": 2, "wst_int_run": 4, "wst_int_mean": 4, "wst_int_metrics": 1, "wst_cohesive_figures": 1}),
 ])
 def test_code_change_reruns_what_it_affects(e2e, tmp_path, command, expected):
     # An identical copy of the package has the same code versions (they hash contents, not paths or times),
