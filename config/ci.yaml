@@ -97,6 +97,8 @@ fatigue:                  # the coarse beam, 10 times faster damage (C), coarse 
     seeds: [1]
     eps_max: [1.5e-4]
   tc:
+    seeds: [1]
+
 wst_cohesive:
   geometry:
     crack_length: 0.02
