@@ -42,6 +42,7 @@ include: "workflow/rules/packing.smk"
 include: "workflow/rules/elastic.smk"
 include: "workflow/rules/cracked_plate.smk"
 include: "workflow/rules/wst_brittle.smk"
+include: "workflow/rules/fiber.smk"
 include: "workflow/rules/scorecard.smk"
 
 

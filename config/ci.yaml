@@ -20,6 +20,10 @@ packings:
     width: 0.06
     height: 0.06
     rmean: 0.0015
+  fiber:                  # 0.4-scale 4PB beam (252 mm x 40 mm) at R_mean 2 mm: about 680 particles
+    width: 0.252
+    height: 0.04
+    rmean: 0.002
 
 elastic:
   seeds: [1, 2]
@@ -40,3 +44,27 @@ wst_brittle:
   groove_depth: 0.012
   rate_check:
     a_over_b: 0.4
+
+fiber:                    # one 0.4-scale beam, a coarse shear sweep, five coarse fatigue runs
+  seeds: [1]
+  layout:
+    length: 0.252
+    height: 0.04
+    span: 0.08
+    overhang: 0.006
+    support_length: 0.004
+    support_band: 0.004
+    zone_length: 0.004
+    zone_height: 0.006
+  coupled_bar_offset: 0.004
+  shear_test:
+    setups: [rigid_layers]
+    kn_int: [2.0e+6, 2.0e+7, 2.0e+8, 2.0e+9]
+  fatigue:
+    tol: 0.2
+  fatigue_runs:
+    - {case: NR_150, seeds: [1]}
+    - {case: kt0.47_150, seeds: [1]}
+    - {case: kt0.47_R_150, seeds: [1]}
+    - {case: kt1.63_150, seeds: [1]}
+    - {case: kt1.63_R_150, seeds: [1]}

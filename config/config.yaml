@@ -29,6 +29,12 @@ packings:                 # results/packings/{name}/seed{seed}.h5 (thesis Sectio
     rmean: 0.0015
     ratio: 1.6            # the thesis's 1.85/1.15 = 1.61
     target_overlap: 1.0e-9
+  fiber:                  # Section 5.5.1/5.7: 4PB beam 630 mm x 100 mm, R_mean 1.45 mm (the thesis's particle
+    width: 0.63           # counts 8288/8282/8317 imply it; it prints 2.9 mm), about 8,050 particles
+    height: 0.1
+    rmean: 0.00145
+    ratio: 1.6
+    target_overlap: 1.0e-9
 
 elastic:                  # Section 3.4: constrained tensile tests (CTT), 5 seeds per point
   seeds: [1, 2, 3, 4, 5]
@@ -73,6 +79,74 @@ calibration:              # asphalt concrete of Chapters 4 and 5 -> (E_cmod, k_r
   E: 11.0e+9               # Pa
   nu: 0.34
   source: fit             # fit: invert this repository's fit; thesis: invert eq 3.11, 3.12
+
+fiber:                    # Section 5.8: fiber glass grids in 4PB (docs/fiber.md); results/fiber/
+  seeds: [1, 2, 3]        # the thesis's three beams (packings.fiber)
+  e_cmod: 2.0e+10          # Pa, asphalt concrete bonds (E = 11 GPa, nu = 0.34; Section 5.7)
+  k_ratio: 4.5
+  e_f: 7.3e+10             # Pa, fiber Young's modulus: NOT given in the thesis; E-glass handbook value
+  a_f: 1.2e-4              # m^2 per metre of width per layer: 30 x 4e-6 (Section 5.8.1.1), times t
+  coupled_bar_offset: 0.0029  # m, bars of 5.8.3/5.8.4 this far inside the middle layer (not in the thesis)
+  k_ratio_int: 4.5         # kn/ks of the interface contacts (Section 5.8.2)
+  eq520_reading: consistent   # eq 5.20: consistent (L = 3A, total force) | literal (L = beam length)
+  layout:                 # 4PB geometry (dem.specimens.beam), m
+    length: 0.63
+    height: 0.1
+    span: 0.2
+    overhang: 0.015
+    support_length: 0.01
+    support_band: 0.006
+    zone_length: 0.01
+    zone_height: 0.015
+  monotonic:              # Section 5.8.1.1
+    delta_v: [7.67e-5, 9.0e-5, 1.0e-4]   # m
+  shear_test:             # Section 5.8.2, Figure 5.29b, eq 5.21
+    setup: rigid_layers   # the set-up whose K_t(kn_int) is fitted and used: rigid_layers | double_lap | layer_ends
+    setups: [rigid_layers, double_lap, layer_ends]   # all drawn in Figure 5.30's equivalent
+    delta_s: 4.0e-4        # m
+    kn_int: [2.0e+6, 6.3e+6, 2.0e+7, 6.3e+7, 2.0e+8, 6.3e+8, 2.0e+9]   # N/m
+    degree: 3             # log10 K_t as a polynomial of log10 kn_int
+  fatigue:                # L2R parameters of Section 5.7 and the integrator (dem.fatigue)
+    c: 8.7e+8
+    alpha: -2.0
+    beta: 3.0
+    integrator: adaptive
+    tol: 0.05
+    stop_ratio: 0.4
+    max_cycles: 1.0e+9
+  cases:                  # name -> bars (none | grid: at h/4, 3h/4 | coupled: offset into the middle layer),
+                          # kt: interface K_t [Pa/m] at h/4, 3h/4 (null: none), eps_max (eq 5.15)
+    NR_150:         {bars: none, kt: null, eps_max: 1.500e-4}
+    NR_135:         {bars: none, kt: null, eps_max: 1.350e-4}
+    grid_150:       {bars: grid, kt: null, eps_max: 1.500e-4}
+    kt0.47_150:     {bars: none, kt: 0.47e+9, eps_max: 1.500e-4}
+    kt0.80_150:     {bars: none, kt: 0.80e+9, eps_max: 1.500e-4}
+    kt1.14_150:     {bars: none, kt: 1.14e+9, eps_max: 1.500e-4}
+    kt1.38_150:     {bars: none, kt: 1.38e+9, eps_max: 1.500e-4}
+    kt1.48_150:     {bars: none, kt: 1.48e+9, eps_max: 1.500e-4}
+    kt1.63_150:     {bars: none, kt: 1.63e+9, eps_max: 1.500e-4}
+    kt0.47_R_150:   {bars: coupled, kt: 0.47e+9, eps_max: 1.500e-4}
+    kt1.63_R_150:   {bars: coupled, kt: 1.63e+9, eps_max: 1.500e-4}
+    kt1.48_R_150:   {bars: coupled, kt: 1.48e+9, eps_max: 1.500e-4}
+    kt1.38_R_150:   {bars: coupled, kt: 1.38e+9, eps_max: 1.500e-4}
+    kt1.48_R_135:   {bars: coupled, kt: 1.48e+9, eps_max: 1.350e-4}
+    kt1.38_R_135:   {bars: coupled, kt: 1.38e+9, eps_max: 1.350e-4}
+  fatigue_runs:           # which cases run in fatigue, on which seeds (F_v0 of every case runs on every seed)
+    - {case: NR_150, seeds: [1, 2, 3]}
+    - {case: grid_150, seeds: [1, 2, 3]}
+    - {case: kt0.47_150, seeds: [1, 2, 3]}
+    - {case: kt0.47_R_150, seeds: [1, 2, 3]}
+    - {case: kt1.63_150, seeds: [1, 2, 3]}
+    - {case: kt1.63_R_150, seeds: [1, 2, 3]}
+    - {case: kt0.80_150, seeds: [1]}
+    - {case: kt1.14_150, seeds: [1]}
+    - {case: kt1.38_150, seeds: [1]}
+    - {case: kt1.48_150, seeds: [1]}
+    - {case: NR_135, seeds: [1]}
+    - {case: kt1.48_R_150, seeds: [1]}
+    - {case: kt1.38_R_150, seeds: [1]}
+    - {case: kt1.48_R_135, seeds: [1]}
+    - {case: kt1.38_R_135, seeds: [1]}
 
 scorecard:
   reference: config/reference.yaml

@@ -34,6 +34,15 @@ COMMANDS = {
     "elastic-figures": ("dem.commands.elastic", "draw thesis Figures 3.5-3.7", "figures"),
     "calibrate": ("dem.commands.calibrate", "map target (E, nu) to (E_cmod, k_ratio) by inverting the fit"),
     "scorecard": ("dem.scorecard", "compare our metrics with the thesis numbers (config/reference.yaml)"),
+    "fiber-monotonic": ("dem.commands.fiber", "4PB monotonic test with and without bars (thesis 5.8.1.1)",
+                        "monotonic"),
+    "fiber-shear": ("dem.commands.fiber", "shear test of the interface layers: K_t(k_n,int) (thesis 5.8.2)", "shear"),
+    "fiber-fit": ("dem.commands.fiber", "fit our K_t(k_n,int) curve from shear tests", "fit"),
+    "fiber-fv0": ("dem.commands.fiber", "initial 4PB force of every fiber case (thesis Table 5.1)", "fv0"),
+    "fiber-fatigue": ("dem.commands.fiber", "one 4PB fatigue run with fiber grids (thesis 5.8)", "fatigue"),
+    "fiber-aggregate": ("dem.commands.fiber", "collect the fiber runs into one dataset and the metrics",
+                        "aggregate"),
+    "fiber-figures": ("dem.commands.fiber", "draw thesis Figures 5.26-5.35 equivalents", "figures"),
 }
 
 

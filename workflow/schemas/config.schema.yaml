@@ -12,7 +12,7 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 title: dem workflow configuration
 type: object
 additionalProperties: false
-required: [engine, packings, elastic, cracked_plate, wst_brittle, calibration, scorecard]
+required: [engine, packings, elastic, cracked_plate, wst_brittle, calibration, scorecard, fiber]
 properties:
   engine:
     description: settings shared by every engine command
@@ -43,6 +43,142 @@ properties:
 
   packings:
     $ref: "#/$defs/packings"
+
+  fiber:
+    description: fiber glass grids in 4PB, bars, interfaces and fatigue (thesis Section 5.8, docs/fiber.md)
+    type: object
+    additionalProperties: false
+    required: [seeds, e_cmod, k_ratio, e_f, a_f, coupled_bar_offset, k_ratio_int, eq520_reading, layout,
+               monotonic, shear_test, fatigue, cases, fatigue_runs]
+    properties:
+      seeds:
+        $ref: "#/$defs/seeds"
+      e_cmod:
+        $ref: "#/$defs/e_cmod"
+      k_ratio:
+        description: kn/ks of the asphalt bonds
+        type: number
+        minimum: 0.1
+        maximum: 100
+      e_f:
+        description: Young's modulus of the fiber glass (not given in the thesis; E-glass about 73 GPa)
+        unit: Pa
+        type: number
+        minimum: 1.0e+8
+        maximum: 1.0e+12
+      a_f:
+        description: fiber cross-section of one grid layer per metre of beam width (thesis 30 x 4e-6)
+        unit: m^2/m
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.1
+      coupled_bar_offset:
+        description: distance of the bars of Sections 5.8.3-5.8.4 from the interface lines into the middle layer
+        unit: m
+        type: number
+        minimum: 0
+        maximum: 1
+      k_ratio_int:
+        description: kn/ks of the interface contacts (thesis 4.5)
+        type: number
+        minimum: 0.1
+        maximum: 100
+      eq520_reading:
+        description: reading of eq 5.20 (dem.analysis.composite)
+        enum: [consistent, literal]
+      layout:
+        description: 4PB geometry (dem.specimens.beam.four_point_bending_layout)
+        type: object
+        additionalProperties: false
+        required: [length, height, span, overhang, support_length, support_band, zone_length, zone_height]
+        properties:
+          length: {type: number, exclusiveMinimum: 0, maximum: 10, unit: m}
+          height: {type: number, exclusiveMinimum: 0, maximum: 10, unit: m}
+          span: {type: number, exclusiveMinimum: 0, maximum: 10, unit: m}
+          overhang: {type: number, minimum: 0, maximum: 10, unit: m}
+          support_length: {type: number, exclusiveMinimum: 0, maximum: 1, unit: m}
+          support_band: {type: number, exclusiveMinimum: 0, maximum: 1, unit: m}
+          zone_length: {type: number, exclusiveMinimum: 0, maximum: 1, unit: m}
+          zone_height: {type: number, exclusiveMinimum: 0, maximum: 1, unit: m}
+      monotonic:
+        type: object
+        additionalProperties: false
+        required: [delta_v]
+        properties:
+          delta_v:
+            description: load-point displacements of the monotonic check
+            unit: m
+            type: array
+            minItems: 1
+            items: {type: number, exclusiveMinimum: 0, maximum: 0.01}
+      shear_test:
+        type: object
+        additionalProperties: false
+        required: [setup, setups, delta_s, kn_int, degree]
+        properties:
+          setup:
+            enum: [rigid_layers, double_lap, layer_ends]
+          setups:
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items: {enum: [rigid_layers, double_lap, layer_ends]}
+          delta_s:
+            description: imposed relative tangential displacement of the layers
+            unit: m
+            type: number
+            exclusiveMinimum: 0
+            maximum: 0.01
+          kn_int:
+            description: interface normal contact stiffnesses of the sweep
+            unit: N/m
+            type: array
+            minItems: 2
+            uniqueItems: true
+            items: {type: number, minimum: 1.0, maximum: 1.0e+13}
+          degree:
+            type: integer
+            minimum: 1
+            maximum: 5
+      fatigue:
+        type: object
+        additionalProperties: false
+        required: [c, alpha, beta, integrator, tol, stop_ratio, max_cycles]
+        properties:
+          c: {type: number, exclusiveMinimum: 0, description: L2R C}
+          alpha: {type: number, exclusiveMaximum: 1, description: L2R alpha}
+          beta: {type: number, exclusiveMinimum: -1, description: L2R beta}
+          integrator: {enum: [adaptive, forward]}
+          tol: {type: number, exclusiveMinimum: 0, maximum: 1}
+          stop_ratio: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+          max_cycles: {type: number, exclusiveMinimum: 0, unit: cycles}
+      cases:
+        description: name -> beam with grids (dem.experiments.fiber.check_case)
+        type: object
+        minProperties: 1
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [bars, kt, eps_max]
+          properties:
+            bars: {enum: [none, grid, coupled]}
+            kt:
+              description: interface shear stiffness K_t (null - no interface)
+              unit: Pa/m
+              type: [number, "null"]
+              exclusiveMinimum: 1.0e+6
+              maximum: 1.0e+13
+            eps_max: {type: number, exclusiveMinimum: 0, maximum: 0.01}
+      fatigue_runs:
+        type: array
+        items:
+          type: object
+          additionalProperties: false
+          required: [case, seeds]
+          properties:
+            case: {type: string}
+            seeds:
+              $ref: "#/$defs/seeds"
 
   elastic:
     description: elastic calibration campaign (thesis Section 3.4)
@@ -226,13 +362,15 @@ $defs:
       One entry per specimen family; later campaigns add theirs here.
     type: object
     additionalProperties: false
-    required: [elastic, cracked_plate, wst_brittle]
+    required: [elastic, cracked_plate, wst_brittle, fiber]
     properties:
       elastic:
         $ref: "#/$defs/packing"
       cracked_plate:
         $ref: "#/$defs/packing"
       wst_brittle:
+        $ref: "#/$defs/packing"
+      fiber:
         $ref: "#/$defs/packing"
 
   packing:
