@@ -73,8 +73,9 @@ def bar_contacts(particles, y_lines, e_f, a_f_per_m):
             raise ConfigError(f"grid line y = {y:.5g} m crosses {idx.size} particle(s); a bar needs >= 2")
         ii.append(idx[:-1])
         jj.append(idx[1:])
-    i = np.concatenate(ii)
-    j = np.concatenate(jj)
+    a = np.concatenate(ii)
+    b = np.concatenate(jj)
+    i, j = np.minimum(a, b), np.maximum(a, b)     # the Contacts convention i < j
     length = np.hypot(particles.x[j] - particles.x[i], particles.y[j] - particles.y[i])
     if not np.all(length > 0):
         raise ConfigError("grid line: two linked particles share a centre (segment length 0 m)")
