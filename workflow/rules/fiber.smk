@@ -79,7 +79,7 @@ def fiber_fatigue_runs(wildcards=None):
 
 rule fiber_monotonic:
     input:
-        packing=packing_path("fiber"),
+        packing=packing_path(FIBER["packing"]),
     output:
         "results/fiber/monotonic/seed{seed}.nc",
     params:
@@ -97,7 +97,7 @@ rule fiber_monotonic:
 
 rule fiber_shear:
     input:
-        packing=packing_path("fiber"),
+        packing=packing_path(FIBER["packing"]),
     output:
         "results/fiber/shear/seed{seed}.nc",
     params:
@@ -130,7 +130,7 @@ rule fiber_fit:
 
 rule fiber_fv0:
     input:
-        packing=packing_path("fiber"),
+        packing=packing_path(FIBER["packing"]),
         fit="results/fiber/kt_fit.json",
     output:
         "results/fiber/fv0/seed{seed}.nc",
@@ -149,7 +149,7 @@ rule fiber_fv0:
 
 rule fiber_fatigue:
     input:
-        packing=packing_path("fiber"),
+        packing=packing_path(FIBER["packing"]),
         fit="results/fiber/kt_fit.json",
     output:
         "results/fiber/fatigue/{case}_seed{seed}.nc",
