@@ -349,7 +349,8 @@ def fatigue_main(args) -> int:
                    length=info["length"]))
     write_netcdf(ds, args.out)
     print(f"case {args.case} seed {seed}: N(0.4) = {res.cycles_to_stop:.4g} cycles ({res.stopped_by}), "
-          f"F_v0 = {res.force[0]:.6g} N, {res.n_solves} solves", file=sys.stderr)
+          f"F_v0 = {res.force[0]:.6g} N, {res.n_solves} solves, {res.cpu_s:.1f} s CPU, {res.wall_s:.1f} s wall "
+          f"(times only here: outputs stay bit-identical)", file=sys.stderr)
     return 0
 
 

@@ -32,7 +32,7 @@ import math
 import numpy as np
 
 from dem.errors import ConfigError
-from dem.experiments.fatigue4pb import prune_loose
+from dem.experiments.fatigue4pb import SOLVER_OPTIONS, prune_loose
 from dem.fatigue import ImplicitProblem
 from dem.solver.implicit import QuasiStaticSolver
 from dem.specimens.beam import DRIVEN, SUPPORT_NAMES, delta_v_from_strain, four_point_bending_layout
@@ -91,7 +91,7 @@ def setup_fiber_4pb(particles, *, e_cmod, k_ratio, eps_max=150e-6, delta_v=None,
     lay = four_point_bending_layout(p, c.take(np.arange(nb)), **layout)
     active = np.zeros(c.m, bool)
     active[:nb] = lay["active"] & ~binfo["interface"][:nb]
-    s = QuasiStaticSolver(p, c)
+    s = QuasiStaticSolver(p, c, **SOLVER_OPTIONS)   # the fatigue campaign's CG settings
     for name in SUPPORT_NAMES:
         s.add_group(name, lay[name])
         s.prescribe(name, uy=float(delta_v) if name in DRIVEN else 0.0)
