@@ -46,9 +46,9 @@ COMMANDS = {
     "fiber-fit": ("dem.commands.fiber", "fit our K_t(k_n,int) curve from shear tests", "fit"),
     "fiber-fv0": ("dem.commands.fiber", "initial 4PB force of every fiber case (thesis Table 5.1)", "fv0"),
     "fiber-fatigue": ("dem.commands.fiber", "one 4PB fatigue run with fiber grids (thesis 5.8)", "fatigue"),
-    "fiber-aggregate": ("dem.commands.fiber", "collect the fiber runs into one dataset and the metrics",
+    "fiber-aggregate": ("dem.commands.fiber_report", "collect the fiber runs into one dataset and the metrics",
                         "aggregate"),
-    "fiber-figures": ("dem.commands.fiber", "draw thesis Figures 5.26-5.35 equivalents", "figures"),
+    "fiber-figures": ("dem.commands.fiber_report", "draw thesis Figures 5.26-5.35 equivalents", "figures"),
 }
 
 
