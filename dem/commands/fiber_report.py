@@ -159,19 +159,27 @@ def aggregate_main(args) -> int:
         seeds = sorted({r[0] for v in runs.values() for r in v})
         ncyc = np.full((len(cnames), len(seeds), LEVELS.size), np.nan)
         lives = np.full((len(cnames), len(seeds)), np.nan)
+        mean_cycles = np.full((len(cnames), LEVELS.size), np.nan)
+        n_seeds = np.zeros(len(cnames), np.int64)
         for a, name in enumerate(cnames):
+            present = []
             for s, n, ratio, n_stop, _, _ in runs[name]:
                 b = seeds.index(s)
+                present.append(b)
                 lives[a, b] = n_stop
                 if n.size:
                     ncyc[a, b] = [_cycles_at(n, ratio, lv) for lv in LEVELS]
-            ok = np.isfinite(lives[a])
-            life[name] = float(np.mean(lives[a][ok])) if ok.all() and ok.any() else float("nan")
+            # the mean over the seeds this case ran (nan where one of them did not reach the level)
+            mean_cycles[a] = np.mean(ncyc[a, present], axis=0)
+            life[name] = float(np.mean(lives[a, present]))
+            n_seeds[a] = len(present)
         data["fatigue_cycles"] = (("fatigue_case", "fatigue_seed", "level"), ncyc,
                                   {"units": "cycles", "long_name": "N_C at F_v/F_v0 = level"})
         data["fatigue_life"] = (("fatigue_case", "fatigue_seed"), lives,
                                 {"units": "cycles", "long_name": "N_C at F_v/F_v0 = stop ratio (nan: not reached)"})
-        data["fatigue_mean_cycles"] = (("fatigue_case", "level"), np.mean(ncyc, axis=1), {"units": "cycles"})
+        data["fatigue_mean_cycles"] = (("fatigue_case", "level"), mean_cycles,
+                                       {"units": "cycles", "long_name": "N_C averaged over the case's seeds"})
+        data["fatigue_n_seeds"] = (("fatigue_case",), n_seeds)
         attrs["fatigue_cases"] = json.dumps(cnames)
         attrs["fatigue_seeds"] = json.dumps(seeds)
     # --- metrics of the rows
