@@ -141,8 +141,8 @@ def aggregate_main(args) -> int:
             attrs["alt_setups"] = json.dumps(alts)
             for a, setup in enumerate(alts):
                 fa = dict(zip(names, alt_mean[a]))
-                if "kt0.47_150" in fa and "NR_150" in fa:
-                    metrics[f"interface.Fv0_ratio_Kt0.47.{setup}"] = float(fa["kt0.47_150"] / fa["NR_150"])
+                if "kt0.47_150" in fa and "NR_150" in fv0_case:   # NR: no interface, the same for every set-up
+                    metrics[f"interface.Fv0_ratio_Kt0.47.{setup}"] = float(fa["kt0.47_150"] / fv0_case["NR_150"])
                 for n in ("kt1.48_R_150", "kt1.38_R_150", "kt1.48_R_135", "kt1.38_R_135"):
                     if n in fa:
                         metrics[f"coupled.Fv0_{n}.{setup}"] = float(fa[n])
@@ -284,7 +284,9 @@ def figures_main(args) -> int:
         ax.legend(fontsize=8)
         ax.set_title("Figure 5.26 equivalent")
         err = ds["mono_rel_error"].values
-        ax2.plot(dv * 1e6, 100 * err.T, "o-")
+        for k, sd in enumerate(json.loads(ds.attrs["mono_seeds"])):
+            ax2.plot(dv * 1e6, 100 * err[k], "o-", label=f"seed {sd}")
+        ax2.legend(fontsize=8)
         ax2.set_xlabel(r"$\delta_v$ [$\mu$m]")
         ax2.set_ylabel(r"$|EI_R - (EI + E_f I_f)| / (EI + E_f I_f)$ [%]")
         ax2.set_title(f"measured gain / E_f I_f = {float(ds['mono_gain_ratio'].mean()):.3f}", fontsize=9)
