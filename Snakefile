@@ -45,6 +45,7 @@ include: "workflow/rules/wst_brittle.smk"
 include: "workflow/rules/interface_model.smk"
 include: "workflow/rules/fatigue.smk"
 include: "workflow/rules/wst_interface.smk"
+include: "workflow/rules/fiber.smk"
 include: "workflow/rules/scorecard.smk"
 
 

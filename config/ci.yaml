@@ -139,3 +139,27 @@ wst_interface:
     w_i: 0.003
     pin_height: 0.008
     seeds: [1]
+
+fiber:                    # one 0.4-scale beam, a coarse shear sweep, five coarse fatigue runs
+  seeds: [1]
+  layout:
+    length: 0.252
+    height: 0.04
+    span: 0.08
+    overhang: 0.006
+    support_length: 0.004
+    support_band: 0.004
+    zone_length: 0.004
+    zone_height: 0.006
+  coupled_bar_offset: 0.004
+  shear_test:
+    setups: [rigid_layers]
+    kn_int: [2.0e+6, 2.0e+7, 2.0e+8, 2.0e+9]
+  fatigue:
+    tol: 0.2
+  fatigue_runs:
+    - {case: NR_150, seeds: [1]}
+    - {case: kt0.47_150, seeds: [1]}
+    - {case: kt0.47_R_150, seeds: [1]}
+    - {case: kt1.63_150, seeds: [1]}
+    - {case: kt1.63_R_150, seeds: [1]}

@@ -58,6 +58,15 @@ COMMANDS = {
                             "best crack length (thesis 4.4.4, 4.5)", "table"),
     "wst-cohesive-figures": ("dem.commands.wst_cohesive", "draw thesis Figures 4.6, 4.7, 4.12-4.14b, 4.19-4.23, "
                              "4.25 (DEM side)", "figures"),
+    "fiber-monotonic": ("dem.commands.fiber", "4PB monotonic test with and without bars (thesis 5.8.1.1)",
+                        "monotonic"),
+    "fiber-shear": ("dem.commands.fiber", "shear test of the interface layers: K_t(k_n,int) (thesis 5.8.2)", "shear"),
+    "fiber-fit": ("dem.commands.fiber", "fit our K_t(k_n,int) curve from shear tests", "fit"),
+    "fiber-fv0": ("dem.commands.fiber", "initial 4PB force of every fiber case (thesis Table 5.1)", "fv0"),
+    "fiber-fatigue": ("dem.commands.fiber", "one 4PB fatigue run with fiber grids (thesis 5.8)", "fatigue"),
+    "fiber-aggregate": ("dem.commands.fiber_report", "collect the fiber runs into one dataset and the metrics",
+                        "aggregate"),
+    "fiber-figures": ("dem.commands.fiber_report", "draw thesis Figures 5.26-5.35 equivalents", "figures"),
 }
 
 
