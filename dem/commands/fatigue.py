@@ -161,7 +161,7 @@ def run4pb_main(args) -> int:
     extra = {"delta_v": info["delta_v"], "F_beam_theory": f_eb,
              "F_timoshenko": timoshenko_force(args.young, 0.34, p.thickness, h, a, args.eps_max),
              **{f"support{k + 1}_count": n for k, n in enumerate(info["support_counts"])},
-             "n_damage_free": info["n_damage_free"], "wall_s": res.wall_s, "cpu_s": res.cpu_s}
+             "n_damage_free": info["n_damage_free"]}  # run times go to the log only (bit-identical outputs)
     ds = _dataset(res, info, args, seed, "4-point-bending fatigue test, L2R (thesis Section 5.5)", "fatigue-4pb",
                   extra)
     ds.attrs.update({k: v for k, v in layout.items()})
@@ -183,8 +183,7 @@ def runtc_main(args) -> int:
                              direction=args.direction, band=args.band)
     res = run_fatigue(problem, params)
     n_ph, where = curvature_phases(res.n_cycles, res.ratio)
-    extra = {"delta_h": info["delta_h"], "width": info["width"], "length": info["length"], "n_phases": n_ph,
-             "wall_s": res.wall_s}
+    extra = {"delta_h": info["delta_h"], "width": info["width"], "length": info["length"], "n_phases": n_ph}
     ds = _dataset(res, info, args, seed, "Tension-compression fatigue test, L2R (thesis Section 5.4)", "fatigue-tc",
                   extra)
     ds.attrs["curvature_changes_cycles"] = json.dumps(where)

@@ -216,7 +216,8 @@ def run_main(args) -> int:
         "fv_over_fh_min_after_half_peak": lo2, "fv_over_fh_max_after_half_peak": hi2,
         "n_particles": res.n_particles, "n_contacts": res.n_contacts,
         "n_interface_contacts": res.n_interface_contacts, "n_cut": res.n_cut, "n_ruptured": res.n_ruptured,
-        "dt": res.dt, "n_steps": res.n_steps, "wall_s": res.wall_s, "steps_per_s": res.n_steps / max(res.wall_s, 1e-9),
+        # no wall-clock time here: outputs must be bit-identical for the same seed and config (the log has it)
+        "dt": res.dt, "n_steps": res.n_steps,
         "k_servo": res.k_servo, "ac_e_cmod": ac.e_cmod, "ac_k_ratio": ac.k_ratio, "ac_sigma": ac.sigma_n,
         "ac_g_c": ac.g_c,
     }
@@ -296,8 +297,7 @@ def mean_main(args) -> int:
     m = {"G_IC_mean": float(np.mean(gic)), "G_IC_runs": gic, "f_max": float(fh.max()), "fv_over_fh_min": lo,
          "fv_over_fh_max": hi, "fv_over_fh_min_after_half_peak": lo2, "fv_over_fh_max_after_half_peak": hi2,
          "n_runs": len(curves),
-         "steps": [int(c["attrs"].get("n_steps", 0)) for c in curves],
-         "wall_s": [float(c["attrs"].get("wall_s", 0.0)) for c in curves]}
+         "steps": [int(c["attrs"].get("n_steps", 0)) for c in curves]}
     with atomic_path(args.metrics) as tmp:
         tmp.write_text(json.dumps(m, indent=2, sort_keys=True) + "\n")
     return 0
@@ -336,11 +336,8 @@ def checks_main(args) -> int:
     g_c = float(size[0]["attrs"]["ac_g_c"])
     out = {"rates": rates, "rate_change_consecutive": changes,
            "rate_steps": [int(c["attrs"]["n_steps"]) for c in rate],
-           "rate_wall_s": [float(c["attrs"]["wall_s"]) for c in rate],
-           "rate_steps_per_s": [float(c["attrs"]["steps_per_s"]) for c in rate],
            "radii": radii, "G_IC_by_radius": {str(r): by_r[r] for r in radii}, "G_IC_mean_by_radius": means.tolist(),
            "size_spread": spread, "G_c": g_c, "GIC_over_Gc_by_radius": (means / g_c).tolist(),
-           "size_wall_s": [float(c["attrs"]["wall_s"]) for c in size],
            "fv_over_fh": [[float(c["attrs"]["fv_over_fh_min"]), float(c["attrs"]["fv_over_fh_max"])]
                           for c in rate + size]}
     metrics = {"wst_coh.rate_converged": changes[-1], "wst_coh.size_spread_GIC": spread,
