@@ -9,8 +9,8 @@ from dem.experiments.fatigue4pb import prune_loose, setup_4pb
 from dem.fatigue import FatigueParams, ImplicitProblem, run_fatigue
 from dem.packing import generate_packing
 from dem.solver.implicit import QuasiStaticSolver, SingularSystemError
-from dem.specimens.beam import (beam_theory_force, delta_v_from_strain, tension_compression_layout,
-                                timoshenko_force)
+from dem.specimens.beam import (beam_theory_force, delta_v_from_strain, fibre_strain,
+                                tension_compression_layout, timoshenko_force)
 from dem.state import Contacts, Particles
 
 # a 0.4-scale beam of the thesis geometry with coarse particles (~680 disks, 10 across the height)
@@ -141,6 +141,19 @@ def test_fv0_against_beam_theory():
     assert min(info["support_counts"]) >= 1
     assert f0 / timoshenko_force(e_young, 0.34, q.thickness, H, A, 150e-6) == pytest.approx(1.0, abs=0.08)
     assert 0.8 < f0 / beam_theory_force(e_young, q.thickness, H, A, 150e-6) < 1.0
+
+
+def test_fibre_strain_exact_on_a_bending_field():
+    """fibre_strain recovers the extreme-fibre strains of an exact bilinear field u_x = e0 x - k (y - y0) x."""
+    rng = np.random.default_rng(0)
+    x = rng.uniform(0.0, 0.63, 500)
+    y = rng.uniform(0.0, 0.1, 500)
+    ux = 1e-6 + 2e-6 * y + 1e-5 * x - 3e-3 * (y - 0.05) * x
+    bottom, top = fibre_strain(x, y, ux, x_centre=0.315, half_width=0.05, height=0.1)
+    assert bottom == pytest.approx(1e-5 + 1.5e-4, rel=1e-9)
+    assert top == pytest.approx(1e-5 - 1.5e-4, rel=1e-9)
+    with pytest.raises(ConfigError, match="half_width"):
+        fibre_strain(x, y, ux, x_centre=0.315, half_width=1e-6, height=0.1)
 
 
 def test_bad_input_names_the_key(beam):

@@ -58,6 +58,27 @@ def timoshenko_force(e_young, nu, thickness, height, span, eps_max):
     return delta_v_from_strain(eps_max, span, height) / compliance
 
 
+def fibre_strain(x, y, ux, *, x_centre, half_width, height):
+    """Extreme-fibre strains eps_xx [-] at y = 0 and y = height of the beam section around x_centre [m],
+    measured from particle displacements: least-squares fit u_x = a + b x + c y + d x y over the particles
+    with |x - x_centre| < half_width, eps_xx(y) = b + d y. Returns (eps at y = 0, eps at y = height).
+
+    Used to check that the imposed delta_v of eq 5.15 (Euler-Bernoulli) gives eps_max at mid-span
+    (docs/fatigue.md, "Why our fatigue life differs"): shear deformation of the deep beam (h / A = 0.5)
+    and the local deformation at the supports take part of delta_v.
+    """
+    x = np.asarray(x, float)
+    y = np.asarray(y, float)
+    ux = np.asarray(ux, float)
+    sel = np.abs(x - x_centre) < half_width
+    if sel.sum() < 4:
+        raise ConfigError(f"fibre_strain: {int(sel.sum())} particles within half_width = {half_width!r} m of "
+                          f"x = {x_centre!r} m; at least 4 are needed")
+    a = np.column_stack([np.ones(sel.sum()), x[sel], y[sel], x[sel] * y[sel]])
+    coef, *_ = np.linalg.lstsq(a, ux[sel], rcond=None)
+    return float(coef[1]), float(coef[1] + coef[3] * height)
+
+
 def _positive(name, v):
     if not (isinstance(v, (int, float, np.floating)) and math.isfinite(v) and v > 0):
         raise ConfigError(f"{name} = {v!r} m; it must be > 0")
