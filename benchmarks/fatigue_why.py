@@ -18,6 +18,10 @@ Variants (each changes one thing against the default run of config/config.yaml `
 * ``double_rate``: two damaging half-cycles per cycle (|eps| rises from 0 to eps_a twice per cycle):
   C doubled.
 
+Options: ``--intact-only`` (one solve: strains only, no fatigue run), ``--bond-gap`` (bond pairs closer than
+this gap [m]), ``--eps-max``, ``--tol``. Run it from the repository root with ``PYTHONPATH=$PWD`` so that
+it imports this worktree's ``dem``.
+
 Each run also reports the mid-span extreme-fibre strain measured from the particle displacements of the
 intact beam (least-squares fit u_x = a + b x + c y + d x y over the disks with |x - L/2| < 50 mm;
 eps_xx = b + d y at y = 0 and y = h) and statistics of the intact contact strains eps0 in the constant-
