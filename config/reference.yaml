@@ -372,7 +372,11 @@ rows:
     unit: "1"
     tolerance: {kind: range, low: 0.25, high: 0.35}
     section: "5.8.2.1"
-    why: '"About 0.3", one significant figure: everything that rounds to 0.3.'
+    why: >-
+      "About 0.3", one significant figure: everything that rounds to 0.3. Ambiguous in the thesis: "5/32
+      ~ 0.156 corresponds to the maximum reduction of nearly 84 %, while the observed reduction at
+      K_t = 0.47 GPa/m is approximately 0.3" can also be read as the ratio F_v0(0.47)/F_v0(bonded) = 0.3 (the
+      number set next to 5/32); our ratio is 0.294 (docs/fiber.md). The row keeps the literal reading.
 
   - id: coupled.Fv0_R_150_Kt1.48
     quantity: F_v0 of the reinforced beam, 150 um/m, K_t = 1.48 GPa/m (NR 13,658 N; reduction 10 %)
