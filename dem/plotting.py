@@ -27,3 +27,14 @@ def draw_breaks(ax, x, y, r, break_x, break_y, break_mode, title=""):
     ax.legend(fontsize=7, loc="upper right", title="broken bonds", title_fontsize=7)
     if title:
         ax.set_title(title, fontsize=9)
+
+
+def save_figure(fig, path, dpi=130):
+    """Write ``fig`` as PNG to ``path`` atomically (temporary name, then rename) and close it."""
+    import matplotlib.pyplot as plt
+
+    from dem.io import atomic_path
+
+    with atomic_path(path) as tmp:
+        fig.savefig(tmp, dpi=dpi, format="png")
+    plt.close(fig)

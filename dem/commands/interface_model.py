@@ -350,13 +350,9 @@ def add_figures_arguments(p):
 
 
 def _save(fig, path):
-    import matplotlib.pyplot as plt
+    from dem.plotting import save_figure
 
-    from dem.io import atomic_path
-
-    with atomic_path(path) as tmp:
-        fig.savefig(tmp, dpi=130, format="png")
-    plt.close(fig)
+    save_figure(fig, path)
 
 
 def figures_main(args) -> int:
