@@ -13,16 +13,12 @@ from dem.specimens.beam import (beam_theory_force, delta_v_from_strain, fibre_st
                                 tension_compression_layout, timoshenko_force)
 from dem.state import Contacts, Particles
 
-# a 0.4-scale beam of the thesis geometry with coarse particles (~680 disks, 10 across the height)
-L, H, A, OV = 0.252, 0.04, 0.08, 0.006
-LAYOUT = dict(length=L, height=H, span=A, overhang=OV, support_length=0.004, support_band=0.004,
-              zone_length=0.004, zone_height=0.006)
-MAT = dict(e_cmod=20e9, k_ratio=4.5)
+from small_beam import A, H, L, LAYOUT, MAT, OV, small_beam_particles  # noqa: E402
 
 
 @pytest.fixture(scope="module")
 def beam():
-    return generate_packing(L, H, 0.002, 1, progress=False).particles
+    return small_beam_particles()
 
 
 def _run(p, backend="implicit", direction=1.0, **kw):

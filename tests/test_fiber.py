@@ -19,15 +19,12 @@ from dem.specimens.beam import beam_theory_force, delta_v_from_strain
 from dem.specimens.fiber import bar_contacts, crossing_mask, grid_lines, line_particles, with_interface
 from dem.state import Particles
 
-L, H, A, OV = 0.252, 0.04, 0.08, 0.006
-LAYOUT = dict(length=L, height=H, span=A, overhang=OV, support_length=0.004, support_band=0.004,
-              zone_length=0.004, zone_height=0.006)
-MAT = dict(e_cmod=20e9, k_ratio=4.5)
+from small_beam import A, H, L, LAYOUT, MAT, OV, small_beam_particles  # noqa: E402
 
 
 @pytest.fixture(scope="module")
 def beam():
-    return generate_packing(L, H, 0.002, 1, progress=False).particles
+    return small_beam_particles()
 
 
 def test_bar_stiffness_eq517_two_particles():
