@@ -230,8 +230,8 @@ wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); campa
     w: {key: w_i, values: [0.002, 0.004, 0.006, 0.008], E: 1.0e+6}
   stop_fraction: 0.02
   record_every: 200
-  im_fit: false            # true once dem/analysis/interface_model.py is merged: adds the IM fits and the
-                           # tables/slopes of Tables 4.1-4.4 to the default target
+  im_fit: true             # the IM fits of every mean curve (n springs: interface_model.n_springs) and the
+                           # tables/slopes of Tables 4.1-4.4 and dtt.best_a; false: the DEM runs only
   dtt:                     # Section 4.5: a = 0, a -> 0 (one diameter: one row of bonds) and 14 mm
     crack_length: [0.0, 0.002, 0.014]
     E: 1.0e+6

@@ -3,9 +3,9 @@
 #     and energy calibration of the AC cohesive law (Sigma^t vs sigma_n by a DTT, G_IC vs G_c by a WST);
 #   wst_interface: the interface WST of 4.4.4 (default point and the sweeps of Tables 4.1-4.4, mean curves
 #     per point) and the direct tension tests of 4.5.
-# The interface-model (IM) fits of the mean curves (`python -m dem im-fit`, dem/analysis/interface_model.py,
-# another branch) and the tables/slopes built on them join the default target only when
-# config wst_interface.im_fit is true (set it once that module is merged).
+# The interface-model (IM) fits of the mean curves (`python -m dem im-fit`, dem/analysis/interface_model.py)
+# and the tables/slopes built on them (Tables 4.1-4.4, the DTT's best crack length) join the default target
+# when config wst_interface.im_fit is true (the default).
 # Helpers (WSTC_*, WSTI_*) are in this file: they are used nowhere else.
 
 WSTC = config["wst_cohesive"]
@@ -412,7 +412,7 @@ rule wst_cohesive_figures:
         "--default-runs {input.default} --sweep {params.sweep} --dtt {input.dtt} > {log} 2>&1"
 
 
-# --- IM fits: need `python -m dem im-fit` (dem/analysis/interface_model.py, another branch) -------------
+# --- IM fits: `python -m dem im-fit` (dem/analysis/interface_model.py) ---------------------------------
 if WSTI["im_fit"] and not (dem_root() / "analysis" / "interface_model.py").is_file():
     raise WorkflowError("config wst_interface.im_fit is true but dem/analysis/interface_model.py (the IM and "
                         "`python -m dem im-fit`) is not in this checkout; set im_fit: false")
@@ -426,13 +426,15 @@ if WSTI["im_fit"]:
             "results/wst_interface/{point}/im_fit.json",
         params:
             code=code_version("im-fit"),
+            args=im_fit_args,
         log:
             "results/logs/wst_interface/{point}/im_fit.log",
         threads: 1
         wildcard_constraints:
             point=wildcard_regex(WSTI_POINTS),
         shell:
-            "python -m dem im-fit --curve {input} --out {output} > {log} 2>&1"
+            "NUMBA_NUM_THREADS={threads} python -m dem im-fit --curve {input} {params.args} --out {output} "
+            "> {log} 2>&1"
 
 
     def wsti_table_points(wildcards=None):
