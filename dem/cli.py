@@ -10,6 +10,7 @@ import argparse
 import importlib
 import sys
 
+import dem.blas_threads  # noqa: F401  (before NumPy: single-threaded BLAS by default)
 from dem.errors import ConfigError, DivergenceError
 
 #: command name -> (module, one-line help[, function prefix])

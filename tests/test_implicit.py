@@ -263,3 +263,47 @@ def test_bad_input_names_the_key(specimen):
         s.solve(method="lu")
     with pytest.raises(ConfigError, match="no boundary group"):
         s.fix("nope")
+
+
+def test_numba_and_superlu_triangular_solves_agree(specimen):
+    """lu_solve="numba" (dem.solver.triangular) against SciPy's SuperLU.solve, direct and through CG."""
+    p, c = specimen
+    groups, _ = boundary_groups(p)
+    rng = np.random.default_rng(1)
+    scale = 1.0 - 0.5 * rng.random(c.m) * (rng.random(c.m) < 0.1)
+    out = {}
+    for how in ("numba", "superlu"):
+        s = QuasiStaticSolver(p, c, lu_solve=how)
+        s.add_group("bottom", groups["bottom"])
+        s.add_group("top", groups["top"])
+        s.fix("bottom")
+        s.prescribe("top", ux=-4e-9, uy=3e-8)
+        first = s.solve()
+        damaged = s.solve(scale)
+        out[how] = (first, damaged)
+        assert damaged.cg_iterations > 0 and s.n_factorisations == 1
+    fmax = np.abs(out["superlu"][0].fn).max()
+    for a, b in zip(out["numba"], out["superlu"]):
+        assert np.abs(a.fn - b.fn).max() < 1e-10 * fmax and np.abs(a.fs - b.fs).max() < 1e-10 * fmax
+    with pytest.raises(Exception, match="lu_solve"):
+        QuasiStaticSolver(p, c, lu_solve="cholesky")
+
+
+def test_numba_assembly_equals_the_numpy_reference(specimen):
+    import scipy.sparse.linalg as spla
+
+    from dem.solver.implicit import _norm1
+
+    p, c = specimen
+    groups, _ = boundary_groups(p)
+    s = QuasiStaticSolver(p, c)
+    s.add_group("bottom", groups["bottom"])
+    s.fix("bottom")
+    rng = np.random.default_rng(2)
+    scale = s._scale(np.where(rng.random(c.m) < 0.1, 0.0, 1.0 - 0.5 * rng.random(c.m)))
+    mode = s.dof_mode.ravel()
+    fast = s._free_stiffness(scale, mode)
+    ref = s._free_stiffness_reference(scale, mode)
+    assert fast.shape == ref.shape and np.array_equal(fast.indices, ref.indices)
+    assert np.abs(fast.data - ref.data).max() <= 1e-13 * np.abs(ref.data).max()
+    assert abs(_norm1(fast) - spla.norm(ref, 1)) <= 1e-13 * spla.norm(ref, 1)

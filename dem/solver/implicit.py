@@ -49,6 +49,8 @@ from scipy.sparse.csgraph import connected_components
 
 from dem.errors import ConfigError, DivergenceError
 from dem.laws import BAR, LINEAR
+from dem.solver.assembly import scatter_stiffness
+from dem.solver.triangular import LUSolve
 from dem.state import Contacts, Particles
 
 UX, UY, ROT = 0, 1, 2
@@ -58,6 +60,16 @@ _COMP = {"ux": UX, "uy": UY, "rotation": ROT}
 PIVOT_TOL = 1e-11
 #: relative residual |K u - f| / (|K||u| + |f|) above which a solution is refused
 RESIDUAL_TOL = 1e-8
+#: implementations of the triangular solves with the kept factorisation (QuasiStaticSolver lu_solve)
+LU_SOLVES = ("numba", "superlu")
+
+
+def _norm1(k: sp.csc_matrix) -> float:
+    """||K||_1 (largest column sum of |K|) of a CSC matrix, without the copies of scipy's norm."""
+    if k.nnz == 0:
+        return 0.0
+    col = np.repeat(np.arange(k.shape[1]), np.diff(k.indptr))
+    return float(np.bincount(col, np.abs(k.data), minlength=k.shape[1]).max())
 
 
 class SingularSystemError(DivergenceError):
@@ -106,10 +118,12 @@ class QuasiStaticSolver:
         so that translations and rotations have comparable pivots; results are in radians regardless.
     refactor_iters: conjugate-gradient iterations beyond which a new factorisation is made and kept.
     cg_rtol: relative residual of the conjugate-gradient solves.
+    lu_solve: who applies the kept factorisation: "numba" (the substitutions of
+        :mod:`dem.solver.triangular`, 1.5 x faster on the 4PB beam) or "superlu" (SciPy's own solve).
     """
 
     def __init__(self, particles: Particles, contacts: Contacts, *, l_ref=None, refactor_iters=25,
-                 cg_rtol=1e-12):
+                 cg_rtol=1e-12, lu_solve="numba"):
         self.p = particles
         self.c = contacts
         n = particles.n
@@ -120,6 +134,9 @@ class QuasiStaticSolver:
             raise ConfigError(f"l_ref = {l_ref!r} m; it must be > 0")
         self.refactor_iters = int(refactor_iters)
         self.cg_rtol = float(cg_rtol)
+        if lu_solve not in LU_SOLVES:
+            raise ConfigError(f"lu_solve = {lu_solve!r}; allowed: {', '.join(LU_SOLVES)}")
+        self.lu_solve = lu_solve
         c = contacts
         x, y, r = particles.x, particles.y, particles.r
         dx = x[c.j] - x[c.i]
@@ -179,7 +196,8 @@ class QuasiStaticSolver:
         return sp.csc_matrix((data, self._indices, self._indptr), shape=(self.ndof, self.ndof))
 
     def _free_pattern(self, mode):
-        """CSC pattern of the free-free block for a set of prescribed dofs (cached per set)."""
+        """CSC pattern of the free-free block for a set of prescribed dofs (cached per set), and the map
+        ``pos`` (m, 6, 6) of every contact-block entry to its place in the data array (-1: dropped)."""
         key = mode.tobytes()
         if self._ffp is not None and self._ffp[0] == key:
             return self._ffp
@@ -192,12 +210,20 @@ class QuasiStaticSolver:
         uniq, inv = np.unique(cc[keep] * nf + rr[keep], return_inverse=True)
         indices = (uniq % nf).astype(np.int32)
         indptr = np.searchsorted(uniq // nf, np.arange(nf + 1)).astype(np.int32)
-        self._ffp = (key, free, keep, inv.ravel(), indices, indptr, nf)
+        pos = np.full(keep.size, -1, np.int64)
+        pos[keep] = inv.ravel()
+        self._ffp = (key, free, keep, inv.ravel(), indices, indptr, nf, pos.reshape(self.c.m, 6, 6))
         return self._ffp
 
     def _free_stiffness(self, s, mode):
         """K_ff (CSC) for stiffness scale s (already masked) and the prescribed set of ``mode``."""
-        _, free, keep, inv, indices, indptr, nf = self._free_pattern(mode)
+        _, free, keep, inv, indices, indptr, nf, pos = self._free_pattern(mode)
+        data = scatter_stiffness(pos, s * self.c.kn, s * self.ks_eff, self.Pn, self.Ps, indices.size)
+        return sp.csc_matrix((data, indices, indptr), shape=(nf, nf))
+
+    def _free_stiffness_reference(self, s, mode):
+        """The NumPy form of :meth:`_free_stiffness` (bincount over the same map), kept for the tests."""
+        _, free, keep, inv, indices, indptr, nf, pos = self._free_pattern(mode)
         kn = s * self.c.kn
         ks = s * self.ks_eff
         vals = (kn[:, None, None] * self.Pn + ks[:, None, None] * self.Ps).ravel()[keep]
@@ -319,7 +345,7 @@ class QuasiStaticSolver:
                 f"singular stiffness: smallest pivot {piv.min():.3e} is {piv.min() / piv.max():.2e} of the "
                 f"largest (threshold {PIVOT_TOL:g}); the network has a mechanism")
         self.n_factorisations += 1
-        return lu
+        return LUSolve(lu) if self.lu_solve == "numba" else lu
 
     # ------------------------------------------------------------------ solve
     def solve(self, stiffness_scale=None, *, method="auto", warm_start=False) -> StaticSolution:
@@ -379,7 +405,7 @@ class QuasiStaticSolver:
                 u_f = lu.solve(rhs)
                 refact = True
             res = np.linalg.norm(K_ff @ u_f - rhs)
-            ref = np.linalg.norm(rhs) + spla.norm(K_ff, 1) * np.linalg.norm(u_f)
+            ref = np.linalg.norm(rhs) + _norm1(K_ff) * np.linalg.norm(u_f)
             if not np.all(np.isfinite(u_f)) or res > RESIDUAL_TOL * max(ref, 1e-300):
                 raise SingularSystemError(f"singular or ill-conditioned stiffness: relative residual "
                                           f"{res / max(ref, 1e-300):.2e} > {RESIDUAL_TOL:g}")
