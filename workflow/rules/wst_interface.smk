@@ -477,6 +477,31 @@ if WSTI["im_fit"]:
     )
 
 
+# --- the straight-crack energy of the interface packings (dem/analysis/crack_plane.py): reads G_IC/G_int --
+rule wst_int_crack_plane:
+    input:
+        [packing_path(WSTI["packing"], s) for s in _wsti_seeds(_wsti_default_tag())],
+    output:
+        data="results/wst_interface/crack_plane.json",
+        metrics="results/wst_interface/metrics_crack_plane.json",
+    params:
+        code=code_version("crack-plane"),
+        args=lambda wildcards: cli_args({**{k: v for k, v in WSTI["geometry"].items()},
+                                         "w_i": WSTI["default"]["w_i"]}),
+    log:
+        "results/logs/wst_interface/crack_plane.log",
+    threads: 1
+    shell:
+        "python -m dem crack-plane --packing {input} {params.args} --out {output.data} "
+        "--metrics {output.metrics} > {log} 2>&1"
+
+
+register_campaign(
+    "wst_interface_crack_plane",
+    targets=["results/wst_interface/crack_plane.json"],
+    metrics="results/wst_interface/metrics_crack_plane.json",
+)
+
 register_campaign(
     "wst_cohesive",
     targets=["results/wst_cohesive/checks.json", "results/wst_cohesive/ac_contact.json"],

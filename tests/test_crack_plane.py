@@ -1,0 +1,47 @@
+"""Straight-crack energy of a packing (dem.analysis.crack_plane) on lattices with known answers."""
+import math
+
+import numpy as np
+import pytest
+
+from dem.analysis.crack_plane import crossing_contacts, straight_crack_release_ratio
+
+
+def _pairs(x, y, d):
+    i, j = np.triu_indices(x.size, 1)
+    keep = np.abs(np.hypot(x[i] - x[j], y[i] - y[j]) - d) < 1e-9 * d
+    return i[keep], j[keep]
+
+
+def test_square_and_hexagonal_lattices():
+    r = 1e-3
+    # square lattice, 40 x 40 disks, spacing 2R: one horizontal bond per row crosses -> 1/2
+    gx, gy = np.meshgrid(np.arange(40) * 2 * r, np.arange(40) * 2 * r)
+    x, y = gx.ravel(), gy.ravel()
+    ci, cj = _pairs(x, y, 2 * r)
+    x0 = 19.3 * 2 * r
+    lo, hi = 5 * 2 * r, 35 * 2 * r   # 30 rows: a length of 30 x 2R
+    cross = crossing_contacts(x, y, ci, cj, x0, y_max=hi - 1e-12, y_min=lo - 1e-12)
+    assert straight_crack_release_ratio(np.full(x.size, r), ci, cj, cross, hi - lo) == pytest.approx(0.5)
+    # hexagonal lattice, rows along x spaced sqrt(3) R: two crossings per row spacing -> 2/sqrt(3)
+    rows, cols = 40, 40
+    yy = np.repeat(np.arange(rows) * math.sqrt(3) * r, cols)
+    xx = np.tile(np.arange(cols) * 2 * r, rows) + np.repeat(np.arange(rows) % 2, cols) * r
+    ci, cj = _pairs(xx, yy, 2 * r)
+    lo, hi = 5 * math.sqrt(3) * r, 35 * math.sqrt(3) * r
+    cross = crossing_contacts(xx, yy, ci, cj, 19.4 * 2 * r, y_max=hi - 1e-12, y_min=lo - 1e-12)
+    ratio = straight_crack_release_ratio(np.full(xx.size, r), ci, cj, cross, hi - lo)
+    assert ratio == pytest.approx(2 / math.sqrt(3))
+
+
+def test_smaller_partner_counts_and_bad_length():
+    x = np.array([0.0, 1.0])
+    y = np.zeros(2)
+    r = np.array([0.3, 0.7])
+    ci, cj = np.array([0]), np.array([1])
+    cross = crossing_contacts(x, y, ci, cj, 0.4)
+    assert cross.tolist() == [True]
+    assert straight_crack_release_ratio(r, ci, cj, cross, 2.0) == pytest.approx(0.15)
+    assert not crossing_contacts(x, y, ci, cj, 1.5).any()
+    with pytest.raises(ValueError, match="length"):
+        straight_crack_release_ratio(r, ci, cj, cross, 0.0)
