@@ -12,7 +12,8 @@ $schema: "https://json-schema.org/draft/2020-12/schema"
 title: dem workflow configuration
 type: object
 additionalProperties: false
-required: [engine, packings, elastic, cracked_plate, wst_brittle, calibration, scorecard, fatigue, fiber]
+required: [engine, packings, elastic, cracked_plate, wst_brittle, calibration, scorecard, fatigue, fiber,
+           interface_model, wst_cohesive, wst_interface]
 properties:
   engine:
     description: settings shared by every engine command
