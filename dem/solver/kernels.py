@@ -104,6 +104,19 @@ def cohesive_mode(kn, ks, delta_n, delta_s):
     return BREAK_TENSION if kn * dn >= ks * abs(delta_s) else BREAK_SHEAR
 
 
+@njit(cache=True, inline="always")
+def _record_break(c, step, mode, bx, by, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count):
+    """Append one break (contact, step, mode, contact point [m]) to the break record, if it has room."""
+    kb = brk_count[0]
+    if kb < brk_idx.size:
+        brk_idx[kb] = c
+        brk_step[kb] = step
+        brk_mode[kb] = mode
+        brk_x[kb] = bx
+        brk_y[kb] = by
+        brk_count[0] = kb + 1
+
+
 @njit(cache=True)
 def _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks, fn, fs, fn_max, fs_max,
                   mu, param, damage, force, buf, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count):
@@ -135,14 +148,8 @@ def _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks
                 f_n, f_s = bond_law.forces(kn[c], ks[c], fs[c], delta_n, vt * dt)
                 mode = bond_law.break_mode(f_n, f_s, fn_max[c], fs_max[c])
                 if mode != 0:
-                    kb = brk_count[0]
-                    if kb < brk_idx.size:
-                        brk_idx[kb] = c
-                        brk_step[kb] = step
-                        brk_mode[kb] = mode
-                        brk_x[kb] = x[i] + a_i * nx
-                        brk_y[kb] = y[i] + a_i * ny
-                        brk_count[0] = kb + 1
+                    _record_break(c, step, mode, x[i] + a_i * nx, y[i] + a_i * ny, brk_idx, brk_step, brk_mode,
+                                  brk_x, brk_y, brk_count)
                     law[c] = LINEAR
                     f_n = linear_law.normal_force(kn[c], delta_n)
                     f_s = 0.0
@@ -165,14 +172,8 @@ def _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks
                                                   delta_s, damage[c])
                 damage[c] = d
                 if d >= 1.0:
-                    kb = brk_count[0]
-                    if kb < brk_idx.size:
-                        brk_idx[kb] = c
-                        brk_step[kb] = step
-                        brk_mode[kb] = cohesive_mode(kn[c], ks[c], delta_n, delta_s)
-                        brk_x[kb] = x[i] + a_i * nx
-                        brk_y[kb] = y[i] + a_i * ny
-                        brk_count[0] = kb + 1
+                    _record_break(c, step, cohesive_mode(kn[c], ks[c], delta_n, delta_s), x[i] + a_i * nx,
+                                  y[i] + a_i * ny, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count)
                     law[c] = LINEAR
                     f_n = linear_law.normal_force(kn[c], delta_n)
                     f_s = 0.0
