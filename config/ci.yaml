@@ -121,6 +121,9 @@ wst_interface:
   seeds: [1]
   default_seeds: [1]
   v_h: 0.05
+  servo_check:
+    v_h: 0.025
+    seeds: [1]
   ramp_opening: 1.0e-5
   geometry:
     crack_length: 0.02

@@ -232,6 +232,9 @@ wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); campa
   record_every: 200
   im_fit: true             # the IM fits of every mean curve (n springs: interface_model.n_springs) and the
                            # tables/slopes of Tables 4.1-4.4 and dtt.best_a; false: the DEM runs only
+  servo_check:             # the default point at the thesis's 1 mm/s (10 x the steps): scorecard row
+    v_h: 0.001             # wst_int.Fv_over_Fh_band; the sweeps' 10 mm/s band is wst_int.Fv_over_Fh_band_campaign
+    seeds: [1]
   dtt:                     # Section 4.5: a = 0, a -> 0 (one diameter: one row of bonds) and 14 mm
     crack_length: [0.0, 0.002, 0.014]
     E: 1.0e+6

@@ -212,7 +212,9 @@ rows:
     why: G_IC itself may vary by 10 % with the particle size (wst_coh.size_spread_GIC), so 10 % here.
 
   - id: wst_int.Fv_over_Fh_band
-    quantity: F_v/F_h during the whole interface WST, its value farthest from tan(7 deg)
+    quantity: F_v/F_h during the whole interface WST at the thesis's opening rate (wst_interface.servo_check,
+      1 mm/s, the default point), its value farthest from tan(7 deg); the sweeps' rate gives the extra
+      metric wst_int.Fv_over_Fh_band_campaign
     thesis: 0.1228
     unit: "1"
     tolerance: {kind: range, low: 0.11, high: 0.13}

@@ -203,7 +203,9 @@ def _command_module(work: Path, command: str) -> Path:
              "wst_coh_ac_dtt": 1, "wst_coh_ac_wst": 1, "wst_coh_ac_calibrate": 1, "wst_coh_metrics": 1,
              "dtt_run": 2, "wst_int_run": 4, "wst_int_mean": 4, "wst_int_metrics": 1, "wst_cohesive_figures": 1,
              # and the interface-model fits of the interface WST's mean curves (wst_interface.im_fit)
-             "wst_int_im_fit": 4, "wst_int_table": 1}),
+             "wst_int_im_fit": 4, "wst_int_table": 1,
+             # and the default point at the servo check's rate (wst_interface.servo_check)
+             "wst_int_servo_run": 1, "wst_int_servo_mean": 1}),
 ])
 def test_code_change_reruns_what_it_affects(e2e, tmp_path, command, expected):
     # An identical copy of the package has the same code versions (they hash contents, not paths or times),

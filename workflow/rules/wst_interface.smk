@@ -108,12 +108,13 @@ def wsti_fit_input(wildcards):
     return {"fit": "results/elastic/fit.json"} if config["calibration"]["source"] == "fit" else {}
 
 
-def wsti_run_args(wildcards, input):
-    p = WSTI_POINTS[wildcards.point]
+def wsti_run_args(wildcards, input, v_h=None):
+    p = WSTI_POINTS[wildcards.point] if v_h is None else WSTI_POINTS[_wsti_default_tag()]
     g = WSTI["geometry"]
     s = WSTC["servo"]
     return " ".join([cli_args({"int_E": p["E"], "int_k_ratio": p["k_ratio"], "int_sigma": p["sigma"],
-                               "int_g_c": p["g_c"], "w_i": p["w_i"], **g, **s, "v_h": WSTI["v_h"],
+                               "int_g_c": p["g_c"], "w_i": p["w_i"], **g, **s,
+                               "v_h": WSTI["v_h"] if v_h is None else v_h,
                                "ramp_opening": WSTI["ramp_opening"],
                                "stop_fraction": WSTI["stop_fraction"], "record_every": WSTI["record_every"],
                                "quiet": True}), _elastic_fit_args(input)])
@@ -327,6 +328,53 @@ rule wst_int_run:
         "{params.args} --out {output} > {log} 2>&1"
 
 
+# the default point at the servo check's rate (the thesis's 1 mm/s): the F_v/F_h band of eq 4.15
+WSTI_SERVO = WSTI["servo_check"]
+
+
+def wsti_servo_args(wildcards, input):
+    return wsti_run_args(wildcards, input, v_h=WSTI_SERVO["v_h"])
+
+
+def wsti_servo_runs(wildcards=None):
+    return [f"results/wst_interface/servo_check/seed{s}.nc" for s in WSTI_SERVO["seeds"]]
+
+
+rule wst_int_servo_run:
+    input:
+        unpack(wsti_fit_input),
+        packing=packing_path(WSTI["packing"]),
+        ac="results/wst_cohesive/ac_contact.json",
+    output:
+        "results/wst_interface/servo_check/seed{seed}.nc",
+    params:
+        code=code_version("wst-cohesive"),
+        args=wsti_servo_args,
+    log:
+        "results/logs/wst_interface/servo_check/seed{seed}.log",
+    threads: THREADS
+    wildcard_constraints:
+        seed=r"\d+",
+    shell:
+        "NUMBA_NUM_THREADS={threads} python -m dem wst-cohesive --packing {input.packing} --ac-contact {input.ac} "
+        "{params.args} --out {output} > {log} 2>&1"
+
+
+rule wst_int_servo_mean:
+    input:
+        wsti_servo_runs,
+    output:
+        curve="results/wst_interface/servo_check/mean_curve.nc",
+        metrics="results/wst_interface/servo_check/point.json",
+    params:
+        code=code_version("wst-cohesive-mean"),
+    log:
+        "results/logs/wst_interface/servo_check/mean.log",
+    threads: 1
+    shell:
+        "python -m dem wst-cohesive-mean --out {output.curve} --metrics {output.metrics} {input} > {log} 2>&1"
+
+
 rule wst_int_mean:
     input:
         wsti_point_runs,
@@ -346,7 +394,8 @@ rule wst_int_mean:
 
 rule wst_int_metrics:
     input:
-        wsti_point_metrics,
+        points=wsti_point_metrics,
+        servo="results/wst_interface/servo_check/point.json",
     output:
         "results/wst_interface/metrics.json",
     params:
@@ -359,14 +408,16 @@ rule wst_int_metrics:
         from dem.io import atomic_path
 
         tan7 = math.tan(math.radians(7.0))
-        pts = [json.loads(Path(p).read_text()) for p in input]
         out = {}
-        for suffix in ("", "_after_half_peak"):
-            lo = min(p[f"fv_over_fh_min{suffix}"] for p in pts)
-            hi = max(p[f"fv_over_fh_max{suffix}"] for p in pts)
-            out[f"wst_int.Fv_over_Fh_band{suffix}"] = lo if abs(lo - tan7) > abs(hi - tan7) else hi
-            out[f"wst_int.Fv_over_Fh_min{suffix}"] = lo
-            out[f"wst_int.Fv_over_Fh_max{suffix}"] = hi
+        # the scorecard row: the servo check at the thesis's rate; "_campaign": every sweep point's run
+        for name, paths in (("", [input.servo]), ("_campaign", input.points)):
+            pts = [json.loads(Path(p).read_text()) for p in paths]
+            for suffix in ("", "_after_half_peak"):
+                lo = min(p[f"fv_over_fh_min{suffix}"] for p in pts)
+                hi = max(p[f"fv_over_fh_max{suffix}"] for p in pts)
+                out[f"wst_int.Fv_over_Fh_band{name}{suffix}"] = lo if abs(lo - tan7) > abs(hi - tan7) else hi
+                out[f"wst_int.Fv_over_Fh_min{name}{suffix}"] = lo
+                out[f"wst_int.Fv_over_Fh_max{name}{suffix}"] = hi
         with atomic_path(output[0]) as tmp:
             tmp.write_text(json.dumps(out, indent=2, sort_keys=True) + "\n")
 

@@ -538,7 +538,7 @@ properties:
     type: object
     additionalProperties: false
     required: [packing, seeds, default_seeds, v_h, ramp_opening, geometry, default, sweeps, stop_fraction, record_every, im_fit,
-               dtt]
+               dtt, servo_check]
     properties:
       packing: {type: string}
       seeds: {$ref: "#/$defs/seeds"}
@@ -567,6 +567,14 @@ properties:
       im_fit:
         description: add the IM fits (python -m dem im-fit, needs dem/analysis/interface_model.py) to the target
         type: boolean
+      servo_check:
+        description: the default point at another opening rate (the thesis's), for the F_v/F_h band of eq 4.15
+        type: object
+        additionalProperties: false
+        required: [v_h, seeds]
+        properties:
+          v_h: {$ref: "#/$defs/opening_rate"}
+          seeds: {$ref: "#/$defs/seeds"}
       dtt:
         type: object
         additionalProperties: false
