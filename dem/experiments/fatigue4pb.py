@@ -134,6 +134,28 @@ class ExplicitProblem:
         return dn, ds, float(self.measure(self.sim)), np.abs(c.fn[k]) + np.abs(c.fs[k])
 
 
+def support_force(sol):
+    """F_v [N]: the force per driven support (mean of support2 and support3), minus the contact force on the
+    group; ``sol`` is an implicit solution or the explicit simulation (both have ``reaction(name)``)."""
+    return -0.5 * (sol.reaction("support2")[1] + sol.reaction("support3")[1])
+
+
+def implicit_4pb_problem(particles, contacts, layout, delta_v, active, method="auto"):
+    """The implicit 4PB problem on a built beam (shared by the fatigue and the fiber campaigns): the
+    supports of ``layout`` (:func:`dem.specimens.beam.four_point_bending_layout`) held (outer) or moved by
+    ``delta_v`` [m] (driven) vertically, the pin held in x, the fatigue campaign's solver settings;
+    ``active``: per-contact damage switch. Returns a :class:`dem.fatigue.ImplicitProblem`."""
+    from dem.solver.implicit import QuasiStaticSolver
+
+    s = QuasiStaticSolver(particles, contacts, **SOLVER_OPTIONS)
+    for name in SUPPORT_NAMES:
+        s.add_group(name, layout[name])
+        s.prescribe(name, uy=float(delta_v) if name in DRIVEN else 0.0)
+    s.add_group("pin", [layout["pin"]])
+    s.prescribe("pin", ux=0.0)
+    return ImplicitProblem(s, support_force, active, method=method)
+
+
 def setup_4pb(particles, *, e_cmod, k_ratio, eps_max=150e-6, direction=1.0, backend="implicit",
               bond_gap=None, layout=None, equilibrium_ratio=1e-7):
     """Build the fatigue problem of one 4PB beam. layout: keyword arguments of
@@ -158,26 +180,11 @@ def setup_4pb(particles, *, e_cmod, k_ratio, eps_max=150e-6, direction=1.0, back
             "n_contacts": c.m, "n_damage_free": int((~lay["active"]).sum()), "layout": lay,
             "contacts": c, "length": length, "height": height, "span": span}
     if backend == "implicit":
-        from dem.solver.implicit import QuasiStaticSolver
-
-        s = QuasiStaticSolver(particles, c, **SOLVER_OPTIONS)
-        for name, idx in groups.items():
-            s.add_group(name, idx)
-        for name in SUPPORT_NAMES:
-            s.prescribe(name, uy=dv if name in DRIVEN else 0.0)
-        s.prescribe("pin", ux=0.0)
-
-        def measure(sol):   # support force = - contact force on the group
-            return -0.5 * (sol.reaction("support2")[1] + sol.reaction("support3")[1])
-
-        return ImplicitProblem(s, measure, lay["active"]), info
+        return implicit_4pb_problem(particles, c, lay, dv, lay["active"]), info
     prescribed = {name: (None, dv if name in DRIVEN else 0.0) for name in SUPPORT_NAMES}
     prescribed["pin"] = (0.0, None)
 
-    def measure_sim(sim):
-        return -0.5 * (sim.reaction("support2")[1] + sim.reaction("support3")[1])
-
-    problem = ExplicitProblem(particles, c, groups, prescribed, measure_sim, lay["active"], e_cmod=e_cmod,
+    problem = ExplicitProblem(particles, c, groups, prescribed, support_force, lay["active"], e_cmod=e_cmod,
                               equilibrium_ratio=equilibrium_ratio)
     return problem, info
 

@@ -13,15 +13,17 @@ L2R damage of the asphalt contacts only. The implicit solver assembles BAR conta
 shear stiffness), as :mod:`dem.laws.bar` prescribes.
 
 Shear test (Figure 5.29b, eq 5.21), K_t = F_s / (2 L t delta_s). The thesis shows the test only in a
-figure this text lacks; *choice* (config key ``fiber.shear_test.setup``):
+figure this text lacks; *choice* (config key ``fiber.shear_test.setup``, default ``rigid_layers``; the
+function's own default ``layer_ends`` is kept for the tests):
 
-* ``double_lap`` (default): the middle layer (particle centres between the interface lines) is pushed by
-  delta_s along x at its left end (the middle-layer particles whose edge lies within ``band`` of the left
-  end), the two outer layers are held in x at their right ends (same band): a double-lap joint whose two
-  interfaces carry F_s over the beam length L. The layers' own axial compliance is in series with the
-  interfaces, so K_t saturates for stiff interfaces (the trend of the thesis's Figure 5.30).
 * ``rigid_layers``: every particle is moved rigidly with its layer (middle layer by delta_s, outer layers
   held; rotations free), so that only the interface contacts deform: K_t grows linearly with k_n,int.
+* ``double_lap``: the middle layer (particle centres between the interface lines) is pushed by delta_s
+  along x at its left end (the middle-layer particles whose edge lies within ``band`` of the left end),
+  the two outer layers are held in x at their right ends (same band): a double-lap joint whose two
+  interfaces carry F_s over the beam length L. The layers' own axial compliance is in series with the
+  interfaces, so K_t saturates for stiff interfaces (the trend of the thesis's Figure 5.30).
+* ``layer_ends``: the middle layer pushed at both ends, the outer layers held at both ends.
 
 F_s: the horizontal force on the pushed particles. Units: m, N, Pa.
 """
@@ -32,10 +34,9 @@ import math
 import numpy as np
 
 from dem.errors import ConfigError
-from dem.experiments.fatigue4pb import SOLVER_OPTIONS, prune_loose
-from dem.fatigue import ImplicitProblem
+from dem.experiments.fatigue4pb import implicit_4pb_problem, prune_loose
 from dem.solver.implicit import QuasiStaticSolver
-from dem.specimens.beam import DRIVEN, SUPPORT_NAMES, delta_v_from_strain, four_point_bending_layout
+from dem.specimens.beam import DRIVEN, delta_v_from_strain, four_point_bending_layout
 from dem.specimens.fiber import bar_contacts, crossing_mask, grid_lines, with_interface
 from dem.state import Contacts
 
@@ -91,16 +92,6 @@ def setup_fiber_4pb(particles, *, e_cmod, k_ratio, eps_max=150e-6, delta_v=None,
     lay = four_point_bending_layout(p, c.take(np.arange(nb)), **layout)
     active = np.zeros(c.m, bool)
     active[:nb] = lay["active"] & ~binfo["interface"][:nb]
-    s = QuasiStaticSolver(p, c, **SOLVER_OPTIONS)   # the fatigue campaign's CG settings
-    for name in SUPPORT_NAMES:
-        s.add_group(name, lay[name])
-        s.prescribe(name, uy=float(delta_v) if name in DRIVEN else 0.0)
-    s.add_group("pin", [lay["pin"]])
-    s.prescribe("pin", ux=0.0)
-
-    def measure(sol):  # support force per driven support = - contact force on the group
-        return -0.5 * (sol.reaction("support2")[1] + sol.reaction("support3")[1])
-
     info = dict(binfo, delta_v=float(delta_v), eps_max=eps_max, particles=p, contacts=c, layout=lay,
                 length=length, height=height, span=span, n_particles=p.n, support_counts=lay["counts"],
                 n_damage_free=int((~active).sum()))
@@ -109,7 +100,7 @@ def setup_fiber_4pb(particles, *, e_cmod, k_ratio, eps_max=150e-6, delta_v=None,
     a_i = np.where(binfo["bar"], 0.5 * d, p.r[c.i] + 0.5 * (d - p.r[c.i] - p.r[c.j]))
     info["contact_x"] = p.x[c.i] + a_i * (p.x[c.j] - p.x[c.i]) / d
     info["contact_y"] = p.y[c.i] + a_i * (p.y[c.j] - p.y[c.i]) / d
-    return ImplicitProblem(s, measure, active, method=method), info
+    return implicit_4pb_problem(p, c, lay, delta_v, active, method=method), info
 
 
 def initial_force(problem):
