@@ -101,11 +101,12 @@ class ImplicitProblem:
     """A linear specimen solved by :class:`dem.solver.implicit.QuasiStaticSolver` at the imposed amplitude.
 
     solver: boundary conditions already set (prescribed displacements = the amplitude); measure(sol) ->
-    the measured force [N]; active: per-contact damage switch (False: damage-free zone); method: passed
-    to ``solver.solve``.
+    the measured force [N]; active: per-contact damage switch (False: damage-free zone); method and
+    warm_start: passed to ``solver.solve`` (default "extrapolate": CG starts from the linear extrapolation
+    of the last two damage steps' solutions; True: from the last one).
     """
 
-    def __init__(self, solver, measure, active=None, method="auto"):
+    def __init__(self, solver, measure, active=None, method="auto", warm_start="extrapolate"):
         self.solver = solver
         self.measure = measure
         c = solver.c
@@ -119,11 +120,12 @@ class ImplicitProblem:
         if self.active.shape != (self.m,):
             raise ConfigError(f"active has shape {self.active.shape}; expected ({self.m},)")
         self.method = method
+        self.warm_start = warm_start
         self.last = None
 
     def solve(self, scale):
         """(delta_n, delta_s [m] per contact, measured force [N], |fn| + |fs| per contact [N])."""
-        sol = self.solver.solve(scale, method=self.method, warm_start=True)
+        sol = self.solver.solve(scale, method=self.method, warm_start=self.warm_start)
         self.last = sol
         dn, ds = self.solver.relative_displacements(sol)
         return dn, ds, float(self.measure(sol)), np.abs(sol.fn) + np.abs(sol.fs)

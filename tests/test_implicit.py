@@ -307,3 +307,35 @@ def test_numba_assembly_equals_the_numpy_reference(specimen):
     assert fast.shape == ref.shape and np.array_equal(fast.indices, ref.indices)
     assert np.abs(fast.data - ref.data).max() <= 1e-13 * np.abs(ref.data).max()
     assert abs(_norm1(fast) - spla.norm(ref, 1)) <= 1e-13 * spla.norm(ref, 1)
+
+
+def test_warm_starts_give_the_fresh_answer(specimen):
+    """A sequence of slowly damaged stiffnesses (the fatigue integrator's use): CG from the last solution
+    and from the extrapolation of the last two give the solution of a fresh factorisation."""
+    p, c = specimen
+    groups, _ = boundary_groups(p)
+    rng = np.random.default_rng(4)
+    rate = 0.02 * rng.random(c.m)
+    runs = {}
+    for warm in (False, True, "extrapolate"):
+        s = QuasiStaticSolver(p, c, refactor_iters=1000)   # never refactorise: every damaged solve is CG
+        s.add_group("bottom", groups["bottom"])
+        s.add_group("top", groups["top"])
+        s.fix("bottom")
+        s.prescribe("top", uy=3e-8)
+        runs[warm] = [s.solve(1.0 - k * rate, warm_start=warm) for k in range(6)]
+        assert s.n_factorisations == 1
+    for k in range(6):
+        fresh = QuasiStaticSolver(p, c)
+        fresh.add_group("bottom", groups["bottom"])
+        fresh.add_group("top", groups["top"])
+        fresh.fix("bottom")
+        fresh.prescribe("top", uy=3e-8)
+        ref = fresh.solve(1.0 - k * rate)
+        fmax = np.abs(ref.fn).max()
+        for warm, sols in runs.items():
+            assert np.abs(sols[k].fn - ref.fn).max() < 1e-8 * fmax, (warm, k)
+    it = {w: sum(sol.cg_iterations for sol in sols) for w, sols in runs.items()}
+    assert it["extrapolate"] <= it[True] <= it[False]
+    with pytest.raises(Exception, match="warm_start"):
+        s.solve(warm_start="quadratic")

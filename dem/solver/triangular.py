@@ -4,8 +4,10 @@ implicit solver (:mod:`dem.solver.implicit`).
 SciPy's ``SuperLU.solve`` is supernodal; on the 2D contact networks of this project (24,112 free degrees
 of freedom and 1.5e6 entries in L + U for the thesis-scale 4PB beam) its supernodes are small and one
 solve measured 10-14 ms, 85 % of a fatigue damage step (docs/fatigue.md, benchmarks/README.md). The same
-two substitutions over plain CSC arrays take a few milliseconds. :class:`LUSolve` keeps L (unit lower)
-and U (upper) of ``scipy.sparse.linalg.splu`` as CSC arrays and solves ``A x = b`` from
+two substitutions over plain arrays take a few milliseconds; row-oriented (CSR, each unknown gathered in
+a register) they are ~18 % faster than column-oriented (CSC, scattered updates): 4.7 vs 5.7 ms on that
+beam's 714,131 + 714,131 entries. :class:`LUSolve` keeps L (unit lower) and U (upper) of
+``scipy.sparse.linalg.splu`` as CSR arrays and solves ``A x = b`` from
 
     Pr A Pc = L U   (SciPy's convention; Pr[perm_r[j], j] = 1, Pc[i, perm_c[i]] = 1)
     x = Pc U^-1 L^-1 Pr b:   y[perm_r] = b;  y <- L^-1 y;  y <- U^-1 y;  x = y[perm_c]
@@ -20,45 +22,44 @@ from numba import njit
 
 
 @njit(cache=True)
-def unit_lower_solve_csc(indptr, indices, data, x):
-    """In place: x <- L^-1 x for unit lower-triangular L in CSC holding its strictly lower entries."""
+def unit_lower_solve_csr(indptr, indices, data, x):
+    """In place: x <- L^-1 x for unit lower-triangular L in CSR holding its strictly lower entries
+    (row-oriented: each x[i] is gathered in a register and written once)."""
     n = x.size
-    for j in range(n):
-        xj = x[j]
-        if xj != 0.0:
-            for k in range(indptr[j], indptr[j + 1]):
-                x[indices[k]] -= data[k] * xj
+    for i in range(n):
+        acc = x[i]
+        for k in range(indptr[i], indptr[i + 1]):
+            acc -= data[k] * x[indices[k]]
+        x[i] = acc
 
 
 @njit(cache=True)
-def upper_solve_csc(indptr, indices, data, inv_diag, x):
-    """In place: x <- U^-1 x for upper-triangular U in CSC holding its strictly upper entries, with
+def upper_solve_csr(indptr, indices, data, inv_diag, x):
+    """In place: x <- U^-1 x for upper-triangular U in CSR holding its strictly upper entries, with
     ``inv_diag`` = 1 / diagonal of U."""
     n = x.size
-    for j in range(n - 1, -1, -1):
-        xj = x[j] * inv_diag[j]
-        x[j] = xj
-        if xj != 0.0:
-            for k in range(indptr[j], indptr[j + 1]):
-                x[indices[k]] -= data[k] * xj
+    for i in range(n - 1, -1, -1):
+        acc = x[i]
+        for k in range(indptr[i], indptr[i + 1]):
+            acc -= data[k] * x[indices[k]]
+        x[i] = acc * inv_diag[i]
 
 
 def _strict(m, lower):
-    """CSC arrays (int32 indices: less memory traffic) of the strictly lower (or upper) part of the CSC
-    matrix m, and m's diagonal."""
-    m = m.tocsc()
-    n = m.shape[1]
-    indptr, indices = m.indptr, m.indices
-    col = np.repeat(np.arange(n, dtype=indices.dtype), np.diff(indptr))
-    keep = indices > col if lower else indices < col
-    counts = np.add.reduceat(keep.astype(np.int64), indptr[:-1]) if keep.size else np.zeros(n, np.int64)
-    counts[np.diff(indptr) == 0] = 0  # reduceat returns the next element for empty columns
+    """CSR arrays (int32 column indices: less memory traffic) of the strictly lower (or upper) part of the
+    sparse matrix m, and m's diagonal."""
+    m = sp.csr_matrix(m)
+    m.sort_indices()
+    n = m.shape[0]
+    row = np.repeat(np.arange(n, dtype=np.int64), np.diff(m.indptr))
+    col = m.indices.astype(np.int64)
+    keep = col < row if lower else col > row
     new_ptr = np.zeros(n + 1, np.int64)
-    np.cumsum(counts, out=new_ptr[1:])
+    np.cumsum(np.bincount(row[keep], minlength=n), out=new_ptr[1:])
     diag = np.zeros(n)
-    on = indices == col
-    diag[col[on]] = m.data[on]
-    arrays = (new_ptr, indices[keep].astype(np.int32), m.data[keep].astype(np.float64))
+    on = col == row
+    diag[row[on]] = m.data[on]
+    arrays = (new_ptr, col[keep].astype(np.int32), m.data[keep].astype(np.float64))
     return arrays, diag
 
 
@@ -82,6 +83,6 @@ class LUSolve:
         b = np.asarray(b, dtype=np.float64)
         y = np.empty_like(b)
         y[self.perm_r] = b
-        unit_lower_solve_csc(*self._l, y)
-        upper_solve_csc(*self._u, self._inv_d, y)
+        unit_lower_solve_csr(*self._l, y)
+        upper_solve_csr(*self._u, self._inv_d, y)
         return y[self.perm_c]
