@@ -157,3 +157,15 @@ def test_table_slopes_from_im_fits(tmp_path):
     assert m["wst_int.Sigma_slope"] == pytest.approx(1.16)
     assert m["wst_int.G_slope"] == pytest.approx(1.15)
     assert (tmp_path / "out" / "table4_2.csv").read_text().count("\n") == 3
+
+
+def test_size_check_groups_one_nominal_radius_across_seeds():
+    """Seeds of one nominal radius shrink by slightly different amounts (4 mm -> 3.92-3.94 mm): they form
+    one group of the size check, distinct sizes stay apart."""
+    from dem.commands.wst_cohesive import group_by_radius
+
+    radii = [0.00394, 0.00099, 0.00392, 0.00197, 0.00393, 0.00098, 0.00295]
+    groups = group_by_radius(radii, float)
+    assert [len(g) for g in groups.values()] == [2, 1, 1, 3]
+    assert sorted(groups[max(groups)]) == [0.00392, 0.00393, 0.00394]
+    assert abs(max(groups) - 0.00393) < 1e-12

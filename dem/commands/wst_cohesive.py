@@ -313,6 +313,22 @@ def rate_change(curve_a, curve_b, n_points=400):
     return float(np.max(np.abs(fa - fb)) / max(fa.max(), fb.max()))
 
 
+def group_by_radius(items, radius, rel=0.05):
+    """Group items by their achieved mean radius [m]: a sorted radius within ``rel`` of its group's
+    smallest joins the group. The packing generator shrinks the radii by ~1.5-2 % and by slightly
+    different amounts per seed (R_mean = 4 mm gives 3.92-3.94 mm), so rounding would split one nominal
+    size into several groups. Returns {mean radius of the group [m]: [items]}, sorted by radius."""
+    order = sorted(range(len(items)), key=lambda k: radius(items[k]))
+    groups = []
+    for k in order:
+        r = radius(items[k])
+        if groups and r <= groups[-1][0] * (1.0 + rel):
+            groups[-1][1].append(k)
+        else:
+            groups.append((r, [k]))
+    return {float(np.mean([radius(items[k]) for k in ks])): [items[k] for k in ks] for _, ks in groups}
+
+
 def add_checks_arguments(p):
     p.add_argument("--rate", nargs="+", required=True, help="one run per loading rate (same specimen)")
     p.add_argument("--size", nargs="+", required=True, help="runs of several mean radii and seeds")
@@ -327,16 +343,15 @@ def checks_main(args) -> int:
     rates = [float(c["attrs"]["v_h"]) for c in rate]
     changes = [rate_change(rate[k], rate[k + 1]) for k in range(len(rate) - 1)]
     size = [_read_curve(r) for r in args.size]
-    by_r = {}
-    for c in size:
-        by_r.setdefault(round(float(c["attrs"]["r_mean"]), 5), []).append(float(c["attrs"]["G_IC"]))
+    by_r = {r: [float(c["attrs"]["G_IC"]) for c in cs]
+            for r, cs in group_by_radius(size, lambda c: float(c["attrs"]["r_mean"])).items()}
     radii = sorted(by_r)
     means = np.array([np.mean(by_r[r]) for r in radii])
     spread = float((means.max() - means.min()) / means.mean())
     g_c = float(size[0]["attrs"]["ac_g_c"])
     out = {"rates": rates, "rate_change_consecutive": changes,
            "rate_steps": [int(c["attrs"]["n_steps"]) for c in rate],
-           "radii": radii, "G_IC_by_radius": {str(r): by_r[r] for r in radii}, "G_IC_mean_by_radius": means.tolist(),
+           "radii": radii, "G_IC_by_radius": {f"{r:.4g}": by_r[r] for r in radii}, "G_IC_mean_by_radius": means.tolist(),
            "size_spread": spread, "G_c": g_c, "GIC_over_Gc_by_radius": (means / g_c).tolist(),
            "fv_over_fh": [[float(c["attrs"]["fv_over_fh_min"]), float(c["attrs"]["fv_over_fh_max"])]
                           for c in rate + size]}
@@ -426,13 +441,11 @@ def figures_main(args) -> int:
         _save(fig, out / "fig4_6_rate.png")
     if args.size:
         curves = [_read_curve(r) for r in args.size]
-        by_r = {}
-        for c in curves:
-            by_r.setdefault(round(float(c["attrs"]["r_mean"]), 5), []).append(c)
+        by_r = group_by_radius(curves, lambda c: float(c["attrs"]["r_mean"]))
         fig, ax = plt.subplots(figsize=(5, 4))
         for r in sorted(by_r):
             grid, fh, _, _ = mean_curve(by_r[r])
-            ax.plot(grid * 1e3, fh / 1e3, lw=1, label=f"R = {r * 1e3:g} mm (mean of {len(by_r[r])})")
+            ax.plot(grid * 1e3, fh / 1e3, lw=1, label=f"R = {r * 1e3:.3g} mm (mean of {len(by_r[r])})")
         ax.set_xlabel(r"$\delta_h$ [mm]")
         ax.set_ylabel(r"$F_h$ [kN]")
         ax.set_title("Particle-size effect (thesis Figure 4.7)", fontsize=9)
