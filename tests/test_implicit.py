@@ -316,22 +316,22 @@ def test_warm_starts_give_the_fresh_answer(specimen):
     groups, _ = boundary_groups(p)
     rng = np.random.default_rng(4)
     rate = 0.02 * rng.random(c.m)
-    runs = {}
-    for warm in (False, True, "extrapolate"):
-        s = QuasiStaticSolver(p, c, refactor_iters=1000)   # never refactorise: every damaged solve is CG
+
+    def pulled(**kw):
+        s = QuasiStaticSolver(p, c, **kw)
         s.add_group("bottom", groups["bottom"])
         s.add_group("top", groups["top"])
         s.fix("bottom")
         s.prescribe("top", uy=3e-8)
+        return s
+
+    runs = {}
+    for warm in (False, True, "extrapolate"):
+        s = pulled(refactor_iters=1000)   # never refactorise: every damaged solve is CG
         runs[warm] = [s.solve(1.0 - k * rate, warm_start=warm) for k in range(6)]
         assert s.n_factorisations == 1
     for k in range(6):
-        fresh = QuasiStaticSolver(p, c)
-        fresh.add_group("bottom", groups["bottom"])
-        fresh.add_group("top", groups["top"])
-        fresh.fix("bottom")
-        fresh.prescribe("top", uy=3e-8)
-        ref = fresh.solve(1.0 - k * rate)
+        ref = pulled().solve(1.0 - k * rate)
         fmax = np.abs(ref.fn).max()
         for warm, sols in runs.items():
             assert np.abs(sols[k].fn - ref.fn).max() < 1e-8 * fmax, (warm, k)

@@ -173,14 +173,14 @@ def setup_4pb(particles, *, e_cmod, k_ratio, eps_max=150e-6, direction=1.0, back
     height = layout.get("height", 0.1)
     span = layout.get("span", 0.2)
     dv = float(direction) * delta_v_from_strain(eps_max, span, height)
-    groups = {name: lay[name] for name in SUPPORT_NAMES}
-    groups["pin"] = np.array([lay["pin"]])
     info = {"delta_v": dv, "eps_max": eps_max, "support_counts": lay["counts"], "n_particles": particles.n,
             "n_removed": n_removed, "particles": particles,
             "n_contacts": c.m, "n_damage_free": int((~lay["active"]).sum()), "layout": lay,
             "contacts": c, "length": length, "height": height, "span": span}
     if backend == "implicit":
         return implicit_4pb_problem(particles, c, lay, dv, lay["active"]), info
+    groups = {name: lay[name] for name in SUPPORT_NAMES}
+    groups["pin"] = np.array([lay["pin"]])
     prescribed = {name: (None, dv if name in DRIVEN else 0.0) for name in SUPPORT_NAMES}
     prescribed["pin"] = (0.0, None)
 
