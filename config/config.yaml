@@ -192,8 +192,11 @@ wst_cohesive:             # Section 4.3.2: preliminary checks of the cohesive la
     v_h: [0.01, 0.005, 0.001, 0.0005]
   size_check:             # Figure 4.7: G_IC against R_mean, 3 specimens each, at one rate
     packings: [wst_coh_r1, wst_coh_r2, wst_coh_r3, wst_coh_r4]
-    seeds: [1, 2, 3]      # (R = 1 mm: about 135 s of CPU per run at 10 mm/s to delta_max, 3 runs)
-    v_h: 0.01              # m/s: the campaign budget (docs/cohesive.md); the rate check tells its error
+    seeds: [1, 2, 3]
+    v_h: 0.001             # m/s: the converged rate of the rate check (1 -> 0.5 mm/s: 1.7 %). At 10 mm/s G_IC
+                           # is 61 % above its converged value on R = 2 mm (1.03 vs 0.64 G_c) and the excess
+                           # depends on R: the size check then measures the rate, not the size (docs/cohesive.md).
+                           # Cost: 10 x the steps of 10 mm/s (R = 1 mm: about 25-45 min of CPU per run)
   ac_calibration:         # measured Sigma^t / sigma_n (DTT of a block) and G_IC / G_c (WST) of the AC law
     reference_sigma: 4.0e+6  # Pa, the contact values the ratios are measured at (thesis 4.4.2.1)
     reference_g_c: 100.0
