@@ -45,3 +45,35 @@ def test_smaller_partner_counts_and_bad_length():
     assert not crossing_contacts(x, y, ci, cj, 1.5).any()
     with pytest.raises(ValueError, match="length"):
         straight_crack_release_ratio(r, ci, cj, cross, 0.0)
+
+
+def test_command_groups_packings_by_radius(tmp_path):
+    """`python -m dem crack-plane` on packings of two mean radii: one row per packing and, per radius
+    group, the mean of its packings' G_straight/G_c (the size check of 4.3.2, docs/cohesive.md)."""
+    import argparse
+    import json
+
+    from dem.commands import crack_plane
+    from dem.packing import generate_packing, save_packing
+
+    paths = []
+    for r_mean, seed in ((0.0012, 1), (0.0012, 2), (0.002, 1)):
+        path = tmp_path / f"r{r_mean}_s{seed}.h5"
+        save_packing(generate_packing(0.04, 0.044, r_mean, seed=seed, progress=False), path)
+        paths.append(str(path))
+    p = argparse.ArgumentParser()
+    crack_plane.add_arguments(p)
+    out = tmp_path / "cp.json"
+    args = p.parse_args(["--packing", *paths, "--crack-length", "0.014", "--w-i", "0", "--groove-width",
+                         "0.008", "--groove-depth", "0.008", "--out", str(out)])
+    assert crack_plane.main(args) == 0
+    d = json.loads(out.read_text())
+    runs, groups = d["runs"], d["by_radius"]
+    assert len(runs) == 3 and [g["n_packings"] for g in groups] == [2, 1]
+    assert groups[0]["mean_radius_m"] < groups[1]["mean_radius_m"]
+    small = [r["GIC_straight_over_Gc"] for r in runs[:2]]
+    assert groups[0]["GIC_straight_over_Gc"] == pytest.approx(np.mean(small), rel=1e-12)
+    assert groups[1]["GIC_straight_over_Gc"] == pytest.approx(runs[2]["GIC_straight_over_Gc"], rel=1e-12)
+    # a straight cut through a disordered bonded packing releases less than G_c per area (docs/cohesive.md)
+    assert all(0.2 < r["GIC_straight_over_Gc"] < 1.2 for r in runs)
+    assert json.loads(d["provenance"]["config"])["w_i"] == 0.0

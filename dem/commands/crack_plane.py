@@ -22,7 +22,7 @@ def add_arguments(p):
     d = InterfaceGeometry()
     p.add_argument("--packing", nargs="+", required=True, help="packing HDF5 files (python -m dem pack)")
     p.add_argument("--crack-length", type=float, default=d.crack_length, help="a from the top face [m]")
-    p.add_argument("--w-i", type=float, default=d.w_i, help="interface half-thickness [m]")
+    p.add_argument("--w-i", type=float, default=d.w_i, help="interface half-thickness [m] (0: homogeneous)")
     p.add_argument("--groove-width", type=float, default=d.groove_width, help="[m]")
     p.add_argument("--groove-depth", type=float, default=d.groove_depth, help="[m]")
     p.add_argument("--support-width", type=float, default=d.support_width, help="[m]")
@@ -33,6 +33,7 @@ def add_arguments(p):
 
 def main(args) -> int:
     from dem.analysis.crack_plane import crossing_contacts, straight_crack_release_ratio
+    from dem.commands.wst_cohesive import group_by_radius
     from dem.io import atomic_path
     from dem.packing import load_packing
     from dem.provenance import provenance
@@ -60,7 +61,14 @@ def main(args) -> int:
             "n_interface_contacts": int(s.interface_contact.sum()), "mean_radius_m": float(np.mean(p.r)),
             "GIC_straight_over_Gc": straight_crack_release_ratio(p.r, ci, cj, cross, s.ligament)})
     mean = float(np.mean([r["GIC_straight_over_Gc"] for r in rows]))
-    out = {"runs": rows, "GIC_straight_over_Gc_mean": mean,
+    # packings of several mean radii (the size check of 4.3.2): the mean per nominal radius
+    groups = group_by_radius(rows, lambda r: r["mean_radius_m"])
+    by_radius = [{"mean_radius_m": rad, "n_packings": len(g),
+                  "GIC_straight_over_Gc": float(np.mean([r["GIC_straight_over_Gc"] for r in g])),
+                  "n_crossing": float(np.mean([r["n_crossing"] for r in g])),
+                  "bonded_coordination": float(np.mean([r["bonded_coordination"] for r in g]))}
+                 for rad, g in groups.items()]
+    out = {"runs": rows, "GIC_straight_over_Gc_mean": mean, "by_radius": by_radius,
            "provenance": provenance({k: v for k, v in vars(args).items() if not k.startswith("_")})}
     with atomic_path(args.out) as tmp:
         tmp.write_text(json.dumps(out, indent=2, sort_keys=True) + "\n")

@@ -49,6 +49,11 @@ def wstc_size_packing(wildcards):
     return packing_path(wildcards.pk, wildcards.seed)
 
 
+def wstc_size_packings(wildcards=None):
+    sc = WSTC["size_check"]
+    return [packing_path(pk, seed) for pk in sc["packings"] for seed in sc["seeds"]]
+
+
 # --- AC calibration (measured Sigma^t / sigma_n and G_IC / G_c at the reference contact values) ---------
 WSTC_AC = WSTC["ac_calibration"]
 
@@ -547,6 +552,23 @@ rule wst_int_crack_plane:
         "--metrics {output.metrics} > {log} 2>&1"
 
 
+# the same for the size check's packings (homogeneous 4.3.2 specimen): G_IC/G_c against the packing's own
+# straight-crack release, per radius (docs/cohesive.md)
+rule wst_coh_size_crack_plane:
+    input:
+        wstc_size_packings,
+    output:
+        data="results/wst_cohesive/size_crack_plane.json",
+    params:
+        code=code_version("crack-plane"),
+        args=cli_args({**WSTC["geometry"], "w_i": 0.0}),
+    log:
+        "results/logs/wst_cohesive/size_crack_plane.log",
+    threads: 1
+    shell:
+        "python -m dem crack-plane --packing {input} {params.args} --out {output.data} > {log} 2>&1"
+
+
 register_campaign(
     "wst_interface_crack_plane",
     targets=["results/wst_interface/crack_plane.json"],
@@ -555,7 +577,8 @@ register_campaign(
 
 register_campaign(
     "wst_cohesive",
-    targets=["results/wst_cohesive/checks.json", "results/wst_cohesive/ac_contact.json"],
+    targets=["results/wst_cohesive/checks.json", "results/wst_cohesive/ac_contact.json",
+             "results/wst_cohesive/size_crack_plane.json"],
     metrics="results/wst_cohesive/metrics.json",
 )
 
