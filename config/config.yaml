@@ -177,6 +177,10 @@ wst_cohesive:             # Section 4.3.2: preliminary checks of the cohesive la
     groove_width: 0.03
     groove_depth: 0.028
     support_width: 0.008
+    plate_contact: bonded  # bonded: the rigid plates clamp the halves' rotation (measured: the interface
+                           # opens almost uniformly); frictional: they push through frictional contacts
+                           # (PFC walls), the halves rotate, but the servo of eq 4.15 does not yet hold
+                           # F_v/F_h with them (docs/cohesive.md, "Loading plates")
   servo:
     eta: 0.5
     servo_every: 1
@@ -220,6 +224,7 @@ wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); campa
     groove_depth: 0.028
     support_width: 0.008
     interface_rule: both
+    plate_contact: bonded  # as wst_cohesive.geometry
   default:                 # the interface of 4.4.4 (E_int material modulus; sigma, G_c contact values)
     E: 8.0e+5
     k_ratio: 1.0

@@ -94,6 +94,50 @@ def test_servo_drives_the_wedge_ratio_and_the_crack_follows_the_interface(packin
     assert err[True] < 0.05 and err[True] < 0.1 * err[False], err
 
 
+def _half_motion(x0, y0, ux, uy, sel):
+    """Least-squares rigid motion (tx, ty, theta) of the particles ``sel`` about their centroid."""
+    xm, ym = x0[sel].mean(), y0[sel].mean()
+    n = int(sel.sum())
+    a = np.vstack([np.column_stack([np.ones(n), np.zeros(n), -(y0[sel] - ym)]),
+                   np.column_stack([np.zeros(n), np.ones(n), x0[sel] - xm])])
+    sol, *_ = np.linalg.lstsq(a, np.concatenate([ux[sel], uy[sel]]), rcond=None)
+    return sol, ym
+
+
+def test_frictional_plates_let_the_halves_rotate(packing):
+    """Loading plates (4.4.2.2): frictional plates (not bonded, as PFC walls) let each half rotate, so the
+    interface opens like a hinge (wide at the tip, closed near the bottom, as in the IM of 4.4.3);
+    bonded rigid plates clamp the halves' rotation and the soft interface opens almost uniformly."""
+    opening = {}
+    for pc in ("frictional", "bonded"):
+        g = InterfaceGeometry(**GEOM, plate_contact=pc)
+        spec = build_wst_interface(packing.particles, g)
+        p = spec.particles
+        plate = np.zeros(p.n, bool)
+        plate[spec.left] = plate[spec.right] = True
+        ci, cj = spec.pairs
+        assert np.any(plate[ci] ^ plate[cj]) == (pc == "bonded")  # frictional: no plate-specimen bond
+        x0, y0 = p.x.copy(), p.y.copy()
+        res = W.run_cohesive(spec, AC, ITF, v_h=0.01, record_every=50, delta_max=8e-6, progress=False)
+        q = res.particles
+        ux, uy = q.x - x0, q.y - y0
+        xc = 0.5 * g.width
+        halves = [(x0 < xc - g.w_i) & ~plate & (p.material == 0), (x0 > xc + g.w_i) & ~plate & (p.material == 0)]
+        (txl, _, thl), yl = _half_motion(x0, y0, ux, uy, halves[0])
+        (txr, _, thr), yr = _half_motion(x0, y0, ux, uy, halves[1])
+        y_tip, y_bot = g.height - g.crack_length, float(np.min(p.y - p.r))
+
+        def gap(y):  # horizontal opening of the interface at height y (rigid halves) [m]
+            return (txr - thr * (y - yr)) - (txl - thl * (y - yl))
+
+        opening[pc] = (gap(y_bot), gap(y_tip))
+        assert res.n_ruptured == 0 and gap(y_tip) > 0
+    fb, ft = opening["frictional"]
+    bb, bt = opening["bonded"]
+    assert fb < 0.25 * ft, opening   # hinge: the bottom of the interface barely opens (or closes)
+    assert bb > 0.5 * bt, opening    # clamped: nearly uniform opening
+
+
 def test_released_energy_trapezoid():
     d = np.array([1.0, 2.0, 3.0])
     f = np.array([2.0, 2.0, 0.0])

@@ -27,6 +27,8 @@ def add_arguments(p):
     p.add_argument("--groove-depth", type=float, default=d.groove_depth, help="[m]")
     p.add_argument("--support-width", type=float, default=d.support_width, help="[m]")
     p.add_argument("--interface-rule", choices=("both", "either"), default=d.interface_rule)
+    p.add_argument("--plate-contact", choices=("frictional", "bonded"), default=d.plate_contact,
+                   help="WST plates (they do not cross the crack plane: the result does not depend on it)")
     p.add_argument("--out", required=True, help="JSON: per packing and the mean")
     p.add_argument("--metrics", default=None, help="flat JSON of the metric wst_int.GIC_straight_over_Gc")
 
@@ -49,7 +51,8 @@ def main(args) -> int:
         height = float(np.max(p0.y + p0.r) - np.min(p0.y - p0.r))
         g = InterfaceGeometry(width=width, height=height, crack_length=args.crack_length, w_i=args.w_i,
                               groove_width=args.groove_width, groove_depth=args.groove_depth,
-                              support_width=args.support_width, interface_rule=args.interface_rule)
+                              support_width=args.support_width, interface_rule=args.interface_rule,
+                              plate_contact=args.plate_contact)
         s = build_wst_interface(p0, g)
         p = s.particles
         ci, cj = s.pairs

@@ -53,6 +53,8 @@ def add_run_arguments(p):
     p.add_argument("--support-width", type=float, default=d.support_width)
     p.add_argument("--pin-height", type=float, default=d.pin_height)
     p.add_argument("--interface-rule", choices=("both", "either"), default=d.interface_rule)
+    p.add_argument("--plate-contact", choices=("frictional", "bonded"), default=d.plate_contact,
+                   help="WST plates: unbonded, pushing through frictional contacts (PFC walls), or bonded")
     p.add_argument("--ac-contact", default=None, help="JSON of the AC contact parameters (wst-cohesive-calibrate)")
     p.add_argument("--ac-elastic", default=None, help="calibration.json (python -m dem calibrate): AC E_cmod, k_ratio")
     p.add_argument("--ac-e-cmod", type=float, default=None, help="AC contact modulus [Pa]")
@@ -176,7 +178,8 @@ def run_main(args) -> int:
     g = InterfaceGeometry(width=args.width or pk.width, height=args.height or pk.height,
                           crack_length=args.crack_length, w_i=args.w_i, groove_width=args.groove_width,
                           groove_depth=args.groove_depth, support_width=args.support_width,
-                          interface_rule=args.interface_rule, pin_height=args.pin_height)
+                          interface_rule=args.interface_rule, pin_height=args.pin_height,
+                          plate_contact=args.plate_contact)
     if args.test == "wst":
         spec = build_wst_interface(pk.particles, g)
     else:

@@ -18,7 +18,19 @@ The thesis shows these geometries only in figures; every dimension is a document
   in both cases when its line of centres crosses the crack plane below the tip (no AC bridge).
   Every other contact has the asphalt-concrete (AC) properties (material 0).
 - **WST loading plates** (4.4.2.2): the particles whose surface lies within ``plate_reach`` (default
-  one largest diameter) of a groove face, over the groove depth, left and right; they are rigid.
+  one largest diameter) of a groove face, over the groove depth, left and right; they are rigid (one
+  prescribed velocity, no rotation). ``plate_contact`` says how a plate holds the specimen:
+  ``"bonded"`` (default, every campaign so far): the plate particles keep their cohesive AC bonds; the
+  rigid, non-rotating plate then clamps the top of each half. ``"frictional"``: the plate is not bonded
+  to the specimen; it pushes on it through law (a) contacts (compression and Coulomb friction, the AC's
+  k_n), like the walls of PFC that the thesis's "stiffness between the loading plates and the AC
+  particles" of eq 4.15 implies, so each half can rotate against its plate. Measured
+  (docs/cohesive.md, tests/test_wst_cohesive.py): with an interface ~1e4 times softer than the AC,
+  bonded plates keep the halves from rotating and the interface opens almost uniformly, like a direct
+  tension test (at thesis scale the IM of 4.4.3 then fits a 3-4 x stiffer, 4-5 x stronger interface);
+  frictional plates let the halves rotate (the interface opens like a hinge, as in the IM), but the
+  servo of eq 4.15 does not yet hold F_v/F_h with them (the rotating half drags the plate down by
+  friction), so they are not the default yet.
 - **WST support**: the particles within ``support_width`` / 2 (8 mm wide) of x_c whose surface is
   within 2 mean radii of the bottom face; their vertical motion is blocked.
 - **DTT loading** (4.5, Figure 4.24): ``dtt_grip = "mid"``: two pins, the particles of the left and
@@ -40,6 +52,7 @@ from dem.state import Contacts, Particles
 
 INTERFACE_RULES = ("both", "either")
 DTT_GRIPS = ("mid", "edges")
+PLATE_CONTACTS = ("frictional", "bonded")
 
 
 @dataclass
@@ -57,6 +70,7 @@ class InterfaceGeometry:
     plate_reach: float | None = None
     interface_rule: str = "both"
     pin_height: float = 0.004        #: DTT pins [m]
+    plate_contact: str = "bonded"    #: WST plates: "bonded" (clamp the halves) or "frictional" (PFC walls)
 
     def validate(self, kind="wst"):
         for k in ("width", "height", "groove_width", "groove_depth", "support_width", "pin_height"):
@@ -67,6 +81,8 @@ class InterfaceGeometry:
             raise ConfigError(f"{kind}.w_i = {self.w_i!r} m; the interface half-thickness must be >= 0")
         if not 2 * self.w_i < 0.5 * self.width:
             raise ConfigError(f"{kind}.w_i = {self.w_i!r} m; the band must be narrower than half the width")
+        if self.plate_contact not in PLATE_CONTACTS:
+            raise ConfigError(f"{kind}.plate_contact = {self.plate_contact!r}; allowed: {', '.join(PLATE_CONTACTS)}")
         if self.interface_rule not in INTERFACE_RULES:
             raise ConfigError(f"{kind}.interface_rule = {self.interface_rule!r}; allowed: {', '.join(INTERFACE_RULES)}")
         if kind == "wst":
@@ -141,6 +157,13 @@ def build_wst_interface(particles: Particles, geometry: InterfaceGeometry, bond_
     if left.size < 2 or right.size < 2:
         raise ConfigError(f"wst: the loading plates hold {left.size} and {right.size} particles; increase "
                           "plate_reach or the groove depth")
+    if g.plate_contact == "frictional":
+        # no bond between a plate and the specimen: contact detection gives them law (a) contacts
+        plate = np.zeros(p.n, bool)
+        plate[left] = True
+        plate[right] = True
+        keep = ~(plate[ci] ^ plate[cj])
+        ci, cj, coh = ci[keep], cj[keep], coh[keep]
     bottom = float(np.min(p.y - p.r))
     support = np.nonzero((np.abs(p.x - xc) <= 0.5 * g.support_width)
                          & (p.y - p.r - bottom <= 2.0 * float(np.mean(p.r))))[0]

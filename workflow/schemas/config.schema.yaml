@@ -1000,6 +1000,12 @@ $defs:
       groove_depth: {$ref: "#/$defs/length"}
       support_width: {$ref: "#/$defs/length"}
       interface_rule: {enum: [both, either]}
+      plate_contact:
+        description: >-
+          how the rigid loading plates hold the specimen: frictional (unbonded, law (a) contacts, as PFC
+          walls; each half can rotate) or bonded (cohesive AC bonds; the plates clamp the halves'
+          rotation). docs/cohesive.md
+        enum: [frictional, bonded]
 
   cohesive_servo:
     description: vertical servo of the loading plates (eq 4.15)
