@@ -17,7 +17,7 @@ from dem.errors import ConfigError
 
 
 def add_arguments(p):
-    from dem.specimens.wst_interface import InterfaceGeometry
+    from dem.specimens.wst_interface import PLATE_CONTACTS, InterfaceGeometry
 
     d = InterfaceGeometry()
     p.add_argument("--packing", nargs="+", required=True, help="packing HDF5 files (python -m dem pack)")
@@ -27,7 +27,7 @@ def add_arguments(p):
     p.add_argument("--groove-depth", type=float, default=d.groove_depth, help="[m]")
     p.add_argument("--support-width", type=float, default=d.support_width, help="[m]")
     p.add_argument("--interface-rule", choices=("both", "either"), default=d.interface_rule)
-    p.add_argument("--plate-contact", choices=("frictional", "bonded"), default=d.plate_contact,
+    p.add_argument("--plate-contact", choices=PLATE_CONTACTS, default=d.plate_contact,
                    help="WST plates (they do not cross the crack plane: the result does not depend on it)")
     p.add_argument("--out", required=True, help="JSON: per packing and the mean")
     p.add_argument("--metrics", default=None, help="flat JSON of the metric wst_int.GIC_straight_over_Gc")

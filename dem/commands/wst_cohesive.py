@@ -38,7 +38,7 @@ BAND_MIN_FRACTION = 0.05
 
 # ------------------------------------------------------------------------------------------------ run
 def add_run_arguments(p):
-    from dem.specimens.wst_interface import InterfaceGeometry
+    from dem.specimens.wst_interface import PLATE_CONTACTS, InterfaceGeometry
 
     d = InterfaceGeometry()
     p.add_argument("--packing", required=True)
@@ -53,7 +53,7 @@ def add_run_arguments(p):
     p.add_argument("--support-width", type=float, default=d.support_width)
     p.add_argument("--pin-height", type=float, default=d.pin_height)
     p.add_argument("--interface-rule", choices=("both", "either"), default=d.interface_rule)
-    p.add_argument("--plate-contact", choices=("frictional", "bonded"), default=d.plate_contact,
+    p.add_argument("--plate-contact", choices=PLATE_CONTACTS, default=d.plate_contact,
                    help="WST plates: unbonded, pushing through frictional contacts (PFC walls), or bonded")
     p.add_argument("--ac-contact", default=None, help="JSON of the AC contact parameters (wst-cohesive-calibrate)")
     p.add_argument("--ac-elastic", default=None, help="calibration.json (python -m dem calibrate): AC E_cmod, k_ratio")
