@@ -28,7 +28,8 @@ def add_arguments(p):
     p.add_argument("--support-width", type=float, default=d.support_width, help="[m]")
     p.add_argument("--interface-rule", choices=("both", "either"), default=d.interface_rule)
     p.add_argument("--plate-contact", choices=PLATE_CONTACTS, default=d.plate_contact,
-                   help="WST plates (they do not cross the crack plane: the result does not depend on it)")
+                   help="WST plates: as for wst-cohesive (they do not cross the crack plane, so G_straight does "
+                        "not depend on it; n_contacts and Z do)")
     p.add_argument("--out", required=True, help="JSON: per packing and the mean")
     p.add_argument("--metrics", default=None, help="flat JSON of the metric wst_int.GIC_straight_over_Gc")
 

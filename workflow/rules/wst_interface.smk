@@ -27,9 +27,13 @@ def wstc_rate_runs(wildcards=None):
     return [f"results/wst_cohesive/rate/v{tag}mm_s.nc" for tag in WSTC_RATES]
 
 
-def wstc_size_runs(wildcards=None):
+def _wstc_size_items():
     sc = WSTC["size_check"]
-    return [f"results/wst_cohesive/size/{pk}_seed{seed}.nc" for pk in sc["packings"] for seed in sc["seeds"]]
+    return [(pk, seed) for pk in sc["packings"] for seed in sc["seeds"]]
+
+
+def wstc_size_runs(wildcards=None):
+    return [f"results/wst_cohesive/size/{pk}_seed{seed}.nc" for pk, seed in _wstc_size_items()]
 
 
 def wstc_rate_args(wildcards):
@@ -50,8 +54,7 @@ def wstc_size_packing(wildcards):
 
 
 def wstc_size_packings(wildcards=None):
-    sc = WSTC["size_check"]
-    return [packing_path(pk, seed) for pk in sc["packings"] for seed in sc["seeds"]]
+    return [packing_path(pk, seed) for pk, seed in _wstc_size_items()]
 
 
 # --- AC calibration (measured Sigma^t / sigma_n and G_IC / G_c at the reference contact values) ---------
