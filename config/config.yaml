@@ -177,14 +177,15 @@ wst_cohesive:             # Section 4.3.2: preliminary checks of the cohesive la
     groove_width: 0.03
     groove_depth: 0.028
     support_width: 0.008
-    plate_contact: bonded  # bonded: the rigid plates clamp the halves' rotation (measured: the interface
-                           # opens almost uniformly); frictional: they push through frictional contacts
-                           # (PFC walls), the halves rotate, but the servo of eq 4.15 does not yet hold
-                           # F_v/F_h with them (docs/cohesive.md, "Loading plates")
+    plate_contact: frictional  # frictional (unbonded plates, law (a) contacts as PFC walls: the halves
+                           # rotate, the interface opens like a hinge as in the IM) | bonded (the rigid
+                           # plates clamp the halves: measured, the interface then opens almost uniformly
+                           # and the IM fits a 3-4 x stiffer, 4-6 x stronger interface; docs/cohesive.md)
   servo:
     eta: 0.5
     servo_every: 1
-    servo_k: sum
+    servo_k: contact       # one plate contact's k_n (frictional plates: F_v/F_h 0.112-0.127 after half peak at
+                           # thesis scale, 10 mm/s); sum: stable with bonded plates but lags (docs/cohesive.md)
   stop_fraction: 0.02
   delta_max: 1.0e-4        # m: the checks end at delta_h = 100 um: measured (R 2 mm, 10 mm/s) F_h falls to 7 % of
                           # its peak by then, then stays at about 8 % (the halves pivot on the support and press
@@ -224,7 +225,7 @@ wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); campa
     groove_depth: 0.028
     support_width: 0.008
     interface_rule: both
-    plate_contact: bonded  # as wst_cohesive.geometry
+    plate_contact: frictional  # as wst_cohesive.geometry
   default:                 # the interface of 4.4.4 (E_int material modulus; sigma, G_c contact values)
     E: 8.0e+5
     k_ratio: 1.0
@@ -237,6 +238,10 @@ wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); campa
     G: {key: g_c, values: [1.0, 5.0, 10.0, 15.0, 20.0]}
     w: {key: w_i, values: [0.002, 0.004, 0.006, 0.008], E: 1.0e+6}
   stop_fraction: 0.02
+  stop_opening_factor: 2.0  # a run also ends at delta_h = 2 x the opening at F_h,max: with frictional plates
+                           # the interface opens like a hinge and F_h decays slowly (complete separation
+                           # needs many mm); the window holds the peak and the softening branch that the IM
+                           # fit reads (docs/cohesive.md)
   record_every: 200
   im_fit: true             # the IM fits of every mean curve (n springs: interface_model.n_springs) and the
                            # tables/slopes of Tables 4.1-4.4 and dtt.best_a; false: the DEM runs only

@@ -73,25 +73,44 @@ def test_dtt_grips(packing):
 
 
 def test_servo_drives_the_wedge_ratio_and_the_crack_follows_the_interface(packing):
-    """Eq 4.15 drives F_v/F_h towards tan 7 deg (compared with plates held vertically); the ruptured
-    contacts all lie in the band (1000 times weaker than the AC)."""
+    """Eq 4.15 with one plate contact's k_n (the default, frictional plates) drives F_v/F_h towards
+    tan 7 deg (compared with plates held vertically); the ruptured contacts all lie in the band (1000
+    times weaker than the AC)."""
     g = InterfaceGeometry(**GEOM)
+    assert g.plate_contact == "frictional"
     weak = W.CohesiveMaterial(1e6, 1.0, 1.4e4, 1.4e4, 1.0)  # G_c = 1 N/m: contacts rupture early
     tan7 = math.tan(math.radians(7.0))
     err = {}
     for servo in (True, False):
         spec = build_wst_interface(packing.particles, g)
-        res = W.run_cohesive(spec, AC, weak, v_h=0.02, servo=servo, record_every=50,
+        res = W.run_cohesive(spec, AC, weak, v_h=0.01, servo=servo, record_every=50,
                              delta_max=1.5e-4 if servo else 5e-5, progress=False)
         fh, fv = res.force_h, res.force_v
-        keep = (fh > 0.3 * fh.max()) & (res.delta_h < 5e-5)
+        keep = fh > 0.3 * fh.max()
         err[servo] = float(np.median(np.abs(fv[keep] / fh[keep] - tan7)))
         if servo:
-            assert res.n_ruptured > 0
+            assert res.n_ruptured > 0 and res.stop_reason == "delta_max"
             bx = np.asarray(res.breaks["x"])
             assert np.all(np.abs(bx - 0.5 * g.width) <= g.w_i + spec.particles.r.max())
-    # tiny, fast specimen: the plate forces carry dynamic noise; the median error is what the servo controls
+    # tiny specimen: the plate forces carry dynamic noise; the median error is what the servo controls
+    # (measured 0.027 with the servo, 0.42 without; the servo's lag halves with the rate: 0.045 at 20 mm/s)
     assert err[True] < 0.05 and err[True] < 0.1 * err[False], err
+
+
+def test_opening_rule_ends_a_run_on_the_softening_branch(packing):
+    """stop_opening_factor: the run ends once delta_h reaches k x the opening at F_h,max, after a
+    rupture (a frictional-plate WST opens like a hinge and its F_h decays too slowly for the force rule)."""
+    g = InterfaceGeometry(**GEOM)
+    weak = W.CohesiveMaterial(1e6, 1.0, 1.4e4, 1.4e4, 1.0)
+    spec = build_wst_interface(packing.particles, g)
+    res = W.run_cohesive(spec, AC, weak, v_h=0.02, record_every=50, stop_opening_factor=1.5, delta_max=1e-3,
+                         progress=False)
+    assert res.stop_reason == "opening" and res.n_ruptured > 0
+    d_peak = res.delta_h[int(np.argmax(res.force_h))]
+    assert 1.5 * d_peak <= res.delta_h[-1] < 1.5 * d_peak + 2e-6  # one record of 50 steps at 20 mm/s: < 2 um
+    assert res.force_h[-1] > 0.02 * res.f_max  # ended by the window, not by the force rule
+    with pytest.raises(Exception, match="stop_opening_factor"):
+        W.run_cohesive(spec, AC, weak, stop_opening_factor=1.0, progress=False)
 
 
 def _half_motion(x0, y0, ux, uy, sel):
@@ -118,7 +137,10 @@ def test_frictional_plates_let_the_halves_rotate(packing):
         ci, cj = spec.pairs
         assert np.any(plate[ci] ^ plate[cj]) == (pc == "bonded")  # frictional: no plate-specimen bond
         x0, y0 = p.x.copy(), p.y.copy()
-        res = W.run_cohesive(spec, AC, ITF, v_h=0.01, record_every=50, delta_max=8e-6, progress=False)
+        # each with its servo gain: the sum over the plate's contacts for bonded plates (one contact's is
+        # unstable there), one contact's for frictional plates (the default)
+        res = W.run_cohesive(spec, AC, ITF, v_h=0.01, record_every=50, delta_max=8e-6, progress=False,
+                             servo_k="contact" if pc == "frictional" else "sum")
         q = res.particles
         ux, uy = q.x - x0, q.y - y0
         xc = 0.5 * g.width
@@ -174,6 +196,15 @@ def test_mean_curve_and_rate_change(tmp_path):
     np.testing.assert_allclose(fh, 1.05 * np.interp(grid, np.r_[0, d], np.r_[0, f]), rtol=1e-12)
     assert rate_change(a, a) == 0.0
     assert rate_change(a, b) == pytest.approx(0.1 * f.max() / (1.1 * f.max()), rel=1e-3)
+    # a run that ended while still carrying load (a window) ends the mean's grid; a complete rupture
+    # counts as F = 0 beyond its end
+    short = _read_curve(_curve_file(tmp_path / "c.nc", d[:30], f[:30], stop_reason="opening"))
+    grid, fh, _, _ = mean_curve([a, short])
+    assert grid[-1] == pytest.approx(d[29])
+    np.testing.assert_allclose(fh, np.interp(grid, np.r_[0, d], np.r_[0, f]), rtol=1e-12)
+    broken = _read_curve(_curve_file(tmp_path / "e.nc", d[:30], f[:30], stop_reason="force"))
+    grid, fh, _, _ = mean_curve([a, broken])
+    assert grid[-1] == pytest.approx(d[-1]) and fh[-1] == pytest.approx(0.5 * f[-1])
 
 
 def test_table_slopes_from_im_fits(tmp_path):

@@ -38,6 +38,7 @@ BAND_MIN_FRACTION = 0.05
 
 # ------------------------------------------------------------------------------------------------ run
 def add_run_arguments(p):
+    from dem.experiments.wst_cohesive import SERVO_K
     from dem.specimens.wst_interface import PLATE_CONTACTS, InterfaceGeometry
 
     d = InterfaceGeometry()
@@ -70,12 +71,15 @@ def add_run_arguments(p):
     p.add_argument("--v-h", type=float, default=1e-3, help="opening rate [m/s]")
     p.add_argument("--eta", type=float, default=0.5, help="servo factor of eq 4.15")
     p.add_argument("--servo-every", type=int, default=1, help="steps between servo updates")
-    p.add_argument("--servo-k", choices=("sum", "contact"), default="sum", help="k_n of eq 4.15")
+    p.add_argument("--servo-k", choices=SERVO_K, default="contact",
+                   help="k_n of eq 4.15: one plate contact's (frictional plates) or the sum over them")
     p.add_argument("--ramp-steps", type=int, default=2000, help="steps over which the opening rate ramps up")
     p.add_argument("--ramp-opening", type=float, default=None,
                    help="ramp up until the opening reaches this [m] (overrides --ramp-steps)")
     p.add_argument("--alpha", type=float, default=0.7, help="local damping [-]")
     p.add_argument("--stop-fraction", type=float, default=0.02, help="stop when F_h < this x F_h,max")
+    p.add_argument("--stop-opening-factor", type=float, default=None,
+                   help="stop when delta_h reaches this (> 1) x the opening at F_h,max (after a rupture)")
     p.add_argument("--delta-max", type=float, default=None, help="largest opening [m] (default 5 %% of H - a)")
     p.add_argument("--max-steps", type=int, default=20_000_000)
     p.add_argument("--record-every", type=int, default=200)
@@ -187,7 +191,8 @@ def run_main(args) -> int:
     res = run_cohesive(spec, ac, itf, test=args.test, v_h=args.v_h, eta=args.eta, servo_every=args.servo_every,
                        servo_k=args.servo_k, ramp_steps=args.ramp_steps,
                        ramp_opening=args.ramp_opening, alpha=args.alpha, record_every=args.record_every,
-                       stop_fraction=args.stop_fraction, delta_max=args.delta_max, max_steps=args.max_steps,
+                       stop_fraction=args.stop_fraction, stop_opening_factor=args.stop_opening_factor,
+                       delta_max=args.delta_max, max_steps=args.max_steps,
                        progress=False if args.quiet else None)
     p = res.particles
     t = p.thickness
@@ -220,7 +225,8 @@ def run_main(args) -> int:
         "n_particles": res.n_particles, "n_contacts": res.n_contacts,
         "n_interface_contacts": res.n_interface_contacts, "n_cut": res.n_cut, "n_ruptured": res.n_ruptured,
         # no wall-clock time here: outputs must be bit-identical for the same seed and config (the log has it)
-        "dt": res.dt, "n_steps": res.n_steps,
+        "dt": res.dt, "n_steps": res.n_steps, "stop_reason": res.stop_reason,
+        "plate_contact": g.plate_contact, "servo_k": args.servo_k,
         "k_servo": res.k_servo, "ac_e_cmod": ac.e_cmod, "ac_k_ratio": ac.k_ratio, "ac_sigma": ac.sigma_n,
         "ac_g_c": ac.g_c,
     }
@@ -248,9 +254,16 @@ def _read_curve(path):
 
 
 def mean_curve(curves, n_points=400):
-    """Mean F_h, F_v of several runs on a common delta_h grid from 0 to the largest opening; a run that
-    stopped earlier (its F_h below the stop fraction) counts as F = 0 beyond its end."""
+    """Mean F_h, F_v of several runs on a common delta_h grid. A run that ended by complete rupture (its
+    F_h below the stop fraction: attribute ``stop_reason`` "force", or none in files before it existed)
+    counts as F = 0 beyond its end; a run that ended while still carrying load (``"opening"`` or
+    ``"delta_max"``: a window of the curve) ends the grid, so that no mean mixes a carried load with an
+    unknown one. The grid runs from 0 to the largest opening, or to the smallest end of a windowed run."""
     dmax = max(float(c["delta_h"].max()) for c in curves)
+    windowed = [float(c["delta_h"].max()) for c in curves
+                if str(c["attrs"].get("stop_reason", "force")) in ("opening", "delta_max")]
+    if windowed:
+        dmax = min(dmax, min(windowed))
     grid = np.linspace(0.0, dmax, n_points)
     fh = np.zeros((len(curves), n_points))
     fv = np.zeros_like(fh)

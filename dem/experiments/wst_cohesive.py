@@ -11,10 +11,13 @@ specimen opposes to the plates, F_v = (F_y,left + F_y,right) / 2 the upward forc
 plates (the wedge pushes the specimen down). Choices (the thesis is silent):
 
 - k_n, "the stiffness between the loading plates and the AC particles": ``servo_k = "contact"``
-  takes the mean normal stiffness of one contact between a plate and the rest of the specimen (the
-  thesis wording, a wall-particle contact in PFC: measured unstable, the plate meets many contacts); ``"sum"`` (default) the sum over those contacts of one plate
-  (the largest stiffness the plate can meet: a servo that never overshoots, but measured too slow to
-  follow the rotation of the halves: F_v/F_h left the band).
+  (default) takes the mean normal stiffness of one contact between a plate and the rest of the specimen
+  (the thesis wording, a wall-particle contact in PFC). With unbonded (``frictional``) plates, the
+  default of :mod:`dem.specimens.wst_interface`, it holds F_v/F_h in 0.112-0.127 after half the peak at
+  thesis scale and 10 mm/s (docs/cohesive.md). With ``bonded`` plates it was measured unstable (a
+  bonded plate meets about 20 stiff contacts, eta x 20 > 2); ``"sum"`` takes the sum over those
+  contacts (the largest stiffness the plate can meet: a servo that never overshoots but lags, by about
+  v_needed k_n dt / eta; with frictional plates the lag let F_v/F_h fall to -0.01 after the peak).
 - The servo is updated every ``servo_every`` steps; dt_s in eq 4.15 is that interval (servo_every x dt).
 - The support (8 mm wide, bottom centre) blocks vertical motion only.
 - The opening velocity ramps linearly from 0 to v_h over ``ramp_steps`` steps, or until the opening
@@ -23,8 +26,14 @@ plates (the wedge pushes the specimen down). Choices (the thesis is silent):
   peak); then setting the halves (mass M) in motion over a ramp of opening d costs about M v_h^2 / (2 d)
   (measured: about 1 kN at 20 mm/s with a 2,000-step ramp on the 200 x 220 mm specimen).
 
-The run stops when F_h has fallen below ``stop_fraction`` x F_h,max after the peak (and after some
-contact has ruptured), or when delta_h reaches ``delta_max``.
+The run stops (``CohesiveResult.stop_reason``) when F_h has fallen below ``stop_fraction`` x F_h,max
+after the peak and after some contact has ruptured (``"force"``: complete rupture), when delta_h
+reaches ``stop_opening_factor`` x the opening at the largest F_h so far, after some contact has
+ruptured (``"opening"``: a window of the softening branch), or when delta_h reaches ``delta_max`` (``"delta_max"``). The opening rule is
+for WSTs whose halves rotate (frictional plates): the interface then opens like a hinge and its last
+contacts, near the pivot, open about theta x their distance to it, so complete separation of a ductile
+interface needs openings of many mm (4.4.4 interface, G_c / sigma = 0.39 mm per contact: delta_h of
+order 0.39 mm x H / R); F_h decays slowly instead of dropping below a few percent.
 
 DTT (4.5): the two pins (or face grips) open at +-v_h / 2 horizontally; their vertical motion is held,
 their particles' rotations are free (the pins let the halves rotate). Units: SI.
@@ -103,6 +112,7 @@ class CohesiveResult:
     n_steps: int
     wall_s: float
     k_servo: float = 0.0
+    stop_reason: str = ""  #: "force" (F_h < stop_fraction F_max), "opening" (stop_opening_factor) or "delta_max"
     breaks: dict = field(default_factory=dict)
     particles: object = None
 
@@ -132,9 +142,11 @@ def _plate_stiffness(sim, group, mode="contact"):
 
 
 def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMaterial | None, *, test="wst",
-                 v_h=1e-3, eta=0.5, servo=True, servo_every=1, servo_k="sum", ramp_steps=2000, ramp_opening=None, alpha=0.7, record_every=200, stop_fraction=0.02,
-                 delta_max=None, max_steps=20_000_000, progress=None) -> CohesiveResult:
-    """Open a cohesive WST (servo of eq 4.15) or DTT specimen at v_h [m/s] until rupture."""
+                 v_h=1e-3, eta=0.5, servo=True, servo_every=1, servo_k="contact", ramp_steps=2000, ramp_opening=None, alpha=0.7, record_every=200, stop_fraction=0.02,
+                 stop_opening_factor=None, delta_max=None, max_steps=20_000_000, progress=None) -> CohesiveResult:
+    """Open a cohesive WST (servo of eq 4.15) or DTT specimen at v_h [m/s] until rupture, or until delta_h
+    reaches ``stop_opening_factor`` (> 1, None: off) x the opening at the largest F_h so far, or
+    ``delta_max`` [m] (module docstring)."""
     if test not in ("wst", "dtt"):
         raise ConfigError(f"test = {test!r}; allowed: wst, dtt")
     if not (v_h > 0 and math.isfinite(v_h)):
@@ -145,6 +157,8 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         raise ConfigError(f"eta = {eta!r}; the servo factor of eq 4.15 must be > 0")
     if int(ramp_steps) < 0:
         raise ConfigError(f"ramp_steps = {ramp_steps!r}; it must be an integer >= 0")
+    if stop_opening_factor is not None and not (stop_opening_factor > 1 and math.isfinite(stop_opening_factor)):
+        raise ConfigError(f"stop_opening_factor = {stop_opening_factor!r}; allowed: a number > 1 (or none)")
     if servo_k not in SERVO_K:
         raise ConfigError(f"servo_k = {servo_k!r}; allowed: {', '.join(SERVO_K)}")
     if int(servo_every) < 1:
@@ -182,7 +196,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     dt_servo = int(servo_every) * sim.dt
     n_coh0 = contacts.m
 
-    state = {"fmax": 0.0, "ramped": False}
+    state = {"fmax": 0.0, "d_at_fmax": 0.0, "ramped": False, "reason": ""}
     step0 = sim.step
     ramp = max(int(ramp_steps), 1)
     if ramp_opening is not None:  # the ramp ends when the opening reaches ramp_opening
@@ -209,10 +223,20 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
             return False
         dh = h["right.ux"][-1] - h["left.ux"][-1]
         if dh >= delta_max:
+            state["reason"] = "delta_max"
             return True
         fh = 0.5 * (h["left.fx"][-1] - h["right.fx"][-1])
-        state["fmax"] = max(state["fmax"], fh)
-        return state["fmax"] > 0 and fh < stop_fraction * state["fmax"] and len(s.breaks["step"]) > 0
+        if fh > state["fmax"]:
+            state["fmax"], state["d_at_fmax"] = fh, dh
+        if state["fmax"] > 0 and fh < stop_fraction * state["fmax"] and len(s.breaks["step"]) > 0:
+            state["reason"] = "force"
+            return True
+        # the opening rule: once some contact has ruptured (an early dynamic spike of F_h cannot end the run)
+        if (stop_opening_factor is not None and state["d_at_fmax"] > 0 and len(s.breaks["step"]) > 0
+                and dh >= stop_opening_factor * state["d_at_fmax"]):
+            state["reason"] = "opening"
+            return True
+        return False
 
     t0 = time.perf_counter()
     check = int(servo_every) if test == "wst" and servo else min(int(servo_every) * 10, 100)
@@ -225,7 +249,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     n_rupt = len(sim.breaks["step"])
     return CohesiveResult(step, dh, fh, fv, uy, float(fh.max(initial=0.0)), p.n, n_coh0,
                           int(np.count_nonzero(spec.interface_contact)), spec.n_cut, n_rupt, sim.dt, sim.step, wall,
-                          k_servo, {k: list(v) for k, v in sim.breaks.items()}, p)
+                          k_servo, state["reason"], {k: list(v) for k, v in sim.breaks.items()}, p)
 
 
 def released_energy(delta_h, force_h) -> float:

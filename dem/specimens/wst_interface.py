@@ -20,17 +20,15 @@ The thesis shows these geometries only in figures; every dimension is a document
 - **WST loading plates** (4.4.2.2): the particles whose surface lies within ``plate_reach`` (default
   one largest diameter) of a groove face, over the groove depth, left and right; they are rigid (one
   prescribed velocity, no rotation). ``plate_contact`` says how a plate holds the specimen:
-  ``"bonded"`` (default, every campaign so far): the plate particles keep their cohesive AC bonds; the
-  rigid, non-rotating plate then clamps the top of each half. ``"frictional"``: the plate is not bonded
-  to the specimen; it pushes on it through law (a) contacts (compression and Coulomb friction, the AC's
-  k_n), like the walls of PFC that the thesis's "stiffness between the loading plates and the AC
-  particles" of eq 4.15 implies, so each half can rotate against its plate. Measured
-  (docs/cohesive.md, tests/test_wst_cohesive.py): with an interface ~1e4 times softer than the AC,
-  bonded plates keep the halves from rotating and the interface opens almost uniformly, like a direct
-  tension test (at thesis scale the IM of 4.4.3 then fits a 3-4 x stiffer, 4-5 x stronger interface);
-  frictional plates let the halves rotate (the interface opens like a hinge, as in the IM), but the
-  servo of eq 4.15 does not yet hold F_v/F_h with them (the rotating half drags the plate down by
-  friction), so they are not the default yet.
+  ``"frictional"`` (default): the plate is not bonded to the specimen; it pushes on it through law (a)
+  contacts (compression and Coulomb friction, the AC's k_n), like the walls of PFC that the thesis's
+  "stiffness between the loading plates and the AC particles" of eq 4.15 implies, so each half can
+  rotate against its plate and the interface opens like a hinge, as in the IM of 4.4.3. ``"bonded"``
+  (every campaign before 2026-12-17): the plate particles keep their cohesive AC bonds; the rigid,
+  non-rotating plate then clamps the top of each half. Measured (docs/cohesive.md,
+  tests/test_wst_cohesive.py): with an interface ~1e4 times softer than the AC, bonded plates keep the
+  halves from rotating and the interface opens almost uniformly, like a direct tension test (at thesis
+  scale the IM then fits a 3-4 x stiffer, 4-6 x stronger interface than the DEM input).
 - **WST support**: the particles within ``support_width`` / 2 (8 mm wide) of x_c whose surface is
   within 2 mean radii of the bottom face; their vertical motion is blocked.
 - **DTT loading** (4.5, Figure 4.24): ``dtt_grip = "mid"``: two pins, the particles of the left and
@@ -70,7 +68,7 @@ class InterfaceGeometry:
     plate_reach: float | None = None
     interface_rule: str = "both"
     pin_height: float = 0.004        #: DTT pins [m]
-    plate_contact: str = "bonded"    #: WST plates: "bonded" (clamp the halves) or "frictional" (PFC walls)
+    plate_contact: str = "frictional"  #: WST plates: "frictional" (PFC walls) or "bonded" (clamp the halves)
 
     def validate(self, kind="wst"):
         for k in ("width", "height", "groove_width", "groove_depth", "support_width", "pin_height"):

@@ -124,7 +124,9 @@ def wsti_run_args(wildcards, input, v_h=None):
                                "int_g_c": p["g_c"], "w_i": p["w_i"], **g, **s,
                                "v_h": WSTI["v_h"] if v_h is None else v_h,
                                "ramp_opening": WSTI["ramp_opening"],
-                               "stop_fraction": WSTI["stop_fraction"], "record_every": WSTI["record_every"],
+                               "stop_fraction": WSTI["stop_fraction"],
+                               "stop_opening_factor": WSTI["stop_opening_factor"],
+                               "record_every": WSTI["record_every"],
                                "quiet": True}), _elastic_fit_args(input)])
 
 

@@ -537,7 +537,8 @@ properties:
     description: interface WST sweeps (thesis 4.4.4, Tables 4.1-4.4) and direct tension tests (4.5)
     type: object
     additionalProperties: false
-    required: [packing, seeds, default_seeds, v_h, ramp_opening, geometry, default, sweeps, stop_fraction, record_every, im_fit,
+    required: [packing, seeds, default_seeds, v_h, ramp_opening, geometry, default, sweeps, stop_fraction,
+               stop_opening_factor, record_every, im_fit,
                dtt, servo_check]
     properties:
       packing: {type: string}
@@ -563,6 +564,14 @@ properties:
           G: {$ref: "#/$defs/interface_sweep"}
           w: {$ref: "#/$defs/interface_sweep"}
       stop_fraction: {$ref: "#/$defs/stop_fraction"}
+      stop_opening_factor:
+        description: >-
+          a run also ends when delta_h reaches this many times the opening at the peak force (after a
+          rupture): with frictional plates the interface opens like a hinge and F_h decays too slowly
+          for stop_fraction (docs/cohesive.md); null: off
+        oneOf:
+          - {type: "null"}
+          - {type: number, exclusiveMinimum: 1, maximum: 100}
       record_every: {$ref: "#/$defs/record_every"}
       im_fit:
         description: add the IM fits (python -m dem im-fit, needs dem/analysis/interface_model.py) to the target
@@ -1015,7 +1024,11 @@ $defs:
     properties:
       eta: {type: number, exclusiveMinimum: 0, maximum: 2}
       servo_every: {type: integer, minimum: 1, maximum: 10000}
-      servo_k: {enum: [sum, contact]}
+      servo_k:
+        description: >-
+          k_n of eq 4.15: contact (one plate contact's k_n, for frictional plates) or sum (the sum over the
+          plate's contacts: stable with bonded plates, but it lags)
+        enum: [sum, contact]
 
   interface_point:
     type: object
