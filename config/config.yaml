@@ -184,8 +184,9 @@ wst_cohesive:             # Section 4.3.2: preliminary checks of the cohesive la
   servo:
     eta: 0.5
     servo_every: 1
-    servo_k: contact       # one plate contact's k_n (frictional plates: F_v/F_h 0.112-0.127 after half peak at
-                           # thesis scale, 10 mm/s); sum: stable with bonded plates but lags (docs/cohesive.md)
+    servo_k: active        # k_n of eq 4.15: the plates' current contact stiffness, as PFC's wall servo (measured
+                           # F_v/F_h 0.075-0.129 over the whole interface WST at 10 mm/s); contact (one contact's
+                           # k_n: oscillates before the peak) | sum (all initial contacts: lags; docs/cohesive.md)
   stop_fraction: 0.02
   delta_max: 1.0e-4        # m: the checks end at delta_h = 100 um: measured (R 2 mm, 10 mm/s) F_h falls to 7 % of
                           # its peak by then, then stays at about 8 % (the halves pivot on the support and press

@@ -73,9 +73,9 @@ def test_dtt_grips(packing):
 
 
 def test_servo_drives_the_wedge_ratio_and_the_crack_follows_the_interface(packing):
-    """Eq 4.15 with one plate contact's k_n (the default, frictional plates) drives F_v/F_h towards
-    tan 7 deg (compared with plates held vertically); the ruptured contacts all lie in the band (1000
-    times weaker than the AC)."""
+    """Eq 4.15 with the plates' current contact stiffness (the default, frictional plates) drives F_v/F_h
+    towards tan 7 deg (compared with plates held vertically); the ruptured contacts all lie in the band
+    (1000 times weaker than the AC)."""
     g = InterfaceGeometry(**GEOM)
     assert g.plate_contact == "frictional"
     weak = W.CohesiveMaterial(1e6, 1.0, 1.4e4, 1.4e4, 1.0)  # G_c = 1 N/m: contacts rupture early
@@ -93,7 +93,7 @@ def test_servo_drives_the_wedge_ratio_and_the_crack_follows_the_interface(packin
             bx = np.asarray(res.breaks["x"])
             assert np.all(np.abs(bx - 0.5 * g.width) <= g.w_i + spec.particles.r.max())
     # tiny specimen: the plate forces carry dynamic noise; the median error is what the servo controls
-    # (measured 0.027 with the servo, 0.42 without; the servo's lag halves with the rate: 0.045 at 20 mm/s)
+    # (measured 0.024 with the servo, 0.42 without)
     assert err[True] < 0.05 and err[True] < 0.1 * err[False], err
 
 
@@ -137,10 +137,9 @@ def test_frictional_plates_let_the_halves_rotate(packing):
         ci, cj = spec.pairs
         assert np.any(plate[ci] ^ plate[cj]) == (pc == "bonded")  # frictional: no plate-specimen bond
         x0, y0 = p.x.copy(), p.y.copy()
-        # each with its servo gain: the sum over the plate's contacts for bonded plates (one contact's is
-        # unstable there), one contact's for frictional plates (the default)
+        # frictional: the default servo gain; bonded: the fixed sum of its campaigns
         res = W.run_cohesive(spec, AC, ITF, v_h=0.01, record_every=50, delta_max=8e-6, progress=False,
-                             servo_k="contact" if pc == "frictional" else "sum")
+                             servo_k="active" if pc == "frictional" else "sum")
         q = res.particles
         ux, uy = q.x - x0, q.y - y0
         xc = 0.5 * g.width
@@ -244,3 +243,26 @@ def test_size_check_groups_one_nominal_radius_across_seeds():
     assert [len(g) for g in groups.values()] == [2, 1, 1, 3]
     assert sorted(groups[max(groups)]) == [0.00392, 0.00393, 0.00394]
     assert abs(max(groups) - 0.00393) < 1e-12
+
+
+def test_plate_vertical_stiffness_counts_the_load_carrying_contacts():
+    """The gain of eq 4.15 with servo_k = "active" (PFC's wall servo: the stiffness of the plate's current
+    contacts): sum of kn n_y^2 + ks n_x^2 over the plate's bonded contacts and its law (a) contacts in
+    compression; contacts inside the plate, or open law (a) contacts, carry nothing."""
+    from types import SimpleNamespace
+
+    from dem.laws import COHESIVE, LINEAR
+
+    # particle 0, 1: the plate; 2 below 0 (vertical contact), 3 at 30 deg from 1, 4 beside 1 (open)
+    s3 = math.sqrt(3.0)
+    p = SimpleNamespace(x=np.array([0.0, 1.0, 0.0, 1.0 + s3, 2.0]), y=np.array([0.0, 0.0, -2.0, -1.0, 0.0]))
+    c = SimpleNamespace(i=np.array([0, 0, 1, 1]), j=np.array([1, 2, 3, 4]),
+                        law=np.array([COHESIVE, LINEAR, COHESIVE, LINEAR], np.int8),
+                        fn=np.array([0.0, -5.0, 0.0, 0.0]), kn=np.array([7.0, 3.0, 2.0, 9.0]),
+                        ks=np.array([7.0, 1.0, 4.0, 9.0]))
+    inside = np.array([True, True, False, False, False])
+    k = W._plate_vertical_stiffness(SimpleNamespace(c=c, p=p), inside)
+    # contact 0-2: vertical normal -> kn = 3; contact 1-3 at 30 deg: kn sin^2 + ks cos^2 = 2/4 + 4 * 3/4
+    assert k == pytest.approx(3.0 + 0.5 + 3.0, rel=1e-14)
+    c.fn[1] = 0.0  # the law (a) contact opens: only the bond remains
+    assert W._plate_vertical_stiffness(SimpleNamespace(c=c, p=p), inside) == pytest.approx(3.5, rel=1e-14)

@@ -71,8 +71,9 @@ def add_run_arguments(p):
     p.add_argument("--v-h", type=float, default=1e-3, help="opening rate [m/s]")
     p.add_argument("--eta", type=float, default=0.5, help="servo factor of eq 4.15")
     p.add_argument("--servo-every", type=int, default=1, help="steps between servo updates")
-    p.add_argument("--servo-k", choices=SERVO_K, default="contact",
-                   help="k_n of eq 4.15: one plate contact's (frictional plates) or the sum over them")
+    p.add_argument("--servo-k", choices=SERVO_K, default="active",
+                   help="k_n of eq 4.15: the plate's current contact stiffness (PFC's wall servo), one plate "
+                        "contact's, or the sum over its initial contacts")
     p.add_argument("--ramp-steps", type=int, default=2000, help="steps over which the opening rate ramps up")
     p.add_argument("--ramp-opening", type=float, default=None,
                    help="ramp up until the opening reaches this [m] (overrides --ramp-steps)")

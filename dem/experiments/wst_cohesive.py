@@ -10,14 +10,21 @@ so that F_v / F_h stays at tan 7 deg = 0.1228. F_h = (F_x,left - F_x,right) / 2 
 specimen opposes to the plates, F_v = (F_y,left + F_y,right) / 2 the upward force of the specimen on the
 plates (the wedge pushes the specimen down). Choices (the thesis is silent):
 
-- k_n, "the stiffness between the loading plates and the AC particles": ``servo_k = "contact"``
-  (default) takes the mean normal stiffness of one contact between a plate and the rest of the specimen
-  (the thesis wording, a wall-particle contact in PFC). With unbonded (``frictional``) plates, the
-  default of :mod:`dem.specimens.wst_interface`, it holds F_v/F_h in 0.112-0.127 after half the peak at
-  thesis scale and 10 mm/s (docs/cohesive.md). With ``bonded`` plates it was measured unstable (a
-  bonded plate meets about 20 stiff contacts, eta x 20 > 2); ``"sum"`` takes the sum over those
-  contacts (the largest stiffness the plate can meet: a servo that never overshoots but lags, by about
-  v_needed k_n dt / eta; with frictional plates the lag let F_v/F_h fall to -0.01 after the peak).
+- k_n, "the stiffness between the loading plates and the AC particles": ``servo_k = "active"``
+  (default) is the plate's current vertical stiffness on the specimen, the sum over its load-carrying
+  contacts (bonded ones, law (a) ones in compression) of kn n_y^2 + ks n_x^2, recomputed at every servo
+  update: the gain of PFC's wall servo (average contact stiffness x the number of contacts on the wall
+  now), which the thesis's PFC walls used. With eta = 0.5 each update then removes about half the force
+  error whatever the number of contacts. Measured at thesis scale with unbonded (``frictional``) plates,
+  the default of :mod:`dem.specimens.wst_interface` (docs/cohesive.md): F_v/F_h in 0.075-0.129 over the
+  whole interface WST at 10 mm/s (0.104-0.129 after half the peak) and in 0.095-0.127 over the whole AC
+  WST at 5 mm/s. The alternatives, fixed at the start: ``"contact"``, the mean kn of one plate contact
+  (the thesis's words taken literally): with many contacts on the plate, eta x N > 2, it oscillates
+  (measured -0.55 to 0.64 over the interface WST, -0.50 to 0.72 over the AC WST; it holds only after the
+  peak, when the rotating halves leave few contacts on the plates); ``"sum"``, the sum of kn over all
+  the plate's initial contacts (what the campaigns with bonded plates used): it never overshoots but
+  lags, by about v_needed k_n dt / eta, and with frictional plates, whose contacts open as the halves
+  rotate, F_v/F_h fell to -0.01 after the peak.
 - The servo is updated every ``servo_every`` steps; dt_s in eq 4.15 is that interval (servo_every x dt).
 - The support (8 mm wide, bottom centre) blocks vertical motion only.
 - The opening velocity ramps linearly from 0 to v_h over ``ramp_steps`` steps, or until the opening
@@ -47,7 +54,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from dem.errors import ConfigError
-from dem.laws import COHESIVE
+from dem.laws import COHESIVE, LINEAR
 from dem.solver.explicit import ContactMaterial, Simulation
 from dem.specimens.wst_interface import CohesiveSpecimen
 from dem.state import Contacts
@@ -126,7 +133,7 @@ def _series(sim):
     return np.asarray(h["step"]), dh, fh, fv, uy
 
 
-SERVO_K = ("contact", "sum")
+SERVO_K = ("contact", "sum", "active")
 
 
 def _plate_stiffness(sim, group, mode="contact"):
@@ -141,8 +148,22 @@ def _plate_stiffness(sim, group, mode="contact"):
     return float(np.mean(c.kn[cross]) if mode == "contact" else np.sum(c.kn[cross]))
 
 
+def _plate_vertical_stiffness(sim, inside):
+    """Vertical stiffness of the plate ``inside`` (bool per particle) on the specimen now [N/m]: the sum
+    over its load-carrying contacts with the other particles (bonded ones, and law (a) ones in
+    compression) of kn n_y^2 + ks n_x^2, n the contact normal; 0 when the plate touches nothing."""
+    c, p = sim.c, sim.p
+    on = (inside[c.i] ^ inside[c.j]) & ((c.law != LINEAR) | (c.fn < 0))
+    if not on.any():
+        return 0.0
+    i, j = c.i[on], c.j[on]
+    dx, dy = p.x[j] - p.x[i], p.y[j] - p.y[i]
+    d2 = dx * dx + dy * dy
+    return float(np.sum((c.kn[on] * dy * dy + c.ks[on] * dx * dx) / d2))
+
+
 def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMaterial | None, *, test="wst",
-                 v_h=1e-3, eta=0.5, servo=True, servo_every=1, servo_k="contact", ramp_steps=2000, ramp_opening=None, alpha=0.7, record_every=200, stop_fraction=0.02,
+                 v_h=1e-3, eta=0.5, servo=True, servo_every=1, servo_k="active", ramp_steps=2000, ramp_opening=None, alpha=0.7, record_every=200, stop_fraction=0.02,
                  stop_opening_factor=None, delta_max=None, max_steps=20_000_000, progress=None) -> CohesiveResult:
     """Open a cohesive WST (servo of eq 4.15) or DTT specimen at v_h [m/s] until rupture, or until delta_h
     reaches ``stop_opening_factor`` (> 1, None: off) x the opening at the largest F_h so far, or
@@ -182,7 +203,13 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         sim.fix("support", x=False, y=True, rotation=False)
         sim.set_velocity("left", vx=0.0, vy=0.0, omega=0.0)
         sim.set_velocity("right", vx=0.0, vy=0.0, omega=0.0)
-        k_servo = 0.5 * (_plate_stiffness(sim, spec.left, servo_k) + _plate_stiffness(sim, spec.right, servo_k))
+        k_servo = 0.5 * (_plate_stiffness(sim, spec.left, "contact" if servo_k == "active" else servo_k)
+                         + _plate_stiffness(sim, spec.right, "contact" if servo_k == "active" else servo_k))
+        plates = []
+        for g in (spec.left, spec.right):
+            inside = np.zeros(sim.p.n, bool)
+            inside[g] = True
+            plates.append(inside)
     else:
         for name in ("left", "right"):
             idx = sim.groups[name].index
@@ -215,7 +242,11 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
             fxr, fyr, _ = s.reaction("right")
             fh = 0.5 * (fxl - fxr)
             fv = 0.5 * (fyl + fyr)
-            vv = eta * (fv - fh * tan_w) / (k_servo * dt_servo)  # eq 4.15
+            k = k_servo
+            if servo_k == "active":  # the plates' current vertical stiffness (one contact's k_n if none)
+                k = 0.5 * (_plate_vertical_stiffness(s, plates[0]) + _plate_vertical_stiffness(s, plates[1]))
+                k = k if k > 0 else k_servo
+            vv = eta * (fv - fh * tan_w) / (k * dt_servo)  # eq 4.15
             s.set_velocity("left", vy=vv)
             s.set_velocity("right", vy=vv)
         h = s.history

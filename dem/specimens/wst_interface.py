@@ -24,7 +24,7 @@ The thesis shows these geometries only in figures; every dimension is a document
   contacts (compression and Coulomb friction, the AC's k_n), like the walls of PFC that the thesis's
   "stiffness between the loading plates and the AC particles" of eq 4.15 implies, so each half can
   rotate against its plate and the interface opens like a hinge, as in the IM of 4.4.3. ``"bonded"``
-  (every campaign before 2026-12-17): the plate particles keep their cohesive AC bonds; the rigid,
+  (every campaign before commit d7debe0): the plate particles keep their cohesive AC bonds; the rigid,
   non-rotating plate then clamps the top of each half. Measured (docs/cohesive.md,
   tests/test_wst_cohesive.py): with an interface ~1e4 times softer than the AC, bonded plates keep the
   halves from rotating and the interface opens almost uniformly, like a direct tension test (at thesis

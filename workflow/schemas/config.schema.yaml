@@ -1026,9 +1026,10 @@ $defs:
       servo_every: {type: integer, minimum: 1, maximum: 10000}
       servo_k:
         description: >-
-          k_n of eq 4.15: contact (one plate contact's k_n, for frictional plates) or sum (the sum over the
-          plate's contacts: stable with bonded plates, but it lags)
-        enum: [sum, contact]
+          k_n of eq 4.15: active (the plates' current contact stiffness, recomputed at every update: PFC's
+          wall servo), contact (one plate contact's k_n, fixed) or sum (the sum over the plate's initial
+          contacts, fixed: stable but it lags). docs/cohesive.md
+        enum: [active, contact, sum]
 
   interface_point:
     type: object
