@@ -36,9 +36,9 @@ plates (the wedge pushes the specimen down). Choices (the thesis is silent):
 The run stops (``CohesiveResult.stop_reason``) when F_h has fallen below ``stop_fraction`` x F_h,max
 after the peak and after some contact has ruptured (``"force"``: complete rupture), when delta_h
 reaches ``stop_opening_factor`` x the opening at the largest F_h so far, after some contact has
-ruptured (``"opening"``: a window of the softening branch), or when delta_h reaches ``delta_max`` (``"delta_max"``). The opening rule is
-for WSTs whose halves rotate (frictional plates): the interface then opens like a hinge and its last
-contacts, near the pivot, open about theta x their distance to it, so complete separation of a ductile
+ruptured (``"opening"``: a window of the softening branch), or when delta_h reaches ``delta_max``
+(``"delta_max"``). The opening rule is for WSTs whose halves rotate (frictional plates): the
+interface then opens like a hinge and its last contacts, near the pivot, open about theta x their distance to it, so complete separation of a ductile
 interface needs openings of many mm (4.4.4 interface, G_c / sigma = 0.39 mm per contact: delta_h of
 order 0.39 mm x H / R); F_h decays slowly instead of dropping below a few percent.
 
@@ -118,7 +118,7 @@ class CohesiveResult:
     dt: float
     n_steps: int
     wall_s: float
-    k_servo: float = 0.0
+    k_servo: float = 0.0  #: the fixed gain of eq 4.15 [N/m] (servo_k "active": its fallback, one contact's k_n)
     stop_reason: str = ""  #: "force" (F_h < stop_fraction F_max), "opening" (stop_opening_factor) or "delta_max"
     breaks: dict = field(default_factory=dict)
     particles: object = None
@@ -203,8 +203,8 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         sim.fix("support", x=False, y=True, rotation=False)
         sim.set_velocity("left", vx=0.0, vy=0.0, omega=0.0)
         sim.set_velocity("right", vx=0.0, vy=0.0, omega=0.0)
-        k_servo = 0.5 * (_plate_stiffness(sim, spec.left, "contact" if servo_k == "active" else servo_k)
-                         + _plate_stiffness(sim, spec.right, "contact" if servo_k == "active" else servo_k))
+        fixed = "contact" if servo_k == "active" else servo_k  # "active": one contact's k_n is the fallback
+        k_servo = 0.5 * (_plate_stiffness(sim, spec.left, fixed) + _plate_stiffness(sim, spec.right, fixed))
         plates = []
         for g in (spec.left, spec.right):
             inside = np.zeros(sim.p.n, bool)
