@@ -38,8 +38,8 @@ after the peak and after some contact has ruptured (``"force"``: complete ruptur
 reaches ``stop_opening_factor`` x the opening at the largest F_h so far, after some contact has
 ruptured (``"opening"``: a window of the softening branch), or when delta_h reaches ``delta_max``
 (``"delta_max"``). The opening rule is for WSTs whose halves rotate (frictional plates): the
-interface then opens like a hinge and its last contacts, near the pivot, open about theta x their distance to it, so complete separation of a ductile
-interface needs openings of many mm (4.4.4 interface, G_c / sigma = 0.39 mm per contact: delta_h of
+interface then opens like a hinge and its last contacts, near the pivot, open about theta x their
+distance to it, so complete separation of a ductile interface needs openings of many mm (4.4.4 interface, G_c / sigma = 0.39 mm per contact: delta_h of
 order 0.39 mm x H / R); F_h decays slowly instead of dropping below a few percent.
 
 DTT (4.5): the two pins (or face grips) open at +-v_h / 2 horizontally; their vertical motion is held,
@@ -136,12 +136,10 @@ def _series(sim):
 SERVO_K = ("contact", "sum", "active")
 
 
-def _plate_stiffness(sim, group, mode="contact"):
-    """Mean (mode "contact") or sum (mode "sum") of kn over the contacts between the group and the other
-    particles [N/m]."""
+def _plate_stiffness(sim, inside, mode="contact"):
+    """Mean (mode "contact") or sum (mode "sum") of kn over the contacts between the plate ``inside``
+    (bool per particle) and the other particles [N/m]."""
     c = sim.c
-    inside = np.zeros(sim.p.n, bool)
-    inside[group] = True
     cross = inside[c.i] ^ inside[c.j]
     if not cross.any():
         raise ConfigError("wst: a loading plate has no contact with the specimen")
@@ -203,13 +201,13 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         sim.fix("support", x=False, y=True, rotation=False)
         sim.set_velocity("left", vx=0.0, vy=0.0, omega=0.0)
         sim.set_velocity("right", vx=0.0, vy=0.0, omega=0.0)
-        fixed = "contact" if servo_k == "active" else servo_k  # "active": one contact's k_n is the fallback
-        k_servo = 0.5 * (_plate_stiffness(sim, spec.left, fixed) + _plate_stiffness(sim, spec.right, fixed))
         plates = []
         for g in (spec.left, spec.right):
             inside = np.zeros(sim.p.n, bool)
             inside[g] = True
             plates.append(inside)
+        fixed = "contact" if servo_k == "active" else servo_k  # "active": one contact's k_n is the fallback
+        k_servo = 0.5 * (_plate_stiffness(sim, plates[0], fixed) + _plate_stiffness(sim, plates[1], fixed))
     else:
         for name in ("left", "right"):
             idx = sim.groups[name].index
