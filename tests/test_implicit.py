@@ -265,14 +265,17 @@ def test_bad_input_names_the_key(specimen):
         s.fix("nope")
 
 
-def test_numba_and_superlu_triangular_solves_agree(specimen):
-    """lu_solve="numba" (dem.solver.triangular) against SciPy's SuperLU.solve, direct and through CG."""
+def test_block_numba_and_superlu_solves_agree(specimen):
+    """lu_solve="block" (dem.solver.block_ldl) and "numba" (dem.solver.triangular) against SciPy's
+    SuperLU.solve, direct and through CG."""
+    from dem.solver.block_ldl import BlockLDL
+
     p, c = specimen
     groups, _ = boundary_groups(p)
     rng = np.random.default_rng(1)
     scale = 1.0 - 0.5 * rng.random(c.m) * (rng.random(c.m) < 0.1)
     out = {}
-    for how in ("numba", "superlu"):
+    for how in ("block", "numba", "superlu"):
         s = QuasiStaticSolver(p, c, lu_solve=how)
         s.add_group("bottom", groups["bottom"])
         s.add_group("top", groups["top"])
@@ -282,11 +285,34 @@ def test_numba_and_superlu_triangular_solves_agree(specimen):
         damaged = s.solve(scale)
         out[how] = (first, damaged)
         assert damaged.cg_iterations > 0 and s.n_factorisations == 1
+        assert isinstance(s._fact[2], BlockLDL) == (how == "block")  # no silent fallback on this specimen
     fmax = np.abs(out["superlu"][0].fn).max()
-    for a, b in zip(out["numba"], out["superlu"]):
-        assert np.abs(a.fn - b.fn).max() < 1e-10 * fmax and np.abs(a.fs - b.fs).max() < 1e-10 * fmax
+    for how in ("block", "numba"):
+        for a, b in zip(out[how], out["superlu"]):
+            assert np.abs(a.fn - b.fn).max() < 1e-10 * fmax and np.abs(a.fs - b.fs).max() < 1e-10 * fmax
+        assert abs(out[how][1].cg_iterations - out["superlu"][1].cg_iterations) <= 1
     with pytest.raises(Exception, match="lu_solve"):
         QuasiStaticSolver(p, c, lu_solve="cholesky")
+
+
+def test_block_path_falls_back_to_csr_when_superlu_splits_a_block(specimen, monkeypatch):
+    from dem.solver import block_ldl
+    from dem.solver.triangular import LUSolve
+
+    p, c = specimen
+    groups, _ = boundary_groups(p)
+    answers = []
+    for split in (False, True):
+        if split:  # as if SuperLU's post-order had separated a particle's unknowns
+            monkeypatch.setattr(block_ldl.BlockLDL, "factorise", classmethod(lambda cls, pat, k: None))
+        s = QuasiStaticSolver(p, c)
+        s.add_group("bottom", groups["bottom"])
+        s.add_group("top", groups["top"])
+        s.fix("bottom")
+        s.prescribe("top", uy=3e-8)
+        answers.append(s.solve().fn)
+        assert isinstance(s._fact[2], LUSolve) == split
+    assert np.abs(answers[0] - answers[1]).max() <= 1e-10 * np.abs(answers[1]).max()
 
 
 def test_numba_assembly_equals_the_numpy_reference(specimen):
@@ -307,6 +333,10 @@ def test_numba_assembly_equals_the_numpy_reference(specimen):
     assert fast.shape == ref.shape and np.array_equal(fast.indices, ref.indices)
     assert np.abs(fast.data - ref.data).max() <= 1e-13 * np.abs(ref.data).max()
     assert abs(_norm1(fast) - spla.norm(ref, 1)) <= 1e-13 * spla.norm(ref, 1)
+    # empty columns (first, middle, last) do not leak into their neighbours' sums
+    import scipy.sparse as sp
+    m = sp.csc_matrix(np.array([[0.0, 1.0, 0.0, -2.0, 0.0], [0.0, 3.0, 0.0, 0.5, 0.0]]))
+    assert _norm1(m) == 4.0 and _norm1(sp.csc_matrix((2, 3))) == 0.0
 
 
 def test_warm_starts_give_the_fresh_answer(specimen):

@@ -27,8 +27,8 @@ by the group's particles; everything else is free and unloaded. ``reaction(name)
 solver's meaning: the total contact force and moment on the group's particles [N, N m] (the support
 exerts the opposite).
 
-The factorisation (SuperLU, :func:`scipy.sparse.linalg.splu`, symmetric mode) of the free-free block is
-kept: a new load or new prescribed values with the same stiffness and the same set of prescribed degrees
+The factorisation (SuperLU, :func:`scipy.sparse.linalg.splu`, symmetric mode; by default in particle order
+and applied as a 3 x 3 block L D L^T, :mod:`dem.solver.block_ldl`) of the free-free block is kept: a new load or new prescribed values with the same stiffness and the same set of prescribed degrees
 of freedom reuse it directly; new stiffness values (damage, 0 < s_c) are solved by conjugate gradients
 preconditioned with the kept factorisation, refactorising when CG needs more than ``refactor_iters``
 iterations. A contact whose scale becomes 0 (or > 0 again) changes the null space, so it triggers a new
@@ -50,6 +50,7 @@ from scipy.sparse.csgraph import connected_components
 from dem.errors import ConfigError, DivergenceError
 from dem.laws import BAR, LINEAR
 from dem.solver.assembly import scatter_stiffness
+from dem.solver.block_ldl import BlockLDL, BlockPattern
 from dem.solver.triangular import LUSolve
 from dem.state import Contacts, Particles
 
@@ -60,16 +61,16 @@ _COMP = {"ux": UX, "uy": UY, "rotation": ROT}
 PIVOT_TOL = 1e-11
 #: relative residual |K u - f| / (|K||u| + |f|) above which a solution is refused
 RESIDUAL_TOL = 1e-8
-#: implementations of the triangular solves with the kept factorisation (QuasiStaticSolver lu_solve)
-LU_SOLVES = ("numba", "superlu")
+#: implementations of the solves with the kept factorisation (QuasiStaticSolver lu_solve)
+LU_SOLVES = ("block", "numba", "superlu")
 
 
 def _norm1(k: sp.csc_matrix) -> float:
     """||K||_1 (largest column sum of |K|) of a CSC matrix, without the copies of scipy's norm."""
     if k.nnz == 0:
         return 0.0
-    col = np.repeat(np.arange(k.shape[1]), np.diff(k.indptr))
-    return float(np.bincount(col, np.abs(k.data), minlength=k.shape[1]).max())
+    nonempty = np.diff(k.indptr) > 0   # reduceat over the non-empty columns' starts only
+    return float(np.add.reduceat(np.abs(k.data), k.indptr[:-1][nonempty]).max())
 
 
 class SingularSystemError(DivergenceError):
@@ -118,12 +119,14 @@ class QuasiStaticSolver:
         so that translations and rotations have comparable pivots; results are in radians regardless.
     refactor_iters: conjugate-gradient iterations beyond which a new factorisation is made and kept.
     cg_rtol: relative residual of the conjugate-gradient solves.
-    lu_solve: who applies the kept factorisation: "numba" (the substitutions of
-        :mod:`dem.solver.triangular`, 1.5 x faster on the 4PB beam) or "superlu" (SciPy's own solve).
+    lu_solve: who applies the kept factorisation: "block" (default: L D L^T in 3 x 3 particle blocks and
+        the whole CG loop in Numba, :mod:`dem.solver.block_ldl`; 2.4 x faster substitutions than "numba"
+        on the 4PB beam), "numba" (the CSR substitutions over L and U of :mod:`dem.solver.triangular`,
+        1.5 x faster than SuperLU's) or "superlu" (SciPy's own solve); the last two are the references.
     """
 
     def __init__(self, particles: Particles, contacts: Contacts, *, l_ref=None, refactor_iters=25,
-                 cg_rtol=1e-12, lu_solve="numba"):
+                 cg_rtol=1e-12, lu_solve="block"):
         self.p = particles
         self.c = contacts
         n = particles.n
@@ -162,6 +165,7 @@ class QuasiStaticSolver:
         self._last = None  # (mask bytes, free-dof solution) of the last solve, for warm starts
         self._prev = None  # the same for the solve before it (warm_start="extrapolate")
         self._ffp = None   # free-free pattern of the last prescribed set
+        self._bpat = None  # (mask bytes, BlockPattern) for lu_solve="block"
         self.n_factorisations = 0
 
     # ------------------------------------------------------------------ assembly
@@ -334,19 +338,32 @@ class QuasiStaticSolver:
                 f"singular stiffness: {int(weak_rot.sum())} particle(s) with a free rotation have no contact "
                 f"with shear stiffness, e.g. particle {int(np.nonzero(weak_rot)[0][0])}")
 
+    def _block_pattern(self, K_ff):
+        key = self.dof_mode.tobytes()
+        if self._bpat is None or self._bpat[0] != key:
+            free = np.nonzero(self.dof_mode.ravel() == 0)[0]
+            self._bpat = (key, BlockPattern(self.n, free, K_ff.indptr, K_ff.indices))
+        return self._bpat[1]
+
     def _factorise(self, K_ff):
+        fact = None
         try:
-            lu = spla.splu(K_ff.tocsc(), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
-                           options={"SymmetricMode": True})
+            if self.lu_solve == "block":
+                fact = BlockLDL.factorise(self._block_pattern(K_ff), K_ff)
+            if fact is None:  # "numba", "superlu", or a block order SuperLU did not keep (module docstring)
+                lu = spla.splu(K_ff.tocsc(), permc_spec="MMD_AT_PLUS_A", diag_pivot_thresh=0.0,
+                               options={"SymmetricMode": True})
         except RuntimeError as e:  # "Factor is exactly singular"
             raise SingularSystemError(f"singular stiffness: {e}") from None
-        piv = np.abs(lu.U.diagonal())
+        piv = np.abs(fact.pivots) if fact is not None else np.abs(lu.U.diagonal())
         if piv.size and (not np.all(np.isfinite(piv)) or piv.min() <= PIVOT_TOL * piv.max()):
             raise SingularSystemError(
                 f"singular stiffness: smallest pivot {piv.min():.3e} is {piv.min() / piv.max():.2e} of the "
                 f"largest (threshold {PIVOT_TOL:g}); the network has a mechanism")
         self.n_factorisations += 1
-        return LUSolve(lu) if self.lu_solve == "numba" else lu
+        if fact is not None:
+            return fact
+        return lu if self.lu_solve == "superlu" else LUSolve(lu)
 
     # ------------------------------------------------------------------ solve
     def solve(self, stiffness_scale=None, *, method="auto", warm_start=False) -> StaticSolution:
@@ -432,16 +449,18 @@ class QuasiStaticSolver:
         def dot(a, b):
             return float(np.add.reduce(a * b))
 
-        x = lu.solve(rhs) if x0 is None else x0
-        r = rhs - K_ff @ x
         bnorm = math.sqrt(dot(rhs, rhs))
         if bnorm == 0.0:
             return np.zeros_like(rhs), 0
         tol = self.cg_rtol * bnorm
+        maxiter = max(4 * self.refactor_iters, 50)
+        if isinstance(lu, BlockLDL):  # the same loop in Numba (dem.solver.block_ldl.pcg_block)
+            return lu.pcg(K_ff, rhs, x0, tol, maxiter)
+        x = lu.solve(rhs) if x0 is None else x0
+        r = rhs - K_ff @ x
         z = lu.solve(r)
         d = z.copy()
         rz = dot(r, z)
-        maxiter = max(4 * self.refactor_iters, 50)
         for it in range(1, maxiter + 1):
             if math.sqrt(dot(r, r)) <= tol:
                 return x, it - 1
