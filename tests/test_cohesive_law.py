@@ -118,3 +118,22 @@ def test_engine_two_particles_dissipate_u_c(angle):
     assert len(sim.breaks["step"]) == 1
     assert sim.breaks["mode"][0] == ("tension" if angle > 45.0 else "shear")
     assert abs(fx[-1]) + abs(fy[-1]) == 0.0
+
+
+def test_trig_free_forces_equal_the_theta_form():
+    """cohesive.forces (no trigonometry, the kernels' law) against forces_theta (eq 4.7-4.10 with theta)
+    over random tension / compression / shear / mixed states, damaged or not, and the degenerate cases."""
+    rng = np.random.default_rng(7)
+    dmax = 2 * UC / min(FN, FS)
+    cases = [(0.0, 0.0, 0.0), (0.0, 0.0, 0.4), (-1e-4, 0.0, 0.0), (1e-7, 0.0, 0.0), (0.0, -1e-7, 0.2)]
+    for _ in range(5000):
+        dn = rng.uniform(-1.0, 1.5) * dmax * rng.choice([1e-4, 1e-2, 1.0])
+        ds = rng.uniform(-1.5, 1.5) * dmax * rng.choice([0.0, 1e-4, 1e-2, 1.0])
+        cases.append((dn, ds, rng.choice([0.0, rng.uniform(0, 1)])))
+    for dn, ds, d0 in cases:
+        for kn, ks, fnm, fsm, uc in ((KN, KS, FN, FS, UC), (KN, KN, FN, 0.3 * FS, 1e-9)):  # also brittle
+            fast = cohesive.forces(kn, ks, fnm, fsm, uc, dn, ds, d0)
+            ref = cohesive.forces_theta(kn, ks, fnm, fsm, uc, dn, ds, d0)
+            scale = max(abs(kn * dn), abs(ks * ds), 1e-300)
+            assert abs(fast[0] - ref[0]) <= 1e-12 * scale and abs(fast[1] - ref[1]) <= 1e-12 * scale
+            assert abs(fast[2] - ref[2]) <= 1e-12

@@ -117,6 +117,30 @@ def test_too_large_time_step_stops_with_error():
     assert sim.step < 20_000
 
 
+def test_divergence_is_caught_when_a_servo_asks_every_step():
+    """check_every = 1 (a servo): the divergence checks run every divergence_every steps, and a stop
+    callback that would end the run on a diverged state gets the divergence error instead."""
+    for divergence_every, stop_at in ((100, None), (10_000, 50)):
+        sim = bonded_pair(alpha=0.0)
+        sim.divergence_every = divergence_every
+        sim.dt = 10 * sim.critical_time_step()
+        sim.p.vx[:] = [-0.01, 0.01]
+        calls = []
+
+        def stop(s):
+            calls.append(s.step)
+            return stop_at is not None and s.step >= stop_at
+
+        with pytest.raises(DivergenceError, match="time step"):
+            sim.run_until(stop, 20_000, check_every=1)
+        if stop_at is None:  # asked at every step until a divergence check raised
+            assert calls == list(range(1, sim.step)) and sim.step <= divergence_every
+        else:  # no periodic check yet: the check before ending the run raised
+            assert calls[-1] == stop_at == sim.step
+    with pytest.raises(ValueError, match="divergence_every"):
+        type(sim)(sim.p, sim.c, divergence_every=0)
+
+
 def test_bond_breaks_under_pull_and_is_recorded():
     sim = bonded_pair(fn_max=100.0)
     sim.fix("i")

@@ -266,3 +266,15 @@ def test_plate_vertical_stiffness_counts_the_load_carrying_contacts():
     assert k == pytest.approx(3.0 + 0.5 + 3.0, rel=1e-14)
     c.fn[1] = 0.0  # the law (a) contact opens: only the bond remains
     assert W._plate_vertical_stiffness(SimpleNamespace(c=c, p=p), inside) == pytest.approx(3.5, rel=1e-14)
+    # the compiled pass against the NumPy reference on a random network
+    rng = np.random.default_rng(3)
+    n, m = 60, 300
+    p = SimpleNamespace(x=rng.random(n), y=rng.random(n))
+    i = rng.integers(0, n, m)
+    j = (i + 1 + rng.integers(0, n - 1, m)) % n
+    c = SimpleNamespace(i=i, j=j, law=rng.choice(np.array([COHESIVE, LINEAR], np.int8), m),
+                        fn=rng.normal(size=m), kn=rng.random(m), ks=rng.random(m))
+    inside = rng.random(n) < 0.3
+    sim = SimpleNamespace(c=c, p=p)
+    assert W._plate_vertical_stiffness(sim, inside) == pytest.approx(
+        W._plate_vertical_stiffness_reference(sim, inside), rel=1e-12)

@@ -52,6 +52,7 @@ import time
 from dataclasses import dataclass, field
 
 import numpy as np
+from numba import njit
 
 from dem.errors import ConfigError
 from dem.laws import COHESIVE, LINEAR
@@ -146,10 +147,32 @@ def _plate_stiffness(sim, inside, mode="contact"):
     return float(np.mean(c.kn[cross]) if mode == "contact" else np.sum(c.kn[cross]))
 
 
+@njit(cache=True)
+def _plate_vertical_stiffness_kernel(inside, ci, cj, law, kn, ks, fn, x, y, linear):
+    s = 0.0
+    for c in range(ci.size):
+        i = ci[c]
+        j = cj[c]
+        if inside[i] != inside[j] and (law[c] != linear or fn[c] < 0.0):
+            dx = x[j] - x[i]
+            dy = y[j] - y[i]
+            s += (kn[c] * dy * dy + ks[c] * dx * dx) / (dx * dx + dy * dy)
+    return s
+
+
 def _plate_vertical_stiffness(sim, inside):
     """Vertical stiffness of the plate ``inside`` (bool per particle) on the specimen now [N/m]: the sum
     over its load-carrying contacts with the other particles (bonded ones, and law (a) ones in
-    compression) of kn n_y^2 + ks n_x^2, n the contact normal; 0 when the plate touches nothing."""
+    compression) of kn n_y^2 + ks n_x^2, n the contact normal; 0 when the plate touches nothing.
+    One compiled pass over the contacts (the servo asks at every step); the NumPy form
+    :func:`_plate_vertical_stiffness_reference` is the reference of the tests."""
+    c, p = sim.c, sim.p
+    return float(_plate_vertical_stiffness_kernel(inside, c.i, c.j, c.law, c.kn, c.ks, c.fn, p.x, p.y,
+                                                  np.int8(LINEAR)))
+
+
+def _plate_vertical_stiffness_reference(sim, inside):
+    """:func:`_plate_vertical_stiffness` in NumPy."""
     c, p = sim.c, sim.p
     on = (inside[c.i] ^ inside[c.j]) & ((c.law != LINEAR) | (c.fn < 0))
     if not on.any():

@@ -66,10 +66,45 @@ def direction(kn, ks, delta_n, delta_s):
 
 @njit(cache=True)
 def forces(kn, ks, fn_max, fs_max, u_c, delta_n, delta_s, d_old):
-    """Return (f_n, f_s, D) [N, N, -] for normal displacement delta_n and shear displacement delta_s [m]."""
+    """Return (f_n, f_s, D) [N, N, -] for normal displacement delta_n and shear displacement delta_s [m].
+
+    The arithmetic of :func:`forces_theta` (eq 4.7-4.14 written with theta) without trigonometry: with
+    a_n = k_n delta_n+ and a_s = k_s |delta_s| the undamaged force components and h^2 = a_n^2 + a_s^2,
+    sin(theta) = a_n / h and cos(theta) = a_s / h, so eq 4.8-4.10 need one square root and three
+    divisions instead of an arctangent and three sine-cosine pairs (the law runs for every cohesive
+    contact at every explicit step). Equal to forces_theta to rounding (tests/test_cohesive_law.py).
+    Forces below ~1e-154 N square to 0 and count as no displacement (no damage), as they would anyway."""
+    dn = delta_n if delta_n > 0.0 else 0.0
+    ads = abs(delta_s)
+    a_n = kn * dn
+    a_s = ks * ads
+    n2 = a_n * a_n
+    s2 = a_s * a_s
+    h2 = n2 + s2
+    if h2 == 0.0:  # no tensile or shear displacement: theta = pi/2 by convention (direction), delta = 0
+        ke = kn
+        fmax = fn_max
+        delta = 0.0
+    else:  # eq 4.9, 4.10 multiplied through by h^2; eq 4.8 divided by h
+        ke = kn * ks * h2 / (kn * s2 + ks * n2)
+        fmax = fn_max * fs_max * h2 / (fn_max * s2 + fs_max * n2)
+        delta = (dn * a_n + ads * a_s) / math.sqrt(h2)
+    return _finish(kn, ks, u_c, delta_n, delta_s, d_old, ke, fmax, delta)
+
+
+@njit(cache=True)
+def forces_theta(kn, ks, fn_max, fs_max, u_c, delta_n, delta_s, d_old):
+    """:func:`forces` written literally with theta (eq 4.7-4.10 through :func:`direction`,
+    :func:`effective_stiffness`, :func:`peak_force`): the reference of the tests."""
     theta, delta = direction(kn, ks, delta_n, delta_s)
     ke = effective_stiffness(kn, ks, theta)
     fmax = peak_force(fn_max, fs_max, theta)
+    return _finish(kn, ks, u_c, delta_n, delta_s, d_old, ke, fmax, delta)
+
+
+@njit(cache=True)
+def _finish(kn, ks, u_c, delta_n, delta_s, d_old, ke, fmax, delta):
+    """Eq 4.12-4.14 and the forces (4.6) from k_e, f_max and delta."""
     delta_e = fmax / ke
     delta_max = 2.0 * u_c / fmax
     if delta_max < delta_e:

@@ -78,12 +78,17 @@ class Simulation:
     dt: time step [s]; None computes ``dt_safety * dt_crit`` (see :meth:`critical_time_step`).
     skin: Verlet skin [m] (default: 0.1 * mean radius).
     ke_runaway_factor: kinetic energy above this factor times the energy budget stops the run.
+    check_every: steps between two calls of a run's ``stop`` callback (and of the divergence checks);
+    divergence_every: the divergence checks (non-finite state, runaway kinetic energy: O(n) NumPy work)
+        run at most this often [steps] when ``check_every`` is smaller (a servo asking every step), and
+        always before ``stop`` ends a run, at every neighbour-list rebuild and at the end of a run.
     progress: show a tqdm bar on stderr (None: only when stderr is a terminal).
     """
 
     def __init__(self, particles: Particles, contacts: Contacts | None = None, walls: Walls | None = None,
                  *, materials=None, alpha=0.7, beta_visc=0.0, dt=None, dt_safety=0.8, skin=None,
-                 record_every=100, check_every=100, ke_runaway_factor=10.0, progress=None):
+                 record_every=100, check_every=100, divergence_every=100, ke_runaway_factor=10.0,
+                 progress=None):
         if not 0.0 <= alpha < 1.0:
             raise ValueError(f"alpha (local damping) must be in [0, 1), got {alpha!r}")
         if not beta_visc >= 0.0:
@@ -107,6 +112,9 @@ class Simulation:
         self.skin = float(skin) if skin is not None else 0.1 * float(np.mean(particles.r))
         self.record_every = int(record_every)
         self.check_every = int(check_every)
+        if int(divergence_every) < 1:
+            raise ValueError(f"divergence_every must be an integer >= 1, got {divergence_every!r}")
+        self.divergence_every = int(divergence_every)
         self.ke_runaway_factor = float(ke_runaway_factor)
         self.progress = sys.stderr.isatty() if progress is None else bool(progress)
         n = particles.n
@@ -380,6 +388,7 @@ class Simulation:
         left = int(n_steps)
         next_rec = self.record_every - (self.step % self.record_every) if self.record_every > 0 else None
         next_chk = self.check_every
+        since_div = 0  # steps since the last divergence check
         while left > 0:
             want = min(left, next_chk)
             if next_rec is not None:
@@ -387,10 +396,12 @@ class Simulation:
             done = self._chunk(want)
             left -= done
             next_chk -= done
+            since_div += done
             if bar is not None:
                 bar.update(done)
             if done < want:  # a particle moved beyond skin / 2
                 self._check(budget)
+                since_div = 0
                 self.rebuild()
                 self._mass = self.p.mass
                 self._inertia = self.p.inertia
@@ -400,9 +411,12 @@ class Simulation:
                     self.record()
                     next_rec = self.record_every
             if next_chk <= 0:
-                self._check(budget)
+                if since_div >= self.divergence_every:
+                    self._check(budget)
+                    since_div = 0
                 next_chk = self.check_every
                 if stop is not None and stop(self):
+                    self._check(budget)  # a diverged state never ends a run as if it were done
                     return True
         self._check(budget)
         return False
