@@ -218,7 +218,9 @@ wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); campa
   packing: wst_interface
   seeds: [1]               # sweep points: 1 specimen (the thesis: 3; 3 x the cost, docs/cohesive.md)
   default_seeds: [1, 2, 3]  # the default point (Figures 4.12-4.14): 3 specimens
-  v_h: 0.01                # m/s: measured 20 vs 10 mm/s on this specimen (docs/cohesive.md)
+  v_h: 0.01                # m/s, for cost: NOT converged with frictional plates (default point, seed 1:
+                           # F_h,max 1,008 N at 10 mm/s, 841 N at 1 mm/s; IM E_i / Sigma_i / G_i +25 / +11 /
+                           # +29 %); 0.001 (the thesis's rate) adds about 2.5 h at -j2 (docs/cohesive.md)
   ramp_opening: 4.0e-5     # m: the opening rate ramps up until delta_h = 40 um (inertia M v^2/(2 d), docs)
   geometry:
     crack_length: 0.056
