@@ -338,6 +338,8 @@ class BlockLDL:
         """Conjugate gradients on k_ff u = rhs (same pattern as the factorised matrix) preconditioned by this
         factorisation: (u or None, iterations), as QuasiStaticSolver._pcg."""
         a_ptr, a_idx, kmap, nblk = self.pattern.cg_pattern(self.fpos, *self._k_pattern)
+        if k_ff.nnz != kmap.size:
+            raise ValueError(f"pcg: K_ff has {k_ff.nnz} entries; the factorised pattern has {kmap.size}")
         a_blk = np.zeros((nblk, 3, 3))
         _scatter(a_blk.reshape(-1), kmap, k_ff.data)
         b = self._to_factor(rhs)
