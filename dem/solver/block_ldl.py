@@ -236,7 +236,6 @@ class BlockPattern:
         col = np.repeat(np.arange(nf), np.diff(k_indptr))
         g_row = self.free[np.asarray(k_indices, np.int64)]
         g_col = self.free[col]
-        self.nnz_k = g_row.size
         order = particle_ordering(self.n_nodes, g_row // 3, g_col // 3)
         dof_at = (3 * order[:, None] + np.arange(3)).ravel()
         self.pos = np.empty(n3, np.int64)
@@ -297,7 +296,6 @@ class BlockLDL:
         self.free_fpos = fpos[pattern.free]
         self.n3 = d.size
         self.pivots = d[self.free_fpos]
-        self.shape = (pattern.free.size, pattern.free.size)
 
     @classmethod
     def factorise(cls, pattern, k_ff):

@@ -28,8 +28,9 @@ solver's meaning: the total contact force and moment on the group's particles [N
 exerts the opposite).
 
 The factorisation (SuperLU, :func:`scipy.sparse.linalg.splu`, symmetric mode; by default in particle order
-and applied as a 3 x 3 block L D L^T, :mod:`dem.solver.block_ldl`) of the free-free block is kept: a new load or new prescribed values with the same stiffness and the same set of prescribed degrees
-of freedom reuse it directly; new stiffness values (damage, 0 < s_c) are solved by conjugate gradients
+and applied as a 3 x 3 block L D L^T, :mod:`dem.solver.block_ldl`) of the free-free block is kept: a new
+load or new prescribed values with the same stiffness and the same set of prescribed degrees of freedom
+reuse it directly; new stiffness values (damage, 0 < s_c) are solved by conjugate gradients
 preconditioned with the kept factorisation, refactorising when CG needs more than ``refactor_iters``
 iterations. A contact whose scale becomes 0 (or > 0 again) changes the null space, so it triggers a new
 factorisation and the singularity checks (CG reuse is safe only while the set of stiff contacts is the
