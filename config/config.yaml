@@ -165,6 +165,11 @@ fatigue:                  # Sections 5.4-5.7: L2R contact damage (docs/fatigue.m
     eps_max: [1.15e-4, 1.35e-4, 1.5e-4]
   tc:                      # Section 5.4: three samples
     seeds: [1, 2, 3]
+cohesive_law:             # Section 4.3.1, used by wst_cohesive, wst_interface and the DTT
+  energy_width: radius     # the section of eq 4.13: radius (U_c = G_c t min(R_i, R_j), as printed, the issue's
+                           # choice) | diameter (U_c = G_c 2 t min(R_i, R_j): the section 2 t min(R_i, R_j)
+                           # of eq 4.11 that carries sigma; the thesis uses one section for the strength and
+                           # half of it for the energy). Measured: diameter doubles G_IC/G_c (docs/cohesive.md)
 wst_cohesive:             # Section 4.3.2: preliminary checks of the cohesive law on a homogeneous WST; geometry and
                           # boundary conditions in docs/cohesive.md (a from the top face; servo of eq 4.15)
   material:               # contact values of 4.3.2 (E = 5.4 GPa, nu = 0.34 in the thesis)

@@ -77,6 +77,17 @@ def test_eq_4_9_4_10_limits():
     assert cohesive.peak_force(1.0, 2.0, math.pi / 2) == pytest.approx(1.0)
     assert cohesive.peak_force(1.0, 2.0, 0.0) == pytest.approx(2.0)
     assert cohesive.fracture_energy(120.0, 1.0, 1e-3, 2e-3) == pytest.approx(0.12)
+    # the other reading of eq 4.13 (the section 2 t min R of eq 4.11): twice the energy
+    assert cohesive.fracture_energy(120.0, 1.0, 1e-3, 2e-3, cohesive.energy_width_factor("diameter")) == \
+        pytest.approx(0.24)
+
+
+def test_energy_width_is_checked():
+    from dem.errors import ConfigError
+
+    assert cohesive.energy_width_factor("radius") == 1.0
+    with pytest.raises(ConfigError, match="energy_width = 'area'.*radius, diameter"):
+        cohesive.energy_width_factor("area")
 
 
 @pytest.mark.parametrize("angle", [90.0, 60.0, 20.0])  # 90: pure tension; 60, 20: mixed mode (force direction)

@@ -59,6 +59,11 @@ def test_cohesive_contact_parameters(packing):
     np.testing.assert_allclose(c.fn_max, np.where(itf, ITF.sigma_n, AC.sigma_n) * 2 * p.thickness * rmin)  # 4.11
     np.testing.assert_allclose(c.param[:, 1], np.where(itf, ITF.g_c, AC.g_c) * p.thickness * rmin)  # eq 4.13
     assert np.all(c.param[:, 0] == 0.0) and np.all(c.damage == 0.0)
+    # energy_width "diameter" (dem.laws.cohesive): U_c on the section of eq 4.11, the rest unchanged
+    c2 = W.cohesive_contacts(p, ci, cj, spec.interface_contact, AC, ITF, energy_width="diameter")
+    np.testing.assert_allclose(c2.param[:, 1], 2.0 * c.param[:, 1], rtol=1e-15)
+    np.testing.assert_array_equal(c2.fn_max, c.fn_max)
+    np.testing.assert_array_equal(c2.kn, c.kn)
 
 
 def test_dtt_grips(packing):
@@ -278,3 +283,24 @@ def test_plate_vertical_stiffness_counts_the_load_carrying_contacts():
     sim = SimpleNamespace(c=c, p=p)
     assert W._plate_vertical_stiffness(sim, inside) == pytest.approx(
         W._plate_vertical_stiffness_reference(sim, inside), rel=1e-12)
+
+
+def test_ac_contact_of_another_energy_width_is_refused(tmp_path):
+    """A calibration made with one reading of eq 4.13 must not be used with the other (G_c off by 2)."""
+    import argparse
+    import json
+
+    from dem.commands.wst_cohesive import _ac_material, add_run_arguments
+    from dem.errors import ConfigError
+
+    path = tmp_path / "ac.json"
+    path.write_text(json.dumps({"e_cmod": 2e10, "k_ratio": 4.5, "sigma_n": 4e6, "sigma_s": 4e6, "g_c": 100.0,
+                                "energy_width": "radius"}))
+    p = argparse.ArgumentParser()
+    add_run_arguments(p)
+    same = p.parse_args(["--packing", "x.h5", "--out", "y.nc", "--ac-contact", str(path)])
+    assert _ac_material(same).g_c == 100.0
+    other = p.parse_args(["--packing", "x.h5", "--out", "y.nc", "--ac-contact", str(path),
+                          "--energy-width", "diameter"])
+    with pytest.raises(ConfigError, match="energy_width = 'radius'.*--energy-width 'diameter'"):
+        _ac_material(other)

@@ -11,7 +11,8 @@ of the loading: for a square lattice of equal disks it is 1/2, for a hexagonal l
 (rows along the crack: one row-bond and one diagonal bond cross per row spacing sqrt(3) R), for an
 isotropic random packing about 2 Z phi <min R>/(pi^2 <R>) (Z bonds per particle, phi solid fraction). A
 measured G_IC above G_straight comes from a rough crack path, damage off the path and damping. Used to
-read the interface WST's G_IC/G_int (docs/cohesive.md).
+read the interface WST's G_IC/G_int (docs/cohesive.md). With the other reading of eq 4.13
+(``energy_width = "diameter"``, :mod:`dem.laws.cohesive`: U_c = G_c 2 t min(R_i, R_j)) every ratio doubles.
 """
 from __future__ import annotations
 

@@ -30,6 +30,9 @@ def add_arguments(p):
     p.add_argument("--plate-contact", choices=PLATE_CONTACTS, default=d.plate_contact,
                    help="WST plates: as for wst-cohesive (they do not cross the crack plane, so G_straight does "
                         "not depend on it; n_contacts and Z do)")
+    p.add_argument("--energy-width", choices=("radius", "diameter"), default="radius",
+                   help="the section of eq 4.13 the contact G_c refers to (dem.laws.cohesive): each crossing "
+                        "contact releases G_c t min(R_i, R_j) (radius) or twice that (diameter)")
     p.add_argument("--out", required=True, help="JSON: per packing and the mean")
     p.add_argument("--metrics", default=None, help="flat JSON of the metric wst_int.GIC_straight_over_Gc")
 
@@ -38,10 +41,12 @@ def main(args) -> int:
     from dem.analysis.crack_plane import crossing_contacts, straight_crack_release_ratio
     from dem.commands.wst_cohesive import group_by_radius
     from dem.io import atomic_path
+    from dem.laws.cohesive import energy_width_factor
     from dem.packing import load_packing
     from dem.provenance import provenance
     from dem.specimens.wst_interface import InterfaceGeometry, build_wst_interface
 
+    width_factor = energy_width_factor(args.energy_width)
     rows = []
     for path in args.packing:
         if not Path(path).is_file():
@@ -63,7 +68,7 @@ def main(args) -> int:
             "bonded_coordination": 2.0 * ci.size / p.n, "solid_fraction": float(np.sum(math.pi * p0.r ** 2))
             / (width * height), "n_crossing": int(cross.sum()), "ligament_m": float(s.ligament),
             "n_interface_contacts": int(s.interface_contact.sum()), "mean_radius_m": float(np.mean(p.r)),
-            "GIC_straight_over_Gc": straight_crack_release_ratio(p.r, ci, cj, cross, s.ligament)})
+            "GIC_straight_over_Gc": width_factor * straight_crack_release_ratio(p.r, ci, cj, cross, s.ligament)})
     mean = float(np.mean([r["GIC_straight_over_Gc"] for r in rows]))
     # packings of several mean radii (the size check of 4.3.2): the mean per nominal radius
     groups = group_by_radius(rows, lambda r: r["mean_radius_m"])
@@ -72,7 +77,7 @@ def main(args) -> int:
                   "n_crossing": float(np.mean([r["n_crossing"] for r in g])),
                   "bonded_coordination": float(np.mean([r["bonded_coordination"] for r in g]))}
                  for rad, g in groups.items()]
-    out = {"runs": rows, "GIC_straight_over_Gc_mean": mean, "by_radius": by_radius,
+    out = {"runs": rows, "GIC_straight_over_Gc_mean": mean, "by_radius": by_radius, "energy_width": args.energy_width,
            "provenance": provenance({k: v for k, v in vars(args).items() if not k.startswith("_")})}
     with atomic_path(args.out) as tmp:
         tmp.write_text(json.dumps(out, indent=2, sort_keys=True) + "\n")

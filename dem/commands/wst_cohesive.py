@@ -39,6 +39,7 @@ BAND_MIN_FRACTION = 0.05
 # ------------------------------------------------------------------------------------------------ run
 def add_run_arguments(p):
     from dem.experiments.wst_cohesive import SERVO_K
+    from dem.laws.cohesive import ENERGY_WIDTHS
     from dem.specimens.wst_interface import PLATE_CONTACTS, InterfaceGeometry
 
     d = InterfaceGeometry()
@@ -68,6 +69,9 @@ def add_run_arguments(p):
     p.add_argument("--int-g-c", type=float, default=None, help="interface contact G_c [N/m]")
     p.add_argument("--fit", default=None, help="elastic fit.json (E/E_cmod of eq 3.12) for --int-E")
     p.add_argument("--thesis-fit", action="store_true", help="use the thesis's eq 3.12 for --int-E")
+    p.add_argument("--energy-width", choices=tuple(ENERGY_WIDTHS), default="radius",
+                   help="the section of eq 4.13: U_c = G_c t min(R_i, R_j) (radius, as printed) or "
+                        "G_c 2 t min(R_i, R_j) (diameter, the section of eq 4.11); dem.laws.cohesive")
     p.add_argument("--v-h", type=float, default=1e-3, help="opening rate [m/s]")
     p.add_argument("--eta", type=float, default=0.5, help="servo factor of eq 4.15")
     p.add_argument("--servo-every", type=int, default=1, help="steps between servo updates")
@@ -97,6 +101,11 @@ def _ac_material(args):
         if not path.is_file():
             raise ConfigError(f"--ac-contact {args.ac_contact!r}: no such file")
         d = json.loads(path.read_text())
+        width = d.get("energy_width", "radius")
+        if width != args.energy_width:
+            raise ConfigError(f"--ac-contact {args.ac_contact!r} was calibrated with energy_width = {width!r}; "
+                              f"this run has --energy-width {args.energy_width!r} (the G_c of one section "
+                              "read in the other would be off by 2)")
         try:
             return CohesiveMaterial(float(d["e_cmod"]), float(d["k_ratio"]), float(d["sigma_n"]), float(d["sigma_s"]),
                                     float(d["g_c"]))
@@ -194,7 +203,7 @@ def run_main(args) -> int:
                        ramp_opening=args.ramp_opening, alpha=args.alpha, record_every=args.record_every,
                        stop_fraction=args.stop_fraction, stop_opening_factor=args.stop_opening_factor,
                        delta_max=args.delta_max, max_steps=args.max_steps,
-                       progress=False if args.quiet else None)
+                       progress=False if args.quiet else None, energy_width=args.energy_width)
     p = res.particles
     t = p.thickness
     energy = released_energy(res.delta_h, res.force_h)
@@ -229,7 +238,7 @@ def run_main(args) -> int:
         "dt": res.dt, "n_steps": res.n_steps, "stop_reason": res.stop_reason,
         "plate_contact": g.plate_contact, "servo_k": args.servo_k,
         "k_servo": res.k_servo, "ac_e_cmod": ac.e_cmod, "ac_k_ratio": ac.k_ratio, "ac_sigma": ac.sigma_n,
-        "ac_g_c": ac.g_c,
+        "ac_g_c": ac.g_c, "energy_width": args.energy_width,
     }
     if itf is not None:
         attrs.update({"int_E": args.int_E, "int_e_cmod": itf.e_cmod, "int_k_ratio": itf.k_ratio,
@@ -294,7 +303,7 @@ def mean_main(args) -> int:
     grid, fh, fv, each = mean_curve(curves, args.points)
     a0 = curves[0]["attrs"]
     keep = ("H", "a", "w_i", "t", "W", "ligament", "v_h", "r_mean", "test", "int_E", "int_sigma", "int_g_c",
-            "int_e_cmod", "int_k_ratio", "ac_e_cmod", "ac_k_ratio", "ac_sigma", "ac_g_c")
+            "int_e_cmod", "int_k_ratio", "ac_e_cmod", "ac_k_ratio", "ac_sigma", "ac_g_c", "energy_width")
     attrs = {k: a0[k] for k in keep if k in a0}
     gic = [float(c["attrs"]["G_IC"]) for c in curves]
     lo = min(float(c["attrs"].get("fv_over_fh_min", math.nan)) for c in curves)
@@ -397,6 +406,7 @@ def calibrate_main(args) -> int:
     the runs were made at reference contact values (sigma_ref, G_c,ref); the ratios they measure,
     Sigma^t / sigma_n = F_max / (H t) / sigma_ref and G_IC / G_c, give the contact values of the target
     properties by proportion (one fixed-point step: the ratios are taken as independent of the values)."""
+    from dem.errors import ConfigError
     from dem.io import atomic_path
 
     require_positive(args, "target_sigma", "target_gic")
@@ -404,6 +414,9 @@ def calibrate_main(args) -> int:
     wst = [_read_curve(r)["attrs"] for r in args.wst]
     r_sigma = [float(a["f_max"]) / (float(a["H"]) * float(a["t"])) / float(a["ac_sigma"]) for a in dtt]
     r_g = [float(a["G_IC"]) / float(a["ac_g_c"]) for a in wst]
+    widths = sorted({str(a.get("energy_width", "radius")) for a in dtt + wst})
+    if len(widths) != 1:
+        raise ConfigError(f"the calibration runs mix energy_width = {', '.join(widths)}; one section of eq 4.13 only")
     cal = json.loads(Path(args.calibration).read_text())
     sig_ratio, g_ratio = float(np.mean(r_sigma)), float(np.mean(r_g))
     out = {"e_cmod": float(cal["e_cmod"]), "k_ratio": float(cal["k_ratio"]),
@@ -411,7 +424,7 @@ def calibrate_main(args) -> int:
            "g_c": args.target_gic / g_ratio, "Sigma_t_over_sigma_n": sig_ratio, "Sigma_t_over_sigma_n_runs": r_sigma,
            "GIC_over_Gc": g_ratio, "GIC_over_Gc_runs": r_g, "target_Sigma_t": args.target_sigma,
            "target_G_IC": args.target_gic, "reference_sigma": float(dtt[0]["ac_sigma"]),
-           "reference_G_c": float(wst[0]["ac_g_c"]), "elastic_calibration": cal}
+           "reference_G_c": float(wst[0]["ac_g_c"]), "energy_width": widths[0], "elastic_calibration": cal}
     with atomic_path(args.out) as tmp:
         tmp.write_text(json.dumps(out, indent=2, sort_keys=True) + "\n")
     with atomic_path(args.metrics) as tmp:

@@ -56,6 +56,7 @@ from numba import njit
 
 from dem.errors import ConfigError
 from dem.laws import COHESIVE, LINEAR
+from dem.laws.cohesive import energy_width_factor
 from dem.solver.explicit import ContactMaterial, Simulation
 from dem.specimens.wst_interface import CohesiveSpecimen
 from dem.state import Contacts
@@ -84,9 +85,12 @@ class CohesiveMaterial:
             raise ConfigError(f"{name}.mu = {self.mu!r}; it must be >= 0")
 
 
-def cohesive_contacts(p, ci, cj, interface, ac: CohesiveMaterial, itf: CohesiveMaterial | None) -> Contacts:
+def cohesive_contacts(p, ci, cj, interface, ac: CohesiveMaterial, itf: CohesiveMaterial | None,
+                      energy_width="radius") -> Contacts:
     """Cohesive contacts (law COHESIVE) for the pairs: kn, ks by eq 3.5, fn_max, fs_max by eq 4.11,
-    U_c = G_c t min(R_i, R_j) (eq 4.13) in param[:, 1], param[:, 0] = 0 (no shear displacement yet)."""
+    U_c = G_c c t min(R_i, R_j) (eq 4.13; c = 1 for ``energy_width`` "radius", 2 for "diameter":
+    :mod:`dem.laws.cohesive`) in param[:, 1], param[:, 0] = 0 (no shear displacement yet)."""
+    width = energy_width_factor(energy_width)
     m = ci.size
     mats = [ac, itf if itf is not None else ac]
     sel = np.asarray(interface, bool).astype(np.int64)
@@ -99,7 +103,7 @@ def cohesive_contacts(p, ci, cj, interface, ac: CohesiveMaterial, itf: CohesiveM
     area = 2.0 * p.thickness * r_min
     c = Contacts(ci, cj, COHESIVE, kn, kn / pick("k_ratio"), fn_max=pick("sigma_n") * area,
                  fs_max=pick("sigma_s") * area, mu=pick("mu"), material=sel.astype(np.int16))
-    c.param[:, 1] = pick("g_c") * p.thickness * r_min
+    c.param[:, 1] = pick("g_c") * width * p.thickness * r_min
     return c
 
 
@@ -185,10 +189,11 @@ def _plate_vertical_stiffness_reference(sim, inside):
 
 def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMaterial | None, *, test="wst",
                  v_h=1e-3, eta=0.5, servo=True, servo_every=1, servo_k="active", ramp_steps=2000, ramp_opening=None, alpha=0.7, record_every=200, stop_fraction=0.02,
-                 stop_opening_factor=None, delta_max=None, max_steps=20_000_000, progress=None) -> CohesiveResult:
+                 stop_opening_factor=None, delta_max=None, max_steps=20_000_000, progress=None,
+                 energy_width="radius") -> CohesiveResult:
     """Open a cohesive WST (servo of eq 4.15) or DTT specimen at v_h [m/s] until rupture, or until delta_h
     reaches ``stop_opening_factor`` (> 1, None: off) x the opening at the largest F_h so far, or
-    ``delta_max`` [m] (module docstring)."""
+    ``delta_max`` [m] (module docstring). ``energy_width``: the section of eq 4.13 (:mod:`dem.laws.cohesive`)."""
     if test not in ("wst", "dtt"):
         raise ConfigError(f"test = {test!r}; allowed: wst, dtt")
     if not (v_h > 0 and math.isfinite(v_h)):
@@ -210,7 +215,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         itf.validate("interface")
     p = spec.particles
     ci, cj = spec.pairs
-    contacts = cohesive_contacts(p, ci, cj, spec.interface_contact, ac, itf)
+    contacts = cohesive_contacts(p, ci, cj, spec.interface_contact, ac, itf, energy_width)
     mats = [ContactMaterial(ac.e_cmod, ac.k_ratio, ac.mu)]
     if itf is not None:
         mats.append(ContactMaterial(itf.e_cmod, itf.k_ratio, itf.mu))

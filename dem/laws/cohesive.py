@@ -17,6 +17,14 @@ Choices (the thesis is silent):
 - If 2 U_c / f_max <= delta_e (an energy below the elastic energy) the contact is brittle: delta_max = delta_e.
 - At D = 1 the contact becomes a linear frictional contact (law (a)) with the inherited k_n, k_s.
 
+Ambiguity of eq 4.11 against eq 4.13 (the thesis is explicit but not consistent): the strength divides the
+peak force by the contact's cross-section 2 t min(R_i, R_j) (eq 4.11), the energy release rate divides U_c
+by t min(R_i, R_j) (eq 4.13), half that section. If G_c is read as "the energy per unit of propagated
+area" of the same section that carries sigma, U_c = G_c 2 t min(R_i, R_j): twice the literal energy. The
+choice is ``energy_width`` (config key ``cohesive_law.energy_width``): ``"radius"`` (default: eq 4.13 as
+printed, what the issue specifies) or ``"diameter"`` (the section of eq 4.11). Measured consequences in
+docs/cohesive.md; the rows of the scorecard are measured with the default.
+
 Sign convention (dem.laws): delta_n > 0 opens the contact; f_n > 0 is tension. Units: N, m, J.
 Per-contact storage: ``param[:, 0]`` accumulated shear displacement delta_s [m], ``param[:, 1]`` U_c [J].
 """
@@ -120,7 +128,22 @@ def _finish(kn, ks, u_c, delta_n, delta_s, d_old, ke, fmax, delta):
     return f_n, f_s, d
 
 
+#: the width of the section whose area divides U_c in eq 4.13, in units of min(R_i, R_j) (module docstring)
+ENERGY_WIDTHS = {"radius": 1.0, "diameter": 2.0}
+
+
+def energy_width_factor(energy_width: str) -> float:
+    """The factor c of U_c = G_c c t min(R_i, R_j): 1 for ``"radius"`` (eq 4.13), 2 for ``"diameter"``."""
+    from dem.errors import ConfigError
+
+    if energy_width not in ENERGY_WIDTHS:
+        raise ConfigError(f"energy_width = {energy_width!r}; allowed: {', '.join(ENERGY_WIDTHS)} "
+                          "(the section of eq 4.13: t min(R_i, R_j), or t 2 min(R_i, R_j) as in eq 4.11)")
+    return ENERGY_WIDTHS[energy_width]
+
+
 @njit(cache=True)
-def fracture_energy(g_c, thickness, r_i, r_j):
-    """Eq 4.13 inverted: U_c = G_c t min(R_i, R_j) [J] from G_c [J/m^2 = N/m]."""
-    return g_c * thickness * (r_i if r_i < r_j else r_j)
+def fracture_energy(g_c, thickness, r_i, r_j, width_factor=1.0):
+    """Eq 4.13 inverted: U_c = G_c c t min(R_i, R_j) [J] from G_c [J/m^2 = N/m]; c = ``width_factor``
+    (1: eq 4.13 as printed; 2: the section 2 t min(R_i, R_j) of eq 4.11, see the module docstring)."""
+    return g_c * width_factor * thickness * (r_i if r_i < r_j else r_j)

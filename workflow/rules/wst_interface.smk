@@ -10,11 +10,13 @@
 
 WSTC = config["wst_cohesive"]
 WSTI = config["wst_interface"]
+# the reading of eq 4.13 (config cohesive_law.energy_width; dem/laws/cohesive.py), passed to every run
+LAW = {"energy_width": config["cohesive_law"]["energy_width"]}
 
 
 def _wstc_common(v_h):
     m, g, s = WSTC["material"], WSTC["geometry"], WSTC["servo"]
-    return cli_args({"ac_e_cmod": m["e_cmod"], "ac_k_ratio": m["k_ratio"], "ac_sigma": m["sigma"],
+    return cli_args({**LAW, "ac_e_cmod": m["e_cmod"], "ac_k_ratio": m["k_ratio"], "ac_sigma": m["sigma"],
                      "ac_g_c": m["g_c"], "w_i": 0.0, **g, **s, "v_h": v_h, "stop_fraction": WSTC["stop_fraction"],
                      "delta_max": WSTC["delta_max"],
                      "record_every": WSTC["record_every"], "quiet": True})
@@ -62,7 +64,7 @@ WSTC_AC = WSTC["ac_calibration"]
 
 
 def _ac_reference_args():
-    return cli_args({"ac_sigma": WSTC_AC["reference_sigma"], "ac_g_c": WSTC_AC["reference_g_c"]})
+    return cli_args({**LAW, "ac_sigma": WSTC_AC["reference_sigma"], "ac_g_c": WSTC_AC["reference_g_c"]})
 
 
 def wstc_ac_dtt_args(wildcards):
@@ -120,7 +122,7 @@ def wsti_run_args(wildcards, input, v_h=None):
     p = WSTI_POINTS[wildcards.point] if v_h is None else WSTI_POINTS[_wsti_default_tag()]
     g = WSTI["geometry"]
     s = WSTC["servo"]
-    return " ".join([cli_args({"int_E": p["E"], "int_k_ratio": p["k_ratio"], "int_sigma": p["sigma"],
+    return " ".join([cli_args({**LAW, "int_E": p["E"], "int_k_ratio": p["k_ratio"], "int_sigma": p["sigma"],
                                "int_g_c": p["g_c"], "w_i": p["w_i"], **g, **s,
                                "v_h": WSTI["v_h"] if v_h is None else v_h,
                                "ramp_opening": WSTI["ramp_opening"],
@@ -174,7 +176,7 @@ def dtt_runs(wildcards=None):
 
 
 def dtt_args(wildcards, input):
-    return " ".join([cli_args({"test": "dtt", "grip": DTT["grip"], "pin_height": DTT["pin_height"],
+    return " ".join([cli_args({**LAW, "test": "dtt", "grip": DTT["grip"], "pin_height": DTT["pin_height"],
                                "crack_length": DTT_A[wildcards.a], "int_E": DTT["E"],
                                "int_k_ratio": WSTI["default"]["k_ratio"], "int_sigma": DTT["sigma"],
                                "int_g_c": DTT["g_c"], "w_i": DTT["w_i"], "v_h": WSTI["v_h"],
@@ -547,7 +549,7 @@ rule wst_int_crack_plane:
         metrics="results/wst_interface/metrics_crack_plane.json",
     params:
         code=code_version("crack-plane"),
-        args=lambda wildcards: cli_args({**{k: v for k, v in WSTI["geometry"].items()},
+        args=lambda wildcards: cli_args({**LAW, **{k: v for k, v in WSTI["geometry"].items()},
                                          "w_i": WSTI["default"]["w_i"]}),
     log:
         "results/logs/wst_interface/crack_plane.log",
@@ -566,7 +568,7 @@ rule wst_coh_size_crack_plane:
         data="results/wst_cohesive/size_crack_plane.json",
     params:
         code=code_version("crack-plane"),
-        args=cli_args({**WSTC["geometry"], "w_i": 0.0}),
+        args=cli_args({**LAW, **WSTC["geometry"], "w_i": 0.0}),
     log:
         "results/logs/wst_cohesive/size_crack_plane.log",
     threads: 1

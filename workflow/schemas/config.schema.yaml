@@ -13,7 +13,7 @@ title: dem workflow configuration
 type: object
 additionalProperties: false
 required: [engine, packings, elastic, cracked_plate, wst_brittle, calibration, scorecard, fatigue, fiber,
-           interface_model, wst_cohesive, wst_interface]
+           interface_model, cohesive_law, wst_cohesive, wst_interface]
 properties:
   engine:
     description: settings shared by every engine command
@@ -473,6 +473,18 @@ properties:
         properties:
           seeds:
             $ref: "#/$defs/seeds"
+  cohesive_law:
+    description: reading of the bilinear cohesive law of thesis 4.3.1 (dem/laws/cohesive.py; docs/cohesive.md)
+    type: object
+    additionalProperties: false
+    required: [energy_width]
+    properties:
+      energy_width:
+        description: >-
+          the section of eq 4.13: U_c = G_c t min(R_i, R_j) (radius, as printed) or G_c 2 t min(R_i, R_j)
+          (diameter, the section of eq 4.11 that carries sigma)
+        enum: [radius, diameter]
+
   wst_cohesive:
     description: cohesive WST preliminary checks and AC calibration (thesis 4.3.2; docs/cohesive.md)
     type: object
