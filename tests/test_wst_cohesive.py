@@ -97,6 +97,13 @@ def test_servo_drives_the_wedge_ratio_and_the_crack_follows_the_interface(packin
             assert res.n_ruptured > 0 and res.stop_reason == "delta_max"
             bx = np.asarray(res.breaks["x"])
             assert np.all(np.abs(bx - 0.5 * g.width) <= g.w_i + spec.particles.r.max())
+            # the plates' F_h acts on the groove faces: between the groove bottom and the top face
+            pp = spec.particles
+            y0 = float(np.min(pp.y - pp.r))
+            plate_y = pp.y[np.concatenate([spec.left, spec.right])] - y0
+            yl = res.y_load[fh > 0.3 * fh.max()]
+            assert res.y_load.shape == fh.shape and np.all(np.isfinite(yl))
+            assert np.all((yl >= plate_y.min() - 1e-12) & (yl <= plate_y.max() + 1e-12))
     # tiny specimen: the plate forces carry dynamic noise; the median error is what the servo controls
     # (measured 0.024 with the servo, 0.42 without)
     assert err[True] < 0.05 and err[True] < 0.1 * err[False], err

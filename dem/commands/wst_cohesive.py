@@ -223,14 +223,18 @@ def run_main(args) -> int:
         "x": ("particle", p.x, {"units": "m"}), "y": ("particle", p.y, {"units": "m"}),
         "r": ("particle", p.r, {"units": "m"}), "material": ("particle", p.material, {"flag_meanings": "AC interface"}),
     }
+    y_peak = math.nan
     if args.test == "wst":
         data["F_v"] = ("step", res.force_v, {"units": "N", "long_name": "vertical force on the plates F_v"})
+        data["y_load"] = ("step", res.y_load, {"units": "m", "long_name": "height of the plates' F_h resultant "
+                                               "above the bottom face (the IM's y_f)"})
+        y_peak = float(res.y_load[int(np.argmax(res.force_h))]) if res.force_h.size else math.nan
     attrs = {
         "title": f"Cohesive {'wedge-splitting' if args.test == 'wst' else 'direct tension'} test (thesis Chapter 4)",
         "test": args.test, "grip": args.grip if args.test == "dtt" else "plates",
         "H": g.height, "a": g.crack_length, "w_i": g.w_i, "t": t, "W": g.width, "ligament": spec.ligament,
         "v_h": args.v_h, "r_mean": float(np.mean(p.r)), "f_max": res.f_max, "released_energy": energy,
-        "G_IC": g_ic, "fv_over_fh_min": lo, "fv_over_fh_max": hi, "band_min_fraction": BAND_MIN_FRACTION,
+        "G_IC": g_ic, "y_load_at_peak": y_peak, "fv_over_fh_min": lo, "fv_over_fh_max": hi, "band_min_fraction": BAND_MIN_FRACTION,
         "fv_over_fh_min_after_half_peak": lo2, "fv_over_fh_max_after_half_peak": hi2,
         "n_particles": res.n_particles, "n_contacts": res.n_contacts,
         "n_interface_contacts": res.n_interface_contacts, "n_cut": res.n_cut, "n_ruptured": res.n_ruptured,
@@ -310,10 +314,12 @@ def mean_main(args) -> int:
     hi = max(float(c["attrs"].get("fv_over_fh_max", math.nan)) for c in curves)
     lo2 = min(float(c["attrs"].get("fv_over_fh_min_after_half_peak", math.nan)) for c in curves)
     hi2 = max(float(c["attrs"].get("fv_over_fh_max_after_half_peak", math.nan)) for c in curves)
+    y_peak = [float(c["attrs"].get("y_load_at_peak", math.nan)) for c in curves]
     e_mean = released_energy(grid, fh)
     attrs.update({"n_runs": len(curves), "G_IC_runs": json.dumps(gic), "G_IC_mean_curve": e_mean / (
         float(a0["ligament"]) * float(a0["t"])), "fv_over_fh_min": lo, "fv_over_fh_max": hi,
-        "f_max": float(fh.max())})
+        "f_max": float(fh.max()), "y_load_at_peak_runs": json.dumps(y_peak),
+        "y_load_at_peak": float(np.mean(y_peak))})
     ds = xr.Dataset({"F_h": ("step", fh, {"units": "N"}), "delta_h": ("step", grid, {"units": "m"}),
                      "F_v": ("step", fv, {"units": "N"}),
                      "F_h_runs": (("run", "step"), each, {"units": "N"})},

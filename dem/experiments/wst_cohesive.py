@@ -127,6 +127,7 @@ class CohesiveResult:
     stop_reason: str = ""  #: "force" (F_h < stop_fraction F_max), "opening" (stop_opening_factor) or "delta_max"
     breaks: dict = field(default_factory=dict)
     particles: object = None
+    y_load: np.ndarray | None = None  #: per record, height of the plates' F_h resultant (load_height) [m]
 
 
 def _series(sim):
@@ -250,6 +251,8 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     n_coh0 = contacts.m
 
     state = {"fmax": 0.0, "d_at_fmax": 0.0, "ramped": False, "reason": ""}
+    y_bottom = float(np.min(p.y - p.r))
+    y_load = []  # per record: height of the plates' F_h resultant above the bottom face [m] (wst)
     step0 = sim.step
     ramp = max(int(ramp_steps), 1)
     if ramp_opening is not None:  # the ramp ends when the opening reaches ramp_opening
@@ -278,6 +281,8 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         h = s.history
         if not h["step"]:
             return False
+        if test == "wst" and len(h["step"]) > len(y_load):  # a new record: where F_h acts on the plates
+            y_load.extend([load_height(s, ("left", "right"), y_bottom)] * (len(h["step"]) - len(y_load)))
         dh = h["right.ux"][-1] - h["left.ux"][-1]
         if dh >= delta_max:
             state["reason"] = "delta_max"
@@ -304,9 +309,27 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         raise RuntimeError(f"{test}: no complete rupture within {max_steps} steps (delta_h = {dh[-1]:.4g} m, "
                            f"F_h = {fh[-1]:.4g} N of F_h,max {fh.max(initial=0):.4g} N)")
     n_rupt = len(sim.breaks["step"])
+    if test == "wst":  # the last record can come after the last stop call
+        y_load.extend([load_height(sim, ("left", "right"), y_bottom)] * (step.size - len(y_load)))
     return CohesiveResult(step, dh, fh, fv, uy, float(fh.max(initial=0.0)), p.n, n_coh0,
                           int(np.count_nonzero(spec.interface_contact)), spec.n_cut, n_rupt, sim.dt, sim.step, wall,
-                          k_servo, state["reason"], {k: list(v) for k, v in sim.breaks.items()}, p)
+                          k_servo, state["reason"], {k: list(v) for k, v in sim.breaks.items()}, p,
+                          np.asarray(y_load[:step.size], float) if test == "wst" else np.full(step.size, np.nan))
+
+
+def load_height(sim, groups, y_bottom) -> float:
+    """Height above the bottom face y_bottom [m] of the line of action of the horizontal force the
+    specimen puts on the loading groups: sum_i y_i |f_x,i| / sum_i |f_x,i| over their particles (forces at
+    the particle centres, the groups' contacts among themselves carry nothing: they move rigidly) [m];
+    NaN when no horizontal force acts. The IM refers F_h and delta_h to one load point at height y_f
+    (eq 4.20-4.22); this is the DEM's."""
+    num = den = 0.0
+    for name in groups:
+        idx = sim.groups[name].index
+        fx = np.abs(sim.force[idx, 0])
+        num += float(np.dot(sim.p.y[idx], fx))
+        den += float(fx.sum())
+    return num / den - y_bottom if den > 0 else math.nan
 
 
 def released_energy(delta_h, force_h) -> float:
