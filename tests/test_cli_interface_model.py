@@ -30,6 +30,30 @@ def test_im_fit_reads_the_curve_contract(tmp_path):
     assert r["E_i"] == pytest.approx(8e5, rel=0.01) and "git_commit" in r["provenance"]
 
 
+def test_im_fit_measured_load_point(tmp_path, capsys):
+    """--load-point measured reads y_f from the curve: a curve made by the IM loaded at y_f = 0.2 m is
+    fitted back to its parameters with it, and read stiffer and stronger with y_f = H (eq 4.20)."""
+    im = IM(H=0.22, a=0.056, t=1.0, E_i_over_w_i=4e8, Sigma_i=1.16e4, G_i=6.6, n_springs=72, y_f=0.2)
+    d = np.linspace(0, 0.006, 150)
+    path = tmp_path / "low.nc"
+    xr.Dataset({"F_h": ("step", im_curve(im, d).F_h), "delta_h": ("step", d)},
+               attrs=dict(H=0.22, a=0.056, w_i=0.002, t=1.0, W=0.2, y_load_at_peak=0.2)).to_netcdf(
+        path, engine="h5netcdf")
+    fits = {}
+    for point in ("measured", "top"):
+        out = tmp_path / f"{point}.json"
+        assert main(["im-fit", "--curve", str(path), "--out", str(out), "--load-point", point]) == 0
+        fits[point] = json.loads(out.read_text())
+    assert fits["measured"]["y_f"] == pytest.approx(0.2)
+    assert fits["measured"]["Sigma_i"] == pytest.approx(1.16e4, rel=0.01)
+    assert fits["measured"]["E_i_over_w_i"] == pytest.approx(4e8, rel=0.03)  # measured 1.5 % (fit grid)
+    assert fits["top"]["Sigma_i"] > 1.05 * 1.16e4 and fits["top"]["E_i_over_w_i"] > 1.1 * 4e8
+    # a curve without the attribute
+    assert main(["im-fit", "--curve", str(_curve(tmp_path / "c.nc")), "--out", str(tmp_path / "f.json"),
+                 "--load-point", "measured"]) == 2
+    assert "needs the attribute y_load_at_peak" in capsys.readouterr().err
+
+
 def test_im_fit_bad_input_exits_2(tmp_path, capsys):
     bad = xr.Dataset({"F": ("step", np.ones(5))}, attrs=dict(H=0.2, a=0.05, w_i=0.002, t=1.0, W=0.2))
     bad.to_netcdf(tmp_path / "bad.nc", engine="h5netcdf")
