@@ -253,6 +253,10 @@ wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); campa
   record_every: 200
   im_fit: true             # the IM fits of every mean curve (n springs: interface_model.n_springs) and the
                            # tables/slopes of Tables 4.1-4.4 and dtt.best_a; false: the DEM runs only
+  im_load_point: measured  # y_f of those fits: measured (where the DEM plates' F_h acts: the groove bottom,
+                           # 195 mm of H = 220 mm, because the rigid plates translate while the halves
+                           # rotate; the IM then describes the same test as the DEM) | top (y_f = H, eq 4.20 as
+                           # printed; on the same curve it reads E_i 1.4 x, Sigma_i 1.15 x higher; docs/cohesive.md)
   servo_check:             # the default point at the thesis's 1 mm/s (10 x the steps): scorecard row
     v_h: 0.001             # wst_int.Fv_over_Fh_band; the sweeps' 10 mm/s band is wst_int.Fv_over_Fh_band_campaign
     seeds: [1]

@@ -489,7 +489,7 @@ if WSTI["im_fit"]:
             "results/wst_interface/{point}/im_fit.json",
         params:
             code=code_version("im-fit"),
-            args=im_fit_args,
+            args=lambda wildcards: f"{im_fit_args()} --load-point {WSTI['im_load_point']}",
         log:
             "results/logs/wst_interface/{point}/im_fit.log",
         threads: 1

@@ -550,7 +550,7 @@ properties:
     type: object
     additionalProperties: false
     required: [packing, seeds, default_seeds, v_h, ramp_opening, geometry, default, sweeps, stop_fraction,
-               stop_opening_factor, record_every, im_fit,
+               stop_opening_factor, record_every, im_fit, im_load_point,
                dtt, servo_check]
     properties:
       packing: {type: string}
@@ -588,6 +588,11 @@ properties:
       im_fit:
         description: add the IM fits (python -m dem im-fit, needs dem/analysis/interface_model.py) to the target
         type: boolean
+      im_load_point:
+        description: >-
+          y_f of the IM fits of the DEM curves: top (y_f = H, eq 4.20 as printed) or measured (the height
+          where the DEM plates' F_h acts at the peak, attribute y_load_at_peak of the mean curve)
+        enum: [top, measured]
       servo_check:
         description: the default point at another opening rate (the thesis's), for the F_v/F_h band of eq 4.15
         type: object
