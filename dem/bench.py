@@ -1,4 +1,4 @@
-"""Benchmarks: ``python -m dem bench [--case engine|packing] [--json]`` (issue 2, section 5).
+"""Benchmarks: ``python -m dem bench [--case engine|packing|fatigue4pb|wst_cohesive] [--json]`` (issue 2, section 5).
 
 Cases are registered in :data:`CASES` (name -> function(args) -> dict of figures); a later case
 (e.g. ``fatigue4pb``) adds one function and one entry.
@@ -17,6 +17,11 @@ Cases are registered in :data:`CASES` (name -> function(args) -> dict of figures
   tol ``--tol`` 0.02, and forward, dN_C ``--dn-cycles`` 100). Figures per integrator: wall_s (the
   integration alone: packing generation and the first factorisation's setup are timed apart),
   n_solves, n_factorisations, cycles_to_0.4.
+- ``wst_cohesive``: the homogeneous cohesive WST of thesis 4.3.2 (200 mm x 200 mm, mean radius 2 mm, seed 1,
+  about 2,600 particles; E_cmod 10 GPa, k_ratio 4.5, sigma 5e4 Pa, G_c 0.3 N/m, frictional plates, the
+  servo of eq 4.15 with the active gain at every step, 10 mm/s): ``--wst-steps`` steps (default 20,000:
+  the peak and the start of the softening), JIT compilation excluded (200 steps first). Figures:
+  steps_per_s, wall_s, F_h,max.
 """
 from __future__ import annotations
 
@@ -48,6 +53,8 @@ def add_arguments(parser):
                         help="fatigue4pb: largest damage increment per adaptive step (default 0.02)")
     parser.add_argument("--dn-cycles", type=float, default=100.0,
                         help="fatigue4pb: cycle jump of the forward integrator (default 100)")
+    parser.add_argument("--wst-steps", type=int, default=20_000,
+                        help="wst_cohesive: explicit steps per run (default 20,000)")
     parser.add_argument("--repeat", type=int, default=None,
                         help="timed runs (per size); the best is reported (default: engine 3, packing 1)")
 
@@ -206,8 +213,50 @@ def case_fatigue4pb(args) -> dict:
     return out
 
 
+# ---------------------------------------------------------------------------------------------- wst_cohesive
+WST_CASE = {"width": 0.2, "height": 0.2, "r_mean": 0.002, "seed": 1, "e_cmod": 1e10, "k_ratio": 4.5,
+            "sigma": 5e4, "g_c": 0.3, "v_h": 0.01, "crack_length": 0.056, "groove_width": 0.03,
+            "groove_depth": 0.028, "support_width": 0.008}
+
+
+def case_wst_cohesive(args) -> dict:
+    from dem.experiments.wst_cohesive import CohesiveMaterial, run_cohesive
+    from dem.packing import generate_packing
+    from dem.specimens.wst_interface import InterfaceGeometry, build_wst_interface
+
+    wc = WST_CASE
+    if args.wst_steps < 1:
+        raise ConfigError(f"--wst-steps must be >= 1, got {args.wst_steps}")
+    packing = generate_packing(wc["width"], wc["height"], wc["r_mean"], seed=wc["seed"], progress=False)
+    geom = InterfaceGeometry(width=wc["width"], height=wc["height"], w_i=0.0, crack_length=wc["crack_length"],
+                             groove_width=wc["groove_width"], groove_depth=wc["groove_depth"],
+                             support_width=wc["support_width"])
+    ac = CohesiveMaterial(wc["e_cmod"], wc["k_ratio"], wc["sigma"], wc["sigma"], wc["g_c"])
+
+    def once(n):
+        spec = build_wst_interface(packing.particles, geom)
+        try:
+            return run_cohesive(spec, ac, None, v_h=wc["v_h"], max_steps=n, delta_max=1.0, progress=False)
+        except RuntimeError:  # max_steps reached before any stop rule: the case times a fixed window
+            return None
+
+    once(200)  # JIT warm-up, not timed
+    runs = []
+    for _ in range(args.repeat):
+        t0 = time.perf_counter()
+        once(args.wst_steps)
+        runs.append(time.perf_counter() - t0)
+    wall = min(runs)
+    spec = build_wst_interface(packing.particles, geom)
+    return {"single_threaded": True, "params": dict(wc), "n_particles": int(spec.particles.n),
+            "n_contacts": int(spec.pairs[0].size), "steps": args.wst_steps, "wall_s": wall, "wall_s_all": runs,
+            "steps_per_s": args.wst_steps / wall,
+            "command": f"python -m dem bench --case wst_cohesive --wst-steps {args.wst_steps} --repeat {args.repeat}"}
+
+
 #: case name -> function(args) -> dict of figures
-CASES = {"engine": case_engine, "packing": case_packing, "fatigue4pb": case_fatigue4pb}
+CASES = {"engine": case_engine, "packing": case_packing, "fatigue4pb": case_fatigue4pb,
+         "wst_cohesive": case_wst_cohesive}
 #: timed runs per case when --repeat is not given
 DEFAULT_REPEAT = {"engine": 3, "packing": 1}
 
@@ -231,6 +280,9 @@ def main(args) -> int:
             for n, r in result["integrators"].items():
                 print(f"{args.case} {n}: {r['wall_s']:.2f} s, {r['n_solves']} solves, "
                       f"cycles_to_0.4 = {r['cycles_to_0.4']:.6g}")
+        elif "steps_per_s" in result:
+            print(f"{args.case}: {result['n_particles']} particles, {result['steps']} steps, "
+                  f"{result['wall_s']:.2f} s, {result['steps_per_s']:.0f} steps/s")
         else:
             print(f"{args.case}: {result.get('n_particles')} particles, {result['wall_s']:.2f} s")
         print(f"machine: {result['machine']['cpu_model']}, numba {result['machine']['numba']}, "

@@ -5,6 +5,7 @@ Speed targets belong to the benchmark itself (benchmarks/README.md), never to ti
 import json
 
 import numpy as np
+import pytest
 
 from dem import bench, cli
 
@@ -48,3 +49,14 @@ def test_packing_case_reports_wall_time_and_particle_count(capsys, monkeypatch):
     out = json.loads(capsys.readouterr().out)
     assert out["case"] == "packing" and out["wall_s"] > 0 and out["n_particles"] > 10
     assert out["params"]["width"] == 0.01
+
+
+def test_wst_cohesive_case_times_a_fixed_number_of_steps(capsys, monkeypatch):
+    for k, v in {"width": 0.04, "height": 0.044, "r_mean": 0.0012, "crack_length": 0.014, "groove_width": 0.008,
+                 "groove_depth": 0.008}.items():  # a small specimen instead of the 200 mm WST of 4.3.2
+        monkeypatch.setitem(bench.WST_CASE, k, v)
+    assert cli.main(["bench", "--case", "wst_cohesive", "--wst-steps", "300", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["case"] == "wst_cohesive" and out["steps"] == 300 and out["n_particles"] > 50
+    assert out["steps_per_s"] == pytest.approx(300 / out["wall_s"])
+    assert cli.main(["bench", "--case", "wst_cohesive", "--wst-steps", "0"]) == 2
