@@ -149,3 +149,22 @@ def test_bond_breaks_under_pull_and_is_recorded():
     assert sim.breaks["mode"] == ["tension"]
     assert sim.c.fn[0] == 0.0
     assert sim.coordination_number(bonded_only=True) == 0.0
+
+
+def test_compiled_group_helpers_match_numpy():
+    """kernels.group_sum (Simulation.reaction) adds the rows as NumPy's force[idx].sum(axis=0) does
+    (bit-equal), and kernels.set_dof (Simulation.set_velocity) drives exactly the group's components."""
+    from dem.solver import kernels
+
+    rng = np.random.default_rng(5)
+    force = rng.normal(size=(500, 3)) * 10.0 ** rng.integers(-6, 6, size=(500, 1))
+    idx = np.unique(rng.integers(0, 500, 120))
+    assert kernels.group_sum(force, idx) == tuple(force[idx].sum(axis=0))
+    mode = np.zeros((500, 3), np.int8)
+    value = np.zeros((500, 3))
+    vy = np.zeros(500)
+    kernels.set_dof(idx, 1, kernels.VELOCITY, 0.25, mode, value, vy)
+    on = np.zeros(500, bool)
+    on[idx] = True
+    assert np.all(mode[on, 1] == kernels.VELOCITY) and np.all(mode[~on] == 0) and np.all(mode[:, [0, 2]] == 0)
+    assert np.all(value[on, 1] == 0.25) and np.all(value[~on] == 0) and np.all(vy[on] == 0.25) and np.all(vy[~on] == 0)

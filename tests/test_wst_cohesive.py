@@ -290,6 +290,12 @@ def test_plate_vertical_stiffness_counts_the_load_carrying_contacts():
     sim = SimpleNamespace(c=c, p=p)
     assert W._plate_vertical_stiffness(sim, inside) == pytest.approx(
         W._plate_vertical_stiffness_reference(sim, inside), rel=1e-12)
+    # both plates in one pass (the servo's): bit-equal to the one-plate pass for each
+    right = ~inside & (rng.random(n) < 0.4)
+    plate = inside.astype(np.int8) + 2 * right.astype(np.int8)
+    kl, kr = W._plates_vertical_stiffness_kernel(plate, c.i, c.j, c.law, c.kn, c.ks, c.fn, p.x, p.y,
+                                                 np.int8(LINEAR))
+    assert kl == W._plate_vertical_stiffness(sim, inside) and kr == W._plate_vertical_stiffness(sim, right)
 
 
 def test_ac_contact_of_another_energy_width_is_refused(tmp_path):

@@ -165,6 +165,26 @@ def _plate_vertical_stiffness_kernel(inside, ci, cj, law, kn, ks, fn, x, y, line
     return s
 
 
+@njit(cache=True)
+def _plates_vertical_stiffness_kernel(plate, ci, cj, law, kn, ks, fn, x, y, linear):
+    """Both plates in one pass: ``plate`` is 0 (specimen), 1 (left) or 2 (right) per particle; returns
+    (k_left, k_right), each summed in contact order as :func:`_plate_vertical_stiffness_kernel`."""
+    s1 = 0.0
+    s2 = 0.0
+    for c in range(ci.size):
+        a = plate[ci[c]]
+        b = plate[cj[c]]
+        if a != b and (law[c] != linear or fn[c] < 0.0):
+            dx = x[cj[c]] - x[ci[c]]
+            dy = y[cj[c]] - y[ci[c]]
+            k = (kn[c] * dy * dy + ks[c] * dx * dx) / (dx * dx + dy * dy)
+            if a == 1 or b == 1:
+                s1 += k
+            if a == 2 or b == 2:
+                s2 += k
+    return s1, s2
+
+
 def _plate_vertical_stiffness(sim, inside):
     """Vertical stiffness of the plate ``inside`` (bool per particle) on the specimen now [N/m]: the sum
     over its load-carrying contacts with the other particles (bonded ones, and law (a) ones in
@@ -235,6 +255,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
             inside = np.zeros(sim.p.n, bool)
             inside[g] = True
             plates.append(inside)
+        plate_id = plates[0].astype(np.int8) + 2 * plates[1].astype(np.int8)  # 0 specimen, 1 left, 2 right
         fixed = "contact" if servo_k == "active" else servo_k  # "active": one contact's k_n is the fallback
         k_servo = 0.5 * (_plate_stiffness(sim, plates[0], fixed) + _plate_stiffness(sim, plates[1], fixed))
     else:
@@ -273,7 +294,10 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
             fv = 0.5 * (fyl + fyr)
             k = k_servo
             if servo_k == "active":  # the plates' current vertical stiffness (one contact's k_n if none)
-                k = 0.5 * (_plate_vertical_stiffness(s, plates[0]) + _plate_vertical_stiffness(s, plates[1]))
+                c = s.c
+                kl, kr = _plates_vertical_stiffness_kernel(plate_id, c.i, c.j, c.law, c.kn, c.ks, c.fn, s.p.x,
+                                                           s.p.y, np.int8(LINEAR))
+                k = 0.5 * (kl + kr)
                 k = k if k > 0 else k_servo
             vv = eta * (fv - fh * tan_w) / (k * dt_servo)  # eq 4.15
             s.set_velocity("left", vy=vv)

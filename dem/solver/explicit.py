@@ -19,7 +19,7 @@ import numpy as np
 
 from dem import detection
 from dem.errors import DivergenceError
-from dem.laws import BOND, BREAK_SHEAR, BREAK_TENSION, COHESIVE, LINEAR
+from dem.laws import BOND, BREAK_SHEAR, BREAK_TENSION, LINEAR
 from dem.solver import energy as _energy
 from dem.solver import kernels
 from dem.solver.kernels import FREE, VELOCITY
@@ -246,10 +246,9 @@ class Simulation:
         """Drive components at a prescribed velocity [m/s, rad/s]; None leaves a component as it is."""
         idx = self._group(name).index
         for c, v in enumerate((vx, vy, omega)):
-            if v is not None:
-                self.dof_mode[idx, c] = VELOCITY
-                self.dof_value[idx, c] = float(v)
-                (self.p.vx, self.p.vy, self.p.omega)[c][idx] = float(v)
+            if v is not None:  # one compiled pass (a servo sets velocities at every step)
+                kernels.set_dof(idx, c, VELOCITY, float(v), self.dof_mode, self.dof_value,
+                                (self.p.vx, self.p.vy, self.p.omega)[c])
 
     def set_force(self, name, fx=None, fy=None, moment=None):
         """Load a group by a total force [N] (moment [N m]), shared equally by its particles; frees the
@@ -269,9 +268,8 @@ class Simulation:
 
     def reaction(self, name):
         """Total contact + wall force and moment on the group (fx, fy, moment) [N, N m], last step."""
-        idx = self._group(name).index
-        f = self.force[idx].sum(axis=0)
-        return float(f[0]), float(f[1]), float(f[2])
+        fx, fy, mz = kernels.group_sum(self.force, self._group(name).index)
+        return float(fx), float(fy), float(mz)
 
     def displacement(self, name):
         """Mean displacement of the group since it was defined (ux, uy) [m]."""
@@ -347,7 +345,8 @@ class Simulation:
     def _chunk(self, n_steps) -> int:
         p, c, w = self.p, self.c, self.walls
         # break buffers: room for every bond and cohesive contact of the chunk (each breaks at most once), kept between chunks
-        nb = max(int(np.count_nonzero((c.law == BOND) | (c.law == COHESIVE))), 1)
+        # (sized by the number of contacts, a bound that needs no pass over the laws at every chunk)
+        nb = max(int(c.m), 1)
         bufs = self.__dict__.get("_brk_buffers")
         if bufs is None or bufs[0].size < nb:
             bufs = (np.empty(nb, np.int64), np.empty(nb, np.int64), np.empty(nb, np.int8), np.empty(nb),

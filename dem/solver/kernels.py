@@ -519,3 +519,29 @@ def strain_energy(law, kn, ks, fn, fs, damage):
         if ks[c] > 0.0:
             e += 0.5 * fs[c] * fs[c] / (ks[c] * soft)
     return e
+
+
+@njit(cache=True)
+def set_dof(idx, comp, mode, value, dof_mode, dof_value, vel):
+    """Drive component ``comp`` (0 vx, 1 vy, 2 omega) of the particles ``idx``: dof_mode = mode,
+    dof_value = value and the velocity array ``vel`` (vx, vy or omega) = value [m/s, rad/s]."""
+    for k in range(idx.size):
+        p = idx[k]
+        dof_mode[p, comp] = mode
+        dof_value[p, comp] = value
+        vel[p] = value
+
+
+@njit(cache=True)
+def group_sum(force, idx):
+    """(sum force[idx, 0], sum force[idx, 1], sum force[idx, 2]) in the order of idx (the order in which
+    NumPy's ``force[idx].sum(axis=0)`` adds the rows) [N, N, N m]."""
+    fx = 0.0
+    fy = 0.0
+    mz = 0.0
+    for k in range(idx.size):
+        p = idx[k]
+        fx += force[p, 0]
+        fy += force[p, 1]
+        mz += force[p, 2]
+    return fx, fy, mz
