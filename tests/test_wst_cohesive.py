@@ -317,3 +317,36 @@ def test_ac_contact_of_another_energy_width_is_refused(tmp_path):
                           "--energy-width", "diameter"])
     with pytest.raises(ConfigError, match="energy_width = 'radius'.*--energy-width 'diameter'"):
         _ac_material(other)
+
+
+def test_checks_read_rate_and_size(tmp_path):
+    """wst-cohesive-checks: the rate row is the largest change of F_h between the two slowest rates over
+    the peak; the energy change between them, the spread of G_IC over the radii and G_IC / G_c follow."""
+    import json
+
+    import xarray as xr
+
+    from dem.cli import main
+
+    d = np.linspace(0.0, 1e-4, 50)
+    shape = d / 1e-5 * np.exp(1.0 - d / 1e-5)  # peak 1 at 10 um
+
+    def curve(name, v_h, scale, g_ic, r_mean):
+        path = tmp_path / f"{name}.nc"
+        xr.Dataset({"F_h": ("step", 1000.0 * scale * shape), "delta_h": ("step", d)},
+                   attrs={"v_h": v_h, "n_steps": 10, "G_IC": g_ic, "r_mean": r_mean, "ac_g_c": 0.3,
+                          "fv_over_fh_min": 0.12, "fv_over_fh_max": 0.125}).to_netcdf(path, engine="h5netcdf")
+        return str(path)
+
+    rate = [curve("v10", 0.01, 1.2, 0.3, 0.002), curve("v1", 0.001, 1.03, 0.2, 0.002),
+            curve("v05", 0.0005, 1.0, 0.19, 0.002)]
+    size = [curve("r1", 0.001, 1.0, 0.24, 0.001), curve("r2a", 0.001, 1.0, 0.18, 0.002),
+            curve("r2b", 0.001, 1.0, 0.2, 0.00201)]
+    out, metrics = tmp_path / "checks.json", tmp_path / "m.json"
+    assert main(["wst-cohesive-checks", "--rate", *rate, "--size", *size, "--out", str(out),
+                 "--metrics", str(metrics)]) == 0
+    m = json.loads(metrics.read_text())
+    assert m["wst_coh.rate_converged"] == pytest.approx(0.03 / 1.03, rel=1e-6)
+    assert m["wst_coh.rate_change_GIC"] == pytest.approx(0.01 / 0.19)
+    assert m["wst_coh.size_spread_GIC"] == pytest.approx((0.24 - 0.19) / 0.215)
+    assert m["wst_coh.GIC_over_Gc_prelim"] == pytest.approx(0.215 / 0.3)

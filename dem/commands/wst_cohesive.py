@@ -387,7 +387,11 @@ def checks_main(args) -> int:
            "size_spread": spread, "G_c": g_c, "GIC_over_Gc_by_radius": (means / g_c).tolist(),
            "fv_over_fh": [[float(c["attrs"]["fv_over_fh_min"]), float(c["attrs"]["fv_over_fh_max"])]
                           for c in rate + size]}
+    # the energy between the two slowest rates (not scored: the row reads the curve point by point)
+    g_rate = [float(c["attrs"]["G_IC"]) for c in rate]
+    out["G_IC_by_rate"] = g_rate
     metrics = {"wst_coh.rate_converged": changes[-1], "wst_coh.size_spread_GIC": spread,
+               "wst_coh.rate_change_GIC": abs(g_rate[-2] - g_rate[-1]) / g_rate[-1],
                "wst_coh.GIC_over_Gc_prelim": float(means.mean() / g_c)}
     with atomic_path(args.out) as tmp:
         tmp.write_text(json.dumps(out, indent=2, sort_keys=True) + "\n")
