@@ -104,6 +104,11 @@ def test_servo_drives_the_wedge_ratio_and_the_crack_follows_the_interface(packin
             yl = res.y_load[fh > 0.3 * fh.max()]
             assert res.y_load.shape == fh.shape and np.all(np.isfinite(yl))
             assert np.all((yl >= plate_y.min() - 1e-12) & (yl <= plate_y.max() + 1e-12))
+            # the support's resisting moment is recorded beside it, finite, and small against F_h y_load
+            # on this specimen (measured 3 % at thesis scale)
+            ms = res.m_support[fh > 0.3 * fh.max()]
+            assert res.m_support.shape == fh.shape and np.all(np.isfinite(ms))
+            assert np.all(np.abs(ms) < 0.5 * fh[fh > 0.3 * fh.max()] * yl)
     # tiny specimen: the plate forces carry dynamic noise; the median error is what the servo controls
     # (measured 0.024 with the servo, 0.42 without)
     assert err[True] < 0.05 and err[True] < 0.1 * err[False], err
@@ -350,3 +355,19 @@ def test_checks_read_rate_and_size(tmp_path):
     assert m["wst_coh.rate_change_GIC"] == pytest.approx(0.01 / 0.19)
     assert m["wst_coh.size_spread_GIC"] == pytest.approx((0.24 - 0.19) / 0.215)
     assert m["wst_coh.GIC_over_Gc_prelim"] == pytest.approx(0.215 / 0.3)
+
+
+def test_support_moment_of_a_symmetric_opening():
+    """support_moment: the two halves' contributions add for a mirror-symmetric field (f_y equal on mirror
+    particles) and cancel for a rigid-body tilt (f_y antisymmetric)."""
+    from types import SimpleNamespace
+
+    x = np.array([0.096, 0.099, 0.101, 0.104])  # plane at 0.1 m
+    idx = np.arange(4)
+    sim = SimpleNamespace(groups={"support": SimpleNamespace(index=idx)}, p=SimpleNamespace(x=x),
+                          force=np.zeros((4, 3)))
+    sim.force[:, 1] = [-2.0, 1.0, 1.0, -2.0]  # symmetric: the outer particles pushed down, the inner pulled
+    expected = 0.5 * ((-0.004 * -2.0 + -0.001 * 1.0) - (0.001 * 1.0 + 0.004 * -2.0))
+    assert W.support_moment(sim, "support", 0.1) == pytest.approx(expected) and expected > 0
+    sim.force[:, 1] = [-2.0, 1.0, -1.0, 2.0]  # antisymmetric
+    assert W.support_moment(sim, "support", 0.1) == pytest.approx(0.0, abs=1e-15)

@@ -228,6 +228,9 @@ def run_main(args) -> int:
         data["F_v"] = ("step", res.force_v, {"units": "N", "long_name": "vertical force on the plates F_v"})
         data["y_load"] = ("step", res.y_load, {"units": "m", "long_name": "height of the plates' F_h resultant "
                                                "above the bottom face (the IM's y_f)"})
+        data["M_support"] = ("step", res.m_support, {"units": "N m", "long_name": "moment of the support's "
+                                                     "vertical reactions resisting the opening of one half, about "
+                                                     "the foot of the crack plane"})
         y_peak = float(res.y_load[int(np.argmax(res.force_h))]) if res.force_h.size else math.nan
     attrs = {
         "title": f"Cohesive {'wedge-splitting' if args.test == 'wst' else 'direct tension'} test (thesis Chapter 4)",

@@ -128,6 +128,7 @@ class CohesiveResult:
     breaks: dict = field(default_factory=dict)
     particles: object = None
     y_load: np.ndarray | None = None  #: per record, height of the plates' F_h resultant (load_height) [m]
+    m_support: np.ndarray | None = None  #: per record, the support's resisting moment (support_moment) [N m]
 
 
 def _series(sim):
@@ -274,6 +275,8 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     state = {"fmax": 0.0, "d_at_fmax": 0.0, "ramped": False, "reason": ""}
     y_bottom = float(np.min(p.y - p.r))
     y_load = []  # per record: height of the plates' F_h resultant above the bottom face [m] (wst)
+    m_support = []  # per record: moment of the support's vertical reactions about the crack plane's foot [N m]
+    x_plane = 0.5 * (float(np.min(p.x - p.r)) + float(np.max(p.x + p.r)))
     step0 = sim.step
     ramp = max(int(ramp_steps), 1)
     if ramp_opening is not None:  # the ramp ends when the opening reaches ramp_opening
@@ -307,6 +310,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
             return False
         if test == "wst" and len(h["step"]) > len(y_load):  # a new record: where F_h acts on the plates
             y_load.extend([load_height(s, ("left", "right"), y_bottom)] * (len(h["step"]) - len(y_load)))
+            m_support.extend([support_moment(s, "support", x_plane)] * (len(h["step"]) - len(m_support)))
         dh = h["right.ux"][-1] - h["left.ux"][-1]
         if dh >= delta_max:
             state["reason"] = "delta_max"
@@ -335,10 +339,27 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     n_rupt = len(sim.breaks["step"])
     if test == "wst":  # the last record can come after the last stop call
         y_load.extend([load_height(sim, ("left", "right"), y_bottom)] * (step.size - len(y_load)))
+        m_support.extend([support_moment(sim, "support", x_plane)] * (step.size - len(m_support)))
     return CohesiveResult(step, dh, fh, fv, uy, float(fh.max(initial=0.0)), p.n, n_coh0,
                           int(np.count_nonzero(spec.interface_contact)), spec.n_cut, n_rupt, sim.dt, sim.step, wall,
                           k_servo, state["reason"], {k: list(v) for k, v in sim.breaks.items()}, p,
-                          np.asarray(y_load[:step.size], float) if test == "wst" else np.full(step.size, np.nan))
+                          np.asarray(y_load[:step.size], float) if test == "wst" else np.full(step.size, np.nan),
+                          np.asarray(m_support[:step.size], float) if test == "wst" else np.full(step.size, np.nan))
+
+
+def support_moment(sim, group, x_plane) -> float:
+    """Moment [N m] about the foot of the crack plane (x = x_plane) of the vertical forces the specimen
+    puts on the support group, sum_i (x_i - x_plane) f_y,i, taken for the left half (x_i < x_plane)
+    minus that of the right half, halved: the moment with which the support resists the opening of one
+    half (positive when it resists it). The support blocks vertical motion only (4.4.2.2) but, being
+    bonded to both halves, it can pull as well as push; the IM (eq 4.22) takes no moment there."""
+    idx = sim.groups[group].index
+    dx = sim.p.x[idx] - x_plane
+    fy = sim.force[idx, 1]
+    left = dx < 0
+    # the reaction on the specimen is -force; a half opening (left: counter-clockwise) is resisted by a
+    # clockwise reaction moment on it
+    return 0.5 * (float(np.sum(dx[left] * fy[left])) - float(np.sum(dx[~left] * fy[~left])))
 
 
 def load_height(sim, groups, y_bottom) -> float:
