@@ -276,7 +276,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     y_bottom = float(np.min(p.y - p.r))
     y_load = []  # per record: height of the plates' F_h resultant above the bottom face [m] (wst)
     m_support = []  # per record: moment of the support's vertical reactions about the crack plane's foot [N m]
-    x_plane = 0.5 * (float(np.min(p.x - p.r)) + float(np.max(p.x + p.r)))
+    x_plane = 0.5 * spec.geometry.width  # the crack plane of the specimen (dem.specimens.wst_interface)
     step0 = sim.step
     ramp = max(int(ramp_steps), 1)
     if ramp_opening is not None:  # the ramp ends when the opening reaches ramp_opening
