@@ -295,11 +295,13 @@ def test_plate_vertical_stiffness_counts_the_load_carrying_contacts():
     sim = SimpleNamespace(c=c, p=p)
     assert W._plate_vertical_stiffness(sim, inside) == pytest.approx(
         W._plate_vertical_stiffness_reference(sim, inside), rel=1e-12)
-    # both plates in one pass (the servo's): bit-equal to the one-plate pass for each
+    # both plates in one pass (the servo's): each plate as the NumPy reference, and bit-equal to its own pass
     right = ~inside & (rng.random(n) < 0.4)
     plate = inside.astype(np.int8) + 2 * right.astype(np.int8)
     kl, kr = W._plates_vertical_stiffness_kernel(plate, c.i, c.j, c.law, c.kn, c.ks, c.fn, p.x, p.y,
                                                  np.int8(LINEAR))
+    assert kl == pytest.approx(W._plate_vertical_stiffness_reference(sim, inside), rel=1e-12)
+    assert kr == pytest.approx(W._plate_vertical_stiffness_reference(sim, right), rel=1e-12)
     assert kl == W._plate_vertical_stiffness(sim, inside) and kr == W._plate_vertical_stiffness(sim, right)
 
 

@@ -154,22 +154,10 @@ def _plate_stiffness(sim, inside, mode="contact"):
 
 
 @njit(cache=True)
-def _plate_vertical_stiffness_kernel(inside, ci, cj, law, kn, ks, fn, x, y, linear):
-    s = 0.0
-    for c in range(ci.size):
-        i = ci[c]
-        j = cj[c]
-        if inside[i] != inside[j] and (law[c] != linear or fn[c] < 0.0):
-            dx = x[j] - x[i]
-            dy = y[j] - y[i]
-            s += (kn[c] * dy * dy + ks[c] * dx * dx) / (dx * dx + dy * dy)
-    return s
-
-
-@njit(cache=True)
 def _plates_vertical_stiffness_kernel(plate, ci, cj, law, kn, ks, fn, x, y, linear):
     """Both plates in one pass: ``plate`` is 0 (specimen), 1 (left) or 2 (right) per particle; returns
-    (k_left, k_right), each summed in contact order as :func:`_plate_vertical_stiffness_kernel`."""
+    (k_left, k_right): for each plate the sum over its load-carrying contacts with the other particles in
+    contact order (:func:`_plate_vertical_stiffness`)."""
     s1 = 0.0
     s2 = 0.0
     for c in range(ci.size):
@@ -193,8 +181,9 @@ def _plate_vertical_stiffness(sim, inside):
     One compiled pass over the contacts (the servo asks at every step); the NumPy form
     :func:`_plate_vertical_stiffness_reference` is the reference of the tests."""
     c, p = sim.c, sim.p
-    return float(_plate_vertical_stiffness_kernel(inside, c.i, c.j, c.law, c.kn, c.ks, c.fn, p.x, p.y,
-                                                  np.int8(LINEAR)))
+    plate = np.asarray(inside, bool).astype(np.int8)  # the plate as "left" of the two-plate pass
+    return float(_plates_vertical_stiffness_kernel(plate, c.i, c.j, c.law, c.kn, c.ks, c.fn, p.x, p.y,
+                                                   np.int8(LINEAR))[0])
 
 
 def _plate_vertical_stiffness_reference(sim, inside):
