@@ -266,6 +266,13 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     y_load = []  # per record: height of the plates' F_h resultant above the bottom face [m] (wst)
     m_support = []  # per record: moment of the support's vertical reactions about the crack plane's foot [N m]
     x_plane = 0.5 * spec.geometry.width  # the crack plane of the specimen (dem.specimens.wst_interface)
+
+    def record_load_point(s, n_records):
+        """Extend y_load and m_support to n_records entries with the current state (wst only)."""
+        k = n_records - len(y_load)
+        if test == "wst" and k > 0:
+            y_load.extend([load_height(s, ("left", "right"), y_bottom)] * k)
+            m_support.extend([support_moment(s, "support", x_plane)] * k)
     step0 = sim.step
     ramp = max(int(ramp_steps), 1)
     if ramp_opening is not None:  # the ramp ends when the opening reaches ramp_opening
@@ -297,9 +304,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         h = s.history
         if not h["step"]:
             return False
-        if test == "wst" and len(h["step"]) > len(y_load):  # a new record: where F_h acts on the plates
-            y_load.extend([load_height(s, ("left", "right"), y_bottom)] * (len(h["step"]) - len(y_load)))
-            m_support.extend([support_moment(s, "support", x_plane)] * (len(h["step"]) - len(m_support)))
+        record_load_point(s, len(h["step"]))  # a new record: where F_h acts on the plates
         dh = h["right.ux"][-1] - h["left.ux"][-1]
         if dh >= delta_max:
             state["reason"] = "delta_max"
@@ -326,9 +331,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         raise RuntimeError(f"{test}: no complete rupture within {max_steps} steps (delta_h = {dh[-1]:.4g} m, "
                            f"F_h = {fh[-1]:.4g} N of F_h,max {fh.max(initial=0):.4g} N)")
     n_rupt = len(sim.breaks["step"])
-    if test == "wst":  # the last record can come after the last stop call
-        y_load.extend([load_height(sim, ("left", "right"), y_bottom)] * (step.size - len(y_load)))
-        m_support.extend([support_moment(sim, "support", x_plane)] * (step.size - len(m_support)))
+    record_load_point(sim, step.size)  # the last record can come after the last stop call
     return CohesiveResult(step, dh, fh, fv, uy, float(fh.max(initial=0.0)), p.n, n_coh0,
                           int(np.count_nonzero(spec.interface_contact)), spec.n_cut, n_rupt, sim.dt, sim.step, wall,
                           k_servo, state["reason"], {k: list(v) for k, v in sim.breaks.items()}, p,
