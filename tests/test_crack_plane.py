@@ -1,10 +1,12 @@
-"""Straight-crack energy of a packing (dem.analysis.crack_plane) on lattices with known answers."""
+"""Straight-crack energy of a packing (dem.analysis.crack_plane) on lattices with known answers, and the
+force profile across the plane on contacts with known forces."""
 import math
 
 import numpy as np
 import pytest
 
-from dem.analysis.crack_plane import crossing_contacts, straight_crack_release_ratio
+from dem.analysis.crack_plane import (crossing_contacts, plane_force_profile, plane_force_profile_reference,
+                                      straight_crack_release_ratio)
 
 
 def _pairs(x, y, d):
@@ -45,6 +47,39 @@ def test_smaller_partner_counts_and_bad_length():
     assert not crossing_contacts(x, y, ci, cj, 1.5).any()
     with pytest.raises(ValueError, match="length"):
         straight_crack_release_ratio(r, ci, cj, cross, 0.0)
+
+
+def test_plane_force_profile_of_known_contacts():
+    """Each crossing contact adds the x component of the force on its left-hand particle, at the height
+    where its line of centres crosses the plane; contacts that do not cross, or cross outside the bins,
+    add nothing."""
+    # 0-1: crosses x0 = 0 at y = 0.15 (i left); 2-3: crosses at y = 0.65 with i on the right;
+    # 4-5: both on the left; 6-7: crosses at y = 1.5, above the bins
+    x = np.array([-0.1, 0.1, 0.3, -0.1, -0.3, -0.1, -0.1, 0.1])
+    y = np.array([0.1, 0.2, 0.7, 0.6, 0.5, 0.5, 1.5, 1.5])
+    ci, cj = np.array([0, 2, 4, 6]), np.array([1, 3, 5, 7])
+    fn = np.array([10.0, 4.0, 7.0, 3.0])   # tension on i along n (from i to j)
+    fs = np.array([2.0, -1.0, 5.0, 0.0])   # along t = (-n_y, n_x)
+    f, n = plane_force_profile(ci, cj, fn, fs, x, y, 0.0, 0.0, 1.0, 4)
+    n01 = np.array([0.2, 0.1]) / math.hypot(0.2, 0.1)
+    f01 = fn[0] * n01[0] + fs[0] * (-n01[1])  # on particle 0 (left)
+    n23 = np.array([-0.4, -0.1]) / math.hypot(0.4, 0.1)
+    f23_on_2 = fn[1] * n23[0] + fs[1] * (-n23[1])
+    expected = np.array([f01, 0.0, -f23_on_2, 0.0])  # particle 3 (left) feels minus the force on 2
+    np.testing.assert_allclose(f, expected, rtol=1e-14)
+    assert n.tolist() == [1, 0, 1, 0]
+    assert f[0] > 0 and f[2] > 0  # both contacts in tension pull the halves together
+    # random contacts: the kernel equals its NumPy reference
+    rng = np.random.default_rng(5)
+    x, y = rng.uniform(-1, 1, 300), rng.uniform(0, 2, 300)
+    ci, cj = rng.integers(0, 300, 900), rng.integers(0, 300, 900)
+    keep = ci != cj
+    ci, cj = ci[keep], cj[keep]
+    fn, fs = rng.normal(size=ci.size), rng.normal(size=ci.size)
+    a = plane_force_profile(ci, cj, fn, fs, x, y, 0.1, 0.2, 1.8, 7)
+    b = plane_force_profile_reference(ci, cj, fn, fs, x, y, 0.1, 0.2, 1.8, 7)
+    np.testing.assert_allclose(a[0], b[0], rtol=1e-12, atol=1e-12)
+    np.testing.assert_array_equal(a[1], b[1])
 
 
 def test_command_groups_packings_by_radius(tmp_path):

@@ -373,3 +373,33 @@ def test_support_moment_of_a_symmetric_opening():
     assert W.support_moment(sim, "support", 0.1) == pytest.approx(expected) and expected > 0
     sim.force[:, 1] = [-2.0, 1.0, -1.0, 2.0]  # antisymmetric
     assert W.support_moment(sim, "support", 0.1) == pytest.approx(0.0, abs=1e-15)
+
+
+def test_plane_force_profile_balances_the_opening_force(packing):
+    """profile_bins: the horizontal force across the crack plane, per bin of height, recorded along the run.
+    In a slow DTT with whole-face grips (uniform opening) every bin pulls and the bins add up to F_h (the
+    run is quasi-static); in the WST the halves rotate: the bottom of the ligament is compressed, the part
+    below the tip pulls (the hinge the interface model of 4.4.3 describes), and the bins still add up to
+    F_h once the halves are in motion. Measured on this specimen at 2 mm/s: DTT sum / F_h within 0.3 % after a
+    tenth of the peak, WST within 1.1 % from delta_h = 35 um on."""
+    g = InterfaceGeometry(**{**GEOM, "crack_length": 0.0})
+    spec = build_dtt(packing.particles, g, grip="edges")
+    res = W.run_cohesive(spec, AC, ITF, test="dtt", v_h=0.002, record_every=50, delta_max=2e-5, profile_bins=4,
+                         progress=False)
+    f, fh = res.plane_force, res.force_h
+    assert f.shape == (fh.size, 4) and res.plane_count.shape == f.shape and res.plane_edges.size == 5
+    assert res.plane_edges[0] == 0.0 and res.plane_edges[-1] == pytest.approx(spec.ligament)
+    k = int(np.argmax(fh))
+    assert np.all(f[k] > 0) and np.all(res.plane_count[k] > 0)
+    late = fh > 0.1 * fh.max()
+    np.testing.assert_allclose(f[late].sum(1), fh[late], rtol=0.02)
+    spec = build_wst_interface(packing.particles, InterfaceGeometry(**GEOM))
+    res = W.run_cohesive(spec, AC, ITF, v_h=0.002, record_every=50, delta_max=4.5e-5, profile_bins=4,
+                         progress=False)
+    f, fh = res.plane_force, res.force_h
+    assert f[-1, 0] < 0 < f[-1, -1]
+    late = res.delta_h > 3.5e-5  # before, the halves are still being set in motion (plane sum 0.6-0.95 F_h)
+    assert late.sum() > 10
+    np.testing.assert_allclose(f[late].sum(1), fh[late], rtol=0.02)
+    with pytest.raises(Exception, match="profile_bins"):
+        W.run_cohesive(spec, AC, ITF, profile_bins=-1, progress=False)

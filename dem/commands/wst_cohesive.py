@@ -88,6 +88,9 @@ def add_run_arguments(p):
     p.add_argument("--delta-max", type=float, default=None, help="largest opening [m] (default 5 %% of H - a)")
     p.add_argument("--max-steps", type=int, default=20_000_000)
     p.add_argument("--record-every", type=int, default=200)
+    p.add_argument("--profile-bins", type=int, default=0,
+                   help="record the horizontal force carried across the crack plane in this many bins of "
+                        "height, bottom face to crack tip, at every record (variable F_plane; 0: off)")
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--out", required=True)
 
@@ -203,7 +206,8 @@ def run_main(args) -> int:
                        ramp_opening=args.ramp_opening, alpha=args.alpha, record_every=args.record_every,
                        stop_fraction=args.stop_fraction, stop_opening_factor=args.stop_opening_factor,
                        delta_max=args.delta_max, max_steps=args.max_steps,
-                       progress=False if args.quiet else None, energy_width=args.energy_width)
+                       progress=False if args.quiet else None, energy_width=args.energy_width,
+                       profile_bins=args.profile_bins)
     p = res.particles
     t = p.thickness
     energy = released_energy(res.delta_h, res.force_h)
@@ -223,6 +227,16 @@ def run_main(args) -> int:
         "x": ("particle", p.x, {"units": "m"}), "y": ("particle", p.y, {"units": "m"}),
         "r": ("particle", p.r, {"units": "m"}), "material": ("particle", p.material, {"flag_meanings": "AC interface"}),
     }
+    coords = {"step": ("step", res.step)}
+    if res.plane_force is not None:
+        e = res.plane_edges
+        coords["y_plane"] = ("y_plane", 0.5 * (e[1:] + e[:-1]), {"units": "m", "long_name": "bin centre, height "
+                                                                 "above the bottom face"})
+        data["F_plane"] = (("step", "y_plane"), res.plane_force,
+                           {"units": "N", "long_name": "horizontal force carried across the crack plane x = W/2 "
+                            "per bin of height (contacts crossing it; > 0 tension)", "bin_edges": e})
+        data["n_plane"] = (("step", "y_plane"), res.plane_count.astype(np.int32),
+                           {"long_name": "contacts crossing the crack plane per bin"})
     y_peak = math.nan
     if args.test == "wst":
         data["F_v"] = ("step", res.force_v, {"units": "N", "long_name": "vertical force on the plates F_v"})
@@ -251,7 +265,7 @@ def run_main(args) -> int:
         attrs.update({"int_E": args.int_E, "int_e_cmod": itf.e_cmod, "int_k_ratio": itf.k_ratio,
                       "int_sigma": itf.sigma_n, "int_g_c": itf.g_c, "int_E_over_Ecmod": ratio})
     cfg = {k: v for k, v in vars(args).items() if not k.startswith("_")}
-    ds = xr.Dataset(data, coords={"step": ("step", res.step)}, attrs={**attrs, **provenance(cfg, seed=seed)})
+    ds = xr.Dataset(data, coords=coords, attrs={**attrs, **provenance(cfg, seed=seed)})
     write_netcdf(ds, args.out)
     print(f"{args.test}: F_max = {res.f_max:.4g} N  G_IC = {g_ic:.4g} N/m  Fv/Fh in [{lo:.4f}, {hi:.4f}]  "
           f"steps = {res.n_steps}  wall = {res.wall_s:.1f} s ({res.n_steps / max(res.wall_s, 1e-9):.0f} steps/s)",

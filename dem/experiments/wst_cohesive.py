@@ -54,6 +54,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numba import njit
 
+from dem.analysis.crack_plane import plane_force_profile
 from dem.errors import ConfigError
 from dem.laws import COHESIVE, LINEAR
 from dem.laws.cohesive import energy_width_factor
@@ -129,6 +130,9 @@ class CohesiveResult:
     particles: object = None
     y_load: np.ndarray | None = None  #: per record, height of the plates' F_h resultant (load_height) [m]
     m_support: np.ndarray | None = None  #: per record, the support's resisting moment (support_moment) [N m]
+    plane_force: np.ndarray | None = None  #: (records, profile_bins): force across the crack plane per bin [N]
+    plane_count: np.ndarray | None = None  #: (records, profile_bins): contacts crossing it per bin
+    plane_edges: np.ndarray | None = None  #: profile_bins + 1 bin edges, height above the bottom face [m]
 
 
 def _series(sim):
@@ -201,10 +205,13 @@ def _plate_vertical_stiffness_reference(sim, inside):
 def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMaterial | None, *, test="wst",
                  v_h=1e-3, eta=0.5, servo=True, servo_every=1, servo_k="active", ramp_steps=2000, ramp_opening=None, alpha=0.7, record_every=200, stop_fraction=0.02,
                  stop_opening_factor=None, delta_max=None, max_steps=20_000_000, progress=None,
-                 energy_width="radius") -> CohesiveResult:
+                 energy_width="radius", profile_bins=0) -> CohesiveResult:
     """Open a cohesive WST (servo of eq 4.15) or DTT specimen at v_h [m/s] until rupture, or until delta_h
     reaches ``stop_opening_factor`` (> 1, None: off) x the opening at the largest F_h so far, or
-    ``delta_max`` [m] (module docstring). ``energy_width``: the section of eq 4.13 (:mod:`dem.laws.cohesive`)."""
+    ``delta_max`` [m] (module docstring). ``energy_width``: the section of eq 4.13 (:mod:`dem.laws.cohesive`).
+    ``profile_bins`` > 0: at every record, the horizontal force carried across the crack plane x = W/2 in
+    that many equal bins of height from the bottom face to the crack tip
+    (:func:`dem.analysis.crack_plane.plane_force_profile`); 0: not recorded."""
     if test not in ("wst", "dtt"):
         raise ConfigError(f"test = {test!r}; allowed: wst, dtt")
     if not (v_h > 0 and math.isfinite(v_h)):
@@ -221,6 +228,8 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         raise ConfigError(f"servo_k = {servo_k!r}; allowed: {', '.join(SERVO_K)}")
     if int(servo_every) < 1:
         raise ConfigError(f"servo_every = {servo_every!r}; it must be an integer >= 1")
+    if not (isinstance(profile_bins, (int, np.integer)) and profile_bins >= 0):
+        raise ConfigError(f"profile_bins = {profile_bins!r}; allowed: an integer >= 0 (0: no profile)")
     ac.validate("ac")
     if itf is not None:
         itf.validate("interface")
@@ -266,13 +275,22 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     y_load = []  # per record: height of the plates' F_h resultant above the bottom face [m] (wst)
     m_support = []  # per record: moment of the support's vertical reactions about the crack plane's foot [N m]
     x_plane = 0.5 * spec.geometry.width  # the crack plane of the specimen (dem.specimens.wst_interface)
+    plane_force, plane_count = [], []  # per record (profile_bins > 0)
 
-    def record_load_point(s, n_records):
-        """Extend y_load and m_support to n_records entries with the current state (wst only)."""
-        k = n_records - len(y_load)
-        if test == "wst" and k > 0:
+    def record_extras(s, n_records):
+        """Extend the per-record extras to n_records entries with the current state: y_load and m_support
+        (wst), the crack plane's force profile (profile_bins > 0)."""
+        if test == "wst" and n_records > len(y_load):
+            k = n_records - len(y_load)
             y_load.extend([load_height(s, ("left", "right"), y_bottom)] * k)
             m_support.extend([support_moment(s, "support", x_plane)] * k)
+        if profile_bins and n_records > len(plane_force):
+            k = n_records - len(plane_force)
+            c = s.c
+            f, n = plane_force_profile(c.i, c.j, c.fn, c.fs, s.p.x, s.p.y, x_plane, y_bottom, spec.y_tip,
+                                       int(profile_bins))
+            plane_force.extend([f] * k)
+            plane_count.extend([n] * k)
     step0 = sim.step
     ramp = max(int(ramp_steps), 1)
     if ramp_opening is not None:  # the ramp ends when the opening reaches ramp_opening
@@ -304,7 +322,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         h = s.history
         if not h["step"]:
             return False
-        record_load_point(s, len(h["step"]))  # a new record: where F_h acts on the plates
+        record_extras(s, len(h["step"]))  # a new record: where F_h acts on the plates, the plane's profile
         dh = h["right.ux"][-1] - h["left.ux"][-1]
         if dh >= delta_max:
             state["reason"] = "delta_max"
@@ -331,12 +349,15 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         raise RuntimeError(f"{test}: no complete rupture within {max_steps} steps (delta_h = {dh[-1]:.4g} m, "
                            f"F_h = {fh[-1]:.4g} N of F_h,max {fh.max(initial=0):.4g} N)")
     n_rupt = len(sim.breaks["step"])
-    record_load_point(sim, step.size)  # the last record can come after the last stop call
+    record_extras(sim, step.size)  # the last record can come after the last stop call
     return CohesiveResult(step, dh, fh, fv, uy, float(fh.max(initial=0.0)), p.n, n_coh0,
                           int(np.count_nonzero(spec.interface_contact)), spec.n_cut, n_rupt, sim.dt, sim.step, wall,
                           k_servo, state["reason"], {k: list(v) for k, v in sim.breaks.items()}, p,
                           np.asarray(y_load[:step.size], float) if test == "wst" else np.full(step.size, np.nan),
-                          np.asarray(m_support[:step.size], float) if test == "wst" else np.full(step.size, np.nan))
+                          np.asarray(m_support[:step.size], float) if test == "wst" else np.full(step.size, np.nan),
+                          np.asarray(plane_force[:step.size], float) if profile_bins else None,
+                          np.asarray(plane_count[:step.size], np.int64) if profile_bins else None,
+                          np.linspace(0.0, spec.ligament, int(profile_bins) + 1) if profile_bins else None)
 
 
 def support_moment(sim, group, x_plane) -> float:
