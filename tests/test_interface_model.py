@@ -81,6 +81,48 @@ def test_energy_balance_and_fracture_energy():
     assert big.work() == pytest.approx(im.fracture_energy(), rel=8e-3)
 
 
+def test_weighted_springs():
+    """Spring weights (an interface whose strength varies along the ligament): equal weights change
+    nothing, weights 2 double every force, the kernel equals its reference, the balances (4.21, 4.22)
+    and the energy (sum of w_j U_i) hold, and a profile moved towards the tip raises the peak."""
+    im = replace(FIG418, n_springs=12, vertical_force="none")
+    d = imod.default_openings(im, n_steps=300)
+    base = imod.im_curve(im, d)
+    np.testing.assert_array_equal(imod.im_curve(replace(im, weights=(1.0,) * 12), d).F_h, base.F_h)
+    np.testing.assert_allclose(imod.im_curve(replace(im, weights=(2.0,) * 12), d).F_h, 2 * base.F_h, rtol=1e-12)
+    w = np.linspace(0.5, 1.5, 12)  # stronger towards the tip
+    wim = replace(im, weights=tuple(w))
+    c = imod.im_curve(wim, d)
+    F, T, kappa = imod.im_path_reference(d, wim)
+    np.testing.assert_allclose(c.F_h, F, rtol=0, atol=1e-9 * c.peak)
+    np.testing.assert_allclose(c.tan_theta, T, rtol=1e-12, atol=0)
+    k = int(np.argmax(c.F_h))
+    _, _, kap = imod.im_path_reference(d[:k], wim)
+    y = im.y_springs
+    dj = d[k] - (im.load_height - y) * c.tan_theta[k]
+    f = w * np.array([imod._spring_force(a, b, im.k_i, im.k_i, im.f_max, im.delta_e, im.delta_max)
+                      for a, b in zip(dj, kap)])
+    assert f.sum() == pytest.approx(c.F_h[k], rel=1e-9)                              # eq 4.21
+    assert im.load_height * f.sum() == pytest.approx((f * y).sum(), rel=1e-9)          # eq 4.22, F_v = 0
+    small = np.linspace(0.0, 0.5 * im.delta_e, 4)  # every spring elastic
+    assert imod.im_curve(wim, small).F_h[1:] / small[1:] == pytest.approx(wim.elastic_slope(), rel=1e-9)
+    # complete separation: every spring but the bottom one dissipates w_j U_i
+    u_i = im.G_i * im.b_i * im.t
+    assert c.dissipated == pytest.approx(u_i * w[1:].sum(), rel=1e-9)
+    assert wim.fracture_energy() == pytest.approx(u_i * w.sum(), rel=1e-12)
+    assert c.peak > base.peak
+    # weights from a profile: the force per unit height of the bin holding each spring, mean 1
+    e = np.array([0.0, 0.072, 0.144])
+    wp = imod.weights_from_profile(im, e, [1.0, 3.0])
+    np.testing.assert_allclose(wp, [0.5] * 6 + [1.5] * 6)
+    with pytest.raises(ValueError, match="weights"):
+        replace(im, weights=(1.0,) * 5)
+    with pytest.raises(ValueError, match="weights"):
+        replace(im, weights=(-1.0,) + (1.0,) * 11)
+    with pytest.raises(ValueError, match="edges"):
+        imod.weights_from_profile(im, e, [1.0])
+
+
 def test_convergence_in_n_is_monotone_and_reaches_one_percent():
     r = imod.convergence_study(FIG418, [4, 8, 16, 32, 64], n_ref=256, n_points=200)
     l2 = [row["l2"] for row in r["rows"]]

@@ -59,7 +59,10 @@ class IM:
     H: height of the IM (bottom face to the load line, y_f = H by default); a: initial crack (from the top);
     t: thickness; n_springs: resolution n; x_f, y_f: load point (y_f None -> H); vertical_force: wedge,
     opening_angle or none (see the module docstring); wedge_angle [rad]: full angle of the wedge;
-    compression_factor: compressive stiffness / k_i.
+    compression_factor: compressive stiffness / k_i; weights: None (equal springs, the thesis's IM) or n
+    factors >= 0, spring j then has k_i w_j, f_max w_j and the same delta_e, delta_max (so U_i w_j): an
+    interface whose strength varies along the ligament, e.g. as measured on a DEM band
+    (:func:`weights_from_profile`).
     """
 
     H: float
@@ -74,6 +77,7 @@ class IM:
     vertical_force: str = "wedge"
     wedge_angle: float = DEFAULT_WEDGE_ANGLE
     compression_factor: float = 1.0
+    weights: tuple | None = None
 
     def __post_init__(self):
         for k in ("H", "t", "E_i_over_w_i", "Sigma_i", "G_i", "compression_factor"):
@@ -94,6 +98,12 @@ class IM:
         if not self.load_height > y_top:
             raise ValueError(f"IM.y_f = {self.load_height!r} m; the load point must lie above the top spring "
                              f"(y_f > (H - a)(1 - 1/(2n)) = {y_top!r} m)")
+        if self.weights is not None:
+            w = np.asarray(self.weights, float)
+            if w.shape != (self.n_springs,) or not np.all(np.isfinite(w)) or np.any(w < 0) or not np.any(w > 0):
+                raise ValueError(f"IM.weights: {w.size} values; need n_springs = {self.n_springs} finite "
+                                 "factors >= 0, not all zero")
+            object.__setattr__(self, "weights", tuple(float(v) for v in w))  # hashable, comparable
         if not self.delta_max > self.delta_e:
             raise ValueError(f"IM: delta_max = 2 G_i/Sigma_i = {self.delta_max:.4g} m must exceed delta_e = "
                              f"Sigma_i/(E_i/w_i) = {self.delta_e:.4g} m (raise G_i or E_i/w_i, or lower Sigma_i)")
@@ -118,6 +128,13 @@ class IM:
     def y_springs(self) -> np.ndarray:
         """y^j = (j - 1/2) b_i [m], j = 1..n."""
         return (np.arange(self.n_springs) + 0.5) * self.b_i
+
+    @property
+    def spring_weights(self) -> np.ndarray:
+        """w_j [-] of the springs (ones for equal springs)."""
+        if self.weights is None:
+            return np.ones(self.n_springs)
+        return np.asarray(self.weights, float)
 
     @property
     def k_i(self) -> float:
@@ -149,22 +166,23 @@ class IM:
         return 1, 0.0
 
     def fracture_energy(self) -> float:
-        """G_i (H - a) t [J]: the energy of the whole interface."""
-        return self.G_i * self.ligament * self.t
+        """G_i (H - a) t sum(w_j) / n [J]: the energy of the whole interface."""
+        return self.G_i * self.ligament * self.t * float(self.spring_weights.mean())
 
     def elastic_slope(self) -> float:
         """Exact initial slope dF_h/d delta_h [N/m] of the n springs (eq 4.20-4.22 with linear springs).
 
         With s_j = y_e - y^j, y_e = y_f + c x_f (mode wedge/none; the opening-angle mode has y_e -> y_f as
-        theta -> 0) and d_j = y_f - y^j, the moment balance gives tan(theta) = delta_h sum s / sum d s when
-        every spring is stretched or compressed with the same k (compression_factor = 1) and then
-        F_h = k delta_h (n - sum d sum s / sum d s).
+        theta -> 0) and d_j = y_f - y^j, the moment balance gives tan(theta) = delta_h sum w s / sum w d s
+        when every spring is stretched or compressed with its k w_j (compression_factor = 1) and then
+        F_h = k delta_h (sum w - sum w d sum w s / sum w d s).
         """
         mode, c = self.mode_c
         y = self.y_springs
+        w = self.spring_weights
         s = self.load_height + (c * self.x_f if mode == 0 else 0.0) - y
         d = self.load_height - y
-        return self.k_i * (self.n_springs - d.sum() * s.sum() / (d * s).sum())
+        return self.k_i * (w.sum() - (w * d).sum() * (w * s).sum() / (w * d * s).sum())
 
 
 def continuum_elastic_slope(H, a, t, E_i_over_w_i, y_f=None, y_e=None):
@@ -200,20 +218,20 @@ def _spring_force(delta, kappa_old, k, kc, f_max, d_e, d_max):
 
 
 @njit(cache=True)
-def _residual(T, delta_h, y, kappa, k, kc, f_max, d_e, d_max, y_f, x_f, mode, c):
-    """R(T) = sum f^j (y_f + c x_f - y^j) [N m] and F_h = sum f^j [N] at tan(theta) = T."""
+def _residual(T, delta_h, y, w, kappa, k, kc, f_max, d_e, d_max, y_f, x_f, mode, c):
+    """R(T) = sum f^j (y_f + c x_f - y^j) [N m] and F_h = sum f^j [N] at tan(theta) = T (spring j: w_j x)."""
     ye = y_f + (c if mode == 0 else T) * x_f
     r = 0.0
     f_sum = 0.0
     for j in range(y.shape[0]):
-        f = _spring_force(delta_h - (y_f - y[j]) * T, kappa[j], k, kc, f_max, d_e, d_max)
+        f = w[j] * _spring_force(delta_h - (y_f - y[j]) * T, kappa[j], k, kc, f_max, d_e, d_max)
         r += f * (ye - y[j])
         f_sum += f
     return r, f_sum
 
 
 @njit(cache=True)
-def _solve_step(delta_h, T_pred, y, kappa, k, kc, f_max, d_e, d_max, y_f, x_f, mode, c, n_scan):
+def _solve_step(delta_h, T_pred, y, w, kappa, k, kc, f_max, d_e, d_max, y_f, x_f, mode, c, n_scan):
     """tan(theta) of one imposed opening: the stable root of R nearest T_pred (T_pred < 0: the largest root)."""
     if delta_h <= 0.0:
         return 0.0
@@ -223,18 +241,18 @@ def _solve_step(delta_h, T_pred, y, kappa, k, kc, f_max, d_e, d_max, y_f, x_f, m
     best_dist = 1e300
     # hinge heights from the bottom face to the top spring: T = delta_h / (y_f - y_c); T = 0 first
     t_prev = 0.0
-    r_prev, _ = _residual(0.0, delta_h, y, kappa, k, kc, f_max, d_e, d_max, y_f, x_f, mode, c)
+    r_prev, _ = _residual(0.0, delta_h, y, w, kappa, k, kc, f_max, d_e, d_max, y_f, x_f, mode, c)
     for i in range(n_scan + 1):
         yc = y_lo + (y_hi - y_lo) * i / n_scan
         t_cur = delta_h / (y_f - yc)
-        r_cur, _ = _residual(t_cur, delta_h, y, kappa, k, kc, f_max, d_e, d_max, y_f, x_f, mode, c)
+        r_cur, _ = _residual(t_cur, delta_h, y, w, kappa, k, kc, f_max, d_e, d_max, y_f, x_f, mode, c)
         if r_prev >= 0.0 and r_cur < 0.0:
             lo, hi = t_prev, t_cur
             for _ in range(200):
                 mid = 0.5 * (lo + hi)
                 if mid <= lo or mid >= hi:
                     break
-                rm, _ = _residual(mid, delta_h, y, kappa, k, kc, f_max, d_e, d_max, y_f, x_f, mode, c)
+                rm, _ = _residual(mid, delta_h, y, w, kappa, k, kc, f_max, d_e, d_max, y_f, x_f, mode, c)
                 if rm >= 0.0:
                     lo = mid
                 else:
@@ -250,8 +268,9 @@ def _solve_step(delta_h, T_pred, y, kappa, k, kc, f_max, d_e, d_max, y_f, x_f, m
 
 
 @njit(cache=True)
-def _im_path(delta_h, y, k, kc, f_max, d_e, d_max, y_f, x_f, mode, c, n_scan):
-    """Follow the imposed openings delta_h[:] (non-decreasing) [m]; returns F_h [N], tan(theta), kappa [m]."""
+def _im_path(delta_h, y, w, k, kc, f_max, d_e, d_max, y_f, x_f, mode, c, n_scan):
+    """Follow the imposed openings delta_h[:] (non-decreasing) [m] with springs at y [m] of weights w [-];
+    returns F_h [N], tan(theta), kappa [m]."""
     n = y.shape[0]
     m = delta_h.shape[0]
     kappa = np.zeros(n)
@@ -261,11 +280,11 @@ def _im_path(delta_h, y, k, kc, f_max, d_e, d_max, y_f, x_f, mode, c, n_scan):
     for s in range(m):
         d = delta_h[s]
         t_pred = ratio * d if ratio >= 0.0 else -1.0
-        tt = _solve_step(d, t_pred, y, kappa, k, kc, f_max, d_e, d_max, y_f, x_f, mode, c, n_scan)
+        tt = _solve_step(d, t_pred, y, w, kappa, k, kc, f_max, d_e, d_max, y_f, x_f, mode, c, n_scan)
         f_sum = 0.0
         for j in range(n):
             dj = d - (y_f - y[j]) * tt
-            f_sum += _spring_force(dj, kappa[j], k, kc, f_max, d_e, d_max)
+            f_sum += w[j] * _spring_force(dj, kappa[j], k, kc, f_max, d_e, d_max)
             if dj > kappa[j]:
                 kappa[j] = dj
         F[s] = f_sum
@@ -279,6 +298,7 @@ def _im_path(delta_h, y, k, kc, f_max, d_e, d_max, y_f, x_f, mode, c, n_scan):
 def im_path_reference(delta_h, im: IM, n_scan=None):
     """Slow NumPy reference of :func:`_im_path` (same algorithm, vectorised over the springs)."""
     y = im.y_springs
+    w = im.spring_weights
     k, kc, fm, de, dm = im.k_i, im.compression_factor * im.k_i, im.f_max, im.delta_e, im.delta_max
     yf, xf = im.load_height, im.x_f
     mode, c = im.mode_c
@@ -290,7 +310,7 @@ def im_path_reference(delta_h, im: IM, n_scan=None):
         kap = np.maximum(kappa, dj)
         with np.errstate(divide="ignore", invalid="ignore"):
             dmg = np.where(kap <= de, 0.0, np.where(kap >= dm, 1.0, (dm / kap) * (kap - de) / (dm - de)))
-        f = np.where(dj <= 0, kc * dj, np.where(kap >= dm, 0.0, k * (1 - dmg) * dj))
+        f = w * np.where(dj <= 0, kc * dj, np.where(kap >= dm, 0.0, k * (1 - dmg) * dj))
         return f, dj
 
     def R(T, d):
@@ -366,14 +386,15 @@ class IMCurve:
 
 
 def dissipated_energy(kappa, im: IM) -> float:
-    """Damage energy [J] of springs loaded up to kappa (bilinear envelope minus the energy stored on the secant)."""
+    """Damage energy [J] of springs loaded up to kappa (bilinear envelope minus the energy stored on the secant;
+    spring j scaled by its weight w_j)."""
     kappa = np.asarray(kappa, float)
     fm, de, dm = im.f_max, im.delta_e, im.delta_max
     kap = np.clip(kappa, de, dm)
     f_env = fm * (dm - kap) / (dm - de)
     w_env = 0.5 * fm * de + 0.5 * (fm + f_env) * (kap - de)
     u = np.where(kappa <= de, 0.0, np.where(kappa >= dm, 0.5 * fm * dm, w_env - 0.5 * f_env * kap))
-    return float(u.sum())
+    return float((im.spring_weights * u).sum())
 
 
 def default_openings(im: IM, n_steps=600, delta_end=None):
@@ -400,7 +421,7 @@ def im_curve(im: IM, delta_h=None, *, n_steps=600, n_scan=None) -> IMCurve:
         raise ValueError("delta_h must be a finite, non-negative, non-decreasing 1-D array of >= 2 openings [m]")
     mode, c = im.mode_c
     n_scan = 4 * im.n_springs if n_scan is None else int(n_scan)
-    F, T, kappa = _im_path(d, im.y_springs, im.k_i, im.compression_factor * im.k_i, im.f_max, im.delta_e,
+    F, T, kappa = _im_path(d, im.y_springs, im.spring_weights, im.k_i, im.compression_factor * im.k_i, im.f_max, im.delta_e,
                            im.delta_max, im.load_height, im.x_f, mode, c, n_scan)
     Fv = F * (np.full_like(F, c) if mode == 0 else T)
     with np.errstate(divide="ignore"):
@@ -411,6 +432,25 @@ def im_curve(im: IM, delta_h=None, *, n_steps=600, n_scan=None) -> IMCurve:
 def opening_at(curve: IMCurve, im: IM, y):
     """Opening [m] at height y [m] along the curve (similar triangles, Section 4.4.3.3)."""
     return curve.delta_h - (im.load_height - y) * curve.tan_theta
+
+
+def weights_from_profile(im: IM, edges, force) -> tuple:
+    """Spring weights w_j [-] (mean 1) from a strength profile along the ligament: ``force`` [N] carried in
+    bins of height ``edges`` [m] (above the bottom face, as the springs' y^j), e.g. the force a DEM band
+    carries across its crack plane at the peak of a uniform-opening test
+    (:func:`dem.analysis.crack_plane.plane_force_profile`). Spring j takes the force per unit height of
+    the bin that holds y^j (the nearest bin outside the profile). With them ``IM(..., weights=w)`` keeps
+    the mean strength Sigma_i and places it where the profile does."""
+    e = np.asarray(edges, float)
+    f = np.asarray(force, float)
+    if e.ndim != 1 or e.size != f.size + 1 or f.size < 1 or np.any(np.diff(e) <= 0):
+        raise ValueError(f"edges ({e.size}) must rise and hold one more value than force ({f.size})")
+    q = f / np.diff(e)
+    b = np.clip(np.searchsorted(e, im.y_springs, side="right") - 1, 0, f.size - 1)
+    w = q[b]
+    if np.any(w < 0) or not np.any(w > 0):
+        raise ValueError("the profile must carry tension (force >= 0 in every bin the springs use, not all zero)")
+    return tuple(w / w.mean())
 
 
 # ------------------------------------------------------------------------------------ homogeneous IM
