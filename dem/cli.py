@@ -37,6 +37,8 @@ COMMANDS = {
     "scorecard": ("dem.scorecard", "compare our metrics with the thesis numbers (config/reference.yaml)"),
     "im-fit": ("dem.commands.interface_model", "fit the interface model IM to an F_h-delta_h curve (thesis 4.4.3)",
                "fit"),
+    "im-band": ("dem.commands.interface_model", "the IM with a band's DTT law and strength profile against its "
+                "WST (docs/cohesive.md)", "band"),
     "im-convergence": ("dem.commands.interface_model", "IM convergence in the number of springs (Figure 4.18)",
                        "convergence"),
     "im-experiments": ("dem.commands.interface_model", "IM of Kim's and Gharbi's WSTs, LEFM limits (4.2, 4.6, App. D)",

@@ -84,3 +84,62 @@ def test_convergence_and_experiments_write_metrics_deterministically(tmp_path):
     with xr.open_dataset(outs[0][0], engine="h5netcdf") as ds:
         assert list(ds["case"].values) == ["kim", "P6", "P7", "P8"]
         assert ds["F_h"].attrs["units"] == "N" and "config" in ds.attrs
+
+
+def _im_run(path, im, d, n_bins, test, **attrs):
+    """A run file of the wst-cohesive contract made by an IM: F_h, delta_h and the crack plane's forces per
+    bin (its springs' forces) at every opening."""
+    from dem.analysis import interface_model as imod
+
+    F, T, _ = imod.im_path_reference(d, im)
+    edges = np.linspace(0.0, im.ligament, n_bins + 1)
+    y = im.y_springs
+    plane = np.zeros((d.size, n_bins))
+    kappa = np.zeros(im.n_springs)
+    for s, (dd, tt) in enumerate(zip(d, T)):
+        dj = dd - (im.load_height - y) * tt
+        f = np.array([imod._spring_force(a, b, im.k_i, im.k_i, im.f_max, im.delta_e, im.delta_max)
+                      for a, b in zip(dj, kappa)])
+        kappa = np.maximum(kappa, dj)
+        plane[s] = np.bincount(np.searchsorted(edges, y, side="right") - 1, weights=f, minlength=n_bins)[:n_bins]
+    a = dict(H=im.H, a=im.a, t=im.t, ligament=im.ligament, test=test, w_i=0.002, W=0.2)
+    a.update(attrs)
+    xr.Dataset({"F_h": ("step", F), "delta_h": ("step", d),
+                "F_plane": (("step", "y_plane"), plane, {"bin_edges": edges})},
+               coords={"y_plane": 0.5 * (edges[1:] + edges[:-1])}, attrs=a).to_netcdf(path, engine="h5netcdf")
+    return path
+
+
+def test_im_band_reads_an_im_made_pair_back_to_one(tmp_path):
+    """A band whose law is the IM's: its uniform-opening test (all springs at once, a = 0) and its WST (the
+    IM at y_f = 195 mm) read by im-band give IM peaks equal to the WST's (uniform law, the DTT's profile,
+    the resultant's own lever: the IM's moment balance puts it at y_f + tan 7 deg x_f)."""
+    law = dict(t=1.0, E_i_over_w_i=3e8, Sigma_i=1.6e4, G_i=3.3, n_springs=72)
+    d_dtt = np.linspace(0.0, 2 * 3.3 / 1.6e4 * 1.05, 4000)
+    # uniform opening: every point of the band opens by delta_h, the homogeneous IM (thesis 4.5)
+    from dem.analysis.interface_model import homogeneous_curve
+    edges = np.linspace(0.0, 0.22, 23)
+    f_dtt = homogeneous_curve(d_dtt, 0.22, 1.0, 3e8, 1.6e4, 3.3)
+    xr.Dataset({"F_h": ("step", f_dtt), "delta_h": ("step", d_dtt),
+                "F_plane": (("step", "y_plane"), f_dtt[:, None] * np.diff(edges)[None, :] / 0.22,
+                            {"bin_edges": edges})},
+               coords={"y_plane": 0.5 * (edges[1:] + edges[:-1])},
+               attrs=dict(H=0.22, a=0.0, t=1.0, ligament=0.22, test="dtt", int_sigma=1.4e4)).to_netcdf(
+        tmp_path / "dtt.nc", engine="h5netcdf")
+    wst = IM(H=0.22, a=0.056, y_f=0.195, **law)
+    _im_run(tmp_path / "wst.nc", wst, np.linspace(0.0, 6e-4, 240), 16, "wst", y_load_at_peak=0.195)
+    out, met = tmp_path / "band.json", tmp_path / "m.json"
+    assert main(["im-band", "--dtt", str(tmp_path / "dtt.nc"), "--wst", str(tmp_path / "wst.nc"),
+                 "--out", str(out), "--metrics", str(met)]) == 0
+    r = json.loads(out.read_text())
+    assert r["band_law"]["Sigma_i"] == pytest.approx(1.6e4, rel=2e-3)
+    assert r["band_law"]["G_i"] == pytest.approx(3.3, rel=2e-3)
+    assert r["lever_dem"] == pytest.approx(r["lever_im"], rel=2e-3)  # bins of 10 mm: the centres' error
+    for case, ratio in r["im_peak_over_dem"].items():
+        assert ratio == pytest.approx(1.0, abs=0.01), case
+    m = json.loads(met.read_text())
+    assert m["wst_int.band_Sigma_over_input"] == pytest.approx(1.6 / 1.4, rel=2e-3)
+    # a WST run without the profile is refused with the option to add
+    _curve(tmp_path / "bare.nc")
+    assert main(["im-band", "--dtt", str(tmp_path / "dtt.nc"), "--wst", str(tmp_path / "bare.nc"),
+                 "--out", str(out)]) == 2

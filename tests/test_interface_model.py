@@ -115,12 +115,28 @@ def test_weighted_springs():
     e = np.array([0.0, 0.072, 0.144])
     wp = imod.weights_from_profile(im, e, [1.0, 3.0])
     np.testing.assert_allclose(wp, [0.5] * 6 + [1.5] * 6)
+    wa = imod.weights_from_profile(im, e, [0.072 * 7e3, 0.072 * 2.1e4], stress=1.4e4)  # t = 1 m
+    np.testing.assert_allclose(wa, [0.5] * 6 + [1.5] * 6)
     with pytest.raises(ValueError, match="weights"):
         replace(im, weights=(1.0,) * 5)
     with pytest.raises(ValueError, match="weights"):
         replace(im, weights=(-1.0,) + (1.0,) * 11)
     with pytest.raises(ValueError, match="edges"):
         imod.weights_from_profile(im, e, [1.0])
+
+
+def test_band_law_from_a_uniform_opening_curve():
+    """The bilinear law of Figure 4.17 read back from the homogeneous curve it makes (thesis 4.5)."""
+    L, t = 0.22, 1.0
+    d = np.linspace(0.0, 2 * 5.0 / 1.4e4 * 1.02, 3000)
+    f = imod.homogeneous_curve(d, L, t, 3e8, 1.4e4, 5.0)
+    law = imod.band_law_from_curve(d, f, L, t)
+    assert law["E_i_over_w_i"] == pytest.approx(3e8, rel=1e-9)
+    assert law["Sigma_i"] == pytest.approx(1.4e4, rel=1e-3)
+    assert law["G_i"] == pytest.approx(5.0, rel=1e-3)
+    assert law["end_fraction"] == 0.0
+    with pytest.raises(ValueError, match="rising"):
+        imod.band_law_from_curve(d[:2].tolist() + [1.0], [0.0, 1.0, 2.0], L, t)
 
 
 def test_convergence_in_n_is_monotone_and_reaches_one_percent():

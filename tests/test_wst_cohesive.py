@@ -109,6 +109,9 @@ def test_servo_drives_the_wedge_ratio_and_the_crack_follows_the_interface(packin
             ms = res.m_support[fh > 0.3 * fh.max()]
             assert res.m_support.shape == fh.shape and np.all(np.isfinite(ms))
             assert np.all(np.abs(ms) < 0.5 * fh[fh > 0.3 * fh.max()] * yl)
+            # each plate's vertical force is recorded; the servo drives their mean
+            assert res.force_v_plates.shape == (fh.size, 2)
+            np.testing.assert_allclose(res.force_v_plates.mean(1), fv, rtol=1e-12, atol=1e-12)
     # tiny specimen: the plate forces carry dynamic noise; the median error is what the servo controls
     # (measured 0.024 with the servo, 0.42 without)
     assert err[True] < 0.05 and err[True] < 0.1 * err[False], err

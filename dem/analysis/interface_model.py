@@ -434,13 +434,14 @@ def opening_at(curve: IMCurve, im: IM, y):
     return curve.delta_h - (im.load_height - y) * curve.tan_theta
 
 
-def weights_from_profile(im: IM, edges, force) -> tuple:
-    """Spring weights w_j [-] (mean 1) from a strength profile along the ligament: ``force`` [N] carried in
-    bins of height ``edges`` [m] (above the bottom face, as the springs' y^j), e.g. the force a DEM band
-    carries across its crack plane at the peak of a uniform-opening test
-    (:func:`dem.analysis.crack_plane.plane_force_profile`). Spring j takes the force per unit height of
-    the bin that holds y^j (the nearest bin outside the profile). With them ``IM(..., weights=w)`` keeps
-    the mean strength Sigma_i and places it where the profile does."""
+def weights_from_profile(im: IM, edges, force, stress=None) -> tuple:
+    """Spring weights w_j [-] from a strength profile along the ligament: ``force`` [N] carried in bins of
+    height ``edges`` [m] (above the bottom face, as the springs' y^j), e.g. the force a DEM band carries
+    across its crack plane at the peak of a uniform-opening test
+    (:func:`dem.analysis.crack_plane.plane_force_profile`). Spring j takes q_j, the force per unit height of
+    the bin that holds y^j (the nearest bin outside the profile): w_j = q_j / (stress t) with ``stress``
+    [Pa] given (spring j then peaks at q_j b_i when Sigma_i = stress), else q_j / mean(q) (mean 1: the
+    IM keeps its mean strength Sigma_i and places it where the profile does)."""
     e = np.asarray(edges, float)
     f = np.asarray(force, float)
     if e.ndim != 1 or e.size != f.size + 1 or f.size < 1 or np.any(np.diff(e) <= 0):
@@ -450,7 +451,32 @@ def weights_from_profile(im: IM, edges, force) -> tuple:
     w = q[b]
     if np.any(w < 0) or not np.any(w > 0):
         raise ValueError("the profile must carry tension (force >= 0 in every bin the springs use, not all zero)")
-    return tuple(w / w.mean())
+    if stress is None:
+        return tuple(w / w.mean())
+    if not stress > 0:
+        raise ValueError(f"stress = {stress!r} Pa; it must be > 0")
+    return tuple(w / (stress * im.t))
+
+
+def band_law_from_curve(delta_h, F_h, L, t, elastic_fraction=0.5) -> dict:
+    """The bilinear law of Figure 4.17 read off a uniform-opening test of a band (a DTT with whole-face grips:
+    every point of the ligament L [m] opens by delta_h): Sigma_i = F_h,max / (L t) [Pa], G_i = area under
+    F_h(delta_h) / (L t) [N/m] (the curve must reach complete separation) and E_i/w_i [Pa/m], the slope of a
+    line through the origin fitted to the rising branch below ``elastic_fraction`` x F_h,max, / (L t)."""
+    d = np.asarray(delta_h, float)
+    f = np.asarray(F_h, float)
+    if d.shape != f.shape or d.ndim != 1 or d.size < 3:
+        raise ValueError("delta_h and F_h must be 1-D arrays of the same length (>= 3)")
+    if not (L > 0 and t > 0):
+        raise ValueError(f"L = {L!r} m and t = {t!r} m must be > 0")
+    k = int(np.argmax(f))
+    rise = (np.arange(f.size) <= k) & (f > 0) & (f <= elastic_fraction * f[k]) & (d > 0)
+    if rise.sum() < 2:
+        raise ValueError("fewer than 2 points on the rising branch below elastic_fraction x F_h,max")
+    slope = float(np.sum(d[rise] * f[rise]) / np.sum(d[rise] ** 2))
+    return {"E_i_over_w_i": slope / (L * t), "Sigma_i": float(f[k]) / (L * t),
+            "G_i": float(np.trapezoid(f, d)) / (L * t), "delta_at_peak": float(d[k]),
+            "end_fraction": float(f[-1] / f[k])}
 
 
 # ------------------------------------------------------------------------------------ homogeneous IM

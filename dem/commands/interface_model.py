@@ -170,6 +170,114 @@ def fit_main(args) -> int:
     return 0
 
 
+# ------------------------------------------------------------------------------------------------ im-band
+def add_band_arguments(p):
+    p.add_argument("--dtt", required=True, help="netCDF of a uniform-opening DTT of the band (wst-cohesive --test "
+                   "dtt --grip edges --crack-length 0 --profile-bins N): the band's law and strength profile")
+    p.add_argument("--wst", required=True, help="netCDF of the WST of the same specimen (wst-cohesive "
+                   "--profile-bins N): F_h, y_load_at_peak, the crack plane's forces at the peak")
+    p.add_argument("--out", required=True, help="JSON: the band law, the IM peaks and the DEM's")
+    p.add_argument("--metrics", default=None, help="flat JSON of the metrics (prefix wst_int.band_)")
+    p.add_argument("--n-springs", type=int, default=72, help="IM resolution n")
+    p.add_argument("--x-f", type=float, default=DEFAULT_SPEC["x_f"], help="horizontal lever of F_v [m]")
+    p.add_argument("--wedge-angle-deg", type=float, default=14.0, help="full wedge angle [deg]")
+
+
+def _read_run(path, what, need_profile=True):
+    import xarray as xr
+
+    try:
+        ds = xr.open_dataset(path, engine="h5netcdf")
+    except (OSError, ValueError) as e:
+        raise ConfigError(f"--{what} {path}: cannot read it as netCDF ({e})") from None
+    with ds:
+        missing = [v for v in ("F_h", "delta_h") + (("F_plane",) if need_profile else ()) if v not in ds]
+        if missing:
+            raise ConfigError(f"--{what} {path}: variable(s) {', '.join(missing)} missing"
+                              + (" (run wst-cohesive with --profile-bins N > 0)" if "F_plane" in missing else ""))
+        out = {"delta_h": ds["delta_h"].values.astype(float), "F_h": ds["F_h"].values.astype(float),
+               "attrs": dict(ds.attrs)}
+        k = int(np.argmax(out["F_h"]))
+        out["k"] = k
+        out["plane"] = ds["F_plane"].values[k].astype(float)
+        out["y_plane"] = ds["y_plane"].values.astype(float)
+        out["edges"] = np.asarray(ds["F_plane"].attrs["bin_edges"], float)
+    for key in ("H", "a", "t", "ligament"):
+        if key not in out["attrs"]:
+            raise ConfigError(f"--{what} {path}: attribute {key} missing")
+    return out
+
+
+def band_main(args) -> int:
+    """The IM's assumptions one at a time against a DEM WST: the band law of a uniform-opening DTT of the
+    same specimen spread evenly (the thesis's IM), placed where the DTT's crack plane carries it (spring
+    weights from its force profile), and referred to the DEM's own lever (the height of the resultant of
+    the forces across the crack plane at the WST's peak) instead of the plates' load point."""
+    from dataclasses import replace
+
+    from dem.analysis.interface_model import IM, band_law_from_curve, im_curve, weights_from_profile
+    from dem.provenance import provenance
+
+    if args.n_springs < 2:
+        raise ConfigError(f"--n-springs = {args.n_springs}; must be >= 2")
+    dtt = _read_run(args.dtt, "dtt")
+    wst = _read_run(args.wst, "wst")
+    if dtt["attrs"].get("test") != "dtt" or float(dtt["attrs"]["a"]) != 0.0:
+        raise ConfigError(f"--dtt {args.dtt}: needs a DTT with a = 0 (found test = {dtt['attrs'].get('test')!r}, "
+                          f"a = {dtt['attrs']['a']!r})")
+    if wst["attrs"].get("test") != "wst":
+        raise ConfigError(f"--wst {args.wst}: needs a WST run (found test = {wst['attrs'].get('test')!r})")
+    t = float(wst["attrs"]["t"])
+    law = band_law_from_curve(dtt["delta_h"], dtt["F_h"], float(dtt["attrs"]["ligament"]), float(dtt["attrs"]["t"]))
+    if law["end_fraction"] > 0.1:
+        raise ConfigError(f"--dtt {args.dtt}: the curve ends at {law['end_fraction']:.0%} of its peak; the band's "
+                          "G_i needs complete separation (raise --delta-max of the DTT)")
+    y_f = float(wst["attrs"].get("y_load_at_peak", math.nan))
+    if not math.isfinite(y_f):
+        raise ConfigError(f"--wst {args.wst}: attribute y_load_at_peak missing")
+    H, a = float(wst["attrs"]["H"]), float(wst["attrs"]["a"])
+    base = IM(H=H, a=a, t=t, E_i_over_w_i=law["E_i_over_w_i"], Sigma_i=law["Sigma_i"], G_i=law["G_i"],
+              n_springs=args.n_springs, x_f=args.x_f, y_f=y_f, wedge_angle=math.radians(args.wedge_angle_deg))
+    # the DTT's crack plane at its peak: force per unit height relative to the band's mean strength
+    try:
+        w = weights_from_profile(base, dtt["edges"], dtt["plane"], stress=law["Sigma_i"])
+    except ValueError as e:
+        raise ConfigError(f"--dtt {args.dtt}: {e}") from None
+    # the WST's crack plane at its peak: the resultant of the crossing forces and its height
+    f_w, y_w = wst["plane"], wst["y_plane"]
+    f_sum = float(f_w.sum())
+    lever = float(np.sum(f_w * y_w) / f_sum)
+    d_peak = float(wst["delta_h"][wst["k"]])
+    grid = np.linspace(0.0, 3.0 * d_peak, 900)
+    cases = {"uniform": base, "profile": replace(base, weights=w),
+             "profile_dem_lever": replace(base, weights=w, y_f=lever, vertical_force="none")}
+    if not lever > (H - a) * (1.0 - 0.5 / args.n_springs):
+        raise ConfigError(f"--wst {args.wst}: the crossing forces' resultant acts at {lever:.4g} m, inside the "
+                          "ligament: no rigid-halves IM can carry it")
+    peaks = {k: im_curve(m, grid).peak for k, m in cases.items()}
+    f_max = float(wst["F_h"][wst["k"]])
+    res = {
+        "band_law": law, "dtt": str(args.dtt), "wst": str(args.wst),
+        "F_h_max_dem": f_max, "plane_sum_at_peak": f_sum, "lever_dem": lever, "y_load_at_peak": y_f,
+        "lever_im": y_f + math.tan(0.5 * math.radians(args.wedge_angle_deg)) * args.x_f,
+        "im_peak": peaks, "im_peak_over_dem": {k: v / f_max for k, v in peaks.items()},
+        "units": {"E_i_over_w_i": "Pa/m", "Sigma_i": "Pa", "G_i": "N/m", "F": "N", "lever": "m"},
+        "provenance": provenance({k: v for k, v in vars(args).items() if not k.startswith("_")}),
+    }
+    _write_json(args.out, res)
+    if args.metrics:
+        _write_json(args.metrics, {"wst_int.band_im_uniform_over_dem": peaks["uniform"] / f_max,
+                                   "wst_int.band_im_profile_over_dem": peaks["profile"] / f_max,
+                                   "wst_int.band_im_dem_lever_over_dem": peaks["profile_dem_lever"] / f_max,
+                                   "wst_int.band_Sigma_over_input": law["Sigma_i"] / float(dtt["attrs"]["int_sigma"])
+                                   if "int_sigma" in dtt["attrs"] else math.nan})
+    print(f"band law: E_i/w_i {law['E_i_over_w_i']:.4g} Pa/m, Sigma_i {law['Sigma_i']:.4g} Pa, G_i {law['G_i']:.4g} "
+          f"N/m; IM peaks {peaks['uniform']:.0f} / {peaks['profile']:.0f} / {peaks['profile_dem_lever']:.0f} N "
+          f"(uniform / DTT profile / and the DEM's lever {lever * 1e3:.1f} mm) against the DEM's {f_max:.0f} N",
+          file=sys.stderr)
+    return 0
+
+
 # ----------------------------------------------------------------------------------------- im-convergence
 def add_convergence_arguments(p):
     p.add_argument("--spec", default=None, help="JSON of the config section interface_model")

@@ -240,6 +240,10 @@ def run_main(args) -> int:
     y_peak = math.nan
     if args.test == "wst":
         data["F_v"] = ("step", res.force_v, {"units": "N", "long_name": "vertical force on the plates F_v"})
+        data["F_v_plate"] = (("step", "plate"), res.force_v_plates,
+                             {"units": "N", "long_name": "vertical force of the specimen on each plate (the servo of "
+                              "eq 4.15 drives their mean, F_v)"})
+        coords["plate"] = ("plate", np.array(["left", "right"]))
         data["y_load"] = ("step", res.y_load, {"units": "m", "long_name": "height of the plates' F_h resultant "
                                                "above the bottom face (the IM's y_f)"})
         data["M_support"] = ("step", res.m_support, {"units": "N m", "long_name": "moment of the support's "

@@ -133,6 +133,7 @@ class CohesiveResult:
     plane_force: np.ndarray | None = None  #: (records, profile_bins): force across the crack plane per bin [N]
     plane_count: np.ndarray | None = None  #: (records, profile_bins): contacts crossing it per bin
     plane_edges: np.ndarray | None = None  #: profile_bins + 1 bin edges, height above the bottom face [m]
+    force_v_plates: np.ndarray | None = None  #: (records, 2): F_v of the left and the right plate [N] (wst)
 
 
 def _series(sim):
@@ -357,7 +358,8 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
                           np.asarray(m_support[:step.size], float) if test == "wst" else np.full(step.size, np.nan),
                           np.asarray(plane_force[:step.size], float) if profile_bins else None,
                           np.asarray(plane_count[:step.size], np.int64) if profile_bins else None,
-                          np.linspace(0.0, spec.ligament, int(profile_bins) + 1) if profile_bins else None)
+                          np.linspace(0.0, spec.ligament, int(profile_bins) + 1) if profile_bins else None,
+                          np.column_stack([sim.history["left.fy"], sim.history["right.fy"]]) if test == "wst" else None)
 
 
 def support_moment(sim, group, x_plane) -> float:
