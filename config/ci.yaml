@@ -122,8 +122,14 @@ wst_interface:
   default_seeds: [1]
   v_h: 0.05
   servo_check:
-    v_h: 0.025
+    v_h: 0.005             # the band check reads its peak: slow enough for a quasi-static hinge
     seeds: [1]
+    profile_bins: 8
+  band_check:
+    seeds: [1]
+    v_h: 0.005             # at 0.05 m/s the grips' start (a stress wave in the stiff AC) makes the peak
+    delta_max: 0.0015
+    profile_bins: 8
   ramp_opening: 1.0e-5
   geometry:
     crack_length: 0.02

@@ -260,6 +260,12 @@ wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); campa
   servo_check:             # the default point at the thesis's 1 mm/s (10 x the steps): scorecard row
     v_h: 0.001             # wst_int.Fv_over_Fh_band; the sweeps' 10 mm/s band is wst_int.Fv_over_Fh_band_campaign
     seeds: [1]
+    profile_bins: 16       # the forces across the crack plane per 10.25 mm of ligament at every record (F_plane)
+  band_check:              # the IM's assumptions against the DEM one at a time (python -m dem im-band,
+    seeds: [1]             # docs/cohesive.md): a face-grip DTT (a = 0: the band opens uniformly) of the servo
+    v_h: 0.002             # check's specimens (seeds: a subset of servo_check.seeds) gives the band's own law
+    delta_max: 0.0015      # and strength profile; m, past complete separation (G_int/sigma_int = 0.39 mm)
+    profile_bins: 22       # 10 mm bins over H = 220 mm
   dtt:                     # Section 4.5: a = 0, a -> 0 (one diameter: one row of bonds) and 14 mm
     crack_length: [0.0, 0.002, 0.014]
     E: 1.0e+6

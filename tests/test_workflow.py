@@ -122,6 +122,8 @@ def test_thesis_scale_dry_run(tmp_path):
     # issue 5: 4 rates, 4 radii x 3 seeds, 16 interface points (+2 seeds at the default), 3 DTT crack lengths
     assert counts["wst_coh_rate_run"] == 4 and counts["wst_coh_size_run"] == 12
     assert counts["wst_int_run"] == 18 and counts["wst_int_mean"] == 16 and counts["dtt_run"] == 3
+    # the band check: one face-grip DTT and its im-band reading with the servo check's WST
+    assert counts["wst_int_band_dtt"] == 1 and counts["wst_int_band_im"] == 1
     # 5 E_cmod values at k_ratio = 1 and 8 k_ratio values at 10 GPa share one point: 12 points x 5 seeds
     assert counts["elastic_ctt"] == 60
     # 12 crack lengths x 5 seeds (thesis 3.5.3.1); 6 a/b x 5 seeds (thesis 3.6)
@@ -179,6 +181,15 @@ def test_e2e_outputs_exist_and_parse(e2e):
     assert re.search(r"\d+ PASS, \d+ FAIL, \d+ MISSING of \d+", (res / "scorecard.md").read_text())
     for log in ("scorecard.log", "elastic/fit.log", "packings/elastic/seed1.log"):
         assert (res / "logs" / log).exists()
+    # the band check: the IM's three readings of the servo check's WST, and the crack plane's forces of both runs
+    band = json.loads((res / "wst_interface" / "band_check" / "im_band_seed1.json").read_text())
+    assert set(band["im_peak_over_dem"]) == {"uniform", "profile", "profile_dem_lever"}
+    ratios = band["im_peak_over_dem"]
+    assert 0 < ratios["uniform"] < 10 and 0 < ratios["profile"] < 10, ratios
+    # on the tiny CI specimen the crossing forces' resultant may sit inside the ligament: then not computed
+    assert (ratios["profile_dem_lever"] is None) == bool(band["note"]), band
+    with xr.open_dataset(res / "wst_interface" / "servo_check" / "seed1.nc", engine="h5netcdf") as ds:
+        assert ds["F_plane"].dims == ("step", "y_plane") and ds["F_v_plate"].dims == ("step", "plate")
 
 
 def test_second_run_does_nothing(e2e):
@@ -205,7 +216,9 @@ def _command_module(work: Path, command: str) -> Path:
              # and the interface-model fits of the interface WST's mean curves (wst_interface.im_fit)
              "wst_int_im_fit": 4, "wst_int_table": 1,
              # and the default point at the servo check's rate (wst_interface.servo_check)
-             "wst_int_servo_run": 1, "wst_int_servo_mean": 1}),
+             "wst_int_servo_run": 1, "wst_int_servo_mean": 1,
+             # and the band check (its face-grip DTT, im-band)
+             "wst_int_band_dtt": 1, "wst_int_band_im": 1}),
 ])
 def test_code_change_reruns_what_it_affects(e2e, tmp_path, command, expected):
     # An identical copy of the package has the same code versions (they hash contents, not paths or times),

@@ -228,7 +228,12 @@ def band_main(args) -> int:
     if wst["attrs"].get("test") != "wst":
         raise ConfigError(f"--wst {args.wst}: needs a WST run (found test = {wst['attrs'].get('test')!r})")
     t = float(wst["attrs"]["t"])
-    law = band_law_from_curve(dtt["delta_h"], dtt["F_h"], float(dtt["attrs"]["ligament"]), float(dtt["attrs"]["t"]))
+    try:
+        law = band_law_from_curve(dtt["delta_h"], dtt["F_h"], float(dtt["attrs"]["ligament"]),
+                                  float(dtt["attrs"]["t"]))
+    except ValueError as e:
+        raise ConfigError(f"--dtt {args.dtt}: {e} (a DTT whose peak is an inertial spike of the grips' start: "
+                          "lower its v_h)") from None
     if law["end_fraction"] > 0.1:
         raise ConfigError(f"--dtt {args.dtt}: the curve ends at {law['end_fraction']:.0%} of its peak; the band's "
                           "G_i needs complete separation (raise --delta-max of the DTT)")
@@ -249,18 +254,23 @@ def band_main(args) -> int:
     lever = float(np.sum(f_w * y_w) / f_sum)
     d_peak = float(wst["delta_h"][wst["k"]])
     grid = np.linspace(0.0, 3.0 * d_peak, 900)
-    cases = {"uniform": base, "profile": replace(base, weights=w),
-             "profile_dem_lever": replace(base, weights=w, y_f=lever, vertical_force="none")}
-    if not lever > (H - a) * (1.0 - 0.5 / args.n_springs):
-        raise ConfigError(f"--wst {args.wst}: the crossing forces' resultant acts at {lever:.4g} m, inside the "
-                          "ligament: no rigid-halves IM can carry it")
+    cases = {"uniform": base, "profile": replace(base, weights=w)}
+    note = ""
+    if lever > (H - a) * (1.0 - 0.5 / args.n_springs):
+        cases["profile_dem_lever"] = replace(base, weights=w, y_f=lever, vertical_force="none")
+    else:  # springs alone cannot put their resultant inside the ligament: the support / plates carry the moment
+        note = (f"the crossing forces' resultant acts at {lever:.4g} m, inside the ligament (H - a = {H - a:.4g} m): "
+                "no rigid-halves IM has that lever; profile_dem_lever not computed")
+        print(f"im-band: {note}", file=sys.stderr)
     peaks = {k: im_curve(m, grid).peak for k, m in cases.items()}
+    peaks.setdefault("profile_dem_lever", None)
     f_max = float(wst["F_h"][wst["k"]])
     res = {
         "band_law": law, "dtt": str(args.dtt), "wst": str(args.wst),
         "F_h_max_dem": f_max, "plane_sum_at_peak": f_sum, "lever_dem": lever, "y_load_at_peak": y_f,
         "lever_im": y_f + math.tan(0.5 * math.radians(args.wedge_angle_deg)) * args.x_f,
-        "im_peak": peaks, "im_peak_over_dem": {k: v / f_max for k, v in peaks.items()},
+        "im_peak": peaks, "im_peak_over_dem": {k: None if v is None else v / f_max for k, v in peaks.items()},
+        "note": note,
         "units": {"E_i_over_w_i": "Pa/m", "Sigma_i": "Pa", "G_i": "N/m", "F": "N", "lever": "m"},
         "provenance": provenance({k: v for k, v in vars(args).items() if not k.startswith("_")}),
     }
@@ -268,12 +278,12 @@ def band_main(args) -> int:
     if args.metrics:
         _write_json(args.metrics, {"wst_int.band_im_uniform_over_dem": peaks["uniform"] / f_max,
                                    "wst_int.band_im_profile_over_dem": peaks["profile"] / f_max,
-                                   "wst_int.band_im_dem_lever_over_dem": peaks["profile_dem_lever"] / f_max,
+                                   "wst_int.band_im_dem_lever_over_dem": res["im_peak_over_dem"]["profile_dem_lever"],
                                    "wst_int.band_Sigma_over_input": law["Sigma_i"] / float(dtt["attrs"]["int_sigma"])
-                                   if "int_sigma" in dtt["attrs"] else math.nan})
+                                   if "int_sigma" in dtt["attrs"] else None})
     print(f"band law: E_i/w_i {law['E_i_over_w_i']:.4g} Pa/m, Sigma_i {law['Sigma_i']:.4g} Pa, G_i {law['G_i']:.4g} "
-          f"N/m; IM peaks {peaks['uniform']:.0f} / {peaks['profile']:.0f} / {peaks['profile_dem_lever']:.0f} N "
-          f"(uniform / DTT profile / and the DEM's lever {lever * 1e3:.1f} mm) against the DEM's {f_max:.0f} N",
+          f"N/m; IM peaks {peaks['uniform']:.0f} / {peaks['profile']:.0f} / {peaks['profile_dem_lever'] or math.nan:.0f} "
+          f"N (uniform / DTT profile / and the DEM's lever {lever * 1e3:.1f} mm) against the DEM's {f_max:.0f} N",
           file=sys.stderr)
     return 0
 

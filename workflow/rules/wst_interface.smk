@@ -345,7 +345,7 @@ WSTI_SERVO = WSTI["servo_check"]
 
 
 def wsti_servo_args(wildcards, input):
-    return wsti_run_args(wildcards, input, v_h=WSTI_SERVO["v_h"])
+    return wsti_run_args(wildcards, input, v_h=WSTI_SERVO["v_h"]) + f" --profile-bins {WSTI_SERVO['profile_bins']}"
 
 
 def wsti_servo_runs(wildcards=None):
@@ -370,6 +370,74 @@ rule wst_int_servo_run:
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem wst-cohesive --packing {input.packing} --ac-contact {input.ac} "
         "{params.args} --out {output} > {log} 2>&1"
+
+
+# the band's own law: a face-grip DTT (a = 0, uniform opening) of the servo check's specimens; `dem im-band`
+# reads it with the servo check's WST (the IM's band law, strength profile and lever; docs/cohesive.md)
+WSTI_BAND = WSTI["band_check"]
+if not set(WSTI_BAND["seeds"]) <= set(WSTI_SERVO["seeds"]):
+    raise WorkflowError(f"config wst_interface.band_check.seeds = {WSTI_BAND['seeds']} must be a subset of "
+                        f"wst_interface.servo_check.seeds = {WSTI_SERVO['seeds']} (im-band reads both runs)")
+
+
+def wsti_band_dtt_args(wildcards, input):
+    d = WSTI["default"]
+    return " ".join([cli_args({**LAW, "test": "dtt", "grip": "edges", "crack_length": 0.0, "int_E": d["E"],
+                               "int_k_ratio": d["k_ratio"], "int_sigma": d["sigma"], "int_g_c": d["g_c"],
+                               "w_i": d["w_i"], "v_h": WSTI_BAND["v_h"], "delta_max": WSTI_BAND["delta_max"],
+                               "ramp_opening": WSTI["ramp_opening"],
+                               "interface_rule": WSTI["geometry"]["interface_rule"],
+                               "stop_fraction": WSTI["stop_fraction"], "record_every": WSTI["record_every"],
+                               "profile_bins": WSTI_BAND["profile_bins"], "quiet": True}),
+                     _elastic_fit_args(input)])
+
+
+rule wst_int_band_dtt:
+    input:
+        unpack(wsti_fit_input),
+        packing=packing_path(WSTI["packing"], "{seed}"),
+        ac="results/wst_cohesive/ac_contact.json",
+    output:
+        "results/wst_interface/band_check/dtt_seed{seed}.nc",
+    params:
+        code=code_version("wst-cohesive"),
+        args=wsti_band_dtt_args,
+    log:
+        "results/logs/wst_interface/band_check/dtt_seed{seed}.log",
+    threads: THREADS
+    wildcard_constraints:
+        seed=r"\d+",
+    shell:
+        "NUMBA_NUM_THREADS={threads} python -m dem wst-cohesive --packing {input.packing} --ac-contact {input.ac} "
+        "{params.args} --out {output} > {log} 2>&1"
+
+
+rule wst_int_band_im:
+    input:
+        dtt="results/wst_interface/band_check/dtt_seed{seed}.nc",
+        wst="results/wst_interface/servo_check/seed{seed}.nc",
+    output:
+        data="results/wst_interface/band_check/im_band_seed{seed}.json",
+        metrics="results/wst_interface/band_check/metrics_seed{seed}.json",
+    params:
+        code=code_version("im-band"),
+        args=lambda wildcards: cli_args({"n_springs": IM_CFG["n_springs"], "x_f": float(IM_CFG["x_f"]),
+                                         "wedge_angle_deg": float(IM_CFG["wedge_angle_deg"])}),
+    log:
+        "results/logs/wst_interface/band_check/im_band_seed{seed}.log",
+    threads: 1
+    wildcard_constraints:
+        seed=r"\d+",
+    shell:
+        "python -m dem im-band --dtt {input.dtt} --wst {input.wst} {params.args} --out {output.data} "
+        "--metrics {output.metrics} > {log} 2>&1"
+
+
+register_campaign(
+    "wst_interface_band",
+    targets=[f"results/wst_interface/band_check/im_band_seed{s}.json" for s in WSTI_BAND["seeds"]],
+    metrics=f"results/wst_interface/band_check/metrics_seed{WSTI_BAND['seeds'][0]}.json",
+)
 
 
 rule wst_int_servo_mean:

@@ -551,7 +551,7 @@ properties:
     additionalProperties: false
     required: [packing, seeds, default_seeds, v_h, ramp_opening, geometry, default, sweeps, stop_fraction,
                stop_opening_factor, record_every, im_fit, im_load_point,
-               dtt, servo_check]
+               dtt, servo_check, band_check]
     properties:
       packing: {type: string}
       seeds: {$ref: "#/$defs/seeds"}
@@ -597,10 +597,27 @@ properties:
         description: the default point at another opening rate (the thesis's), for the F_v/F_h band of eq 4.15
         type: object
         additionalProperties: false
-        required: [v_h, seeds]
+        required: [v_h, seeds, profile_bins]
         properties:
           v_h: {$ref: "#/$defs/opening_rate"}
           seeds: {$ref: "#/$defs/seeds"}
+          profile_bins: {$ref: "#/$defs/profile_bins"}
+      band_check:
+        description: a face-grip DTT (a = 0) of the default interface on the servo check's specimens, read with
+          the servo check's WST by `dem im-band` (the IM's band law, strength profile and lever against the DEM)
+        type: object
+        additionalProperties: false
+        required: [seeds, v_h, delta_max, profile_bins]
+        properties:
+          seeds: {$ref: "#/$defs/seeds"}
+          v_h: {$ref: "#/$defs/opening_rate"}
+          delta_max:
+            description: largest opening of the DTT; beyond complete separation (G_int / sigma_int per contact)
+            unit: m
+            type: number
+            exclusiveMinimum: 0
+            maximum: 0.1
+          profile_bins: {$ref: "#/$defs/profile_bins"}
       dtt:
         type: object
         additionalProperties: false
@@ -930,6 +947,13 @@ $defs:
     type: number
     exclusiveMinimum: 0
     maximum: 10
+
+  profile_bins:
+    description: bins of height, bottom face to crack tip, of the forces across the crack plane recorded at
+      every record (wst-cohesive --profile-bins; F_plane of the run file)
+    type: integer
+    minimum: 1
+    maximum: 1000
 
   im_crack:
     description: initial crack length a, from the top
