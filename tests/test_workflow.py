@@ -192,6 +192,21 @@ def test_e2e_outputs_exist_and_parse(e2e):
         assert ds["F_plane"].dims == ("step", "y_plane") and ds["F_v_plate"].dims == ("step", "plate")
 
 
+def test_config_change_reruns_what_it_affects(e2e):
+    """A config value that a rule's params format reruns that rule and what reads its output (Snakemake's
+    rerun trigger "params": it records only params that do not depend on the job's input files)."""
+    overlay = e2e.dir / "overlay_band.yaml"
+    overlay.write_text("wst_interface:\n  band_check:\n    delta_max: 0.0016\n")
+    try:
+        p = snakemake(e2e.dir, "-n", "--configfile", "config/ci.yaml", overlay.name, package_root=e2e.package)
+    finally:
+        overlay.unlink()
+    assert p.returncode == 0, p.output[-3000:]
+    assert "Params have changed" in p.output
+    assert job_counts(p.output) == {"wst_int_band_dtt": 1, "wst_int_band_im": 1, "scorecard": 1, "all": 1}, \
+        p.output[-3000:]
+
+
 def test_second_run_does_nothing(e2e):
     p = snakemake(e2e.dir, "-n", "--configfile", "config/ci.yaml", package_root=e2e.package)
     assert p.returncode == 0 and "Nothing to be done" in p.output, p.output[-3000:]

@@ -253,13 +253,21 @@ def ctt_args(wildcards):
                      engine_args("solver", "thickness")])
 
 
+ELASTIC_FIT = "results/elastic/fit.json"
+# Params functions take wildcards only: Snakemake records (and compares, rerun trigger "params") the params
+# of a job only when they do not depend on its input files; a function of (wildcards, input) is left out
+# of the record, and a change of the config values it formats would rerun nothing (measured with
+# Snakemake 9.27: "before: <nothing exclusive>"). So input paths that a params string names are written
+# from the same constants as the input functions.
+
+
 def calibration_input(wildcards):
-    return {"fit": "results/elastic/fit.json"} if config["calibration"]["source"] == "fit" else {}
+    return {"fit": ELASTIC_FIT} if config["calibration"]["source"] == "fit" else {}
 
 
-def calibration_args(wildcards, input):
+def calibration_args(wildcards):
     c = config["calibration"]
-    source = f"--fit {input.fit}" if c["source"] == "fit" else "--thesis"
+    source = f"--fit {ELASTIC_FIT}" if c["source"] == "fit" else "--thesis"
     return f"{cli_args({'E': c['E'], 'nu': c['nu']})} {source}"
 
 

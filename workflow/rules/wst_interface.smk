@@ -110,15 +110,15 @@ def _wsti_points():
 WSTI_POINTS, WSTI_SWEEPS = _wsti_points()
 
 
-def _elastic_fit_args(input):
-    return f"--fit {input.fit}" if config["calibration"]["source"] == "fit" else "--thesis-fit"
+def _elastic_fit_args():
+    return f"--fit {ELASTIC_FIT}" if config["calibration"]["source"] == "fit" else "--thesis-fit"
 
 
 def wsti_fit_input(wildcards):
-    return {"fit": "results/elastic/fit.json"} if config["calibration"]["source"] == "fit" else {}
+    return {"fit": ELASTIC_FIT} if config["calibration"]["source"] == "fit" else {}
 
 
-def wsti_run_args(wildcards, input, v_h=None):
+def wsti_run_args(wildcards, v_h=None):
     p = WSTI_POINTS[wildcards.point] if v_h is None else WSTI_POINTS[_wsti_default_tag()]
     g = WSTI["geometry"]
     s = WSTC["servo"]
@@ -129,7 +129,7 @@ def wsti_run_args(wildcards, input, v_h=None):
                                "stop_fraction": WSTI["stop_fraction"],
                                "stop_opening_factor": WSTI["stop_opening_factor"],
                                "record_every": WSTI["record_every"],
-                               "quiet": True}), _elastic_fit_args(input)])
+                               "quiet": True}), _elastic_fit_args()])
 
 
 def _wsti_default_tag():
@@ -175,7 +175,7 @@ def dtt_runs(wildcards=None):
     return [f"results/dtt/a{tag}mm_seed{s}.nc" for tag in DTT_A for s in DTT["seeds"]]
 
 
-def dtt_args(wildcards, input):
+def dtt_args(wildcards):
     return " ".join([cli_args({**LAW, "test": "dtt", "grip": DTT["grip"], "pin_height": DTT["pin_height"],
                                "crack_length": DTT_A[wildcards.a], "int_E": DTT["E"],
                                "int_k_ratio": WSTI["default"]["k_ratio"], "int_sigma": DTT["sigma"],
@@ -183,7 +183,7 @@ def dtt_args(wildcards, input):
                                "ramp_opening": WSTI["ramp_opening"],
                                "interface_rule": WSTI["geometry"]["interface_rule"],
                                "stop_fraction": WSTI["stop_fraction"], "record_every": WSTI["record_every"],
-                               "quiet": True}), _elastic_fit_args(input)])
+                               "quiet": True}), _elastic_fit_args()])
 
 
 # ======================================================================================================
@@ -344,8 +344,8 @@ rule wst_int_run:
 WSTI_SERVO = WSTI["servo_check"]
 
 
-def wsti_servo_args(wildcards, input):
-    return wsti_run_args(wildcards, input, v_h=WSTI_SERVO["v_h"]) + f" --profile-bins {WSTI_SERVO['profile_bins']}"
+def wsti_servo_args(wildcards):
+    return wsti_run_args(wildcards, v_h=WSTI_SERVO["v_h"]) + f" --profile-bins {WSTI_SERVO['profile_bins']}"
 
 
 def wsti_servo_runs(wildcards=None):
@@ -380,7 +380,7 @@ if not set(WSTI_BAND["seeds"]) <= set(WSTI_SERVO["seeds"]):
                         f"wst_interface.servo_check.seeds = {WSTI_SERVO['seeds']} (im-band reads both runs)")
 
 
-def wsti_band_dtt_args(wildcards, input):
+def wsti_band_dtt_args(wildcards):
     d = WSTI["default"]
     return " ".join([cli_args({**LAW, "test": "dtt", "grip": "edges", "crack_length": 0.0, "int_E": d["E"],
                                "int_k_ratio": d["k_ratio"], "int_sigma": d["sigma"], "int_g_c": d["g_c"],
@@ -389,7 +389,7 @@ def wsti_band_dtt_args(wildcards, input):
                                "interface_rule": WSTI["geometry"]["interface_rule"],
                                "stop_fraction": WSTI["stop_fraction"], "record_every": WSTI["record_every"],
                                "profile_bins": WSTI_BAND["profile_bins"], "quiet": True}),
-                     _elastic_fit_args(input)])
+                     _elastic_fit_args()])
 
 
 rule wst_int_band_dtt:
