@@ -421,8 +421,8 @@ def im_curve(im: IM, delta_h=None, *, n_steps=600, n_scan=None) -> IMCurve:
         raise ValueError("delta_h must be a finite, non-negative, non-decreasing 1-D array of >= 2 openings [m]")
     mode, c = im.mode_c
     n_scan = 4 * im.n_springs if n_scan is None else int(n_scan)
-    F, T, kappa = _im_path(d, im.y_springs, im.spring_weights, im.k_i, im.compression_factor * im.k_i, im.f_max, im.delta_e,
-                           im.delta_max, im.load_height, im.x_f, mode, c, n_scan)
+    F, T, kappa = _im_path(d, im.y_springs, im.spring_weights, im.k_i, im.compression_factor * im.k_i, im.f_max,
+                           im.delta_e, im.delta_max, im.load_height, im.x_f, mode, c, n_scan)
     Fv = F * (np.full_like(F, c) if mode == 0 else T)
     with np.errstate(divide="ignore"):
         hinge = np.where(T > 0, im.load_height - d / np.where(T > 0, T, 1.0), -np.inf)

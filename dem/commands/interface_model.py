@@ -183,7 +183,8 @@ def add_band_arguments(p):
     p.add_argument("--wedge-angle-deg", type=float, default=14.0, help="full wedge angle [deg]")
 
 
-def _read_run(path, what, need_profile=True):
+def _read_run(path, what):
+    """F_h, delta_h, attributes and the crack plane's forces at the peak of a wst-cohesive run file."""
     import xarray as xr
 
     try:
@@ -191,7 +192,7 @@ def _read_run(path, what, need_profile=True):
     except (OSError, ValueError) as e:
         raise ConfigError(f"--{what} {path}: cannot read it as netCDF ({e})") from None
     with ds:
-        missing = [v for v in ("F_h", "delta_h") + (("F_plane",) if need_profile else ()) if v not in ds]
+        missing = [v for v in ("F_h", "delta_h", "F_plane") if v not in ds]
         if missing:
             raise ConfigError(f"--{what} {path}: variable(s) {', '.join(missing)} missing"
                               + (" (run wst-cohesive with --profile-bins N > 0)" if "F_plane" in missing else ""))
@@ -276,15 +277,17 @@ def band_main(args) -> int:
     }
     _write_json(args.out, res)
     if args.metrics:
-        _write_json(args.metrics, {"wst_int.band_im_uniform_over_dem": peaks["uniform"] / f_max,
-                                   "wst_int.band_im_profile_over_dem": peaks["profile"] / f_max,
-                                   "wst_int.band_im_dem_lever_over_dem": res["im_peak_over_dem"]["profile_dem_lever"],
-                                   "wst_int.band_Sigma_over_input": law["Sigma_i"] / float(dtt["attrs"]["int_sigma"])
-                                   if "int_sigma" in dtt["attrs"] else None})
+        ratio = res["im_peak_over_dem"]
+        sigma_in = dtt["attrs"].get("int_sigma")
+        _write_json(args.metrics, {"wst_int.band_im_uniform_over_dem": ratio["uniform"],
+                                   "wst_int.band_im_profile_over_dem": ratio["profile"],
+                                   "wst_int.band_im_dem_lever_over_dem": ratio["profile_dem_lever"],
+                                   "wst_int.band_Sigma_over_input": None if sigma_in is None
+                                   else law["Sigma_i"] / float(sigma_in)})
+    lever_peak = peaks["profile_dem_lever"] or math.nan
     print(f"band law: E_i/w_i {law['E_i_over_w_i']:.4g} Pa/m, Sigma_i {law['Sigma_i']:.4g} Pa, G_i {law['G_i']:.4g} "
-          f"N/m; IM peaks {peaks['uniform']:.0f} / {peaks['profile']:.0f} / {peaks['profile_dem_lever'] or math.nan:.0f} "
-          f"N (uniform / DTT profile / and the DEM's lever {lever * 1e3:.1f} mm) against the DEM's {f_max:.0f} N",
-          file=sys.stderr)
+          f"N/m; IM peaks {peaks['uniform']:.0f} / {peaks['profile']:.0f} / {lever_peak:.0f} N (uniform / DTT "
+          f"profile / and the DEM's lever {lever * 1e3:.1f} mm) against the DEM's {f_max:.0f} N", file=sys.stderr)
     return 0
 
 
