@@ -88,6 +88,5 @@ def plane_force_profile_reference(ci, cj, fn, fs, x, y, x0, y_lo, y_hi, n_bins):
     f_left = np.where(si[cross] < 0, fx_i, -fx_i)
     inside = (yc >= y_lo) & (yc < y_hi)
     b = np.clip(np.floor((yc - y_lo) / ((y_hi - y_lo) / n_bins)).astype(np.int64), 0, n_bins - 1)
-    out = np.bincount(b[inside], weights=f_left[inside], minlength=n_bins)
-    count = np.bincount(b[inside], minlength=n_bins)
-    return out[:n_bins], count[:n_bins]
+    return (np.bincount(b[inside], weights=f_left[inside], minlength=n_bins),
+            np.bincount(b[inside], minlength=n_bins))

@@ -139,10 +139,11 @@ class CohesiveResult:
 def _series(sim):
     h = sim.history
     fh = 0.5 * (np.asarray(h["left.fx"]) - np.asarray(h["right.fx"]))
-    fv = 0.5 * (np.asarray(h["left.fy"]) + np.asarray(h["right.fy"]))
+    fv_plates = np.column_stack([np.asarray(h["left.fy"], float), np.asarray(h["right.fy"], float)])
+    fv = 0.5 * (fv_plates[:, 0] + fv_plates[:, 1])
     dh = np.asarray(h["right.ux"]) - np.asarray(h["left.ux"])
     uy = 0.5 * (np.asarray(h["left.uy"]) + np.asarray(h["right.uy"]))
-    return np.asarray(h["step"]), dh, fh, fv, uy
+    return np.asarray(h["step"]), dh, fh, fv, fv_plates, uy
 
 
 SERVO_K = ("contact", "sum", "active")
@@ -345,7 +346,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     check = int(servo_every) if test == "wst" and servo else min(int(servo_every) * 10, 100)
     done = sim.run_until(stop, max_steps, check_every=check, desc=test)
     wall = time.perf_counter() - t0
-    step, dh, fh, fv, uy = _series(sim)
+    step, dh, fh, fv, fv_plates, uy = _series(sim)
     if not done:
         raise RuntimeError(f"{test}: no complete rupture within {max_steps} steps (delta_h = {dh[-1]:.4g} m, "
                            f"F_h = {fh[-1]:.4g} N of F_h,max {fh.max(initial=0):.4g} N)")
@@ -359,7 +360,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
                           np.asarray(plane_force[:step.size], float) if profile_bins else None,
                           np.asarray(plane_count[:step.size], np.int64) if profile_bins else None,
                           np.linspace(0.0, spec.ligament, int(profile_bins) + 1) if profile_bins else None,
-                          np.column_stack([sim.history["left.fy"], sim.history["right.fy"]]) if test == "wst" else None)
+                          fv_plates if test == "wst" else None)
 
 
 def support_moment(sim, group, x_plane) -> float:

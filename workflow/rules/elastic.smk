@@ -45,7 +45,7 @@ rule elastic_fit:
     input:
         data="results/elastic/elastic.nc",
     output:
-        fit="results/elastic/fit.json",
+        fit=ELASTIC_FIT,
         metrics="results/elastic/metrics.json",
     params:
         code=code_version("elastic-fit"),
@@ -60,7 +60,7 @@ rule elastic_fit:
 rule elastic_figures:
     input:
         data="results/elastic/elastic.nc",
-        fit="results/elastic/fit.json",
+        fit=ELASTIC_FIT,
     output:
         directory("results/figures/elastic"),
     params:
@@ -91,7 +91,7 @@ rule elastic_calibration:
 
 register_campaign(
     "elastic",
-    targets=["results/elastic/elastic.nc", "results/elastic/fit.json", "results/figures/elastic",
+    targets=["results/elastic/elastic.nc", ELASTIC_FIT, "results/figures/elastic",
              ELASTIC_CALIBRATION],
     metrics="results/elastic/metrics.json",
 )
