@@ -190,6 +190,14 @@ def test_e2e_outputs_exist_and_parse(e2e):
     assert (ratios["profile_dem_lever"] is None) == bool(band["note"]), band
     with xr.open_dataset(res / "wst_interface" / "servo_check" / "seed1.nc", engine="h5netcdf") as ds:
         assert ds["F_plane"].dims == ("step", "y_plane") and ds["F_v_plate"].dims == ("step", "plate")
+    # the cost record: every job's benchmark table, summed per campaign after the run (the Snakefile's onsuccess)
+    tables = list((res / "benchmarks").rglob("*.tsv"))
+    with open(res / "timing.csv") as f:
+        timing = {r["campaign"]: r for r in csv.DictReader(f)}
+    assert int(timing["total"]["jobs"]) == len(tables) > 0, timing
+    assert {"packings", "elastic", "wst_interface", "scorecard", "total"} <= set(timing), timing
+    assert float(timing["total"]["wall_s"]) > 0
+    assert "Last invocation at -j2" in (res / "timing.md").read_text()
 
 
 def test_config_change_reruns_what_it_affects(e2e):

@@ -15,6 +15,8 @@ rule cracked_plate_run:
         args=cracked_plate_args,
     log:
         "results/logs/cracked_plate/runs/a{a}mm_seed{seed}.log",
+    benchmark:
+        "results/benchmarks/cracked_plate/runs/a{a}mm_seed{seed}.tsv",
     threads: THREADS
     wildcard_constraints:
         a=wildcard_regex(CRACK_A),
@@ -34,6 +36,8 @@ rule cracked_plate_half_rate:
         args=cracked_plate_half_rate_args,
     log:
         "results/logs/cracked_plate/rate_check.log",
+    benchmark:
+        "results/benchmarks/cracked_plate/rate_check.tsv",
     threads: THREADS
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem cracked-plate --packing {input.packing} {params.args} "
@@ -49,6 +53,8 @@ rule cracked_plate_aggregate:
         code=code_version("cracked-plate-aggregate"),
     log:
         "results/logs/cracked_plate/aggregate.log",
+    benchmark:
+        "results/benchmarks/cracked_plate/aggregate.tsv",
     threads: 1
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem cracked-plate-aggregate --out {output} {input.runs} "
@@ -66,6 +72,8 @@ rule cracked_plate_fit:
         code=code_version("cracked-plate-fit"),
     log:
         "results/logs/cracked_plate/fit.log",
+    benchmark:
+        "results/benchmarks/cracked_plate/fit.tsv",
     threads: 1
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem cracked-plate-fit --data {input.data} --out {output.fit} "
@@ -83,6 +91,8 @@ rule cracked_plate_figures:
         code=code_version("cracked-plate-figures"),
     log:
         "results/logs/cracked_plate/figures.log",
+    benchmark:
+        "results/benchmarks/cracked_plate/figures.tsv",
     threads: 1
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem cracked-plate-figures --data {input.data} --fit {input.fit} "

@@ -18,6 +18,8 @@ rule elastic_ctt:
         args=ctt_args,
     log:
         "results/logs/elastic/runs/{point}_seed{seed}.log",
+    benchmark:
+        "results/benchmarks/elastic/runs/{point}_seed{seed}.tsv",
     threads: THREADS
     wildcard_constraints:
         point=wildcard_regex(ELASTIC_POINTS),
@@ -36,6 +38,8 @@ rule elastic_aggregate:
         code=code_version("elastic-aggregate"),
     log:
         "results/logs/elastic/aggregate.log",
+    benchmark:
+        "results/benchmarks/elastic/aggregate.tsv",
     threads: 1
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem elastic-aggregate --out {output} {input.runs} > {log} 2>&1"
@@ -51,6 +55,8 @@ rule elastic_fit:
         code=code_version("elastic-fit"),
     log:
         "results/logs/elastic/fit.log",
+    benchmark:
+        "results/benchmarks/elastic/fit.tsv",
     threads: 1
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem elastic-fit --data {input.data} --out {output.fit} "
@@ -67,6 +73,8 @@ rule elastic_figures:
         code=code_version("elastic-figures"),
     log:
         "results/logs/elastic/figures.log",
+    benchmark:
+        "results/benchmarks/elastic/figures.tsv",
     threads: 1
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem elastic-figures --data {input.data} --fit {input.fit} "
@@ -83,6 +91,8 @@ rule elastic_calibration:
         args=calibration_args,
     log:
         "results/logs/elastic/calibration.log",
+    benchmark:
+        "results/benchmarks/elastic/calibration.tsv",
     threads: 1
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem calibrate {params.args} --json > {output}.tmp 2> {log} "

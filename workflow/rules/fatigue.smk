@@ -103,6 +103,8 @@ rule fatigue_4pb_run:
         args=fatigue_4pb_args,
     log:
         "results/logs/fatigue/runs/{tag}.log",
+    benchmark:
+        "results/benchmarks/fatigue/runs/{tag}.tsv",
     threads: THREADS
     wildcard_constraints:
         tag=wildcard_regex(_FAT_4PB),
@@ -121,6 +123,8 @@ rule fatigue_tc_run:
         args=fatigue_tc_args,
     log:
         "results/logs/fatigue/tc/{tag}.log",
+    benchmark:
+        "results/benchmarks/fatigue/tc/{tag}.tsv",
     threads: THREADS
     wildcard_constraints:
         tag=wildcard_regex(_FAT_TC),
@@ -141,6 +145,8 @@ rule fatigue_aggregate:
         young=FAT["young"],
     log:
         "results/logs/fatigue/aggregate.log",
+    benchmark:
+        "results/benchmarks/fatigue/aggregate.tsv",
     threads: 1
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem fatigue-aggregate --spec {params.spec} --young {params.young} "
@@ -158,6 +164,8 @@ rule fatigue_figures:
         spec=shlex.quote(FATIGUE_SPEC_JSON),
     log:
         "results/logs/fatigue/figures.log",
+    benchmark:
+        "results/benchmarks/fatigue/figures.tsv",
     threads: 1
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem fatigue-figures --spec {params.spec} --outdir {output} "

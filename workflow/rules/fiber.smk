@@ -87,6 +87,8 @@ rule fiber_monotonic:
         args=fiber_monotonic_args,
     log:
         "results/logs/fiber/monotonic/seed{seed}.log",
+    benchmark:
+        "results/benchmarks/fiber/monotonic/seed{seed}.tsv",
     threads: THREADS
     wildcard_constraints:
         seed=r"\d+",
@@ -105,6 +107,8 @@ rule fiber_shear:
         args=fiber_shear_args,
     log:
         "results/logs/fiber/shear/seed{seed}.log",
+    benchmark:
+        "results/benchmarks/fiber/shear/seed{seed}.tsv",
     threads: THREADS
     wildcard_constraints:
         seed=r"\d+",
@@ -123,6 +127,8 @@ rule fiber_fit:
         args=fiber_fit_args,
     log:
         "results/logs/fiber/fit.log",
+    benchmark:
+        "results/benchmarks/fiber/fit.tsv",
     threads: 1
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem fiber-fit {params.args} --out {output} {input} > {log} 2>&1"
@@ -139,6 +145,8 @@ rule fiber_fv0:
         args=fiber_fv0_args,
     log:
         "results/logs/fiber/fv0/seed{seed}.log",
+    benchmark:
+        "results/benchmarks/fiber/fv0/seed{seed}.tsv",
     threads: THREADS
     wildcard_constraints:
         seed=r"\d+",
@@ -158,6 +166,8 @@ rule fiber_fatigue:
         args=fiber_fatigue_args,
     log:
         "results/logs/fiber/fatigue/{case}_seed{seed}.log",
+    benchmark:
+        "results/benchmarks/fiber/fatigue/{case}_seed{seed}.tsv",
     threads: THREADS
     wildcard_constraints:
         case=wildcard_regex(FIBER_CASES),
@@ -182,6 +192,8 @@ rule fiber_aggregate:
         reading=FIBER["eq520_reading"],
     log:
         "results/logs/fiber/aggregate.log",
+    benchmark:
+        "results/benchmarks/fiber/aggregate.tsv",
     threads: 1
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem fiber-aggregate --monotonic {input.monotonic} "
@@ -198,6 +210,8 @@ rule fiber_figures:
         code=code_version("fiber-figures"),
     log:
         "results/logs/fiber/figures.log",
+    benchmark:
+        "results/benchmarks/fiber/figures.tsv",
     threads: 1
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem fiber-figures --data {input.data} --outdir {output} "

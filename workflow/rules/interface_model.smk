@@ -14,6 +14,8 @@ rule im_convergence:
         args=im_spec_args,
     log:
         "results/logs/interface_model/convergence.log",
+    benchmark:
+        "results/benchmarks/interface_model/convergence.tsv",
     threads: 1
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem im-convergence {params.args} --out-nc {output.data} "
@@ -32,6 +34,8 @@ rule im_experiments:
         args=im_spec_args,
     log:
         "results/logs/interface_model/experiments.log",
+    benchmark:
+        "results/benchmarks/interface_model/experiments.tsv",
     threads: 1
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem im-experiments {params.args} --convergence {input.convergence} "
@@ -49,6 +53,8 @@ rule im_figures:
         args=im_spec_args,
     log:
         "results/logs/interface_model/figures.log",
+    benchmark:
+        "results/benchmarks/interface_model/figures.tsv",
     threads: 1
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem im-figures {params.args} --convergence {input.convergence} "
@@ -65,6 +71,8 @@ rule im_fit:
         args=im_fit_args,
     log:
         "results/logs/{campaign}/im_fit/{curve}.log",
+    benchmark:
+        "results/benchmarks/{campaign}/im_fit/{curve}.tsv",
     threads: 1
     wildcard_constraints:
         campaign=wildcard_regex(IM_CFG["fit_campaigns"]),

@@ -10,6 +10,8 @@ rule packing:
         args=packing_args,
     log:
         "results/logs/packings/{campaign}/seed{seed}.log",
+    benchmark:
+        "results/benchmarks/packings/{campaign}/seed{seed}.tsv",
     threads: THREADS
     wildcard_constraints:
         campaign=wildcard_regex(config["packings"]),

@@ -22,6 +22,8 @@ rule scorecard:
         code=code_version("scorecard"),
     log:
         "results/logs/scorecard.log",
+    benchmark:
+        "results/benchmarks/scorecard.tsv",
     threads: 1
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem scorecard --reference {input.reference} "

@@ -14,6 +14,8 @@ rule wst_brittle_run:
         args=wst_brittle_args,
     log:
         "results/logs/wst_brittle/runs/ab{ab}_seed{seed}.log",
+    benchmark:
+        "results/benchmarks/wst_brittle/runs/ab{ab}_seed{seed}.tsv",
     threads: THREADS
     wildcard_constraints:
         ab=wildcard_regex(WSTB_AB),
@@ -33,6 +35,8 @@ rule wst_brittle_half_rate:
         args=wst_brittle_half_rate_args,
     log:
         "results/logs/wst_brittle/rate_check.log",
+    benchmark:
+        "results/benchmarks/wst_brittle/rate_check.tsv",
     threads: THREADS
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem wst-brittle --packing {input.packing} {params.args} "
@@ -51,6 +55,8 @@ rule wst_brittle_aggregate:
         code=code_version("wst-brittle-aggregate"),
     log:
         "results/logs/wst_brittle/aggregate.log",
+    benchmark:
+        "results/benchmarks/wst_brittle/aggregate.tsv",
     threads: 1
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem wst-brittle-aggregate --crack-fit {input.crack_fit} "
@@ -66,6 +72,8 @@ rule wst_brittle_figures:
         code=code_version("wst-brittle-figures"),
     log:
         "results/logs/wst_brittle/figures.log",
+    benchmark:
+        "results/benchmarks/wst_brittle/figures.tsv",
     threads: 1
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem wst-brittle-figures --data {input.data} --outdir {output} "

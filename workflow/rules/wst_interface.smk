@@ -197,6 +197,8 @@ rule wst_coh_rate_run:
         args=wstc_rate_args,
     log:
         "results/logs/wst_cohesive/rate/v{v}mm_s.log",
+    benchmark:
+        "results/benchmarks/wst_cohesive/rate/v{v}mm_s.tsv",
     threads: THREADS
     wildcard_constraints:
         v=wildcard_regex(WSTC_RATES),
@@ -215,6 +217,8 @@ rule wst_coh_size_run:
         args=wstc_size_args,
     log:
         "results/logs/wst_cohesive/size/{pk}_seed{seed}.log",
+    benchmark:
+        "results/benchmarks/wst_cohesive/size/{pk}_seed{seed}.tsv",
     threads: THREADS
     wildcard_constraints:
         pk=wildcard_regex(WSTC["size_check"]["packings"]),
@@ -235,6 +239,8 @@ rule wst_coh_checks:
         code=code_version("wst-cohesive-checks"),
     log:
         "results/logs/wst_cohesive/checks.log",
+    benchmark:
+        "results/benchmarks/wst_cohesive/checks.tsv",
     threads: 1
     shell:
         "python -m dem wst-cohesive-checks --rate {input.rate} --size {input.sizes} --out {output.checks} "
@@ -252,6 +258,8 @@ rule wst_coh_ac_dtt:
         args=wstc_ac_dtt_args,
     log:
         "results/logs/wst_cohesive/ac/dtt_seed{seed}.log",
+    benchmark:
+        "results/benchmarks/wst_cohesive/ac/dtt_seed{seed}.tsv",
     threads: THREADS
     wildcard_constraints:
         seed=r"\d+",
@@ -271,6 +279,8 @@ rule wst_coh_ac_wst:
         args=wstc_ac_wst_args,
     log:
         "results/logs/wst_cohesive/ac/wst_seed{seed}.log",
+    benchmark:
+        "results/benchmarks/wst_cohesive/ac/wst_seed{seed}.tsv",
     threads: THREADS
     wildcard_constraints:
         seed=r"\d+",
@@ -291,6 +301,8 @@ rule wst_coh_ac_calibrate:
         args=wstc_ac_calibrate_args,
     log:
         "results/logs/wst_cohesive/ac_calibrate.log",
+    benchmark:
+        "results/benchmarks/wst_cohesive/ac_calibrate.tsv",
     threads: 1
     shell:
         "python -m dem wst-cohesive-calibrate --dtt {input.dtt} --wst {input.wst} "
@@ -331,6 +343,8 @@ rule wst_int_run:
         args=wsti_run_args,
     log:
         "results/logs/wst_interface/{point}/seed{seed}.log",
+    benchmark:
+        "results/benchmarks/wst_interface/{point}/seed{seed}.tsv",
     threads: THREADS
     wildcard_constraints:
         point=wildcard_regex(WSTI_POINTS),
@@ -364,6 +378,8 @@ rule wst_int_servo_run:
         args=wsti_servo_args,
     log:
         "results/logs/wst_interface/servo_check/seed{seed}.log",
+    benchmark:
+        "results/benchmarks/wst_interface/servo_check/seed{seed}.tsv",
     threads: THREADS
     wildcard_constraints:
         seed=r"\d+",
@@ -404,6 +420,8 @@ rule wst_int_band_dtt:
         args=wsti_band_dtt_args,
     log:
         "results/logs/wst_interface/band_check/dtt_seed{seed}.log",
+    benchmark:
+        "results/benchmarks/wst_interface/band_check/dtt_seed{seed}.tsv",
     threads: THREADS
     wildcard_constraints:
         seed=r"\d+",
@@ -425,6 +443,8 @@ rule wst_int_band_im:
                                          "wedge_angle_deg": float(IM_CFG["wedge_angle_deg"])}),
     log:
         "results/logs/wst_interface/band_check/im_band_seed{seed}.log",
+    benchmark:
+        "results/benchmarks/wst_interface/band_check/im_band_seed{seed}.tsv",
     threads: 1
     wildcard_constraints:
         seed=r"\d+",
@@ -450,6 +470,8 @@ rule wst_int_servo_mean:
         code=code_version("wst-cohesive-mean"),
     log:
         "results/logs/wst_interface/servo_check/mean.log",
+    benchmark:
+        "results/benchmarks/wst_interface/servo_check/mean.tsv",
     threads: 1
     shell:
         "python -m dem wst-cohesive-mean --out {output.curve} --metrics {output.metrics} {input} > {log} 2>&1"
@@ -465,6 +487,8 @@ rule wst_int_mean:
         code=code_version("wst-cohesive-mean"),
     log:
         "results/logs/wst_interface/{point}/mean.log",
+    benchmark:
+        "results/benchmarks/wst_interface/{point}/mean.tsv",
     threads: 1
     wildcard_constraints:
         point=wildcard_regex(WSTI_POINTS),
@@ -514,6 +538,8 @@ rule dtt_run:
         args=dtt_args,
     log:
         "results/logs/dtt/a{a}mm_seed{seed}.log",
+    benchmark:
+        "results/benchmarks/wst_interface/dtt/a{a}mm_seed{seed}.tsv",
     threads: THREADS
     wildcard_constraints:
         a=wildcard_regex(DTT_A),
@@ -537,6 +563,8 @@ rule wst_cohesive_figures:
         sweep=wsti_sweep_figure_args,
     log:
         "results/logs/wst_cohesive/figures.log",
+    benchmark:
+        "results/benchmarks/wst_cohesive/figures.tsv",
     threads: 1
     shell:
         "python -m dem wst-cohesive-figures --outdir {output} --rate {input.rate} --size {input.sizes} "
@@ -621,6 +649,8 @@ rule wst_int_crack_plane:
                                          "w_i": WSTI["default"]["w_i"]}),
     log:
         "results/logs/wst_interface/crack_plane.log",
+    benchmark:
+        "results/benchmarks/wst_interface/crack_plane.tsv",
     threads: 1
     shell:
         "python -m dem crack-plane --packing {input} {params.args} --out {output.data} "
@@ -639,6 +669,8 @@ rule wst_coh_size_crack_plane:
         args=cli_args({**LAW, **WSTC["geometry"], "w_i": 0.0}),
     log:
         "results/logs/wst_cohesive/size_crack_plane.log",
+    benchmark:
+        "results/benchmarks/wst_cohesive/size_crack_plane.tsv",
     threads: 1
     shell:
         "python -m dem crack-plane --packing {input} {params.args} --out {output.data} > {log} 2>&1"
