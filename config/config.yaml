@@ -9,6 +9,9 @@ engine:                   # shared by every engine command
   density: 2400.0         # kg/m^3, not stated in the thesis; used by explicit dynamic runs only
   solver: implicit        # quasi-static tests (CTT): implicit | explicit
   threads: 1              # threads per job = NUMBA_NUM_THREADS (kernels are single-threaded by default)
+  beta_visc: 0.003        # critical damping ratio of the contact dashpots of every explicit rupture run (cracked
+                          # plates, brittle and cohesive WSTs, DTT): the thesis's 0.3 % (eq 3.1-3.2, Section 3.2),
+                          # beside the local damping alpha = 0.7 (Appendix A.2); 0 switches the dashpots off
 
 packings:                 # results/packings/{name}/seed{seed}.h5 (thesis Section 3.3)
   elastic:                # Section 3.4.2: L = 320 mm, phi = L/(2 R_mean) = 80, about 6,964 particles

@@ -88,6 +88,8 @@ def test_free_ends_are_softer_than_grips(plate):
     assert free.sigma_max == pytest.approx(clamped.sigma_max, rel=0.10)
     with pytest.raises(ConfigError, match="ends"):
         uniaxial_tension(plate.particles, W, H, ends="glued", progress=False, **LAW)
+    with pytest.raises(ConfigError, match="beta_visc"):
+        uniaxial_tension(plate.particles, W, H, beta_visc=-0.01, progress=False, **LAW)
 
 
 def test_cli_chain(tmp_path, plate):

@@ -191,6 +191,28 @@ def test_bad_input_names_the_key(packing):
         build_wst_interface(packing.particles, InterfaceGeometry(**{**GEOM, "crack_length": 0.004}))
     with pytest.raises(Exception, match="sigma_n"):
         W.CohesiveMaterial(1e9, 1.0, -1.0, 1.0, 1.0).validate("ac")
+    from dem.errors import ConfigError
+
+    spec = build_wst_interface(packing.particles, InterfaceGeometry(**GEOM))
+    with pytest.raises(ConfigError, match="beta_visc = -0.1"):
+        W.run_cohesive(spec, AC, ITF, beta_visc=-0.1, progress=False)
+
+
+def test_contact_dashpots_reach_the_solver(packing, monkeypatch):
+    """beta_visc (thesis eq 3.1-3.2; the workflow's engine.beta_visc) is the solver's dashpot ratio, beside
+    the local damping alpha; the dashpot kernel itself is tested in test_explicit / test_kernel_reference."""
+    seen = {}
+    real = W.Simulation
+
+    def spy(*args, **kwargs):
+        seen.update(alpha=kwargs.get("alpha"), beta_visc=kwargs.get("beta_visc"))
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(W, "Simulation", spy)
+    spec = build_wst_interface(packing.particles, InterfaceGeometry(**GEOM))
+    with pytest.raises(RuntimeError, match="no complete rupture"):
+        W.run_cohesive(spec, AC, ITF, beta_visc=0.003, max_steps=20, progress=False)
+    assert seen == {"alpha": 0.7, "beta_visc": 0.003}
 
 
 def _curve_file(path, d, f, **attrs):

@@ -29,6 +29,8 @@ def add_run_arguments(p: argparse.ArgumentParser):
     p.add_argument("--fs-max", type=float, required=True, help="shear bond strength [N]")
     p.add_argument("--velocity", type=float, default=0.01, help="relative velocity of the clamped bands [m/s]")
     p.add_argument("--alpha", type=float, default=0.7, help="local damping [-]")
+    p.add_argument("--beta-visc", type=float, default=0.0,
+                   help="critical damping ratio of the contact dashpots [-] (thesis eq 3.1-3.2: 0.003; the workflow passes engine.beta_visc; default 0: none)")
     p.add_argument("--mu", type=float, default=0.5, help="friction of broken contacts [-]")
     p.add_argument("--stop-fraction", type=float, default=0.5, help="stop when Sigma < this x Sigma_max")
     p.add_argument("--ends", choices=("clamped", "free"), default="clamped",
@@ -50,7 +52,7 @@ def run_main(args) -> int:
     pk = load_packing(args.packing)
     res = uniaxial_tension(pk.particles, pk.width, pk.height, e_cmod=args.e_cmod, k_ratio=args.k_ratio,
                            fn_max=args.fn_max, fs_max=args.fs_max, half_crack=args.half_crack,
-                           velocity=args.velocity, alpha=args.alpha, mu=args.mu,
+                           velocity=args.velocity, alpha=args.alpha, beta_visc=args.beta_visc, mu=args.mu,
                            stop_fraction=args.stop_fraction, record_every=args.record_every,
                            ends=args.ends, progress=False if args.quiet else None)
     seed = int(pk.params.get("seed", pk.stats.get("seed", -1)))

@@ -47,6 +47,8 @@ def add_run_arguments(p):
     p.add_argument("--fs-max", type=float, required=True, help="shear bond strength [N]")
     p.add_argument("--v-h", type=float, default=1e-4, help="opening rate of the plates [m/s]")
     p.add_argument("--alpha", type=float, default=0.7, help="local damping [-]")
+    p.add_argument("--beta-visc", type=float, default=0.0,
+                   help="critical damping ratio of the contact dashpots [-] (thesis eq 3.1-3.2: 0.003; the workflow passes engine.beta_visc; default 0: none)")
     p.add_argument("--stop-fraction", type=float, default=0.2, help="stop when F_h < this x F_h,max")
     p.add_argument("--record-every", type=int, default=200)
     _geometry_args(p)
@@ -70,6 +72,7 @@ def run_main(args) -> int:
                     load_line_depth=args.load_line_depth, plate_height=args.plate_height)
     res = run_brittle_wst(pk.particles, g, args.a_over_b, e_cmod=args.e_cmod, k_ratio=args.k_ratio,
                           fn_max=args.fn_max, fs_max=args.fs_max, v_h=args.v_h, alpha=args.alpha,
+                          beta_visc=args.beta_visc,
                           stop_fraction=args.stop_fraction, record_every=args.record_every,
                           progress=False if args.quiet else None)
     seed = int(pk.params.get("seed", pk.stats.get("seed", -1)))

@@ -82,6 +82,8 @@ def add_run_arguments(p):
     p.add_argument("--ramp-opening", type=float, default=None,
                    help="ramp up until the opening reaches this [m] (overrides --ramp-steps)")
     p.add_argument("--alpha", type=float, default=0.7, help="local damping [-]")
+    p.add_argument("--beta-visc", type=float, default=0.0,
+                   help="critical damping ratio of the contact dashpots [-] (thesis eq 3.1-3.2: 0.003; the workflow passes engine.beta_visc; default 0: none)")
     p.add_argument("--stop-fraction", type=float, default=0.02, help="stop when F_h < this x F_h,max")
     p.add_argument("--stop-opening-factor", type=float, default=None,
                    help="stop when delta_h reaches this (> 1) x the opening at F_h,max (after a rupture)")
@@ -203,7 +205,8 @@ def run_main(args) -> int:
         spec = build_dtt(pk.particles, g, grip=args.grip)
     res = run_cohesive(spec, ac, itf, test=args.test, v_h=args.v_h, eta=args.eta, servo_every=args.servo_every,
                        servo_k=args.servo_k, ramp_steps=args.ramp_steps,
-                       ramp_opening=args.ramp_opening, alpha=args.alpha, record_every=args.record_every,
+                       ramp_opening=args.ramp_opening, alpha=args.alpha, beta_visc=args.beta_visc,
+                       record_every=args.record_every,
                        stop_fraction=args.stop_fraction, stop_opening_factor=args.stop_opening_factor,
                        delta_max=args.delta_max, max_steps=args.max_steps,
                        progress=False if args.quiet else None, energy_width=args.energy_width,

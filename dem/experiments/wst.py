@@ -49,21 +49,26 @@ class WSTResult:
 
 
 def run_brittle_wst(particles: Particles, geometry: WSTGeometry, a_over_b, *, e_cmod, k_ratio, fn_max, fs_max,
-                    v_h=1e-4, alpha=0.7, mu=0.5, bond_gap=None, record_every=200, stop_fraction=0.2,
+                    v_h=1e-4, alpha=0.7, beta_visc=0.0, mu=0.5, bond_gap=None, record_every=200, stop_fraction=0.2,
                     delta_max=None, max_steps=5_000_000, time_scale=1.0, progress=None) -> WSTResult:
     """Split a bonded specimen; returns F_h(delta_h).
 
     time_scale: multiplies v_h (a documented speed-up knob: the quasi-static check of the campaign must
-    show that the peak does not change when it is reduced).
+    show that the peak does not change when it is reduced). alpha: local damping; beta_visc: critical
+    damping ratio of the contact dashpots (thesis eq 3.1-3.2: 0.003).
     """
     if not v_h > 0:
         raise ConfigError(f"v_h = {v_h!r} m/s; the opening rate must be > 0")
     if not 0 < stop_fraction < 1:
         raise ConfigError(f"stop_fraction = {stop_fraction!r}; allowed: 0 < stop_fraction < 1")
+    if not 0 <= beta_visc <= 1:
+        raise ConfigError(f"beta_visc = {beta_visc!r}; allowed: 0 <= beta_visc <= 1 (critical damping ratio of "
+                          "the contact dashpots)")
     bonds = make_bonds(particles, e_cmod, k_ratio, fn_max=fn_max, fs_max=fs_max, bond_gap=bond_gap, mu=mu)
     spec = build_wst(particles, bonds, geometry, a_over_b)
     p = spec.particles
     sim = Simulation(p, spec.contacts, materials=ContactMaterial(e_cmod, k_ratio, mu), alpha=alpha,
+                     beta_visc=beta_visc,
                      record_every=record_every, progress=progress)
     sim.add_group("left", spec.left)
     sim.add_group("right", spec.right)

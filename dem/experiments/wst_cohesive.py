@@ -43,7 +43,8 @@ distance to it, so complete separation of a ductile interface needs openings of 
 order 0.39 mm x H / R); F_h decays slowly instead of dropping below a few percent.
 
 DTT (4.5): the two pins (or face grips) open at +-v_h / 2 horizontally; their vertical motion is held,
-their particles' rotations are free (the pins let the halves rotate). Units: SI.
+each of their particles' own rotation is free. A pin of several particles translates as one, so it can
+resist a couple of a few mm lever: it is not a hinge (docs/cohesive.md, Specimens). Units: SI.
 """
 from __future__ import annotations
 
@@ -205,7 +206,8 @@ def _plate_vertical_stiffness_reference(sim, inside):
 
 
 def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMaterial | None, *, test="wst",
-                 v_h=1e-3, eta=0.5, servo=True, servo_every=1, servo_k="active", ramp_steps=2000, ramp_opening=None, alpha=0.7, record_every=200, stop_fraction=0.02,
+                 v_h=1e-3, eta=0.5, servo=True, servo_every=1, servo_k="active", ramp_steps=2000, ramp_opening=None,
+                 alpha=0.7, beta_visc=0.0, record_every=200, stop_fraction=0.02,
                  stop_opening_factor=None, delta_max=None, max_steps=20_000_000, progress=None,
                  energy_width="radius", profile_bins=0) -> CohesiveResult:
     """Open a cohesive WST (servo of eq 4.15) or DTT specimen at v_h [m/s] until rupture, or until delta_h
@@ -213,7 +215,8 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     ``delta_max`` [m] (module docstring). ``energy_width``: the section of eq 4.13 (:mod:`dem.laws.cohesive`).
     ``profile_bins`` > 0: at every record, the horizontal force carried across the crack plane x = W/2 in
     that many equal bins of height from the bottom face to the crack tip
-    (:func:`dem.analysis.crack_plane.plane_force_profile`); 0: not recorded."""
+    (:func:`dem.analysis.crack_plane.plane_force_profile`); 0: not recorded. ``alpha``: local damping;
+    ``beta_visc``: critical damping ratio of the contact dashpots (thesis eq 3.1-3.2: 0.003; 0: none)."""
     if test not in ("wst", "dtt"):
         raise ConfigError(f"test = {test!r}; allowed: wst, dtt")
     if not (v_h > 0 and math.isfinite(v_h)):
@@ -222,6 +225,9 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         raise ConfigError(f"stop_fraction = {stop_fraction!r}; allowed: 0 < stop_fraction < 1")
     if not eta > 0:
         raise ConfigError(f"eta = {eta!r}; the servo factor of eq 4.15 must be > 0")
+    if not 0 <= beta_visc <= 1:
+        raise ConfigError(f"beta_visc = {beta_visc!r}; allowed: 0 <= beta_visc <= 1 (critical damping ratio of "
+                          "the contact dashpots)")
     if int(ramp_steps) < 0:
         raise ConfigError(f"ramp_steps = {ramp_steps!r}; it must be an integer >= 0")
     if stop_opening_factor is not None and not (stop_opening_factor > 1 and math.isfinite(stop_opening_factor)):
@@ -243,7 +249,8 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         mats.append(ContactMaterial(itf.e_cmod, itf.k_ratio, itf.mu))
     else:
         mats.append(mats[0])
-    sim = Simulation(p, contacts, materials=mats, alpha=alpha, record_every=record_every, progress=progress)
+    sim = Simulation(p, contacts, materials=mats, alpha=alpha, beta_visc=beta_visc, record_every=record_every,
+                     progress=progress)
     sim.add_group("left", spec.left)
     sim.add_group("right", spec.right)
     if test == "wst":
@@ -348,8 +355,9 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     wall = time.perf_counter() - t0
     step, dh, fh, fv, fv_plates, uy = _series(sim)
     if not done:
-        raise RuntimeError(f"{test}: no complete rupture within {max_steps} steps (delta_h = {dh[-1]:.4g} m, "
-                           f"F_h = {fh[-1]:.4g} N of F_h,max {fh.max(initial=0):.4g} N)")
+        where = (f"delta_h = {dh[-1]:.4g} m, F_h = {fh[-1]:.4g} N of F_h,max {fh.max():.4g} N" if dh.size
+                 else "nothing recorded yet")
+        raise RuntimeError(f"{test}: no complete rupture within {max_steps} steps ({where})")
     n_rupt = len(sim.breaks["step"])
     record_extras(sim, step.size)  # the last record can come after the last stop call
     return CohesiveResult(step, dh, fh, fv, uy, float(fh.max(initial=0.0)), p.n, n_coh0,

@@ -12,11 +12,13 @@ WSTC = config["wst_cohesive"]
 WSTI = config["wst_interface"]
 # the reading of eq 4.13 (config cohesive_law.energy_width; dem/laws/cohesive.py), passed to every run
 LAW = {"energy_width": config["cohesive_law"]["energy_width"]}
+# and the contact dashpots (config engine.beta_visc): every wst-cohesive run (WST and DTT)
+RUN = {**LAW, "beta_visc": config["engine"]["beta_visc"]}
 
 
 def _wstc_common(v_h):
     m, g, s = WSTC["material"], WSTC["geometry"], WSTC["servo"]
-    return cli_args({**LAW, "ac_e_cmod": m["e_cmod"], "ac_k_ratio": m["k_ratio"], "ac_sigma": m["sigma"],
+    return cli_args({**RUN, "ac_e_cmod": m["e_cmod"], "ac_k_ratio": m["k_ratio"], "ac_sigma": m["sigma"],
                      "ac_g_c": m["g_c"], "w_i": 0.0, **g, **s, "v_h": v_h, "stop_fraction": WSTC["stop_fraction"],
                      "delta_max": WSTC["delta_max"],
                      "record_every": WSTC["record_every"], "quiet": True})
@@ -64,7 +66,7 @@ WSTC_AC = WSTC["ac_calibration"]
 
 
 def _ac_reference_args():
-    return cli_args({**LAW, "ac_sigma": WSTC_AC["reference_sigma"], "ac_g_c": WSTC_AC["reference_g_c"]})
+    return cli_args({**RUN, "ac_sigma": WSTC_AC["reference_sigma"], "ac_g_c": WSTC_AC["reference_g_c"]})
 
 
 def wstc_ac_dtt_args(wildcards):
@@ -122,7 +124,7 @@ def wsti_run_args(wildcards, v_h=None):
     p = WSTI_POINTS[wildcards.point] if v_h is None else WSTI_POINTS[_wsti_default_tag()]
     g = WSTI["geometry"]
     s = WSTC["servo"]
-    return " ".join([cli_args({**LAW, "int_E": p["E"], "int_k_ratio": p["k_ratio"], "int_sigma": p["sigma"],
+    return " ".join([cli_args({**RUN, "int_E": p["E"], "int_k_ratio": p["k_ratio"], "int_sigma": p["sigma"],
                                "int_g_c": p["g_c"], "w_i": p["w_i"], **g, **s,
                                "v_h": WSTI["v_h"] if v_h is None else v_h,
                                "ramp_opening": WSTI["ramp_opening"],
@@ -176,7 +178,7 @@ def dtt_runs(wildcards=None):
 
 
 def dtt_args(wildcards):
-    return " ".join([cli_args({**LAW, "test": "dtt", "grip": DTT["grip"], "pin_height": DTT["pin_height"],
+    return " ".join([cli_args({**RUN, "test": "dtt", "grip": DTT["grip"], "pin_height": DTT["pin_height"],
                                "crack_length": DTT_A[wildcards.a], "int_E": DTT["E"],
                                "int_k_ratio": WSTI["default"]["k_ratio"], "int_sigma": DTT["sigma"],
                                "int_g_c": DTT["g_c"], "w_i": DTT["w_i"], "v_h": WSTI["v_h"],
@@ -398,7 +400,7 @@ if not set(WSTI_BAND["seeds"]) <= set(WSTI_SERVO["seeds"]):
 
 def wsti_band_dtt_args(wildcards):
     d = WSTI["default"]
-    return " ".join([cli_args({**LAW, "test": "dtt", "grip": "edges", "crack_length": 0.0, "int_E": d["E"],
+    return " ".join([cli_args({**RUN, "test": "dtt", "grip": "edges", "crack_length": 0.0, "int_E": d["E"],
                                "int_k_ratio": d["k_ratio"], "int_sigma": d["sigma"], "int_g_c": d["g_c"],
                                "w_i": d["w_i"], "v_h": WSTI_BAND["v_h"], "delta_max": WSTI_BAND["delta_max"],
                                "ramp_opening": WSTI["ramp_opening"],

@@ -19,7 +19,7 @@ properties:
     description: settings shared by every engine command
     type: object
     additionalProperties: false
-    required: [thickness, density, solver, threads]
+    required: [thickness, density, solver, threads, beta_visc]
     properties:
       thickness:
         description: disk thickness t (thesis unit thickness, 1 m)
@@ -41,6 +41,13 @@ properties:
         type: integer
         minimum: 1
         maximum: 256
+      beta_visc:
+        description: critical damping ratio of the contact dashpots in explicit rupture runs (thesis eq 3.1-3.2,
+          0.3 %; 0 = none)
+        unit: "1"
+        type: number
+        minimum: 0
+        maximum: 1
 
   packings:
     $ref: "#/$defs/packings"
