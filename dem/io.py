@@ -5,6 +5,7 @@ Nothing is half-written: every writer writes to a temporary name beside the targ
 from __future__ import annotations
 
 import contextlib
+import csv
 import os
 from pathlib import Path
 
@@ -24,6 +25,15 @@ def atomic_path(out):
     finally:
         if tmp.exists():
             tmp.unlink()
+
+
+def write_csv(out, columns, rows):
+    """Write dict rows (keys ``columns``, extra keys ignored) to a CSV file atomically."""
+    with atomic_path(out) as tmp:
+        with open(tmp, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=list(columns), lineterminator="\n", extrasaction="ignore")
+            w.writeheader()
+            w.writerows(rows)
 
 
 def _attr(v):

@@ -15,7 +15,6 @@ A row whose id no metrics file holds (or holds as null) is MISSING; a non-finite
 """
 from __future__ import annotations
 
-import csv
 import json
 import math
 import sys
@@ -23,6 +22,7 @@ from pathlib import Path
 
 from dem.config import read_yaml
 from dem.errors import ConfigError
+from dem import io
 from dem.io import atomic_path
 
 COLUMNS = ("id", "quantity", "unit", "thesis", "ours", "tolerance", "status", "section")
@@ -192,12 +192,7 @@ def summary_line(results) -> str:
 
 
 def write_csv(results, out):
-    with atomic_path(out) as tmp:
-        with open(tmp, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=COLUMNS, lineterminator="\n")
-            w.writeheader()
-            for r in results:
-                w.writerow({**r, "ours": format_number(r["ours"])})
+    io.write_csv(out, COLUMNS, ({**r, "ours": format_number(r["ours"])} for r in results))
 
 
 def _md_cell(text) -> str:

@@ -23,6 +23,7 @@ import platform
 from pathlib import Path
 
 from dem.errors import ConfigError
+from dem import io
 from dem.io import atomic_path
 from dem.provenance import git_commit
 
@@ -96,13 +97,9 @@ def machine() -> str:
 
 
 def write_csv(rows, out):
-    with atomic_path(out) as tmp:
-        with open(tmp, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=COLUMNS, lineterminator="\n")
-            w.writeheader()
-            for r in rows:
-                w.writerow({**r, "wall_s": f"{r['wall_s']:.1f}", "cpu_s": f"{r['cpu_s']:.1f}",
-                            "longest_s": f"{r['longest_s']:.1f}", "max_rss_mb": f"{r['max_rss_mb']:.0f}"})
+    io.write_csv(out, COLUMNS, ({**r, "wall_s": f"{r['wall_s']:.1f}", "cpu_s": f"{r['cpu_s']:.1f}",
+                                 "longest_s": f"{r['longest_s']:.1f}", "max_rss_mb": f"{r['max_rss_mb']:.0f}"}
+                                for r in rows))
 
 
 def write_markdown(rows, out, *, invocation_wall_s=None, jobs=None):
