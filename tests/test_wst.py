@@ -39,7 +39,7 @@ def test_specimen_geometry(packing):
     with pytest.raises(ConfigError, match="a_over_b"):
         build_wst(p, bonds, GEOM, 0.02)
     with pytest.raises(ConfigError, match="beta_visc"):
-        run_brittle_wst(p, GEOM, 0.5, **LAW, beta_visc=1.5, progress=False)
+        run_brittle_wst(p, GEOM, 0.5, **LAW, beta_visc=-0.5, progress=False)
     # load-line loading (default): short groups around y = H - groove_depth/2; the rigid groove-face
     # variant spans the whole groove depth
     half = 0.5 * 6.0 * q.r.mean()

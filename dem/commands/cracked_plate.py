@@ -15,7 +15,7 @@ import sys
 
 import numpy as np
 
-from dem.commands import require_positive
+from dem.commands import add_damping_arguments, require_positive
 from dem.errors import ConfigError
 
 
@@ -28,9 +28,7 @@ def add_run_arguments(p: argparse.ArgumentParser):
     p.add_argument("--fn-max", type=float, required=True, help="normal bond strength [N]")
     p.add_argument("--fs-max", type=float, required=True, help="shear bond strength [N]")
     p.add_argument("--velocity", type=float, default=0.01, help="relative velocity of the clamped bands [m/s]")
-    p.add_argument("--alpha", type=float, default=0.7, help="local damping [-]")
-    p.add_argument("--beta-visc", type=float, default=0.0,
-                   help="critical damping ratio of the contact dashpots [-] (thesis eq 3.1-3.2: 0.003; the workflow passes engine.beta_visc; default 0: none)")
+    add_damping_arguments(p)
     p.add_argument("--mu", type=float, default=0.5, help="friction of broken contacts [-]")
     p.add_argument("--stop-fraction", type=float, default=0.5, help="stop when Sigma < this x Sigma_max")
     p.add_argument("--ends", choices=("clamped", "free"), default="clamped",

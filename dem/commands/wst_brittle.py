@@ -17,7 +17,7 @@ import sys
 
 import numpy as np
 
-from dem.commands import require_positive
+from dem.commands import add_damping_arguments, require_positive
 
 
 def _geometry_args(p):
@@ -46,9 +46,7 @@ def add_run_arguments(p):
     p.add_argument("--fn-max", type=float, required=True, help="normal bond strength [N]")
     p.add_argument("--fs-max", type=float, required=True, help="shear bond strength [N]")
     p.add_argument("--v-h", type=float, default=1e-4, help="opening rate of the plates [m/s]")
-    p.add_argument("--alpha", type=float, default=0.7, help="local damping [-]")
-    p.add_argument("--beta-visc", type=float, default=0.0,
-                   help="critical damping ratio of the contact dashpots [-] (thesis eq 3.1-3.2: 0.003; the workflow passes engine.beta_visc; default 0: none)")
+    add_damping_arguments(p)
     p.add_argument("--stop-fraction", type=float, default=0.2, help="stop when F_h < this x F_h,max")
     p.add_argument("--record-every", type=int, default=200)
     _geometry_args(p)

@@ -28,7 +28,7 @@ from pathlib import Path
 
 import numpy as np
 
-from dem.commands import require_positive
+from dem.commands import add_damping_arguments, require_positive
 
 TAN7 = math.tan(math.radians(7.0))
 #: records with F_h below this fraction of F_h,max are left out of the F_v/F_h band (0/0 at the start and
@@ -81,9 +81,7 @@ def add_run_arguments(p):
     p.add_argument("--ramp-steps", type=int, default=2000, help="steps over which the opening rate ramps up")
     p.add_argument("--ramp-opening", type=float, default=None,
                    help="ramp up until the opening reaches this [m] (overrides --ramp-steps)")
-    p.add_argument("--alpha", type=float, default=0.7, help="local damping [-]")
-    p.add_argument("--beta-visc", type=float, default=0.0,
-                   help="critical damping ratio of the contact dashpots [-] (thesis eq 3.1-3.2: 0.003; the workflow passes engine.beta_visc; default 0: none)")
+    add_damping_arguments(p)
     p.add_argument("--stop-fraction", type=float, default=0.02, help="stop when F_h < this x F_h,max")
     p.add_argument("--stop-opening-factor", type=float, default=None,
                    help="stop when delta_h reaches this (> 1) x the opening at F_h,max (after a rupture)")

@@ -71,8 +71,6 @@ def uniaxial_tension(particles: Particles, width, height, *, e_cmod, k_ratio, fn
     _check("velocity", velocity, velocity > 0, "the loading velocity must be > 0 m/s")
     _check("stop_fraction", stop_fraction, 0 < stop_fraction < 1, "allowed: 0 < stop_fraction < 1")
     _check("ends", ends, ends in ("clamped", "free"), "allowed: 'clamped', 'free'")
-    _check("beta_visc", beta_visc, 0 <= beta_visc <= 1,
-           "allowed: 0 <= beta_visc <= 1 (critical damping ratio of the contact dashpots)")
     _check("half_crack", half_crack, 0 <= half_crack < 0.5 * width,
            f"the half crack length must be >= 0 m and < half the plate width {0.5 * width} m")
     p = particles.copy()

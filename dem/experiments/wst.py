@@ -61,9 +61,6 @@ def run_brittle_wst(particles: Particles, geometry: WSTGeometry, a_over_b, *, e_
         raise ConfigError(f"v_h = {v_h!r} m/s; the opening rate must be > 0")
     if not 0 < stop_fraction < 1:
         raise ConfigError(f"stop_fraction = {stop_fraction!r}; allowed: 0 < stop_fraction < 1")
-    if not 0 <= beta_visc <= 1:
-        raise ConfigError(f"beta_visc = {beta_visc!r}; allowed: 0 <= beta_visc <= 1 (critical damping ratio of "
-                          "the contact dashpots)")
     bonds = make_bonds(particles, e_cmod, k_ratio, fn_max=fn_max, fs_max=fs_max, bond_gap=bond_gap, mu=mu)
     spec = build_wst(particles, bonds, geometry, a_over_b)
     p = spec.particles

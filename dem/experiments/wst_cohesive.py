@@ -225,9 +225,6 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         raise ConfigError(f"stop_fraction = {stop_fraction!r}; allowed: 0 < stop_fraction < 1")
     if not eta > 0:
         raise ConfigError(f"eta = {eta!r}; the servo factor of eq 4.15 must be > 0")
-    if not 0 <= beta_visc <= 1:
-        raise ConfigError(f"beta_visc = {beta_visc!r}; allowed: 0 <= beta_visc <= 1 (critical damping ratio of "
-                          "the contact dashpots)")
     if int(ramp_steps) < 0:
         raise ConfigError(f"ramp_steps = {ramp_steps!r}; it must be an integer >= 0")
     if stop_opening_factor is not None and not (stop_opening_factor > 1 and math.isfinite(stop_opening_factor)):

@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from dem import detection
-from dem.errors import DivergenceError
+from dem.errors import ConfigError, DivergenceError
 from dem.laws import BOND, BREAK_SHEAR, BREAK_TENSION, LINEAR
 from dem.solver import energy as _energy
 from dem.solver import kernels
@@ -90,9 +90,10 @@ class Simulation:
                  record_every=100, check_every=100, divergence_every=100, ke_runaway_factor=10.0,
                  progress=None):
         if not 0.0 <= alpha < 1.0:
-            raise ValueError(f"alpha (local damping) must be in [0, 1), got {alpha!r}")
+            raise ConfigError(f"alpha = {alpha!r}; allowed: 0 <= alpha < 1 (local damping)")
         if not beta_visc >= 0.0:
-            raise ValueError(f"beta_visc must be >= 0, got {beta_visc!r}")
+            raise ConfigError(f"beta_visc = {beta_visc!r}; allowed: >= 0 (critical damping ratio of the contact "
+                              "dashpots)")
         if not 0.0 < dt_safety <= 1.0:
             raise ValueError(f"dt_safety must be in (0, 1], got {dt_safety!r}")
         if dt is not None and not dt > 0:
