@@ -75,6 +75,13 @@ def test_dtt_grips(packing):
     # the band runs over the whole height when a = 0
     band = mid.particles.material == 1
     assert mid.particles.y[band].max() > 0.04
+    # a point grip is one particle per face, the face particle nearest to mid-height: a hinge
+    point = build_dtt(packing.particles, g, grip="point")
+    assert point.left.size == 1 and point.right.size == 1
+    q = point.particles
+    for grp, face in ((point.left, mid.left), (point.right, mid.right)):
+        assert grp[0] in face  # within the pin band, on the face
+        assert abs(q.y[grp[0]] - 0.022) == pytest.approx(np.min(np.abs(q.y[face] - 0.022)))
 
 
 def test_servo_drives_the_wedge_ratio_and_the_crack_follows_the_interface(packing):

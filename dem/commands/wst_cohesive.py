@@ -1,6 +1,6 @@
 """Cohesive wedge-splitting and direct tension tests (thesis Chapter 4, Sections 4.3.2, 4.4, 4.5).
 
-  python -m dem wst-cohesive --packing P.h5 [--test wst|dtt] [--grip mid|edges] [geometry] [materials]
+  python -m dem wst-cohesive --packing P.h5 [--test wst|dtt] [--grip mid|point|edges] [geometry] [materials]
                              [--v-h V] --out RUN.nc
   python -m dem wst-cohesive-mean --out mean_curve.nc --metrics point.json RUN.nc ...
   python -m dem wst-cohesive-checks --rate RUN.nc ... --size RUN.nc ... --out checks.nc --metrics m.json
@@ -40,12 +40,13 @@ BAND_MIN_FRACTION = 0.05
 def add_run_arguments(p):
     from dem.experiments.wst_cohesive import SERVO_K
     from dem.laws.cohesive import ENERGY_WIDTHS
-    from dem.specimens.wst_interface import PLATE_CONTACTS, InterfaceGeometry
+    from dem.specimens.wst_interface import DTT_GRIPS, PLATE_CONTACTS, InterfaceGeometry
 
     d = InterfaceGeometry()
     p.add_argument("--packing", required=True)
     p.add_argument("--test", choices=("wst", "dtt"), default="wst")
-    p.add_argument("--grip", choices=("mid", "edges"), default="mid", help="DTT loading: mid-height pins or faces")
+    p.add_argument("--grip", choices=DTT_GRIPS, default="mid",
+                   help="DTT loading: mid-height pins (mid), one particle per face at mid-height (point), faces")
     p.add_argument("--width", type=float, default=None, help="W [m] (default: the packing's)")
     p.add_argument("--height", type=float, default=None, help="H [m] (default: the packing's)")
     p.add_argument("--crack-length", type=float, default=d.crack_length, help="a from the top face [m]")

@@ -49,7 +49,7 @@ from dem.specimens.wst import remove_particles
 from dem.state import Contacts, Particles
 
 INTERFACE_RULES = ("both", "either")
-DTT_GRIPS = ("mid", "edges")
+DTT_GRIPS = ("mid", "edges", "point")
 PLATE_CONTACTS = ("frictional", "bonded")
 
 
@@ -172,7 +172,12 @@ def build_wst_interface(particles: Particles, geometry: InterfaceGeometry, bond_
 
 def build_dtt(particles: Particles, geometry: InterfaceGeometry, grip="mid", bond_gap=None) -> CohesiveSpecimen:
     """Direct tension test specimen (thesis 4.5, Figure 4.24): interface band from the crack tip to the
-    bottom, a crack of length a from the top face, loading pins at mid-height (or whole-face grips)."""
+    bottom, a crack of length a from the top face, loading pins at mid-height (or whole-face grips).
+
+    grip: ``mid``, the face particles within pin_height/2 of mid-height (a pin of several particles, which
+    translate as one and can resist a couple); ``point``, on each face the one face particle nearest to
+    mid-height (its own rotation free: a hinge that passes a force and no couple); ``edges``, the whole
+    faces (the strength calibration's grips)."""
     g = geometry
     g.validate("dtt")
     if grip not in DTT_GRIPS:
@@ -199,6 +204,12 @@ def build_dtt(particles: Particles, geometry: InterfaceGeometry, grip="mid", bon
         left_face &= mid
         right_face &= mid
     left, right = np.nonzero(left_face)[0], np.nonzero(right_face)[0]
+    if grip == "point":  # nearest to mid-height, then to the face (deterministic: index order breaks ties)
+        def nearest(idx, depth):
+            key = np.lexsort((depth[idx], np.abs(p.y[idx] - 0.5 * g.height)))
+            return idx[key[:1]]
+        left = nearest(left, p.x - p.r - x_min)
+        right = nearest(right, x_max - (p.x + p.r))
     if left.size < 1 or right.size < 1:
         raise ConfigError(f"dtt.pin_height = {g.pin_height!r} m holds no particle on a face")
     bottom = float(np.min(p.y - p.r))

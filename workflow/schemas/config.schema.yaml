@@ -639,7 +639,7 @@ properties:
           sigma: {$ref: "#/$defs/cohesive_strength"}
           g_c: {$ref: "#/$defs/cohesive_energy"}
           w_i: {$ref: "#/$defs/length"}
-          grip: {enum: [mid, edges]}
+          grip: {enum: [mid, point, edges]}
           pin_height: {$ref: "#/$defs/length"}
           seeds: {$ref: "#/$defs/seeds"}
 
