@@ -25,6 +25,14 @@ shell.prefix(f"set -euo pipefail; export PATH={PYTHON_BIN}:$PATH; "
              "export OPENBLAS_NUM_THREADS=${{OPENBLAS_NUM_THREADS:-1}} OMP_NUM_THREADS=${{OMP_NUM_THREADS:-1}}; ")
 
 
+# --- scheduling -------------------------------------------------------------------------------------------
+# Priorities change the order of jobs, never their results. The elastic calibration and the AC
+# calibration gate the whole interface campaign (about a third of the reproduction), and the servo check
+# is its longest job: started first, they keep the last hour of a -j2 run from waiting on one chain.
+PRIORITY_CALIBRATION = 50
+PRIORITY_LONGEST = 40
+
+
 # --- code version ----------------------------------------------------------------------------------------
 # Each rule has `params: code=code_version("<command>")`: a short hash of the source files that the engine
 # command can import (its module and the transitive closure of its `dem.*` imports, found statically with

@@ -21,6 +21,7 @@ rule elastic_ctt:
     benchmark:
         "results/benchmarks/elastic/runs/{point}_seed{seed}.tsv",
     threads: THREADS
+    priority: PRIORITY_CALIBRATION
     wildcard_constraints:
         point=wildcard_regex(ELASTIC_POINTS),
         seed=r"\d+",
@@ -41,6 +42,7 @@ rule elastic_aggregate:
     benchmark:
         "results/benchmarks/elastic/aggregate.tsv",
     threads: 1
+    priority: PRIORITY_CALIBRATION
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem elastic-aggregate --out {output} {input.runs} > {log} 2>&1"
 
@@ -58,6 +60,7 @@ rule elastic_fit:
     benchmark:
         "results/benchmarks/elastic/fit.tsv",
     threads: 1
+    priority: PRIORITY_CALIBRATION
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem elastic-fit --data {input.data} --out {output.fit} "
         "--metrics {output.metrics} > {log} 2>&1"
@@ -94,6 +97,7 @@ rule elastic_calibration:
     benchmark:
         "results/benchmarks/elastic/calibration.tsv",
     threads: 1
+    priority: PRIORITY_CALIBRATION
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem calibrate {params.args} --json > {output}.tmp 2> {log} "
         "&& mv {output}.tmp {output}"

@@ -263,6 +263,7 @@ rule wst_coh_ac_dtt:
     benchmark:
         "results/benchmarks/wst_cohesive/ac/dtt_seed{seed}.tsv",
     threads: THREADS
+    priority: PRIORITY_CALIBRATION
     wildcard_constraints:
         seed=r"\d+",
     shell:
@@ -284,6 +285,7 @@ rule wst_coh_ac_wst:
     benchmark:
         "results/benchmarks/wst_cohesive/ac/wst_seed{seed}.tsv",
     threads: THREADS
+    priority: PRIORITY_CALIBRATION
     wildcard_constraints:
         seed=r"\d+",
     shell:
@@ -306,6 +308,7 @@ rule wst_coh_ac_calibrate:
     benchmark:
         "results/benchmarks/wst_cohesive/ac_calibrate.tsv",
     threads: 1
+    priority: PRIORITY_CALIBRATION
     shell:
         "python -m dem wst-cohesive-calibrate --dtt {input.dtt} --wst {input.wst} "
         "--calibration {input.calibration} {params.args} --out {output.contact} --metrics {output.metrics} "
@@ -383,6 +386,7 @@ rule wst_int_servo_run:
     benchmark:
         "results/benchmarks/wst_interface/servo_check/seed{seed}.tsv",
     threads: THREADS
+    priority: PRIORITY_LONGEST
     wildcard_constraints:
         seed=r"\d+",
     shell:
