@@ -8,7 +8,7 @@ Every rule calls `python -m dem <command>`, so each output can be rebuilt withou
 command is in `snakemake -n -p`). Outputs, logs and the scorecard land under results/.
 """
 import os
-import time
+from datetime import datetime
 from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
@@ -64,25 +64,15 @@ rule all:
 
 # The cost of each campaign: every rule writes a benchmark table (results/benchmarks/); after a successful
 # invocation `python -m dem timing` sums them per campaign into results/timing.md and .csv, with this
-# invocation's wall time (from the start of Snakemake, as its "Elapsed time"). A record of the machine, not
-# a result: it never fails the workflow.
-_INVOCATION = {"start": time.time()}
-
-
-onstart:
-    # Snakemake >= 8 records its own start (parsing and the DAG included); this file's parse time otherwise
-    _start = getattr(workflow, "start_time", None)
-    if _start is not None:
-        _INVOCATION["start"] = _start.timestamp()
-
-
+# invocation's wall time since Snakemake started (its "Elapsed time"). A record of the machine, not a
+# result: it never fails the workflow.
 onsuccess:
     if Path("results/benchmarks").is_dir():
         Path("results/logs").mkdir(parents=True, exist_ok=True)
-        wall = time.time() - _INVOCATION["start"]
+        start = getattr(workflow, "start_time", None)  # Snakemake >= 8
+        wall = f"--invocation-wall-s {(datetime.now() - start).total_seconds():.1f} " if start else ""
         try:
             shell("python -m dem timing --benchmarks results/benchmarks --out-csv results/timing.csv "
-                  "--out-md results/timing.md --invocation-wall-s {wall:.1f} --jobs {workflow.cores} "
-                  "> results/logs/timing.log 2>&1")
+                  "--out-md results/timing.md {wall}--jobs {workflow.cores} > results/logs/timing.log 2>&1")
         except Exception as e:  # the results are made; only their cost record is missing
             print(f"warning: results/timing.md not written ({e}); see results/logs/timing.log")

@@ -22,9 +22,8 @@ import os
 import platform
 from pathlib import Path
 
-from dem.errors import ConfigError
 from dem import io
-from dem.io import atomic_path
+from dem.errors import ConfigError
 from dem.provenance import git_commit
 
 #: columns of the per-campaign table
@@ -121,7 +120,7 @@ def write_markdown(rows, out, *, invocation_wall_s=None, jobs=None):
                      f"{r['longest_s']:.0f} | {r['max_rss_mb']:.0f} |")
     if not rows:
         lines.append("| (no benchmark tables yet) | 0 | | | | | |")
-    with atomic_path(out) as tmp:
+    with io.atomic_path(out) as tmp:
         Path(tmp).write_text("\n".join(lines) + "\n")
 
 
