@@ -224,7 +224,8 @@ wst_cohesive:             # Section 4.3.2: preliminary checks of the cohesive la
 
 wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); campaign design and costs in docs/cohesive.md
   packing: wst_interface
-  seeds: [1]               # sweep points: 1 specimen (the thesis: 3; 3 x the cost, docs/cohesive.md)
+  seeds: [1, 2, 3]         # sweep points: 3 specimens each, as the thesis (4.4.4; about 20 min more at -j2
+                           # than one specimen, docs/cohesive.md)
   default_seeds: [1, 2, 3]  # the default point (Figures 4.12-4.14): 3 specimens
   v_h: 0.01                # m/s, for cost: NOT converged with frictional plates (default point, seed 1:
                            # F_h,max 1,008 N at 10 mm/s, 841 N at 1 mm/s; IM E_i / Sigma_i / G_i +25 / +11 /
@@ -277,7 +278,7 @@ wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); campa
     w_i: 0.002
     grip: mid
     pin_height: 0.004
-    seeds: [1]
+    seeds: [1, 2, 3]       # 3 specimens per crack length (the thesis's 4.4.4 specimens; mean curves)
 
 calibration:              # asphalt concrete of Chapters 4 and 5 -> (E_cmod, k_ratio) for later campaigns
   E: 11.0e+9               # Pa
