@@ -54,6 +54,26 @@ def test_im_fit_measured_load_point(tmp_path, capsys):
     assert "needs the attribute y_load_at_peak" in capsys.readouterr().err
 
 
+def test_im_fit_pivot_load_point(tmp_path, capsys):
+    """--load-point pivot (hinged plates, wst-cohesive --plate-rotation free) takes y_f and x_f from the
+    pivot attributes: an IM curve loaded at (x_f, y_f) = (19 mm, 0.205 m) reads back its parameters; a
+    curve of held plates is refused (their couple is not a point load)."""
+    im = IM(H=0.22, a=0.056, t=1.0, E_i_over_w_i=4e8, Sigma_i=1.16e4, G_i=6.6, n_springs=72, y_f=0.205,
+            x_f=0.019)
+    d = np.linspace(0, 0.006, 150)
+    attrs = dict(H=0.22, a=0.056, w_i=0.002, t=1.0, W=0.2, x_pivot_at_peak=0.019, y_pivot_at_peak=0.205)
+    for rot in ("free", "held"):
+        xr.Dataset({"F_h": ("step", im_curve(im, d).F_h), "delta_h": ("step", d)},
+                   attrs={**attrs, "plate_rotation": rot}).to_netcdf(tmp_path / f"{rot}.nc", engine="h5netcdf")
+    out = tmp_path / "fit.json"
+    assert main(["im-fit", "--curve", str(tmp_path / "free.nc"), "--out", str(out), "--load-point", "pivot"]) == 0
+    r = json.loads(out.read_text())
+    assert (r["x_f"], r["y_f"]) == (pytest.approx(0.019), pytest.approx(0.205))
+    assert r["Sigma_i"] == pytest.approx(1.16e4, rel=0.01) and r["G_i"] == pytest.approx(6.6, rel=0.02)
+    assert main(["im-fit", "--curve", str(tmp_path / "held.nc"), "--out", str(out), "--load-point", "pivot"]) == 2
+    assert "--plate-rotation free" in capsys.readouterr().err
+
+
 def test_im_fit_bad_input_exits_2(tmp_path, capsys):
     bad = xr.Dataset({"F": ("step", np.ones(5))}, attrs=dict(H=0.2, a=0.05, w_i=0.002, t=1.0, W=0.2))
     bad.to_netcdf(tmp_path / "bad.nc", engine="h5netcdf")

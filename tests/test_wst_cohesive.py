@@ -186,6 +186,71 @@ def test_frictional_plates_let_the_halves_rotate(packing):
     assert bb > 0.5 * bt, opening    # clamped: nearly uniform opening
 
 
+def test_hinged_plates_pass_a_force_and_no_couple(packing):
+    """plate_rotation "free": each plate turns rigidly about its pivot (its centroid) so that the specimen's
+    forces on it have no moment about the pivot, a hinge as the IM's point load (eq 4.20-4.22); a held
+    plate (the thesis's walls) carries a couple against the rotating half and so stiffens the test."""
+    g = InterfaceGeometry(**GEOM)
+    out = {}
+    for rot in ("held", "free"):
+        spec = build_wst_interface(packing.particles, g)
+        p = spec.particles
+        x0, y0 = p.x[spec.left].copy(), p.y[spec.left].copy()
+        gap0 = p.x[spec.right].mean() - x0.mean()
+        res = W.run_cohesive(spec, AC, ITF, v_h=0.01, record_every=50, delta_max=8e-5, progress=False,
+                             plate_rotation=rot)
+        q = res.particles
+        fh = res.force_h
+        on = fh > 0.3 * fh.max()
+        lever = fh[on] * (res.pivot[on, 0, 1] - float(np.min(p.y - p.r)))  # F_h x the pivot's height [N m]
+        couple = np.abs(res.plate_moment[on]).max(axis=1)
+        out[rot] = (res, couple / lever)
+        # the plate moves rigidly: its particles keep their distances (to rounding)
+        d0 = np.hypot(x0[:, None] - x0[None], y0[:, None] - y0[None])
+        d1 = np.hypot(q.x[spec.left][:, None] - q.x[spec.left][None], q.y[spec.left][:, None] - q.y[spec.left][None])
+        assert np.abs(d1 - d0).max() < 1e-15
+        # delta_h is the opening of the pivots (the centroids; the last record's extras may come a step late)
+        np.testing.assert_allclose(res.delta_h[-1], res.pivot[-1, 1, 0] - res.pivot[-1, 0, 0] - gap0,
+                                   rtol=0, atol=2.5 * 0.01 * res.dt)
+    held, free = out["held"], out["free"]
+    assert np.all(held[0].plate_theta == 0.0)
+    th = free[0].plate_theta[-1]
+    assert th[0] > 0 > th[1]  # each plate turns with its half: the left one counter-clockwise
+    # the hinge's moment about its pivot is servo noise (measured < 1 %); the held plate's couple is not
+    assert free[1].max() < 0.03 and held[1].max() > 0.05, (free[1].max(), held[1].max())
+    # without the couple the specimen opens more easily: lower F_h at the same opening
+    assert np.interp(6e-5, free[0].delta_h, free[0].force_h) < 0.9 * np.interp(6e-5, held[0].delta_h,
+                                                                               held[0].force_h)
+    from dem.errors import ConfigError
+
+    spec = build_wst_interface(packing.particles, g)
+    with pytest.raises(ConfigError, match="plate_rotation = 'loose'"):
+        W.run_cohesive(spec, AC, ITF, plate_rotation="loose", progress=False)
+    with pytest.raises(ConfigError, match="for the WST"):
+        W.run_cohesive(build_dtt(packing.particles, g), AC, ITF, test="dtt", plate_rotation="free", progress=False)
+
+
+def test_plate_rotational_stiffness_of_one_contact():
+    """k_rot = kn (n . u)^2 + ks (s . u)^2, u = e_z x (c - P): a plate particle at the origin (r = 1) touching
+    a specimen particle at (2, 0); contact point (1, 0). Pivot (0, -1): u = (-1, 1), k = kn + ks; pivot at
+    the contact point: 0; a law (a) contact in tension carries nothing."""
+    from dem.laws import COHESIVE, LINEAR
+
+    plate = np.array([1, 0], np.int8)
+    x, y, r = np.array([0.0, 2.0]), np.array([0.0, 0.0]), np.array([1.0, 1.0])
+    ci, cj = np.array([0]), np.array([1])
+    kn, ks = np.array([3.0]), np.array([2.0])
+
+    def k(px, py, law=COHESIVE, fn=0.0):
+        return W._plates_rotational_stiffness_kernel(plate, np.array([px, 0.0]), np.array([py, 0.0]), ci, cj,
+                                                     np.array([law], np.int8), kn, ks, np.array([fn]), x, y, r,
+                                                     np.int8(LINEAR))
+    assert k(0.0, -1.0) == (5.0, 0.0)
+    assert k(1.0, 0.0) == (0.0, 0.0)
+    assert k(0.0, 0.0)[0] == pytest.approx(2.0)  # u = (0, 1): pure shear lever
+    assert k(0.0, -1.0, law=LINEAR, fn=1.0) == (0.0, 0.0) and k(0.0, -1.0, law=LINEAR, fn=-1.0) == (5.0, 0.0)
+
+
 def test_released_energy_trapezoid():
     d = np.array([1.0, 2.0, 3.0])
     f = np.array([2.0, 2.0, 0.0])

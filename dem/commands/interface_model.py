@@ -113,9 +113,11 @@ def add_fit_arguments(p):
     p.add_argument("--n-springs", type=int, default=72, help="IM resolution n (thesis 4.4.4: 72)")
     p.add_argument("--x-f", type=float, default=DEFAULT_SPEC["x_f"], help="horizontal lever of F_v [m]")
     p.add_argument("--y-f", type=float, default=None, help="height of the load point [m] (default: H)")
-    p.add_argument("--load-point", choices=("top", "measured"), default="top",
-                   help="y_f when --y-f is not given: H (top: eq 4.20 refers delta_h to the top face) or the "
-                        "curve's attribute y_load_at_peak (measured: where the DEM plates' F_h acts at the peak)")
+    p.add_argument("--load-point", choices=("top", "measured", "pivot"), default="top",
+                   help="y_f when --y-f is not given: H (top: eq 4.20 refers delta_h to the top face), the "
+                        "curve's attribute y_load_at_peak (measured: where the DEM plates' F_h acts at the peak) or "
+                        "y_pivot_at_peak, with x_f = x_pivot_at_peak (pivot: the hinge of plates run with "
+                        "--plate-rotation free, through which they pass their whole force)")
     p.add_argument("--vertical-force", choices=("wedge", "opening_angle", "none"), default="wedge")
     p.add_argument("--wedge-angle-deg", type=float, default=14.0, help="full wedge angle [deg]")
     p.add_argument("--compression-factor", type=float, default=1.0, help="compressive / tensile spring stiffness")
@@ -145,16 +147,26 @@ def fit_main(args) -> int:
                 raise ConfigError(f"--curve {args.curve}: attribute {k} [m] is missing (need H, a, w_i, t, W)")
             geo[k] = float(ds.attrs[k])
         d, f = ds["delta_h"].values.astype(float), ds["F_h"].values.astype(float)
-        y_f = args.y_f
+        y_f, x_f = args.y_f, args.x_f
         if y_f is None and args.load_point == "measured":
             y_f = float(ds.attrs.get("y_load_at_peak", math.nan))
             if not math.isfinite(y_f):
                 raise ConfigError(f"--curve {args.curve}: --load-point measured needs the attribute "
                                   "y_load_at_peak [m] (a WST curve of python -m dem wst-cohesive / -mean)")
+        if y_f is None and args.load_point == "pivot":
+            if str(ds.attrs.get("plate_rotation", "held")) != "free":
+                raise ConfigError(f"--curve {args.curve}: --load-point pivot is for plates run with "
+                                  f"--plate-rotation free (this curve: plate_rotation = "
+                                  f"{ds.attrs.get('plate_rotation', 'held')!r}); a held plate also carries a couple")
+            y_f = float(ds.attrs.get("y_pivot_at_peak", math.nan))
+            x_f = float(ds.attrs.get("x_pivot_at_peak", math.nan))
+            if not (math.isfinite(y_f) and math.isfinite(x_f)):
+                raise ConfigError(f"--curve {args.curve}: --load-point pivot needs the attributes y_pivot_at_peak, "
+                                  "x_pivot_at_peak [m] (python -m dem wst-cohesive / -mean)")
     if not 0 <= geo["a"] < geo["H"]:
         raise ConfigError(f"--curve {args.curve}: a = {geo['a']} m must be in [0, H = {geo['H']} m)")
     try:
-        res = fit_im(d, f, geo["H"], geo["a"], geo["t"], n_springs=args.n_springs, x_f=args.x_f, y_f=y_f,
+        res = fit_im(d, f, geo["H"], geo["a"], geo["t"], n_springs=args.n_springs, x_f=x_f, y_f=y_f,
                      vertical_force=args.vertical_force, wedge_angle=math.radians(args.wedge_angle_deg),
                      compression_factor=args.compression_factor, n_grid=args.n_grid, w_i=geo["w_i"])
     except ValueError as e:

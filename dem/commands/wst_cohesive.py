@@ -38,7 +38,7 @@ BAND_MIN_FRACTION = 0.05
 
 # ------------------------------------------------------------------------------------------------ run
 def add_run_arguments(p):
-    from dem.experiments.wst_cohesive import SERVO_K
+    from dem.experiments.wst_cohesive import PLATE_ROTATIONS, SERVO_K
     from dem.laws.cohesive import ENERGY_WIDTHS
     from dem.specimens.wst_interface import DTT_GRIPS, PLATE_CONTACTS, InterfaceGeometry
 
@@ -58,6 +58,9 @@ def add_run_arguments(p):
     p.add_argument("--interface-rule", choices=("both", "either"), default=d.interface_rule)
     p.add_argument("--plate-contact", choices=PLATE_CONTACTS, default=d.plate_contact,
                    help="WST plates: unbonded, pushing through frictional contacts (PFC walls), or bonded")
+    p.add_argument("--plate-rotation", choices=PLATE_ROTATIONS, default="held",
+                   help="WST plates: rotation held (the thesis's walls) or free about each plate's centroid (a "
+                        "hinge: the plate passes a force and no couple; a diagnostic, not in the thesis)")
     p.add_argument("--ac-contact", default=None, help="JSON of the AC contact parameters (wst-cohesive-calibrate)")
     p.add_argument("--ac-elastic", default=None, help="calibration.json (python -m dem calibrate): AC E_cmod, k_ratio")
     p.add_argument("--ac-e-cmod", type=float, default=None, help="AC contact modulus [Pa]")
@@ -209,7 +212,7 @@ def run_main(args) -> int:
                        stop_fraction=args.stop_fraction, stop_opening_factor=args.stop_opening_factor,
                        delta_max=args.delta_max, max_steps=args.max_steps,
                        progress=False if args.quiet else None, energy_width=args.energy_width,
-                       profile_bins=args.profile_bins)
+                       profile_bins=args.profile_bins, plate_rotation=args.plate_rotation)
     p = res.particles
     t = p.thickness
     energy = released_energy(res.delta_h, res.force_h)
@@ -239,7 +242,7 @@ def run_main(args) -> int:
                             "per bin of height (contacts crossing it; > 0 tension)", "bin_edges": e})
         data["n_plane"] = (("step", "y_plane"), res.plane_count.astype(np.int32),
                            {"long_name": "contacts crossing the crack plane per bin"})
-    y_peak = math.nan
+    y_peak = x_pivot_peak = y_pivot_peak = math.nan
     if args.test == "wst":
         data["F_v"] = ("step", res.force_v, {"units": "N", "long_name": "vertical force on the plates F_v"})
         data["F_v_plate"] = (("step", "plate"), res.force_v_plates,
@@ -251,7 +254,23 @@ def run_main(args) -> int:
         data["M_support"] = ("step", res.m_support, {"units": "N m", "long_name": "moment of the support's "
                                                      "vertical reactions resisting the opening of one half, about "
                                                      "the foot of the crack plane"})
-        y_peak = float(res.y_load[int(np.argmax(res.force_h))]) if res.force_h.size else math.nan
+        data["plate_theta"] = (("step", "plate"), res.plate_theta,
+                               {"units": "rad", "long_name": "rotation of each plate, counter-clockwise (0 when "
+                                "held)"})
+        data["plate_moment"] = (("step", "plate"), res.plate_moment,
+                                {"units": "N m", "long_name": "moment of the specimen's forces on each plate about "
+                                 "its pivot (its centroid), counter-clockwise: the couple a held plate carries, "
+                                 "about 0 for a free (hinged) one"})
+        y_bottom = float(np.min(p.y - p.r))
+        data["x_pivot"] = (("step", "plate"), np.abs(res.pivot[:, :, 0] - 0.5 * g.width),
+                           {"units": "m", "long_name": "horizontal distance of each plate's pivot from the crack "
+                            "plane"})
+        data["y_pivot"] = (("step", "plate"), res.pivot[:, :, 1] - y_bottom,
+                           {"units": "m", "long_name": "height of each plate's pivot above the bottom face"})
+        k_peak = int(np.argmax(res.force_h)) if res.force_h.size else None
+        y_peak = float(res.y_load[k_peak]) if k_peak is not None else math.nan
+        x_pivot_peak = float(data["x_pivot"][1][k_peak].mean()) if k_peak is not None else math.nan
+        y_pivot_peak = float(data["y_pivot"][1][k_peak].mean()) if k_peak is not None else math.nan
     attrs = {
         "title": f"Cohesive {'wedge-splitting' if args.test == 'wst' else 'direct tension'} test (thesis Chapter 4)",
         "test": args.test, "grip": args.grip if args.test == "dtt" else "plates",
@@ -263,7 +282,8 @@ def run_main(args) -> int:
         "n_interface_contacts": res.n_interface_contacts, "n_cut": res.n_cut, "n_ruptured": res.n_ruptured,
         # no wall-clock time here: outputs must be bit-identical for the same seed and config (the log has it)
         "dt": res.dt, "n_steps": res.n_steps, "stop_reason": res.stop_reason,
-        "plate_contact": g.plate_contact, "servo_k": args.servo_k,
+        "plate_contact": g.plate_contact, "plate_rotation": args.plate_rotation if args.test == "wst" else "none",
+        "x_pivot_at_peak": x_pivot_peak, "y_pivot_at_peak": y_pivot_peak, "servo_k": args.servo_k,
         "k_servo": res.k_servo, "ac_e_cmod": ac.e_cmod, "ac_k_ratio": ac.k_ratio, "ac_sigma": ac.sigma_n,
         "ac_g_c": ac.g_c, "energy_width": args.energy_width,
     }
@@ -330,7 +350,8 @@ def mean_main(args) -> int:
     grid, fh, fv, each = mean_curve(curves, args.points)
     a0 = curves[0]["attrs"]
     keep = ("H", "a", "w_i", "t", "W", "ligament", "v_h", "r_mean", "test", "int_E", "int_sigma", "int_g_c",
-            "int_e_cmod", "int_k_ratio", "ac_e_cmod", "ac_k_ratio", "ac_sigma", "ac_g_c", "energy_width")
+            "int_e_cmod", "int_k_ratio", "ac_e_cmod", "ac_k_ratio", "ac_sigma", "ac_g_c", "energy_width",
+            "plate_rotation")
     attrs = {k: a0[k] for k in keep if k in a0}
     gic = [float(c["attrs"]["G_IC"]) for c in curves]
     lo = min(float(c["attrs"].get("fv_over_fh_min", math.nan)) for c in curves)
@@ -343,6 +364,9 @@ def mean_main(args) -> int:
         float(a0["ligament"]) * float(a0["t"])), "fv_over_fh_min": lo, "fv_over_fh_max": hi,
         "f_max": float(fh.max()), "y_load_at_peak_runs": json.dumps(y_peak),
         "y_load_at_peak": float(np.mean(y_peak))})
+    for k in ("x_pivot_at_peak", "y_pivot_at_peak"):  # the plates' pivot (runs before it existed: none)
+        v = [float(c["attrs"].get(k, math.nan)) for c in curves]
+        attrs[k] = float(np.mean(v))
     ds = xr.Dataset({"F_h": ("step", fh, {"units": "N"}), "delta_h": ("step", grid, {"units": "m"}),
                      "F_v": ("step", fv, {"units": "N"}),
                      "F_h_runs": (("run", "step"), each, {"units": "N"})},

@@ -26,6 +26,15 @@ plates (the wedge pushes the specimen down). Choices (the thesis is silent):
   lags, by about v_needed k_n dt / eta, and with frictional plates, whose contacts open as the halves
   rotate, F_v/F_h fell to -0.01 after the peak.
 - The servo is updated every ``servo_every`` steps; dt_s in eq 4.15 is that interval (servo_every x dt).
+- ``plate_rotation``: ``"held"`` (default) translates each plate as a rigid column with its rotation
+  held, like the thesis's PFC walls ("the loading is entirely controlled by imposed velocities"); such a
+  plate resists the rotation of its half with a couple of its contact forces (docs/cohesive.md, "The IM's
+  assumptions one at a time"). ``"free"`` makes each plate a hinge at its pivot, the centroid of its
+  particles: the pivot translates as a held plate does (ramp, servo of eq 4.15) and the plate turns
+  about it, rigidly, by the angle that cancels the moment of the specimen's forces about the pivot, by
+  a servo of the form of eq 4.15, omega = eta M / (k_rot dt_s), k_rot the plate's current rotational
+  contact stiffness about the pivot. The plate then passes a force through its pivot and no couple, as
+  the IM's point load (eq 4.20-4.22). Not in the thesis: a diagnostic of the lever of the plates.
 - The support (8 mm wide, bottom centre) blocks vertical motion only.
 - The opening velocity ramps linearly from 0 to v_h over ``ramp_steps`` steps, or until the opening
   reaches ``ramp_opening`` [m] when that is given: rigid plates started at v_h hit the stiff AC with an
@@ -135,6 +144,12 @@ class CohesiveResult:
     plane_count: np.ndarray | None = None  #: (records, profile_bins): contacts crossing it per bin
     plane_edges: np.ndarray | None = None  #: profile_bins + 1 bin edges, height above the bottom face [m]
     force_v_plates: np.ndarray | None = None  #: (records, 2): F_v of the left and the right plate [N] (wst)
+    plate_rotation: str = "held"  #: "held" or "free" (the plates' rotation, module docstring)
+    plate_theta: np.ndarray | None = None  #: (records, 2): rotation of each plate [rad, counter-clockwise] (wst)
+    #: (records, 2): moment [N m, counter-clockwise] of the specimen's forces on each plate about its pivot
+    #: (wst; held plates: their couple about their centroid, which their held rotation carries)
+    plate_moment: np.ndarray | None = None
+    pivot: np.ndarray | None = None  #: (records, 2, 2): (x, y) of each plate's pivot, its centroid [m] (wst)
 
 
 def _series(sim):
@@ -205,18 +220,67 @@ def _plate_vertical_stiffness_reference(sim, inside):
     return float(np.sum((c.kn[on] * dy * dy + c.ks[on] * dx * dx) / d2))
 
 
+PLATE_ROTATIONS = ("held", "free")
+
+
+@njit(cache=True)
+def _plates_rotational_stiffness_kernel(plate, px, py, ci, cj, law, kn, ks, fn, x, y, r, linear):
+    """(k_left, k_right): for each plate (``plate`` 1 or 2 per particle, 0 the specimen) the rotational
+    stiffness about its pivot (px[k - 1], py[k - 1]) of its load-carrying contacts with the other particles
+    (bonded ones, law (a) ones in compression), sum of kn (n . u)^2 + ks (s . u)^2 with u = e_z x (c - P),
+    the velocity per unit rotation rate of the plate's material point at the contact point c (on the line of
+    centres, r_i / (r_i + r_j) of the way from particle i), n the normal, s the tangent [N m / rad]."""
+    k1 = 0.0
+    k2 = 0.0
+    for c in range(ci.size):
+        i = ci[c]
+        j = cj[c]
+        a = plate[i]
+        b = plate[j]
+        if a != b and (law[c] != linear or fn[c] < 0.0):
+            dx = x[j] - x[i]
+            dy = y[j] - y[i]
+            d = math.sqrt(dx * dx + dy * dy)
+            nx = dx / d
+            ny = dy / d
+            f = r[i] / (r[i] + r[j])
+            cx = x[i] + f * dx
+            cy = y[i] + f * dy
+            for k in (a, b):
+                if k == 0:
+                    continue
+                ux = -(cy - py[k - 1])
+                uy = cx - px[k - 1]
+                un = ux * nx + uy * ny
+                us = -ux * ny + uy * nx
+                kr = kn[c] * un * un + ks[c] * us * us
+                if k == 1:
+                    k1 += kr
+                else:
+                    k2 += kr
+    return k1, k2
+
+
+def plate_moment(sim, idx, px, py) -> float:
+    """Moment [N m, counter-clockwise] about (px, py) of the forces and moments the other particles put on
+    the particles ``idx`` (the forces of the last step; the contacts among them cancel)."""
+    f = sim.force[idx]
+    return float(np.sum((sim.p.x[idx] - px) * f[:, 1] - (sim.p.y[idx] - py) * f[:, 0]) + np.sum(f[:, 2]))
+
+
 def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMaterial | None, *, test="wst",
                  v_h=1e-3, eta=0.5, servo=True, servo_every=1, servo_k="active", ramp_steps=2000, ramp_opening=None,
                  alpha=0.7, beta_visc=0.0, record_every=200, stop_fraction=0.02,
                  stop_opening_factor=None, delta_max=None, max_steps=20_000_000, progress=None,
-                 energy_width="radius", profile_bins=0) -> CohesiveResult:
+                 energy_width="radius", profile_bins=0, plate_rotation="held") -> CohesiveResult:
     """Open a cohesive WST (servo of eq 4.15) or DTT specimen at v_h [m/s] until rupture, or until delta_h
     reaches ``stop_opening_factor`` (> 1, None: off) x the opening at the largest F_h so far, or
     ``delta_max`` [m] (module docstring). ``energy_width``: the section of eq 4.13 (:mod:`dem.laws.cohesive`).
     ``profile_bins`` > 0: at every record, the horizontal force carried across the crack plane x = W/2 in
     that many equal bins of height from the bottom face to the crack tip
     (:func:`dem.analysis.crack_plane.plane_force_profile`); 0: not recorded. ``alpha``: local damping;
-    ``beta_visc``: critical damping ratio of the contact dashpots (thesis eq 3.1-3.2: 0.003; 0: none)."""
+    ``beta_visc``: critical damping ratio of the contact dashpots (thesis eq 3.1-3.2: 0.003; 0: none).
+    ``plate_rotation``: "held" (the thesis's walls) or "free" (hinged plates, WST only; module docstring)."""
     if test not in ("wst", "dtt"):
         raise ConfigError(f"test = {test!r}; allowed: wst, dtt")
     if not (v_h > 0 and math.isfinite(v_h)):
@@ -229,6 +293,11 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         raise ConfigError(f"ramp_steps = {ramp_steps!r}; it must be an integer >= 0")
     if stop_opening_factor is not None and not (stop_opening_factor > 1 and math.isfinite(stop_opening_factor)):
         raise ConfigError(f"stop_opening_factor = {stop_opening_factor!r}; allowed: a number > 1 (or none)")
+    if plate_rotation not in PLATE_ROTATIONS:
+        raise ConfigError(f"plate_rotation = {plate_rotation!r}; allowed: {', '.join(PLATE_ROTATIONS)}")
+    if plate_rotation == "free" and test != "wst":
+        raise ConfigError(f"plate_rotation = 'free' is for the WST's plates; test = {test!r} (the DTT's point "
+                          "grip is the hinge there)")
     if servo_k not in SERVO_K:
         raise ConfigError(f"servo_k = {servo_k!r}; allowed: {', '.join(SERVO_K)}")
     if int(servo_every) < 1:
@@ -270,6 +339,15 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         sim.set_velocity("left", vx=0.0, vy=0.0)
         sim.set_velocity("right", vx=0.0, vy=0.0)
         k_servo = 0.0
+    free = test == "wst" and plate_rotation == "free"
+    plate_idx = [sim.groups[name].index for name in ("left", "right")]
+    # hinged plates (free): pivot (x, y) of each plate, its particles' offsets from it at the start, the
+    # plate's rotation and the translation velocity of its pivot (ramp and servo of eq 4.15)
+    pivot = np.array([[p.x[i].mean(), p.y[i].mean()] for i in plate_idx])
+    offsets = [(p.x[i] - pivot[k, 0], p.y[i] - pivot[k, 1]) for k, i in enumerate(plate_idx)]
+    theta = np.zeros(2)
+    plate_vel = np.zeros((2, 2))
+    moment_now = np.zeros(2)
     if delta_max is None:
         delta_max = 0.05 * spec.ligament
     tan_w = math.tan(WEDGE_HALF_ANGLE)
@@ -282,6 +360,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     m_support = []  # per record: moment of the support's vertical reactions about the crack plane's foot [N m]
     x_plane = 0.5 * spec.geometry.width  # the crack plane of the specimen (dem.specimens.wst_interface)
     plane_force, plane_count = [], []  # per record (profile_bins > 0)
+    rec_theta, rec_moment, rec_pivot = [], [], []  # per record (free plates)
 
     def record_extras(s, n_records):
         """Extend the per-record extras to n_records entries with the current state: y_load and m_support
@@ -297,6 +376,39 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
                                        int(profile_bins))
             plane_force.extend([f] * k)
             plane_count.extend([n] * k)
+        if test == "wst" and n_records > len(rec_theta):
+            k = n_records - len(rec_theta)
+            if not free:  # held plates: the pivot is the centroid, the moment about it the plate's couple
+                for q, idx in enumerate(plate_idx):
+                    pivot[q] = s.p.x[idx].mean(), s.p.y[idx].mean()
+                    moment_now[q] = plate_moment(s, idx, pivot[q, 0], pivot[q, 1])
+            rec_theta.extend([theta.copy()] * k)
+            rec_moment.extend([moment_now.copy()] * k)
+            rec_pivot.extend([pivot.copy()] * k)
+
+    def turn_plates(s):
+        """Hinged plates: the rotation servo (omega = eta M / (k_rot dt_s)) and the rigid motion of each
+        plate over the next dt_s, as the per-particle velocities that take its particles exactly to their
+        rigid positions (no drift of the plate's shape)."""
+        c = s.c
+        k_rot = _plates_rotational_stiffness_kernel(plate_id, pivot[:, 0].copy(), pivot[:, 1].copy(), c.i, c.j,
+                                                    c.law, c.kn, c.ks, c.fn, s.p.x, s.p.y, s.p.r, np.int8(LINEAR))
+        for k, idx in enumerate(plate_idx):
+            m = plate_moment(s, idx, pivot[k, 0], pivot[k, 1])
+            moment_now[k] = m
+            w = eta * m / (k_rot[k] * dt_servo) if k_rot[k] > 0 else 0.0
+            theta[k] += w * dt_servo
+            pivot[k] += plate_vel[k] * dt_servo
+            cs, sn = math.cos(theta[k]), math.sin(theta[k])
+            rx, ry = offsets[k]
+            vx = (pivot[k, 0] + cs * rx - sn * ry - s.p.x[idx]) / dt_servo
+            vy = (pivot[k, 1] + sn * rx + cs * ry - s.p.y[idx]) / dt_servo
+            s.dof_value[idx, 0] = vx
+            s.p.vx[idx] = vx
+            s.dof_value[idx, 1] = vy
+            s.p.vy[idx] = vy
+            s.dof_value[idx, 2] = w
+            s.p.omega[idx] = w
     step0 = sim.step
     ramp = max(int(ramp_steps), 1)
     if ramp_opening is not None:  # the ramp ends when the opening reaches ramp_opening
@@ -307,8 +419,10 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     def stop(s):
         if not state["ramped"]:  # opening velocity ramped up from 0 (no impact of the rigid plates)
             frac = min(1.0, (s.step - step0) / ramp)
-            s.set_velocity("left", vx=-0.5 * v_h * frac)
-            s.set_velocity("right", vx=0.5 * v_h * frac)
+            plate_vel[0, 0], plate_vel[1, 0] = -0.5 * v_h * frac, 0.5 * v_h * frac
+            if not free:
+                s.set_velocity("left", vx=plate_vel[0, 0])
+                s.set_velocity("right", vx=plate_vel[1, 0])
             state["ramped"] = frac >= 1.0
         if test == "wst" and servo:
             fxl, fyl, _ = s.reaction("left")
@@ -323,8 +437,12 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
                 k = 0.5 * (kl + kr)
                 k = k if k > 0 else k_servo
             vv = eta * (fv - fh * tan_w) / (k * dt_servo)  # eq 4.15
-            s.set_velocity("left", vy=vv)
-            s.set_velocity("right", vy=vv)
+            plate_vel[:, 1] = vv
+            if not free:
+                s.set_velocity("left", vy=vv)
+                s.set_velocity("right", vy=vv)
+        if free:
+            turn_plates(s)
         h = s.history
         if not h["step"]:
             return False
@@ -347,7 +465,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         return False
 
     t0 = time.perf_counter()
-    check = int(servo_every) if test == "wst" and servo else min(int(servo_every) * 10, 100)
+    check = int(servo_every) if test == "wst" and (servo or free) else min(int(servo_every) * 10, 100)
     done = sim.run_until(stop, max_steps, check_every=check, desc=test)
     wall = time.perf_counter() - t0
     step, dh, fh, fv, fv_plates, uy = _series(sim)
@@ -365,7 +483,10 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
                           np.asarray(plane_force[:step.size], float) if profile_bins else None,
                           np.asarray(plane_count[:step.size], np.int64) if profile_bins else None,
                           np.linspace(0.0, spec.ligament, int(profile_bins) + 1) if profile_bins else None,
-                          fv_plates if test == "wst" else None)
+                          fv_plates if test == "wst" else None, plate_rotation,
+                          np.asarray(rec_theta[:step.size], float) if test == "wst" else None,
+                          np.asarray(rec_moment[:step.size], float) if test == "wst" else None,
+                          np.asarray(rec_pivot[:step.size], float) if test == "wst" else None)
 
 
 def support_moment(sim, group, x_plane) -> float:
