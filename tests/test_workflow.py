@@ -98,6 +98,7 @@ def test_bad_values_name_the_key_value_and_range(overlay, message):
 @pytest.mark.parametrize("overlay, message", [
     ("elastic:\n  k_ratio_sweep:\n    k_ratio: [1.0, -2.0]\n", "elastic.k_ratio_sweep.k_ratio[1] = -2.0"),
     ("elastic:\n  seedz: [1]\n", "unknown key elastic.seedz"),
+    ("wst_interface:\n  im_load_point: pivot\n", "needs wst_interface.geometry.plate_rotation = 'free'"),
 ])
 def test_bad_config_fails_before_any_job_runs(tmp_path, overlay, message):
     copy_workflow(tmp_path)
@@ -119,9 +120,9 @@ def test_thesis_scale_dry_run(tmp_path):
     # 3 tension-compression bars; cohesive WST (issue 5): 4 radii x 3 seeds, the AC block (1 seed) and the
     # interface specimen (3 seeds)
     assert counts["packing"] == 15 + 7 + 16
-    # issue 5: 4 rates, 4 radii x 3 seeds, 16 interface points (+2 seeds at the default), 3 DTT crack lengths
+    # issue 5: 4 rates, 4 radii x 3 seeds, 16 interface points x 3 specimens, 3 DTT crack lengths x 3 specimens
     assert counts["wst_coh_rate_run"] == 4 and counts["wst_coh_size_run"] == 12
-    assert counts["wst_int_run"] == 18 and counts["wst_int_mean"] == 16 and counts["dtt_run"] == 3
+    assert counts["wst_int_run"] == 48 and counts["wst_int_mean"] == 16 and counts["dtt_run"] == 9
     # the band check: one face-grip DTT and its im-band reading with the servo check's WST
     assert counts["wst_int_band_dtt"] == 1 and counts["wst_int_band_im"] == 1
     # 5 E_cmod values at k_ratio = 1 and 8 k_ratio values at 10 GPa share one point: 12 points x 5 seeds

@@ -394,6 +394,12 @@ rule wst_int_servo_run:
         "{params.args} --out {output} > {log} 2>&1"
 
 
+if WSTI["im_load_point"] == "pivot" and WSTI["geometry"].get("plate_rotation", "held") != "free":
+    raise WorkflowError("config wst_interface.im_load_point = 'pivot' needs wst_interface.geometry.plate_rotation "
+                        f"= 'free' (got {WSTI['geometry'].get('plate_rotation', 'held')!r}): a held plate carries "
+                        "a couple besides its force, so its pivot is not a load point")
+
+
 # the band's own law: a face-grip DTT (a = 0, uniform opening) of the servo check's specimens; `dem im-band`
 # reads it with the servo check's WST (the IM's band law, strength profile and lever; docs/cohesive.md)
 WSTI_BAND = WSTI["band_check"]
