@@ -2,8 +2,8 @@
 4.3.2, 4.4.2.2, 4.5). Contacts follow the bilinear cohesive law (:mod:`dem.laws.cohesive`).
 
 WST boundary conditions (4.4.2.2): the two loading plates (rigid particle groups, rotation held unless
-``plate_rotation`` is "free") open at
-+-v_h / 2 horizontally (relative rate v_h); their common vertical velocity is set by the servo of eq 4.15,
+``plate_rotation`` is "free") open at +-v_h / 2 horizontally (relative rate v_h); their common vertical
+velocity is set by the servo of eq 4.15,
 
     v_v = eta (F_v - F_h tan(phi / 2)) / (k_n dt_s),    phi = 14 deg (the wedge angle), eta = 0.5,
 
