@@ -361,7 +361,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     m_support = []  # per record: moment of the support's vertical reactions about the crack plane's foot [N m]
     x_plane = 0.5 * spec.geometry.width  # the crack plane of the specimen (dem.specimens.wst_interface)
     plane_force, plane_count = [], []  # per record (profile_bins > 0)
-    rec_theta, rec_moment, rec_pivot = [], [], []  # per record (free plates)
+    rec_theta, rec_moment, rec_pivot = [], [], []  # per record (wst): the plates' rotation, moment, pivot
 
     def record_extras(s, n_records):
         """Extend the per-record extras to n_records entries with the current state: y_load and m_support
