@@ -119,7 +119,10 @@ def test_thesis_scale_dry_run(tmp_path):
     # 5 seeds of 3 packing families (elastic, cracked plate, brittle WST); fatigue: 3 beams, the 2.9 mm beam,
     # 3 tension-compression bars; cohesive WST (issue 5): 4 radii x 3 seeds, the AC block (1 seed) and the
     # interface specimen (3 seeds)
-    assert counts["packing"] == 15 + 7 + 16
+    assert counts["packing"] + counts["packing_calibration"] == 15 + 7 + 16
+    # the packings of the calibration chains that gate the interface campaign start first (order only):
+    # elastic (5 seeds), the AC calibration's block (1) and WST (wst_coh_r2: 3 seeds), the interface (3)
+    assert counts["packing_calibration"] == 5 + 1 + 3 + 3
     # issue 5: 4 rates, 4 radii x 3 seeds, 16 interface points x 3 specimens, 3 DTT crack lengths x 3 specimens
     assert counts["wst_coh_rate_run"] == 4 and counts["wst_coh_size_run"] == 12
     assert counts["wst_int_run"] == 48 and counts["wst_int_mean"] == 16 and counts["dtt_run"] == 9
@@ -140,7 +143,8 @@ def test_one_target_builds_only_its_chain(tmp_path):
     # targets go before --configfile, which takes several files
     p = snakemake(tmp_path, "-n", "-j1", "results/elastic/fit.json", "--configfile", "config/ci.yaml")
     assert p.returncode == 0, p.output[-3000:]
-    assert job_counts(p.output) == {"packing": 2, "elastic_ctt": 10, "elastic_aggregate": 1, "elastic_fit": 1}
+    assert job_counts(p.output) == {"packing_calibration": 2, "elastic_ctt": 10, "elastic_aggregate": 1,
+                                    "elastic_fit": 1}
 
 
 # --- end to end (reduced config) ---------------------------------------------------------------------------
