@@ -238,9 +238,6 @@ wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); campa
     support_width: 0.008
     interface_rule: both
     plate_contact: frictional  # as wst_cohesive.geometry
-    plate_rotation: held   # held: rigid plates that translate (the thesis's walls) and carry a couple against
-                           # the rotating halves | free: hinged plates, no couple (a diagnostic; with
-                           # im_load_point: pivot; docs/cohesive.md "Hinged plates")
   default:                 # the interface of 4.4.4 (E_int material modulus; sigma, G_c contact values)
     E: 8.0e+5
     k_ratio: 1.0
@@ -260,11 +257,15 @@ wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); campa
   record_every: 200
   im_fit: true             # the IM fits of every mean curve (n springs: interface_model.n_springs) and the
                            # tables/slopes of Tables 4.1-4.4 and dtt.best_a; false: the DEM runs only
+  plate_rotation: held     # the loading plates of the WST runs (and the servo check): held, rigid plates
+                           # that translate (the thesis's walls) and carry a couple against the rotating
+                           # halves | free: hinged plates, no couple (a diagnostic; use im_load_point: pivot;
+                           # docs/cohesive.md, fifth session)
   im_load_point: measured  # y_f of those fits: measured (where the DEM plates' F_h acts: the groove bottom,
                            # 195 mm of H = 220 mm, because the rigid plates translate while the halves
                            # rotate; the IM then describes the same test as the DEM) | top (y_f = H, eq 4.20 as
                            # printed; on the same curve it reads E_i 1.4 x, Sigma_i 1.15 x higher; docs/cohesive.md)
-                           # | pivot (y_f, x_f at the hinge of geometry.plate_rotation: free)
+                           # | pivot (y_f, x_f at the hinge of plate_rotation: free)
   servo_check:             # the default point at the thesis's 1 mm/s (10 x the steps): scorecard row
     v_h: 0.001             # wst_int.Fv_over_Fh_band; the sweeps' 10 mm/s band is wst_int.Fv_over_Fh_band_campaign
     seeds: [1]

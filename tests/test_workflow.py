@@ -98,7 +98,7 @@ def test_bad_values_name_the_key_value_and_range(overlay, message):
 @pytest.mark.parametrize("overlay, message", [
     ("elastic:\n  k_ratio_sweep:\n    k_ratio: [1.0, -2.0]\n", "elastic.k_ratio_sweep.k_ratio[1] = -2.0"),
     ("elastic:\n  seedz: [1]\n", "unknown key elastic.seedz"),
-    ("wst_interface:\n  im_load_point: pivot\n", "needs wst_interface.geometry.plate_rotation = 'free'"),
+    ("wst_interface:\n  im_load_point: pivot\n", "needs wst_interface.plate_rotation = 'free'"),
 ])
 def test_bad_config_fails_before_any_job_runs(tmp_path, overlay, message):
     copy_workflow(tmp_path)

@@ -126,6 +126,7 @@ def wsti_run_args(wildcards, v_h=None):
     s = WSTC["servo"]
     return " ".join([cli_args({**RUN, "int_E": p["E"], "int_k_ratio": p["k_ratio"], "int_sigma": p["sigma"],
                                "int_g_c": p["g_c"], "w_i": p["w_i"], **g, **s,
+                               "plate_rotation": WSTI.get("plate_rotation", "held"),
                                "v_h": WSTI["v_h"] if v_h is None else v_h,
                                "ramp_opening": WSTI["ramp_opening"],
                                "stop_fraction": WSTI["stop_fraction"],
@@ -394,10 +395,10 @@ rule wst_int_servo_run:
         "{params.args} --out {output} > {log} 2>&1"
 
 
-if WSTI["im_load_point"] == "pivot" and WSTI["geometry"].get("plate_rotation", "held") != "free":
-    raise WorkflowError("config wst_interface.im_load_point = 'pivot' needs wst_interface.geometry.plate_rotation "
-                        f"= 'free' (got {WSTI['geometry'].get('plate_rotation', 'held')!r}): a held plate carries "
-                        "a couple besides its force, so its pivot is not a load point")
+if WSTI["im_load_point"] == "pivot" and WSTI.get("plate_rotation", "held") != "free":
+    raise WorkflowError("config wst_interface.im_load_point = 'pivot' needs wst_interface.plate_rotation = 'free' "
+                        f"(got {WSTI.get('plate_rotation', 'held')!r}): a held plate carries a couple besides its "
+                        "force, so its pivot is not a load point")
 
 
 # the band's own law: a face-grip DTT (a = 0, uniform opening) of the servo check's specimens; `dem im-band`

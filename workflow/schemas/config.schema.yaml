@@ -595,11 +595,18 @@ properties:
       im_fit:
         description: add the IM fits (python -m dem im-fit, needs dem/analysis/interface_model.py) to the target
         type: boolean
+      plate_rotation:
+        description: >-
+          the interface WST's loading plates: held (default; rigid columns that translate, as the thesis's
+          PFC walls, and carry a couple against the rotating halves) or free (each plate turns about its
+          centroid so that it passes a force and no couple: a hinge, the IM's point load; a diagnostic, not
+          in the thesis). docs/cohesive.md
+        enum: [held, free]
       im_load_point:
         description: >-
           y_f of the IM fits of the DEM curves: top (y_f = H, eq 4.20 as printed), measured (the height
           where the DEM plates' F_h acts at the peak, attribute y_load_at_peak of the mean curve) or pivot
-          (y_f and x_f at the hinge of plates with geometry.plate_rotation free)
+          (y_f and x_f at the hinge of plates with plate_rotation free)
         enum: [top, measured, pivot]
       servo_check:
         description: the default point at another opening rate (the thesis's), for the F_v/F_h band of eq 4.15
@@ -1064,13 +1071,6 @@ $defs:
           walls; each half can rotate) or bonded (cohesive AC bonds; the plates clamp the halves'
           rotation). docs/cohesive.md
         enum: [frictional, bonded]
-      plate_rotation:
-        description: >-
-          the loading plates' rotation: held (default; rigid columns that translate, as the thesis's PFC
-          walls, and carry a couple against the rotating halves) or free (each plate turns about its
-          centroid so that it passes a force and no couple: a hinge, the IM's point load; a diagnostic,
-          not in the thesis). docs/cohesive.md
-        enum: [held, free]
 
   cohesive_servo:
     description: vertical servo of the loading plates (eq 4.15)
