@@ -147,6 +147,22 @@ def test_one_target_builds_only_its_chain(tmp_path):
                                     "elastic_fit": 1}
 
 
+def test_hinged_plates_reach_the_runs_and_the_fits(tmp_path):
+    """wst_interface.plate_rotation: free and im_load_point: pivot reach the WST runs (and the servo check)
+    and the IM fits; the DTTs and the specimen readers (crack-plane) take neither."""
+    copy_workflow(tmp_path)
+    (tmp_path / "hinged.yaml").write_text("wst_interface:\n  plate_rotation: free\n  im_load_point: pivot\n")
+    p = snakemake(tmp_path, "-n", "-p", "-j1", "--configfile", "config/ci.yaml", "hinged.yaml")
+    assert p.returncode == 0, p.output[-3000:]
+    runs = [ln for ln in p.output.splitlines() if "python -m dem wst-cohesive " in ln
+            and "results/wst_interface/" in ln and "--out results/wst_interface/band_check" not in ln]
+    assert runs and all("--plate-rotation free" in ln for ln in runs)
+    fits = [ln for ln in p.output.splitlines() if "python -m dem im-fit " in ln and "wst_interface" in ln]
+    assert fits and all("--load-point pivot" in ln for ln in fits)
+    assert not [ln for ln in p.output.splitlines() if "--plate-rotation" in ln
+                and ("--test dtt" in ln or "crack-plane" in ln)]
+
+
 # --- end to end (reduced config) ---------------------------------------------------------------------------
 
 @pytest.fixture(scope="module")
