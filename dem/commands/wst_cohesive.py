@@ -261,16 +261,16 @@ def run_main(args) -> int:
                                 {"units": "N m", "long_name": "moment of the specimen's forces on each plate about "
                                  "its pivot (its centroid), counter-clockwise: the couple a held plate carries, "
                                  "about 0 for a free (hinged) one"})
-        y_bottom = float(np.min(p.y - p.r))
-        data["x_pivot"] = (("step", "plate"), np.abs(res.pivot[:, :, 0] - 0.5 * g.width),
-                           {"units": "m", "long_name": "horizontal distance of each plate's pivot from the crack "
-                            "plane"})
-        data["y_pivot"] = (("step", "plate"), res.pivot[:, :, 1] - y_bottom,
-                           {"units": "m", "long_name": "height of each plate's pivot above the bottom face"})
-        k_peak = int(np.argmax(res.force_h)) if res.force_h.size else None
-        y_peak = float(res.y_load[k_peak]) if k_peak is not None else math.nan
-        x_pivot_peak = float(data["x_pivot"][1][k_peak].mean()) if k_peak is not None else math.nan
-        y_pivot_peak = float(data["y_pivot"][1][k_peak].mean()) if k_peak is not None else math.nan
+        x_pivot = np.abs(res.pivot[:, :, 0] - 0.5 * g.width)
+        y_pivot = res.pivot[:, :, 1] - float(np.min(p.y - p.r))
+        data["x_pivot"] = (("step", "plate"), x_pivot, {"units": "m", "long_name": "horizontal distance of each "
+                                                        "plate's pivot from the crack plane"})
+        data["y_pivot"] = (("step", "plate"), y_pivot, {"units": "m", "long_name": "height of each plate's pivot "
+                                                        "above the bottom face"})
+        if res.force_h.size:
+            k_peak = int(np.argmax(res.force_h))
+            y_peak = float(res.y_load[k_peak])
+            x_pivot_peak, y_pivot_peak = float(x_pivot[k_peak].mean()), float(y_pivot[k_peak].mean())
     attrs = {
         "title": f"Cohesive {'wedge-splitting' if args.test == 'wst' else 'direct tension'} test (thesis Chapter 4)",
         "test": args.test, "grip": args.grip if args.test == "dtt" else "plates",

@@ -10,6 +10,7 @@
 
 WSTC = config["wst_cohesive"]
 WSTI = config["wst_interface"]
+WSTI_PLATE_ROTATION = WSTI.get("plate_rotation", "held")  # the WST runs' plates (config: held | free)
 # the reading of eq 4.13 (config cohesive_law.energy_width; dem/laws/cohesive.py), passed to every run
 LAW = {"energy_width": config["cohesive_law"]["energy_width"]}
 # and the contact dashpots (config engine.beta_visc): every wst-cohesive run (WST and DTT)
@@ -126,7 +127,7 @@ def wsti_run_args(wildcards, v_h=None):
     s = WSTC["servo"]
     return " ".join([cli_args({**RUN, "int_E": p["E"], "int_k_ratio": p["k_ratio"], "int_sigma": p["sigma"],
                                "int_g_c": p["g_c"], "w_i": p["w_i"], **g, **s,
-                               "plate_rotation": WSTI.get("plate_rotation", "held"),
+                               "plate_rotation": WSTI_PLATE_ROTATION,
                                "v_h": WSTI["v_h"] if v_h is None else v_h,
                                "ramp_opening": WSTI["ramp_opening"],
                                "stop_fraction": WSTI["stop_fraction"],
@@ -395,10 +396,10 @@ rule wst_int_servo_run:
         "{params.args} --out {output} > {log} 2>&1"
 
 
-if WSTI["im_load_point"] == "pivot" and WSTI.get("plate_rotation", "held") != "free":
+if WSTI["im_load_point"] == "pivot" and WSTI_PLATE_ROTATION != "free":
     raise WorkflowError("config wst_interface.im_load_point = 'pivot' needs wst_interface.plate_rotation = 'free' "
-                        f"(got {WSTI.get('plate_rotation', 'held')!r}): a held plate carries a couple besides its "
-                        "force, so its pivot is not a load point")
+                        f"(got {WSTI_PLATE_ROTATION!r}): a held plate carries a couple besides its force, so its "
+                        "pivot is not a load point")
 
 
 # the band's own law: a face-grip DTT (a = 0, uniform opening) of the servo check's specimens; `dem im-band`
