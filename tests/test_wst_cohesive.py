@@ -138,6 +138,21 @@ def test_opening_rule_ends_a_run_on_the_softening_branch(packing):
     assert res.force_h[-1] > 0.02 * res.f_max  # ended by the window, not by the force rule
     with pytest.raises(Exception, match="stop_opening_factor"):
         W.run_cohesive(spec, AC, weak, stop_opening_factor=1.0, progress=False)
+    # the window's force condition: the same run goes on until F_h has also fallen to 30 % of its peak
+    f_w = 0.3
+    assert res.force_h[-1] > f_w * res.f_max  # (so that the condition has something to do here)
+    spec = build_wst_interface(packing.particles, g)  # (a run moves its specimen's particles)
+    longer = W.run_cohesive(spec, AC, weak, v_h=0.02, record_every=50, stop_opening_factor=1.5,
+                            window_force_fraction=f_w, delta_max=1e-3, progress=False)
+    assert longer.stop_reason == "opening"
+    assert longer.force_h[-1] <= f_w * longer.f_max < longer.force_h[-2]  # ends at the first record below
+    n = res.step.size  # bit-identical up to where the shorter window ended
+    np.testing.assert_array_equal(longer.force_h[:n], res.force_h)
+    for bad, match in ((1.2, "window_force_fraction"), (0.01, "stop_fraction")):
+        with pytest.raises(Exception, match=match):
+            W.run_cohesive(spec, AC, weak, stop_opening_factor=1.5, window_force_fraction=bad, progress=False)
+    with pytest.raises(Exception, match="stop_opening_factor too"):
+        W.run_cohesive(spec, AC, weak, window_force_fraction=0.5, progress=False)
 
 
 def _half_motion(x0, y0, ux, uy, sel):

@@ -89,6 +89,9 @@ def add_run_arguments(p):
     p.add_argument("--stop-fraction", type=float, default=0.02, help="stop when F_h < this x F_h,max")
     p.add_argument("--stop-opening-factor", type=float, default=None,
                    help="stop when delta_h reaches this (> 1) x the opening at F_h,max (after a rupture)")
+    p.add_argument("--window-force-fraction", type=float, default=None,
+                   help="the --stop-opening-factor rule waits also until F_h <= this (0 < f < 1) x F_h,max: the "
+                        "window then holds the softening branch down to that fraction of the peak")
     p.add_argument("--delta-max", type=float, default=None, help="largest opening [m] (default 5 %% of H - a)")
     p.add_argument("--max-steps", type=int, default=20_000_000)
     p.add_argument("--record-every", type=int, default=200)
@@ -210,7 +213,7 @@ def run_main(args) -> int:
                        ramp_opening=args.ramp_opening, alpha=args.alpha, beta_visc=args.beta_visc,
                        record_every=args.record_every,
                        stop_fraction=args.stop_fraction, stop_opening_factor=args.stop_opening_factor,
-                       delta_max=args.delta_max, max_steps=args.max_steps,
+                       window_force_fraction=args.window_force_fraction, delta_max=args.delta_max, max_steps=args.max_steps,
                        progress=False if args.quiet else None, energy_width=args.energy_width,
                        profile_bins=args.profile_bins, plate_rotation=args.plate_rotation)
     p = res.particles
@@ -282,6 +285,8 @@ def run_main(args) -> int:
         "n_interface_contacts": res.n_interface_contacts, "n_cut": res.n_cut, "n_ruptured": res.n_ruptured,
         # no wall-clock time here: outputs must be bit-identical for the same seed and config (the log has it)
         "dt": res.dt, "n_steps": res.n_steps, "stop_reason": res.stop_reason,
+        # where the recorded curve ends, in units of its peak (a window that ends high leaves G_i open)
+        "F_end_over_F_max": float(res.force_h[-1] / res.f_max) if res.f_max > 0 else math.nan,
         "plate_contact": g.plate_contact, "plate_rotation": args.plate_rotation if args.test == "wst" else "none",
         "x_pivot_at_peak": x_pivot_peak, "y_pivot_at_peak": y_pivot_peak, "servo_k": args.servo_k,
         "k_servo": res.k_servo, "ac_e_cmod": ac.e_cmod, "ac_k_ratio": ac.k_ratio, "ac_sigma": ac.sigma_n,
@@ -362,7 +367,8 @@ def mean_main(args) -> int:
     e_mean = released_energy(grid, fh)
     attrs.update({"n_runs": len(curves), "G_IC_runs": json.dumps(gic), "G_IC_mean_curve": e_mean / (
         float(a0["ligament"]) * float(a0["t"])), "fv_over_fh_min": lo, "fv_over_fh_max": hi,
-        "f_max": float(fh.max()), "y_load_at_peak_runs": json.dumps(y_peak),
+        "f_max": float(fh.max()), "F_end_over_F_max": float(fh[-1] / fh.max()) if fh.max() > 0 else math.nan,
+        "y_load_at_peak_runs": json.dumps(y_peak),
         "y_load_at_peak": float(np.mean(y_peak))})
     for k in ("x_pivot_at_peak", "y_pivot_at_peak"):  # the plates' pivot (runs before it existed: none)
         v = [float(c["attrs"].get(k, math.nan)) for c in curves]
@@ -375,7 +381,7 @@ def mean_main(args) -> int:
     write_netcdf(ds, args.out)
     m = {"G_IC_mean": float(np.mean(gic)), "G_IC_runs": gic, "f_max": float(fh.max()), "fv_over_fh_min": lo,
          "fv_over_fh_max": hi, "fv_over_fh_min_after_half_peak": lo2, "fv_over_fh_max_after_half_peak": hi2,
-         "n_runs": len(curves),
+         "n_runs": len(curves), "F_end_over_F_max": attrs["F_end_over_F_max"],
          "steps": [int(c["attrs"].get("n_steps", 0)) for c in curves]}
     with atomic_path(args.metrics) as tmp:
         tmp.write_text(json.dumps(m, indent=2, sort_keys=True) + "\n")
@@ -653,10 +659,14 @@ def table_main(args) -> int:
         w_i = float(a["w_i"])
         rows.append({"sweep": name, "E_int": float(a["int_E"]), "Sigma_int": float(a["int_sigma"]),
                      "G_int": float(a["int_g_c"]), "w_i": w_i, "E_i_over_w_i": float(f["E_i_over_w_i"]),
-                     "E_i": float(f["E_i_over_w_i"]) * w_i, "Sigma_i": float(f["Sigma_i"]), "G_i": float(f["G_i"])})
+                     "E_i": float(f["E_i_over_w_i"]) * w_i, "Sigma_i": float(f["Sigma_i"]), "G_i": float(f["G_i"]),
+                     # where the fitted window ends (G_i needs the softening branch: docs/cohesive.md)
+                     "F_end_over_F_max": float(a.get("F_end_over_F_max", math.nan)),
+                     "residual": float(f.get("residual", math.nan))})
     out = Path(args.outdir)
     out.mkdir(parents=True, exist_ok=True)
-    cols = ["sweep", "E_int", "Sigma_int", "G_int", "w_i", "E_i", "E_i_over_w_i", "Sigma_i", "G_i"]
+    cols = ["sweep", "E_int", "Sigma_int", "G_int", "w_i", "E_i", "E_i_over_w_i", "Sigma_i", "G_i", "F_end_over_F_max",
+            "residual"]
     for name, table in (("E", "table4_1"), ("Sigma", "table4_2"), ("G", "table4_3"), ("w", "table4_4")):
         sel = [r for r in rows if r["sweep"] == name]
         with atomic_path(out / f"{table}.csv") as tmp:

@@ -46,8 +46,11 @@ plates (the wedge pushes the specimen down). Choices (the thesis is silent):
 The run stops (``CohesiveResult.stop_reason``) when F_h has fallen below ``stop_fraction`` x F_h,max
 after the peak and after some contact has ruptured (``"force"``: complete rupture), when delta_h
 reaches ``stop_opening_factor`` x the opening at the largest F_h so far, after some contact has
-ruptured (``"opening"``: a window of the softening branch), or when delta_h reaches ``delta_max``
-(``"delta_max"``). The opening rule is for WSTs whose halves rotate (frictional plates): the
+ruptured and, if ``window_force_fraction`` is given, once F_h has fallen to that fraction of F_h,max
+(``"opening"``: a window of the softening branch), or when delta_h reaches ``delta_max``
+(``"delta_max"``). The force condition makes every window hold the softening branch down to that
+fraction of the peak: a window that ends higher leaves the IM's G_i undetermined (measured, docs/cohesive.md,
+"sixth session"). The opening rule is for WSTs whose halves rotate (frictional plates): the
 interface then opens like a hinge and its last contacts, near the pivot, open about theta x their
 distance to it, so complete separation of a ductile interface needs openings of many mm (4.4.4 interface, G_c / sigma = 0.39 mm per contact: delta_h of
 order 0.39 mm x H / R); F_h decays slowly instead of dropping below a few percent.
@@ -272,11 +275,12 @@ def plate_moment(sim, idx, px, py) -> float:
 def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMaterial | None, *, test="wst",
                  v_h=1e-3, eta=0.5, servo=True, servo_every=1, servo_k="active", ramp_steps=2000, ramp_opening=None,
                  alpha=0.7, beta_visc=0.0, record_every=200, stop_fraction=0.02,
-                 stop_opening_factor=None, delta_max=None, max_steps=20_000_000, progress=None,
-                 energy_width="radius", profile_bins=0, plate_rotation="held") -> CohesiveResult:
+                 stop_opening_factor=None, window_force_fraction=None, delta_max=None, max_steps=20_000_000,
+                 progress=None, energy_width="radius", profile_bins=0, plate_rotation="held") -> CohesiveResult:
     """Open a cohesive WST (servo of eq 4.15) or DTT specimen at v_h [m/s] until rupture, or until delta_h
-    reaches ``stop_opening_factor`` (> 1, None: off) x the opening at the largest F_h so far, or
-    ``delta_max`` [m] (module docstring). ``energy_width``: the section of eq 4.13 (:mod:`dem.laws.cohesive`).
+    reaches ``stop_opening_factor`` (> 1, None: off) x the opening at the largest F_h so far and F_h is at
+    most ``window_force_fraction`` (0 < f < 1; None: no force condition) x F_h,max, or ``delta_max`` [m]
+    (module docstring). ``energy_width``: the section of eq 4.13 (:mod:`dem.laws.cohesive`).
     ``profile_bins`` > 0: at every record, the horizontal force carried across the crack plane x = W/2 in
     that many equal bins of height from the bottom face to the crack tip
     (:func:`dem.analysis.crack_plane.plane_force_profile`); 0: not recorded. ``alpha``: local damping;
@@ -294,6 +298,14 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         raise ConfigError(f"ramp_steps = {ramp_steps!r}; it must be an integer >= 0")
     if stop_opening_factor is not None and not (stop_opening_factor > 1 and math.isfinite(stop_opening_factor)):
         raise ConfigError(f"stop_opening_factor = {stop_opening_factor!r}; allowed: a number > 1 (or none)")
+    if window_force_fraction is not None:
+        if not 0 < window_force_fraction < 1:
+            raise ConfigError(f"window_force_fraction = {window_force_fraction!r}; allowed: 0 < f < 1 (or none)")
+        if stop_opening_factor is None:
+            raise ConfigError("window_force_fraction is a condition of the opening rule; give stop_opening_factor too")
+        if not window_force_fraction > stop_fraction:
+            raise ConfigError(f"window_force_fraction = {window_force_fraction!r} must be > stop_fraction = "
+                              f"{stop_fraction!r} (the force rule would end the run first)")
     if plate_rotation not in PLATE_ROTATIONS:
         raise ConfigError(f"plate_rotation = {plate_rotation!r}; allowed: {', '.join(PLATE_ROTATIONS)}")
     if plate_rotation == "free" and test != "wst":
@@ -460,7 +472,8 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
             return True
         # the opening rule: once some contact has ruptured (an early dynamic spike of F_h cannot end the run)
         if (stop_opening_factor is not None and state["d_at_fmax"] > 0 and len(s.breaks["step"]) > 0
-                and dh >= stop_opening_factor * state["d_at_fmax"]):
+                and dh >= stop_opening_factor * state["d_at_fmax"]
+                and (window_force_fraction is None or fh <= window_force_fraction * state["fmax"])):
             state["reason"] = "opening"
             return True
         return False

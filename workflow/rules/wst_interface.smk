@@ -132,6 +132,7 @@ def wsti_run_args(wildcards, v_h=None):
                                "ramp_opening": WSTI["ramp_opening"],
                                "stop_fraction": WSTI["stop_fraction"],
                                "stop_opening_factor": WSTI["stop_opening_factor"],
+                               "window_force_fraction": WSTI.get("window_force_fraction"),
                                "record_every": WSTI["record_every"],
                                "quiet": True}), _elastic_fit_args()])
 

@@ -591,6 +591,14 @@ properties:
         oneOf:
           - {type: "null"}
           - {type: number, exclusiveMinimum: 1, maximum: 100}
+      window_force_fraction:
+        description: >-
+          the stop_opening_factor rule also waits until F_h <= this x F_h,max, so that every run's window
+          holds the softening branch down to that fraction of the peak (the IM's G_i needs it:
+          docs/cohesive.md); null: no force condition
+        oneOf:
+          - {type: "null"}
+          - {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
       record_every: {$ref: "#/$defs/record_every"}
       im_fit:
         description: add the IM fits (python -m dem im-fit, needs dem/analysis/interface_model.py) to the target
