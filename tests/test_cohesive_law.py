@@ -148,3 +148,27 @@ def test_trig_free_forces_equal_the_theta_form():
             scale = max(abs(kn * dn), abs(ks * ds), 1e-300)
             assert abs(fast[0] - ref[0]) <= 1e-12 * scale and abs(fast[1] - ref[1]) <= 1e-12 * scale
             assert abs(fast[2] - ref[2]) <= 1e-12
+
+
+@pytest.mark.parametrize("angle", [90.0, 0.0, 45.0])
+@pytest.mark.parametrize("frac", [0.3, 0.7, 0.95])
+def test_dissipated_energy_is_the_work_of_a_load_unload_cycle(angle, frac):
+    """dissipated_energy(D) = the work of loading a contact (along a fixed force direction) into the
+    softening branch and unloading it to zero along its secant (the energy not given back)."""
+    th = math.radians(angle)
+    dirn = np.array([math.sin(th) / KN, math.cos(th) / KS])
+    dirn /= np.linalg.norm(dirn)
+    proj = dirn @ [math.sin(th), math.cos(th)]  # displacement along the force per unit of path
+    ke = cohesive.effective_stiffness(KN, KS, th)
+    fmax = cohesive.peak_force(FN, FS, th)
+    d_e, d_max = fmax / ke, 2 * UC / fmax
+    kappa = d_e + frac * (d_max - d_e)
+    s = np.concatenate([np.linspace(0, kappa / proj, 20_001), np.linspace(kappa / proj, 0, 2_001)[1:]])
+    w, d = work_along(s * dirn[0], s * dirn[1])
+    assert 0 < d < 1
+    fn, fs, _ = cohesive.forces(KN, KS, FN, FS, UC, kappa / proj * dirn[0], kappa / proj * dirn[1], d)
+    e = cohesive.dissipated_energy(KN, KS, FN, FS, UC, fn, fs, d)
+    assert e == pytest.approx(w, rel=5e-4)
+    # the ends: nothing before damage, U_c once broken
+    assert cohesive.dissipated_energy(KN, KS, FN, FS, UC, fn, fs, 0.0) == 0.0
+    assert cohesive.dissipated_energy(KN, KS, FN, FS, UC, 0.0, 0.0, 1.0) == UC

@@ -515,3 +515,33 @@ def test_plane_force_profile_balances_the_opening_force(packing):
     np.testing.assert_allclose(f[late].sum(1), fh[late], rtol=0.02)
     with pytest.raises(Exception, match="profile_bins"):
         W.run_cohesive(spec, AC, ITF, profile_bins=-1, progress=False)
+
+
+def test_energy_account_of_an_interface_wst(packing):
+    """The plates' work = fracture (the contacts' damage) + stored (elastic + kinetic) + other (damping,
+    friction). Without local damping or dashpots, other is only the plates' friction and the estimates'
+    error: a few percent of the work; the thesis's local damping (alpha 0.7) dissipates more than that.
+    The interface's fracture energy cannot exceed the U_c of all its contacts, nor fall below the U_c of
+    those that ruptured."""
+    g = InterfaceGeometry(**GEOM)
+    weak = W.CohesiveMaterial(1e6, 1.0, 1.4e4, 1.4e4, 1.0)
+    out = {}
+    for alpha in (0.0, 0.7):
+        spec = build_wst_interface(packing.particles, g)
+        res = W.run_cohesive(spec, AC, weak, v_h=0.02, record_every=50, stop_opening_factor=1.5,
+                             window_force_fraction=0.3, delta_max=1e-3, alpha=alpha, progress=False)
+        e = W.energy_budget(res)
+        p = spec.particles
+        ci, cj = spec.pairs
+        u_c = weak.g_c * p.thickness * np.minimum(p.r[ci], p.r[cj])
+        itf = spec.interface_contact
+        broken = {(min(a, b), max(a, b)) for a, b in zip(res.breaks["contact_i"], res.breaks["contact_j"])}
+        u_broken = sum(u for a, b, u, m in zip(ci, cj, u_c, itf) if m and (min(a, b), max(a, b)) in broken)
+        assert res.n_ruptured > 0 and u_broken > 0
+        assert u_broken - 1e-12 <= e["fracture_interface"] <= u_c[itf].sum()
+        assert e["fracture"] - e["fracture_interface"] == pytest.approx(0.0, abs=1e-9 * e["work"])  # AC intact
+        assert np.all(np.diff(res.fracture_energy[:, 1]) >= -1e-12 * e["work"])  # damage never heals
+        out[alpha] = e
+    e0, e7 = out[0.0], out[0.7]
+    assert -0.01 * e0["work"] < e0["other"] < 0.1 * e0["work"]  # measured 4.7 %
+    assert e7["other"] > 0.3 * e7["work"]  # measured 53 % at 20 mm/s on this 40 mm specimen

@@ -187,7 +187,7 @@ def run_main(args) -> int:
     import xarray as xr
 
     from dem.errors import ConfigError
-    from dem.experiments.wst_cohesive import released_energy, run_cohesive
+    from dem.experiments.wst_cohesive import energy_budget, released_energy, run_cohesive
     from dem.io import write_netcdf
     from dem.packing import load_packing
     from dem.provenance import provenance
@@ -226,6 +226,12 @@ def run_main(args) -> int:
     br = res.breaks
     mode = np.array([1 if m == "tension" else 2 for m in br["mode"]], dtype=np.int8)
     data = {
+        "fracture_energy": (("step", "contact_material"), res.fracture_energy,
+                            {"units": "J", "long_name": "energy dissipated by damage in the cohesive contacts "
+                             "(U_c of each ruptured contact plus the dissipated part of each damaged one), AC "
+                             "and interface"}),
+        "stored_energy": ("step", res.stored_energy, {"units": "J", "long_name": "elastic energy of the contact "
+                          "springs plus kinetic energy"}),
         "F_h": ("step", res.force_h, {"units": "N", "long_name": "horizontal splitting force F_h"}),
         "delta_h": ("step", res.delta_h, {"units": "m", "long_name": "opening of the loading groups delta_h"}),
         "uy_plates": ("step", res.uy_plates, {"units": "m", "long_name": "mean vertical displacement of the plates"}),
@@ -235,7 +241,7 @@ def run_main(args) -> int:
         "x": ("particle", p.x, {"units": "m"}), "y": ("particle", p.y, {"units": "m"}),
         "r": ("particle", p.r, {"units": "m"}), "material": ("particle", p.material, {"flag_meanings": "AC interface"}),
     }
-    coords = {"step": ("step", res.step)}
+    coords = {"step": ("step", res.step), "contact_material": ("contact_material", np.array(["ac", "interface"]))}
     if res.plane_force is not None:
         e = res.plane_edges
         coords["y_plane"] = ("y_plane", 0.5 * (e[1:] + e[:-1]), {"units": "m", "long_name": "bin centre, height "
@@ -285,6 +291,14 @@ def run_main(args) -> int:
         "n_interface_contacts": res.n_interface_contacts, "n_cut": res.n_cut, "n_ruptured": res.n_ruptured,
         # no wall-clock time here: outputs must be bit-identical for the same seed and config (the log has it)
         "dt": res.dt, "n_steps": res.n_steps, "stop_reason": res.stop_reason,
+        # fracture energy at the end per ligament area [N/m]: what the contacts dissipated by damage, against
+        # G_IC = the work of F_h (which also holds friction, damping and the elastic energy still stored)
+        "G_fracture_ac": float(res.fracture_energy[-1, 0] / (spec.ligament * t)) if res.step.size else math.nan,
+        "G_fracture_interface": (float(res.fracture_energy[-1, 1] / (spec.ligament * t)) if res.step.size
+                                 else math.nan),
+        # the energy account at the end [J] (dem.experiments.wst_cohesive.energy_budget): other = damping
+        # and friction
+        **{f"energy_{k}": v for k, v in energy_budget(res).items()},
         # where the recorded curve ends, in units of its peak (a window that ends high leaves G_i open)
         "F_end_over_F_max": float(res.force_h[-1] / res.f_max) if res.f_max > 0 else math.nan,
         "plate_contact": g.plate_contact, "plate_rotation": args.plate_rotation if args.test == "wst" else "none",
@@ -370,6 +384,8 @@ def mean_main(args) -> int:
         "f_max": float(fh.max()), "F_end_over_F_max": float(fh[-1] / fh.max()) if fh.max() > 0 else math.nan,
         "y_load_at_peak_runs": json.dumps(y_peak),
         "y_load_at_peak": float(np.mean(y_peak))})
+    g_frac = [float(c["attrs"].get("G_fracture_interface", math.nan)) for c in curves]
+    attrs.update({"G_fracture_interface_runs": json.dumps(g_frac), "G_fracture_interface": float(np.mean(g_frac))})
     for k in ("x_pivot_at_peak", "y_pivot_at_peak"):  # the plates' pivot (runs before it existed: none)
         v = [float(c["attrs"].get(k, math.nan)) for c in curves]
         attrs[k] = float(np.mean(v))
@@ -382,6 +398,7 @@ def mean_main(args) -> int:
     m = {"G_IC_mean": float(np.mean(gic)), "G_IC_runs": gic, "f_max": float(fh.max()), "fv_over_fh_min": lo,
          "fv_over_fh_max": hi, "fv_over_fh_min_after_half_peak": lo2, "fv_over_fh_max_after_half_peak": hi2,
          "n_runs": len(curves), "F_end_over_F_max": attrs["F_end_over_F_max"],
+         "G_fracture_interface_runs": g_frac,
          "steps": [int(c["attrs"].get("n_steps", 0)) for c in curves]}
     with atomic_path(args.metrics) as tmp:
         tmp.write_text(json.dumps(m, indent=2, sort_keys=True) + "\n")

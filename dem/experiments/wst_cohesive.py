@@ -71,6 +71,7 @@ from numba import njit
 from dem.analysis.crack_plane import plane_force_profile
 from dem.errors import ConfigError
 from dem.laws import COHESIVE, LINEAR
+from dem.laws.cohesive import dissipated_energy as cohesive_dissipated_energy
 from dem.laws.cohesive import energy_width_factor
 from dem.solver.explicit import ContactMaterial, Simulation
 from dem.specimens.wst_interface import CohesiveSpecimen
@@ -154,6 +155,13 @@ class CohesiveResult:
     #: (wst; held plates: their couple about their centroid, which their held rotation carries)
     plate_moment: np.ndarray | None = None
     pivot: np.ndarray | None = None  #: (records, 2, 2): (x, y) of each plate's pivot, its centroid [m] (wst)
+    #: (records, 2): energy [J] the cohesive contacts have dissipated by damage, AC (material 0) and
+    #: interface (material 1): U_c of each ruptured contact plus dissipated_energy of each damaged one
+    fracture_energy: np.ndarray | None = None
+    #: per record: elastic energy of the contact springs (secant springs of damaged contacts) plus the
+    #: kinetic energy [J]; the work of the plates minus this and fracture_energy is what friction and
+    #: damping dissipated
+    stored_energy: np.ndarray | None = None
 
 
 def _series(sim):
@@ -374,6 +382,14 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     x_plane = 0.5 * spec.geometry.width  # the crack plane of the specimen (dem.specimens.wst_interface)
     plane_force, plane_count = [], []  # per record (profile_bins > 0)
     rec_theta, rec_moment, rec_pivot = [], [], []  # per record (wst): the plates' rotation, moment, pivot
+    # the fracture-energy record: U_c and material of every initial cohesive pair (a ruptured contact turns
+    # law (a) and detection drops it once its particles part, so its U_c is booked at its break)
+    u_c_of = {(int(a), int(b)): (float(u), int(mt)) for a, b, u, mt in
+              zip(contacts.i, contacts.j, contacts.param[:, 1], contacts.material)}
+    broken_energy = np.zeros(2)
+    n_booked = [0]
+    rec_fracture = []
+    rec_stored = []  # per record: elastic energy of the contact springs plus kinetic energy [J]
 
     def record_extras(s, n_records):
         """Extend the per-record extras to n_records entries with the current state: y_load and m_support
@@ -389,6 +405,18 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
                                        int(profile_bins))
             plane_force.extend([f] * k)
             plane_count.extend([n] * k)
+        if n_records > len(rec_fracture):
+            k = n_records - len(rec_fracture)
+            br = s.breaks
+            for a, b in zip(br["contact_i"][n_booked[0]:], br["contact_j"][n_booked[0]:]):
+                u, mt = u_c_of.get((min(a, b), max(a, b)), (0.0, 0))
+                broken_energy[1 if mt == 1 else 0] += u
+            n_booked[0] = len(br["contact_i"])
+            c = s.c
+            live = _damage_energy_kernel(c.law, c.material, c.kn, c.ks, c.fn_max, c.fs_max, c.param, c.fn, c.fs,
+                                         c.damage, np.int8(COHESIVE))
+            rec_fracture.extend([broken_energy + live] * k)
+            rec_stored.extend([s.strain_energy() + s.kinetic_energy()] * k)
         if test == "wst" and n_records > len(rec_theta):
             k = n_records - len(rec_theta)
             if not free:  # held plates: the pivot is the centroid, the moment about it the plate's couple
@@ -500,7 +528,21 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
                           fv_plates if test == "wst" else None, plate_rotation,
                           np.asarray(rec_theta[:step.size], float) if test == "wst" else None,
                           np.asarray(rec_moment[:step.size], float) if test == "wst" else None,
-                          np.asarray(rec_pivot[:step.size], float) if test == "wst" else None)
+                          np.asarray(rec_pivot[:step.size], float) if test == "wst" else None,
+                          np.asarray(rec_fracture[:step.size], float).reshape(-1, 2),
+                          np.asarray(rec_stored[:step.size], float))
+
+
+@njit(cache=True)
+def _damage_energy_kernel(law, material, kn, ks, fn_max, fs_max, param, fn, fs, damage, cohesive_law_id):
+    """(AC, interface) energy [J] dissipated by the damaged, unbroken cohesive contacts
+    (:func:`dem.laws.cohesive.dissipated_energy`; material 0 AC, 1 interface)."""
+    out = np.zeros(2)
+    for c in range(law.size):
+        if law[c] == cohesive_law_id and damage[c] > 0.0:
+            e = cohesive_dissipated_energy(kn[c], ks[c], fn_max[c], fs_max[c], param[c, 1], fn[c], fs[c], damage[c])
+            out[1 if material[c] == 1 else 0] += e
+    return out
 
 
 def support_moment(sim, group, x_plane) -> float:
@@ -531,6 +573,27 @@ def load_height(sim, groups, y_bottom) -> float:
         num += float(np.dot(sim.p.y[idx], fx))
         den += float(fx.sum())
     return num / den - y_bottom if den > 0 else math.nan
+
+
+def energy_budget(res: "CohesiveResult") -> dict:
+    """The energy account of a run at its last record [J]: ``work`` of the loading groups on the specimen
+    (F_h d delta_h, plus for a WST the plates' vertical work -2 F_v d u_y: F_v is the mean upward force of
+    the specimen on each plate), ``fracture`` (the cohesive contacts' damage: AC + interface),
+    ``fracture_interface``, ``stored`` (elastic + kinetic energy still in the specimen) and ``other`` =
+    work - fracture - stored: what local damping, the contact dashpots and friction dissipated (plus the
+    trapezoid error of the work over the records and the estimate of the damaged contacts' dissipation:
+    :func:`dem.laws.cohesive.dissipated_energy`)."""
+    if res.step.size == 0:
+        return {k: math.nan for k in ("work", "fracture", "fracture_interface", "stored", "other")}
+    w = released_energy(res.delta_h, res.force_h)
+    if res.force_v_plates is not None:  # wst: both plates move vertically by uy_plates
+        uy = np.concatenate([[0.0], np.asarray(res.uy_plates, float)])
+        fv = np.concatenate([[0.0], np.asarray(res.force_v, float)])
+        w -= float(np.sum((fv[1:] + fv[:-1]) * np.diff(uy)))
+    frac = float(res.fracture_energy[-1].sum())
+    stored = float(res.stored_energy[-1])
+    return {"work": w, "fracture": frac, "fracture_interface": float(res.fracture_energy[-1, 1]), "stored": stored,
+            "other": w - frac - stored}
 
 
 def released_energy(delta_h, force_h) -> float:

@@ -128,6 +128,38 @@ def _finish(kn, ks, u_c, delta_n, delta_s, d_old, ke, fmax, delta):
     return f_n, f_s, d
 
 
+@njit(cache=True)
+def dissipated_energy(kn, ks, fn_max, fs_max, u_c, f_n, f_s, d):
+    """Energy [J] a cohesive contact of damage d has dissipated: the area between the envelope of
+    Figure C.1 (rise to f_max at delta_e, linear softening to 0 at delta_max) and the secant (1 - d) k_e
+    it unloads along, 0.5 kappa f_max d, with kappa the largest displacement along the force direction,
+    kappa = delta_max delta_e / (delta_max - d (delta_max - delta_e)) (eq 4.14 solved for delta). The mode
+    (theta, eq 4.7) is read from the current forces f_n, f_s [N] (a compressed contact: pure shear; no
+    force: pure tension), so for a contact whose mode changed along its path this is an estimate; d = 1
+    gives U_c exactly. Not in the thesis: the campaign's fracture-energy record (docs/cohesive.md)."""
+    if d <= 0.0:
+        return 0.0
+    if d >= 1.0:
+        return u_c
+    a_n = f_n if f_n > 0.0 else 0.0
+    a_s = abs(f_s)
+    h2 = a_n * a_n + a_s * a_s
+    if h2 == 0.0:
+        ke = kn
+        fmax = fn_max
+    else:  # eq 4.9, 4.10 with sin(theta) = a_n / h, cos(theta) = a_s / h (the damaged forces share (1 - d))
+        n2 = a_n * a_n
+        s2 = a_s * a_s
+        ke = kn * ks * h2 / (kn * s2 + ks * n2)
+        fmax = fn_max * fs_max * h2 / (fn_max * s2 + fs_max * n2)
+    delta_e = fmax / ke
+    delta_max = 2.0 * u_c / fmax
+    if delta_max <= delta_e:  # brittle: nothing between intact and broken
+        return 0.0
+    kappa = delta_max * delta_e / (delta_max - d * (delta_max - delta_e))
+    return 0.5 * kappa * fmax * d
+
+
 #: the width of the section whose area divides U_c in eq 4.13, in units of min(R_i, R_j) (module docstring)
 ENERGY_WIDTHS = {"radius": 1.0, "diameter": 2.0}
 
