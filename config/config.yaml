@@ -12,6 +12,9 @@ engine:                   # shared by every engine command
   beta_visc: 0.003        # critical damping ratio of the contact dashpots of every explicit rupture run (cracked
                           # plates, brittle and cohesive WSTs, DTT): the thesis's 0.3 % (eq 3.1-3.2, Section 3.2),
                           # beside the local damping alpha = 0.7 (Appendix A.2); 0 switches the dashpots off
+  alpha: 0.7              # local damping of the same runs (PFC's default, thesis Appendix A.2): at 20 mm/s on a
+                          # 40 mm interface WST it dissipates half the plates' work (docs/cohesive.md, sixth
+                          # session); the WST's G_IC and the IM's G_i include what it dissipates
 
 packings:                 # results/packings/{name}/seed{seed}.h5 (thesis Section 3.3)
   elastic:                # Section 3.4.2: L = 320 mm, phi = L/(2 R_mean) = 80, about 6,964 particles

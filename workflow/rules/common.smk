@@ -298,14 +298,14 @@ def _crack_law():
 def cracked_plate_args(wildcards):
     return " ".join([cli_args({"half_crack": CRACK_A[wildcards.a], **_crack_law(), "velocity": CRACK["velocity"],
                                "ends": CRACK["ends"], "stop_fraction": CRACK["stop_fraction"], "quiet": True}),
-                     engine_args("beta_visc")])
+                     engine_args("beta_visc", "alpha")])
 
 
 def cracked_plate_half_rate_args(wildcards):
     rc = CRACK["rate_check"]
     return " ".join([cli_args({"half_crack": rc["half_crack"], **_crack_law(), "velocity": 0.5 * CRACK["velocity"],
                                "ends": CRACK["ends"], "stop_fraction": CRACK["stop_fraction"], "quiet": True}),
-                     engine_args("beta_visc")])
+                     engine_args("beta_visc", "alpha")])
 
 
 def cracked_plate_rate_pair(wildcards=None):
@@ -337,7 +337,8 @@ def _wst_brittle_common(v_h):
     return cli_args({k: WSTB[k] for k in ("e_cmod", "k_ratio", "fn_max", "fs_max", "groove_width",
                                           "groove_depth", "support_width", "loading", "load_line_depth",
                                           "plate_height", "stop_fraction")}
-                    | {"v_h": v_h, "beta_visc": config["engine"]["beta_visc"], "quiet": True})
+                    | {"v_h": v_h, "beta_visc": config["engine"]["beta_visc"],
+                       "alpha": config["engine"]["alpha"], "quiet": True})
 
 
 def wst_brittle_args(wildcards):

@@ -19,7 +19,7 @@ properties:
     description: settings shared by every engine command
     type: object
     additionalProperties: false
-    required: [thickness, density, solver, threads, beta_visc]
+    required: [thickness, density, solver, threads, beta_visc, alpha]
     properties:
       thickness:
         description: disk thickness t (thesis unit thickness, 1 m)
@@ -48,6 +48,12 @@ properties:
         type: number
         minimum: 0
         maximum: 1
+      alpha:
+        description: local damping of the explicit rupture runs (thesis Appendix A.2, 0.7; 0 = none)
+        unit: "1"
+        type: number
+        minimum: 0
+        exclusiveMaximum: 1
 
   packings:
     $ref: "#/$defs/packings"
