@@ -112,3 +112,11 @@ def test_command_groups_packings_by_radius(tmp_path):
     # a straight cut through a disordered bonded packing releases less than G_c per area (docs/cohesive.md)
     assert all(0.2 < r["GIC_straight_over_Gc"] < 1.2 for r in runs)
     assert json.loads(d["provenance"]["config"])["w_i"] == 0.0
+    assert all(r["G_band_capacity_over_Gc"] == 0.0 for r in runs)  # no band
+    # with a band: its contacts include every contact a straight crack below the tip cuts, so the band
+    # can dissipate at least G_straight; the band's other contacts add to it
+    args = p.parse_args(["--packing", paths[2], "--crack-length", "0.014", "--w-i", "0.002", "--groove-width",
+                         "0.008", "--groove-depth", "0.008", "--out", str(out)])
+    assert crack_plane.main(args) == 0
+    r = json.loads(out.read_text())["runs"][0]
+    assert r["G_band_capacity_over_Gc"] > r["GIC_straight_over_Gc"] > 0.2

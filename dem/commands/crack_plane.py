@@ -69,8 +69,13 @@ def main(args) -> int:
             "bonded_coordination": 2.0 * ci.size / p.n, "solid_fraction": float(np.sum(math.pi * p0.r ** 2))
             / (width * height), "n_crossing": int(cross.sum()), "ligament_m": float(s.ligament),
             "n_interface_contacts": int(s.interface_contact.sum()), "mean_radius_m": float(np.mean(p.r)),
-            "GIC_straight_over_Gc": width_factor * straight_crack_release_ratio(p.r, ci, cj, cross, s.ligament)})
+            "GIC_straight_over_Gc": width_factor * straight_crack_release_ratio(p.r, ci, cj, cross, s.ligament),
+            # the most the band can dissipate: every interface contact ruptured (its U_c), per ligament area,
+            # in units of G_c; an IM G_i above it is not the band's fracture (docs/cohesive.md, sixth session)
+            "G_band_capacity_over_Gc": width_factor * straight_crack_release_ratio(p.r, ci, cj, s.interface_contact,
+                                                                                  s.ligament)})
     mean = float(np.mean([r["GIC_straight_over_Gc"] for r in rows]))
+    capacity = float(np.mean([r["G_band_capacity_over_Gc"] for r in rows]))
     # packings of several mean radii (the size check of 4.3.2): the mean per nominal radius
     groups = group_by_radius(rows, lambda r: r["mean_radius_m"])
     by_radius = [{"mean_radius_m": rad, "n_packings": len(g),
@@ -78,14 +83,16 @@ def main(args) -> int:
                   "n_crossing": float(np.mean([r["n_crossing"] for r in g])),
                   "bonded_coordination": float(np.mean([r["bonded_coordination"] for r in g]))}
                  for rad, g in groups.items()]
-    out = {"runs": rows, "GIC_straight_over_Gc_mean": mean, "by_radius": by_radius, "energy_width": args.energy_width,
+    out = {"runs": rows, "GIC_straight_over_Gc_mean": mean, "G_band_capacity_over_Gc_mean": capacity, "by_radius": by_radius, "energy_width": args.energy_width,
            "provenance": provenance({k: v for k, v in vars(args).items() if not k.startswith("_")})}
     with atomic_path(args.out) as tmp:
         tmp.write_text(json.dumps(out, indent=2, sort_keys=True) + "\n")
     if args.metrics:
         with atomic_path(args.metrics) as tmp:
-            tmp.write_text(json.dumps({"wst_int.GIC_straight_over_Gc": mean}, indent=2) + "\n")
+            tmp.write_text(json.dumps({"wst_int.GIC_straight_over_Gc": mean, "wst_int.G_band_capacity_over_Gc":
+                                       capacity}, indent=2) + "\n")
     for r in rows:
         print(f"{r['packing']}: G_straight/G_c = {r['GIC_straight_over_Gc']:.3f} ({r['n_crossing']} crossing "
-              f"contacts, Z = {r['bonded_coordination']:.2f})")
+              f"contacts, Z = {r['bonded_coordination']:.2f}), band capacity / G_c = "
+              f"{r['G_band_capacity_over_Gc']:.3f}")
     return 0
