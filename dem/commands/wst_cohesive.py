@@ -679,11 +679,13 @@ def table_main(args) -> int:
                      "E_i": float(f["E_i_over_w_i"]) * w_i, "Sigma_i": float(f["Sigma_i"]), "G_i": float(f["G_i"]),
                      # where the fitted window ends (G_i needs the softening branch: docs/cohesive.md)
                      "F_end_over_F_max": float(a.get("F_end_over_F_max", math.nan)),
+                     # what the interface's contacts dissipated by the end of the windows (mean of the runs)
+                     "G_fracture_interface": float(a.get("G_fracture_interface", math.nan)),
                      "residual": float(f.get("residual", math.nan))})
     out = Path(args.outdir)
     out.mkdir(parents=True, exist_ok=True)
     cols = ["sweep", "E_int", "Sigma_int", "G_int", "w_i", "E_i", "E_i_over_w_i", "Sigma_i", "G_i", "F_end_over_F_max",
-            "residual"]
+            "G_fracture_interface", "residual"]
     for name, table in (("E", "table4_1"), ("Sigma", "table4_2"), ("G", "table4_3"), ("w", "table4_4")):
         sel = [r for r in rows if r["sweep"] == name]
         with atomic_path(out / f"{table}.csv") as tmp:
