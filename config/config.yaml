@@ -258,9 +258,9 @@ wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); campa
                            # needs many mm); the window holds the peak and the softening branch that the IM
                            # fit reads (docs/cohesive.md)
   window_force_fraction: 0.4  # ... and once F_h <= 0.4 F_h,max: a window that ends higher leaves the IM's G_i
-                           # undetermined (measured: single-run fits read G_i 0.7-0.8 G_int from windows that
-                           # end at 0.32-0.47 F_max, 1.0-5.7 G_int or diverge from windows that end at
-                           # 0.6-0.8; docs/cohesive.md, sixth session); null: the opening rule alone
+                           # open (measured on single runs: G_int 20 N/m seed 2 reads G_i 5.7 / 3.8 / 2.5 G_int
+                           # from windows that end at 0.76 / 0.75 / 0.70 F_max, then 2.05 / 2.00 at 0.62 / 0.39;
+                           # docs/cohesive.md, sixth session); null: the opening rule alone
   record_every: 200
   im_fit: true             # the IM fits of every mean curve (n springs: interface_model.n_springs) and the
                            # tables/slopes of Tables 4.1-4.4 and dtt.best_a; false: the DEM runs only
