@@ -83,7 +83,8 @@ def main(args) -> int:
                   "n_crossing": float(np.mean([r["n_crossing"] for r in g])),
                   "bonded_coordination": float(np.mean([r["bonded_coordination"] for r in g]))}
                  for rad, g in groups.items()]
-    out = {"runs": rows, "GIC_straight_over_Gc_mean": mean, "G_band_capacity_over_Gc_mean": capacity, "by_radius": by_radius, "energy_width": args.energy_width,
+    out = {"runs": rows, "GIC_straight_over_Gc_mean": mean, "G_band_capacity_over_Gc_mean": capacity,
+           "by_radius": by_radius, "energy_width": args.energy_width,
            "provenance": provenance({k: v for k, v in vars(args).items() if not k.startswith("_")})}
     with atomic_path(args.out) as tmp:
         tmp.write_text(json.dumps(out, indent=2, sort_keys=True) + "\n")

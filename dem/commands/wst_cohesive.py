@@ -213,7 +213,8 @@ def run_main(args) -> int:
                        ramp_opening=args.ramp_opening, alpha=args.alpha, beta_visc=args.beta_visc,
                        record_every=args.record_every,
                        stop_fraction=args.stop_fraction, stop_opening_factor=args.stop_opening_factor,
-                       window_force_fraction=args.window_force_fraction, delta_max=args.delta_max, max_steps=args.max_steps,
+                       window_force_fraction=args.window_force_fraction, delta_max=args.delta_max,
+                       max_steps=args.max_steps,
                        progress=False if args.quiet else None, energy_width=args.energy_width,
                        profile_bins=args.profile_bins, plate_rotation=args.plate_rotation)
     p = res.particles
