@@ -176,6 +176,9 @@ cohesive_law:             # Section 4.3.1, used by wst_cohesive, wst_interface a
                            # choice) | diameter (U_c = G_c 2 t min(R_i, R_j): the section 2 t min(R_i, R_j)
                            # of eq 4.11 that carries sigma; the thesis uses one section for the strength and
                            # half of it for the energy). Measured: diameter doubles G_IC/G_c (docs/cohesive.md)
+  mu: 0.5                  # friction coefficient of a cohesive contact once ruptured (D = 1: law (a), "only the
+                           # elasticity in compression remains", 4.3.1) and of the contacts detection creates, the
+                           # loading plates' included: the thesis gives no value (a choice; docs/cohesive.md)
 wst_cohesive:             # Section 4.3.2: preliminary checks of the cohesive law on a homogeneous WST; geometry and
                           # boundary conditions in docs/cohesive.md (a from the top face; servo of eq 4.15)
   material:               # contact values of 4.3.2 (E = 5.4 GPa, nu = 0.34 in the thesis)

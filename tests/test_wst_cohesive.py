@@ -436,6 +436,19 @@ def test_ac_contact_of_another_energy_width_is_refused(tmp_path):
                           "--energy-width", "diameter"])
     with pytest.raises(ConfigError, match="energy_width = 'radius'.*--energy-width 'diameter'"):
         _ac_material(other)
+    # the friction after rupture (--mu) reaches the AC material, --int-mu the band's only; a negative one is
+    # refused by name
+    from dem.commands.wst_cohesive import _interface_material
+
+    args = p.parse_args(["--packing", "x.h5", "--out", "y.nc", "--ac-contact", str(path), "--mu", "0.3",
+                         "--int-mu", "0.0", "--int-E", "8e5", "--int-sigma", "1.4e4", "--int-g-c", "5.5",
+                         "--thesis-fit"])
+    assert _ac_material(args).mu == 0.3 and _interface_material(args)[0].mu == 0.0
+    args.int_mu = None
+    assert _interface_material(args)[0].mu == 0.3
+    args.mu = -0.1
+    with pytest.raises(ConfigError, match="ac.mu = -0.1"):
+        _ac_material(args).validate("ac")
 
 
 def test_checks_read_rate_and_size(tmp_path):

@@ -67,6 +67,11 @@ def add_run_arguments(p):
     p.add_argument("--ac-k-ratio", type=float, default=None)
     p.add_argument("--ac-sigma", type=float, default=None, help="AC contact strength sigma_n = sigma_s [Pa]")
     p.add_argument("--ac-g-c", type=float, default=None, help="AC contact energy release rate G_c [N/m]")
+    p.add_argument("--mu", type=float, default=0.5,
+                   help="friction coefficient of the cohesive contacts once ruptured (law (a)) and of the contacts "
+                        "detection creates; the thesis is silent (docs/cohesive.md)")
+    p.add_argument("--int-mu", type=float, default=None,
+                   help="the same for the interface band's contacts (default: --mu; a diagnostic)")
     p.add_argument("--int-E", type=float, default=None, help="interface Young's modulus E_int [Pa]")
     p.add_argument("--int-k-ratio", type=float, default=1.0)
     p.add_argument("--int-sigma", type=float, default=None, help="interface contact strength [Pa]")
@@ -118,7 +123,7 @@ def _ac_material(args):
                               "read in the other would be off by 2)")
         try:
             return CohesiveMaterial(float(d["e_cmod"]), float(d["k_ratio"]), float(d["sigma_n"]), float(d["sigma_s"]),
-                                    float(d["g_c"]))
+                                    float(d["g_c"]), args.mu)
         except KeyError as e:
             raise ConfigError(f"--ac-contact {args.ac_contact!r}: key {e} missing") from None
     if args.ac_elastic:
@@ -131,7 +136,7 @@ def _ac_material(args):
     if missing:
         raise ConfigError(f"give --ac-contact or all of --ac-e-cmod, --ac-k-ratio, --ac-sigma, --ac-g-c "
                           f"(missing: {', '.join('--' + m.replace('_', '-') for m in missing)})")
-    return CohesiveMaterial(args.ac_e_cmod, args.ac_k_ratio, args.ac_sigma, args.ac_sigma, args.ac_g_c)
+    return CohesiveMaterial(args.ac_e_cmod, args.ac_k_ratio, args.ac_sigma, args.ac_sigma, args.ac_g_c, args.mu)
 
 
 def e_over_ecmod(k_ratio, fit=None, thesis=False) -> float:
@@ -164,7 +169,9 @@ def _interface_material(args):
                           f"{', '.join('--' + m.replace('_', '-') for m in missing)})")
     require_positive(args, "int_E", "int_k_ratio", "int_sigma", "int_g_c")
     ratio = e_over_ecmod(args.int_k_ratio, args.fit, args.thesis_fit)
-    return CohesiveMaterial(args.int_E / ratio, args.int_k_ratio, args.int_sigma, args.int_sigma, args.int_g_c), ratio
+    mu = args.mu if args.int_mu is None else args.int_mu
+    return CohesiveMaterial(args.int_E / ratio, args.int_k_ratio, args.int_sigma, args.int_sigma, args.int_g_c,
+                            mu), ratio
 
 
 def fv_band(force_h, force_v, min_fraction=BAND_MIN_FRACTION, after_fraction=0.0):
@@ -305,11 +312,11 @@ def run_main(args) -> int:
         "plate_contact": g.plate_contact, "plate_rotation": args.plate_rotation if args.test == "wst" else "none",
         "x_pivot_at_peak": x_pivot_peak, "y_pivot_at_peak": y_pivot_peak, "servo_k": args.servo_k,
         "k_servo": res.k_servo, "ac_e_cmod": ac.e_cmod, "ac_k_ratio": ac.k_ratio, "ac_sigma": ac.sigma_n,
-        "ac_g_c": ac.g_c, "energy_width": args.energy_width,
+        "ac_g_c": ac.g_c, "ac_mu": ac.mu, "energy_width": args.energy_width,
     }
     if itf is not None:
         attrs.update({"int_E": args.int_E, "int_e_cmod": itf.e_cmod, "int_k_ratio": itf.k_ratio,
-                      "int_sigma": itf.sigma_n, "int_g_c": itf.g_c, "int_E_over_Ecmod": ratio})
+                      "int_sigma": itf.sigma_n, "int_g_c": itf.g_c, "int_mu": itf.mu, "int_E_over_Ecmod": ratio})
     cfg = {k: v for k, v in vars(args).items() if not k.startswith("_")}
     ds = xr.Dataset(data, coords=coords, attrs={**attrs, **provenance(cfg, seed=seed)})
     write_netcdf(ds, args.out)

@@ -490,13 +490,20 @@ properties:
     description: reading of the bilinear cohesive law of thesis 4.3.1 (dem/laws/cohesive.py; docs/cohesive.md)
     type: object
     additionalProperties: false
-    required: [energy_width]
+    required: [energy_width, mu]
     properties:
       energy_width:
         description: >-
           the section of eq 4.13: U_c = G_c t min(R_i, R_j) (radius, as printed) or G_c 2 t min(R_i, R_j)
           (diameter, the section of eq 4.11 that carries sigma)
         enum: [radius, diameter]
+      mu:
+        description: >-
+          friction coefficient of ruptured cohesive contacts and of new contacts (law (a)); the thesis is silent
+        unit: "1"
+        type: number
+        minimum: 0
+        maximum: 10
 
   wst_cohesive:
     description: cohesive WST preliminary checks and AC calibration (thesis 4.3.2; docs/cohesive.md)
