@@ -178,7 +178,9 @@ cohesive_law:             # Section 4.3.1, used by wst_cohesive, wst_interface a
                            # half of it for the energy). Measured: diameter doubles G_IC/G_c (docs/cohesive.md)
   mu: 0.5                  # friction coefficient of a cohesive contact once ruptured (D = 1: law (a), "only the
                            # elasticity in compression remains", 4.3.1) and of the contacts detection creates, the
-                           # loading plates' included: the thesis gives no value (a choice; docs/cohesive.md)
+                           # loading plates' included: the thesis gives no value (a choice). Measured: the
+                           # plates' friction carries the IM's G_i excess of some specimens (interface WST seed 2:
+                           # G_i 1.49 G_int with 0.5, 0.71 with 0; docs/cohesive.md, sixth session)
 wst_cohesive:             # Section 4.3.2: preliminary checks of the cohesive law on a homogeneous WST; geometry and
                           # boundary conditions in docs/cohesive.md (a from the top face; servo of eq 4.15)
   material:               # contact values of 4.3.2 (E = 5.4 GPa, nu = 0.34 in the thesis)
