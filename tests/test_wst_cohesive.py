@@ -558,3 +558,28 @@ def test_energy_account_of_an_interface_wst(packing):
     e0, e7 = out[0.0], out[0.7]
     assert -0.01 * e0["work"] < e0["other"] < 0.1 * e0["work"]  # measured 4.7 %
     assert e7["other"] > 0.3 * e7["work"]  # measured 53 % at 20 mm/s on this 40 mm specimen
+
+
+def test_plate_friction_is_its_own_key(packing):
+    """plate_mu: the contacts between the loading plates and the specimen take it, every other contact
+    keeps the materials' mu; without it the run is the same as before (plates of the AC's mu)."""
+    from dem.laws import LINEAR
+
+    g = InterfaceGeometry(**GEOM)
+    weak = W.CohesiveMaterial(1e6, 1.0, 1.4e4, 1.4e4, 1.0, mu=0.5)
+    kw = dict(v_h=0.02, record_every=50, delta_max=2e-5, progress=False)
+    spec = build_wst_interface(packing.particles, g)
+    base = W.run_cohesive(spec, AC, weak, **kw)
+    spec = build_wst_interface(packing.particles, g)
+    free = W.run_cohesive(spec, AC, weak, plate_mu=0.0, **kw)
+    p = free.particles
+    plate = np.zeros(p.n, bool)
+    plate[spec.left] = True
+    plate[spec.right] = True
+    assert np.all(p.material[plate] == 2) and not np.any(p.material[~plate] == 2)
+    spec = build_wst_interface(packing.particles, g)
+    same = W.run_cohesive(spec, AC, weak, plate_mu=0.5, **kw)  # the AC's mu given explicitly
+    np.testing.assert_array_equal(same.force_h, base.force_h)
+    assert not np.array_equal(free.force_h, base.force_h)  # the plates slide without friction
+    with pytest.raises(Exception, match="plate_mu"):
+        W.run_cohesive(build_wst_interface(packing.particles, g), AC, weak, plate_mu=-1.0, progress=False)

@@ -70,6 +70,9 @@ def add_run_arguments(p):
     p.add_argument("--mu", type=float, default=0.5,
                    help="friction coefficient of the cohesive contacts once ruptured (law (a)) and of the contacts "
                         "detection creates; the thesis is silent (docs/cohesive.md)")
+    p.add_argument("--plate-mu", type=float, default=None,
+                   help="friction coefficient between the WST's loading plates and the specimen (default: --mu; the "
+                        "thesis is silent: docs/cohesive.md, sixth session)")
     p.add_argument("--int-mu", type=float, default=None,
                    help="the same for the interface band's contacts (default: --mu; a diagnostic)")
     p.add_argument("--int-E", type=float, default=None, help="interface Young's modulus E_int [Pa]")
@@ -223,7 +226,7 @@ def run_main(args) -> int:
                        window_force_fraction=args.window_force_fraction, delta_max=args.delta_max,
                        max_steps=args.max_steps,
                        progress=False if args.quiet else None, energy_width=args.energy_width,
-                       profile_bins=args.profile_bins, plate_rotation=args.plate_rotation)
+                       profile_bins=args.profile_bins, plate_rotation=args.plate_rotation, plate_mu=args.plate_mu)
     p = res.particles
     t = p.thickness
     energy = released_energy(res.delta_h, res.force_h)
@@ -247,7 +250,8 @@ def run_main(args) -> int:
         "break_y": ("break", np.asarray(br["y"], float), {"units": "m"}),
         "break_mode": ("break", mode, {"flag_values": "1 2", "flag_meanings": "tension shear"}),
         "x": ("particle", p.x, {"units": "m"}), "y": ("particle", p.y, {"units": "m"}),
-        "r": ("particle", p.r, {"units": "m"}), "material": ("particle", p.material, {"flag_meanings": "AC interface"}),
+        "r": ("particle", p.r, {"units": "m"}),
+        "material": ("particle", p.material, {"flag_meanings": "AC interface plate"}),
     }
     coords = {"step": ("step", res.step), "contact_material": ("contact_material", np.array(["ac", "interface"]))}
     if res.plane_force is not None:
@@ -313,6 +317,8 @@ def run_main(args) -> int:
         "x_pivot_at_peak": x_pivot_peak, "y_pivot_at_peak": y_pivot_peak, "servo_k": args.servo_k,
         "k_servo": res.k_servo, "ac_e_cmod": ac.e_cmod, "ac_k_ratio": ac.k_ratio, "ac_sigma": ac.sigma_n,
         "ac_g_c": ac.g_c, "ac_mu": ac.mu, "energy_width": args.energy_width,
+        "plate_mu": ((ac.mu if args.plate_mu is None else args.plate_mu) if args.test == "wst"
+                     else math.nan),
     }
     if itf is not None:
         attrs.update({"int_E": args.int_E, "int_e_cmod": itf.e_cmod, "int_k_ratio": itf.k_ratio,

@@ -284,7 +284,8 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
                  v_h=1e-3, eta=0.5, servo=True, servo_every=1, servo_k="active", ramp_steps=2000, ramp_opening=None,
                  alpha=0.7, beta_visc=0.0, record_every=200, stop_fraction=0.02,
                  stop_opening_factor=None, window_force_fraction=None, delta_max=None, max_steps=20_000_000,
-                 progress=None, energy_width="radius", profile_bins=0, plate_rotation="held") -> CohesiveResult:
+                 progress=None, energy_width="radius", profile_bins=0, plate_rotation="held",
+                 plate_mu=None) -> CohesiveResult:
     """Open a cohesive WST (servo of eq 4.15) or DTT specimen at v_h [m/s] until rupture, or until delta_h
     reaches ``stop_opening_factor`` (> 1, None: off) x the opening at the largest F_h so far and F_h is at
     most ``window_force_fraction`` (0 < f < 1; None: no force condition) x F_h,max, or ``delta_max`` [m]
@@ -293,7 +294,10 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     that many equal bins of height from the bottom face to the crack tip
     (:func:`dem.analysis.crack_plane.plane_force_profile`); 0: not recorded. ``alpha``: local damping;
     ``beta_visc``: critical damping ratio of the contact dashpots (thesis eq 3.1-3.2: 0.003; 0: none).
-    ``plate_rotation``: "held" (the thesis's walls) or "free" (hinged plates, WST only; module docstring)."""
+    ``plate_rotation``: "held" (the thesis's walls) or "free" (hinged plates, WST only; module docstring).
+    ``plate_mu``: friction coefficient of the contacts between the WST's loading plates and the specimen
+    (None: the AC's mu; the plate particles then take material id 2, whose contact material differs from
+    the AC's only in mu; ignored by the DTT, whose pins are bonded)."""
     if test not in ("wst", "dtt"):
         raise ConfigError(f"test = {test!r}; allowed: wst, dtt")
     if not (v_h > 0 and math.isfinite(v_h)):
@@ -314,6 +318,8 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         if not window_force_fraction > stop_fraction:
             raise ConfigError(f"window_force_fraction = {window_force_fraction!r} must be > stop_fraction = "
                               f"{stop_fraction!r} (the force rule would end the run first)")
+    if plate_mu is not None and not (plate_mu >= 0 and math.isfinite(plate_mu)):
+        raise ConfigError(f"plate_mu = {plate_mu!r}; the plates' friction coefficient must be a number >= 0")
     if plate_rotation not in PLATE_ROTATIONS:
         raise ConfigError(f"plate_rotation = {plate_rotation!r}; allowed: {', '.join(PLATE_ROTATIONS)}")
     if plate_rotation == "free" and test != "wst":
@@ -336,6 +342,10 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         mats.append(ContactMaterial(itf.e_cmod, itf.k_ratio, itf.mu))
     else:
         mats.append(mats[0])
+    if test == "wst" and plate_mu is not None:  # detection gives a pair the larger material id: plate contacts
+        mats.append(ContactMaterial(ac.e_cmod, ac.k_ratio, float(plate_mu)))
+        p.material[spec.left] = 2
+        p.material[spec.right] = 2
     sim = Simulation(p, contacts, materials=mats, alpha=alpha, beta_visc=beta_visc, record_every=record_every,
                      progress=progress)
     sim.add_group("left", spec.left)

@@ -14,7 +14,8 @@ WSTI_PLATE_ROTATION = WSTI.get("plate_rotation", "held")  # the WST runs' plates
 # the reading of eq 4.13 (config cohesive_law.energy_width; dem/laws/cohesive.py), passed to every run
 LAW = {"energy_width": config["cohesive_law"]["energy_width"]}
 # and the contact dashpots (config engine.beta_visc): every wst-cohesive run (WST and DTT)
-RUN = {**LAW, "mu": config["cohesive_law"]["mu"], "beta_visc": config["engine"]["beta_visc"],
+RUN = {**LAW, "mu": config["cohesive_law"]["mu"], "plate_mu": config["cohesive_law"].get("plate_mu"),
+       "beta_visc": config["engine"]["beta_visc"],
        "alpha": config["engine"]["alpha"]}
 
 

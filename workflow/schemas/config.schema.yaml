@@ -504,6 +504,12 @@ properties:
         type: number
         minimum: 0
         maximum: 10
+      plate_mu:
+        description: >-
+          friction coefficient between the WSTs' loading plates and the specimen; null: mu (the thesis is silent)
+        oneOf:
+          - {type: "null"}
+          - {type: number, minimum: 0, maximum: 10}
 
   wst_cohesive:
     description: cohesive WST preliminary checks and AC calibration (thesis 4.3.2; docs/cohesive.md)
