@@ -296,8 +296,8 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     ``beta_visc``: critical damping ratio of the contact dashpots (thesis eq 3.1-3.2: 0.003; 0: none).
     ``plate_rotation``: "held" (the thesis's walls) or "free" (hinged plates, WST only; module docstring).
     ``plate_mu``: friction coefficient of the contacts between the WST's loading plates and the specimen
-    (None: the AC's mu; the plate particles then take material id 2, whose contact material differs from
-    the AC's only in mu; ignored by the DTT, whose pins are bonded)."""
+    (None: the AC's mu. Given, the plate particles take material id 2, whose contact material differs from
+    the AC's only in mu. Ignored by the DTT, whose pins are bonded)."""
     if test not in ("wst", "dtt"):
         raise ConfigError(f"test = {test!r}; allowed: wst, dtt")
     if not (v_h > 0 and math.isfinite(v_h)):
