@@ -397,13 +397,14 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     u_c_of = {(int(a), int(b)): (float(u), int(mt)) for a, b, u, mt in
               zip(contacts.i, contacts.j, contacts.param[:, 1], contacts.material)}
     broken_energy = np.zeros(2)
-    n_booked = [0]
+    n_booked = 0  # breaks booked so far
     rec_fracture = []
     rec_stored = []  # per record: elastic energy of the contact springs plus kinetic energy [J]
 
     def record_extras(s, n_records):
         """Extend the per-record extras to n_records entries with the current state: y_load and m_support
-        (wst), the crack plane's force profile (profile_bins > 0)."""
+        (wst), the crack plane's force profile (profile_bins > 0), the energy account."""
+        nonlocal n_booked
         if test == "wst" and n_records > len(y_load):
             k = n_records - len(y_load)
             y_load.extend([load_height(s, ("left", "right"), y_bottom)] * k)
@@ -418,10 +419,10 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         if n_records > len(rec_fracture):
             k = n_records - len(rec_fracture)
             br = s.breaks
-            for a, b in zip(br["contact_i"][n_booked[0]:], br["contact_j"][n_booked[0]:]):
+            for a, b in zip(br["contact_i"][n_booked:], br["contact_j"][n_booked:]):
                 u, mt = u_c_of.get((min(a, b), max(a, b)), (0.0, 0))
                 broken_energy[1 if mt == 1 else 0] += u
-            n_booked[0] = len(br["contact_i"])
+            n_booked = len(br["contact_i"])
             c = s.c
             live = _damage_energy_kernel(c.law, c.material, c.kn, c.ks, c.fn_max, c.fs_max, c.param, c.fn, c.fs,
                                          c.damage, np.int8(COHESIVE))
@@ -597,9 +598,7 @@ def energy_budget(res: "CohesiveResult") -> dict:
         return {k: math.nan for k in ("work", "fracture", "fracture_interface", "stored", "other")}
     w = released_energy(res.delta_h, res.force_h)
     if res.force_v_plates is not None:  # wst: both plates move vertically by uy_plates
-        uy = np.concatenate([[0.0], np.asarray(res.uy_plates, float)])
-        fv = np.concatenate([[0.0], np.asarray(res.force_v, float)])
-        w -= float(np.sum((fv[1:] + fv[:-1]) * np.diff(uy)))
+        w -= released_energy(res.uy_plates, 2.0 * np.asarray(res.force_v, float))
     frac = float(res.fracture_energy[-1].sum())
     stored = float(res.stored_energy[-1])
     return {"work": w, "fracture": frac, "fracture_interface": float(res.fracture_energy[-1, 1]), "stored": stored,

@@ -73,6 +73,20 @@ def direction(kn, ks, delta_n, delta_s):
 
 
 @njit(cache=True)
+def _mode_values(kn, ks, fn_max, fs_max, a_n, a_s):
+    """(k_e, f_max, h^2) of eq 4.9, 4.10 for the force direction of the tensile and shear components a_n,
+    a_s >= 0 (any common scale: sin(theta) = a_n / h, cos(theta) = a_s / h, h^2 = a_n^2 + a_s^2); h^2 = 0
+    (no force direction) gives pure tension, theta = pi/2."""
+    n2 = a_n * a_n
+    s2 = a_s * a_s
+    h2 = n2 + s2
+    if h2 == 0.0:
+        return kn, fn_max, h2
+    # eq 4.9, 4.10 multiplied through by h^2
+    return kn * ks * h2 / (kn * s2 + ks * n2), fn_max * fs_max * h2 / (fn_max * s2 + fs_max * n2), h2
+
+
+@njit(cache=True)
 def forces(kn, ks, fn_max, fs_max, u_c, delta_n, delta_s, d_old):
     """Return (f_n, f_s, D) [N, N, -] for normal displacement delta_n and shear displacement delta_s [m].
 
@@ -86,17 +100,9 @@ def forces(kn, ks, fn_max, fs_max, u_c, delta_n, delta_s, d_old):
     ads = abs(delta_s)
     a_n = kn * dn
     a_s = ks * ads
-    n2 = a_n * a_n
-    s2 = a_s * a_s
-    h2 = n2 + s2
-    if h2 == 0.0:  # no tensile or shear displacement: theta = pi/2 by convention (direction), delta = 0
-        ke = kn
-        fmax = fn_max
-        delta = 0.0
-    else:  # eq 4.9, 4.10 multiplied through by h^2; eq 4.8 divided by h
-        ke = kn * ks * h2 / (kn * s2 + ks * n2)
-        fmax = fn_max * fs_max * h2 / (fn_max * s2 + fs_max * n2)
-        delta = (dn * a_n + ads * a_s) / math.sqrt(h2)
+    ke, fmax, h2 = _mode_values(kn, ks, fn_max, fs_max, a_n, a_s)
+    # no tensile or shear displacement: theta = pi/2 by convention (direction), delta = 0; else eq 4.8 / h
+    delta = 0.0 if h2 == 0.0 else (dn * a_n + ads * a_s) / math.sqrt(h2)
     return _finish(kn, ks, u_c, delta_n, delta_s, d_old, ke, fmax, delta)
 
 
@@ -141,17 +147,8 @@ def dissipated_energy(kn, ks, fn_max, fs_max, u_c, f_n, f_s, d):
         return 0.0
     if d >= 1.0:
         return u_c
-    a_n = f_n if f_n > 0.0 else 0.0
-    a_s = abs(f_s)
-    h2 = a_n * a_n + a_s * a_s
-    if h2 == 0.0:
-        ke = kn
-        fmax = fn_max
-    else:  # eq 4.9, 4.10 with sin(theta) = a_n / h, cos(theta) = a_s / h (the damaged forces share (1 - d))
-        n2 = a_n * a_n
-        s2 = a_s * a_s
-        ke = kn * ks * h2 / (kn * s2 + ks * n2)
-        fmax = fn_max * fs_max * h2 / (fn_max * s2 + fs_max * n2)
+    # the damaged forces share the factor (1 - d): their direction is the undamaged one
+    ke, fmax, _ = _mode_values(kn, ks, fn_max, fs_max, f_n if f_n > 0.0 else 0.0, abs(f_s))
     delta_e = fmax / ke
     delta_max = 2.0 * u_c / fmax
     if delta_max <= delta_e:  # brittle: nothing between intact and broken
