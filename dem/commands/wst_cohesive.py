@@ -230,6 +230,7 @@ def run_main(args) -> int:
     p = res.particles
     t = p.thickness
     energy = released_energy(res.delta_h, res.force_h)
+    budget = energy_budget(res)
     g_ic = energy / (spec.ligament * t)
     lo, hi = fv_band(res.force_h, res.force_v) if args.test == "wst" else (math.nan, math.nan)
     lo2, hi2 = fv_band(res.force_h, res.force_v, after_fraction=0.5) if args.test == "wst" else (math.nan, math.nan)
@@ -305,12 +306,11 @@ def run_main(args) -> int:
         "dt": res.dt, "n_steps": res.n_steps, "stop_reason": res.stop_reason,
         # fracture energy at the end per ligament area [N/m]: what the contacts dissipated by damage, against
         # G_IC = the work of F_h (which also holds friction, damping and the elastic energy still stored)
-        "G_fracture_ac": float(res.fracture_energy[-1, 0] / (spec.ligament * t)) if res.step.size else math.nan,
-        "G_fracture_interface": (float(res.fracture_energy[-1, 1] / (spec.ligament * t)) if res.step.size
-                                 else math.nan),
+        "G_fracture_ac": budget["fracture_ac"] / (spec.ligament * t),
+        "G_fracture_interface": budget["fracture_interface"] / (spec.ligament * t),
         # the energy account at the end [J] (dem.experiments.wst_cohesive.energy_budget): other = damping
         # and friction
-        **{f"energy_{k}": v for k, v in energy_budget(res).items()},
+        **{f"energy_{k}": v for k, v in budget.items()},
         # where the recorded curve ends, in units of its peak (a window that ends high leaves G_i open)
         "F_end_over_F_max": float(res.force_h[-1] / res.f_max) if res.f_max > 0 else math.nan,
         "plate_contact": g.plate_contact, "plate_rotation": args.plate_rotation if args.test == "wst" else "none",

@@ -590,19 +590,19 @@ def energy_budget(res: "CohesiveResult") -> dict:
     """The energy account of a run at its last record [J]: ``work`` of the loading groups on the specimen
     (F_h d delta_h, plus for a WST the plates' vertical work -2 F_v d u_y: F_v is the mean upward force of
     the specimen on each plate), ``fracture`` (the cohesive contacts' damage: AC + interface),
-    ``fracture_interface``, ``stored`` (elastic + kinetic energy still in the specimen) and ``other`` =
-    work - fracture - stored: what local damping, the contact dashpots and friction dissipated (plus the
+    ``fracture_ac``, ``fracture_interface``, ``stored`` (elastic + kinetic energy still in the specimen) and
+    ``other`` = work - fracture - stored: what local damping, the contact dashpots and friction dissipated (plus the
     trapezoid error of the work over the records and the estimate of the damaged contacts' dissipation:
     :func:`dem.laws.cohesive.dissipated_energy`)."""
     if res.step.size == 0:
-        return {k: math.nan for k in ("work", "fracture", "fracture_interface", "stored", "other")}
+        return {k: math.nan for k in ("work", "fracture", "fracture_ac", "fracture_interface", "stored", "other")}
     w = released_energy(res.delta_h, res.force_h)
     if res.force_v_plates is not None:  # wst: both plates move vertically by uy_plates
         w -= released_energy(res.uy_plates, 2.0 * np.asarray(res.force_v, float))
     frac = float(res.fracture_energy[-1].sum())
     stored = float(res.stored_energy[-1])
-    return {"work": w, "fracture": frac, "fracture_interface": float(res.fracture_energy[-1, 1]), "stored": stored,
-            "other": w - frac - stored}
+    return {"work": w, "fracture": frac, "fracture_ac": float(res.fracture_energy[-1, 0]),
+            "fracture_interface": float(res.fracture_energy[-1, 1]), "stored": stored, "other": w - frac - stored}
 
 
 def released_energy(delta_h, force_h) -> float:
