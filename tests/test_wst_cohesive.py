@@ -141,7 +141,6 @@ def test_opening_rule_ends_a_run_on_the_softening_branch(packing):
     # the window's force condition: the same run goes on until F_h has also fallen to 30 % of its peak
     f_w = 0.3
     assert res.force_h[-1] > f_w * res.f_max  # (so that the condition has something to do here)
-    spec = build_wst_interface(packing.particles, g)  # (a run moves its specimen's particles)
     longer = W.run_cohesive(spec, AC, weak, v_h=0.02, record_every=50, stop_opening_factor=1.5,
                             window_force_fraction=f_w, delta_max=1e-3, progress=False)
     assert longer.stop_reason == "opening"
@@ -569,15 +568,19 @@ def test_plate_friction_is_its_own_key(packing):
     weak = W.CohesiveMaterial(1e6, 1.0, 1.4e4, 1.4e4, 1.0, mu=0.5)
     kw = dict(v_h=0.02, record_every=50, delta_max=2e-5, progress=False)
     spec = build_wst_interface(packing.particles, g)
+    x0, material0 = spec.particles.x.copy(), spec.particles.material.copy()
     base = W.run_cohesive(spec, AC, weak, **kw)
-    spec = build_wst_interface(packing.particles, g)
     free = W.run_cohesive(spec, AC, weak, plate_mu=0.0, **kw)
+    # a run moves and re-labels a copy: the specimen is left as built, so it can be run again from its start
+    np.testing.assert_array_equal(spec.particles.x, x0)
+    np.testing.assert_array_equal(spec.particles.material, material0)
+    assert not np.array_equal(free.particles.x, x0)
+    assert base.plate_mu == 0.5 and free.plate_mu == 0.0
     p = free.particles
     plate = np.zeros(p.n, bool)
     plate[spec.left] = True
     plate[spec.right] = True
     assert np.all(p.material[plate] == 2) and not np.any(p.material[~plate] == 2)
-    spec = build_wst_interface(packing.particles, g)
     same = W.run_cohesive(spec, AC, weak, plate_mu=0.5, **kw)  # the AC's mu given explicitly
     np.testing.assert_array_equal(same.force_h, base.force_h)
     assert not np.array_equal(free.force_h, base.force_h)  # the plates slide without friction

@@ -317,8 +317,7 @@ def run_main(args) -> int:
         "x_pivot_at_peak": x_pivot_peak, "y_pivot_at_peak": y_pivot_peak, "servo_k": args.servo_k,
         "k_servo": res.k_servo, "ac_e_cmod": ac.e_cmod, "ac_k_ratio": ac.k_ratio, "ac_sigma": ac.sigma_n,
         "ac_g_c": ac.g_c, "ac_mu": ac.mu, "energy_width": args.energy_width,
-        "plate_mu": ((ac.mu if args.plate_mu is None else args.plate_mu) if args.test == "wst"
-                     else math.nan),
+        "plate_mu": res.plate_mu,
     }
     if itf is not None:
         attrs.update({"int_E": args.int_E, "int_e_cmod": itf.e_cmod, "int_k_ratio": itf.k_ratio,

@@ -162,6 +162,9 @@ class CohesiveResult:
     #: kinetic energy [J]; the work of the plates minus this and fracture_energy is what friction and
     #: damping dissipated
     stored_energy: np.ndarray | None = None
+    #: friction coefficient of the contacts between the loading plates and the specimen (wst: plate_mu, or
+    #: the AC's mu when plate_mu is None; dtt: nan, its pins are bonded)
+    plate_mu: float = math.nan
 
 
 def _series(sim):
@@ -334,7 +337,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     ac.validate("ac")
     if itf is not None:
         itf.validate("interface")
-    p = spec.particles
+    p = spec.particles.copy()  # the run moves its own copy: the specimen can be run again from its start
     ci, cj = spec.pairs
     contacts = cohesive_contacts(p, ci, cj, spec.interface_contact, ac, itf, energy_width)
     mats = [ContactMaterial(ac.e_cmod, ac.k_ratio, ac.mu)]
@@ -541,7 +544,8 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
                           np.asarray(rec_moment[:step.size], float) if test == "wst" else None,
                           np.asarray(rec_pivot[:step.size], float) if test == "wst" else None,
                           np.asarray(rec_fracture[:step.size], float).reshape(-1, 2),
-                          np.asarray(rec_stored[:step.size], float))
+                          np.asarray(rec_stored[:step.size], float),
+                          (ac.mu if plate_mu is None else float(plate_mu)) if test == "wst" else math.nan)
 
 
 @njit(cache=True)
