@@ -52,3 +52,24 @@ def test_simulation_contact_list_tracks_moving_particles():
         listed = set(zip(sim.c.i.tolist(), sim.c.j.tolist()))
         assert set(zip(ci.tolist(), cj.tolist())) <= listed
     assert sim.n_rebuilds > 1  # the cloud expanded: lists were rebuilt
+
+
+def test_contact_list_is_rebuilt_in_one_step_chunks():
+    """A servo asks after every step (check_every = 1, the WSTs of Chapter 4): the list is still rebuilt
+    when a particle leaves its skin, so no overlapping pair is missed, and the run does not depend on
+    how its steps are chunked (before 2026-12-18 one-step chunks never rebuilt the list)."""
+    def cloud():
+        rng = np.random.default_rng(3)
+        n = 300
+        p = Particles(rng.uniform(0, 0.03, n), rng.uniform(0, 0.03, n), rng.uniform(8e-4, 1.2e-3, n))
+        return p, Simulation(p, materials=ContactMaterial(1e9, 2.0, mu=0.3), skin=1e-4, alpha=0.3, progress=False)
+
+    p_a, a = cloud()
+    a.run(1000)
+    p_b, b = cloud()
+    b.run_until(lambda s: False, 1000, check_every=1)
+    assert b.n_rebuilds == a.n_rebuilds > 3
+    np.testing.assert_array_equal(p_b.x, p_a.x)
+    np.testing.assert_array_equal(p_b.y, p_a.y)
+    ci, cj = detection.brute_force_pairs(p_b.x, p_b.y, p_b.r, 0.0)
+    assert set(zip(ci.tolist(), cj.tolist())) <= set(zip(b.c.i.tolist(), b.c.j.tolist()))

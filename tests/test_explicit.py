@@ -125,6 +125,7 @@ def test_divergence_is_caught_when_a_servo_asks_every_step():
         sim.divergence_every = divergence_every
         sim.dt = 10 * sim.critical_time_step()
         sim.p.vx[:] = [-0.01, 0.01]
+        sim.skin = 1.0  # a skin the pair never leaves: no list rebuild, whose own check would raise first
         calls = []
 
         def stop(s):

@@ -142,7 +142,7 @@ def test_run_chunk_matches_reference(seed, alpha, beta_visc):
     ker, ref = copy_system(s), copy_system(s)
     done_k, breaks_k = run_kernel(ker, 25, 100, alpha, beta_visc, 1e9)
     done_r, breaks_r = run_reference(ref, 25, 100, alpha, beta_visc, 1e9)
-    assert done_k == done_r == 25
+    assert done_k == done_r == (25, False)
     assert_same(ker, ref)
     np.testing.assert_array_equal(ker["law"], ref["law"])
     # the systems exercise what they claim: breaks of both modes, open and closed linear contacts, bars
@@ -180,9 +180,13 @@ def test_run_chunk_stops_where_the_reference_stops():
     half_skin2 = (0.5 * 2e-6) ** 2  # a fast particle leaves its skin after a few steps
     done_k, _ = run_kernel(ker, 50, 0, 0.7, 0.0, half_skin2)
     done_r, _ = run_reference(ref, 50, 0, 0.7, 0.0, half_skin2)
-    assert 1 <= done_r < 50
+    assert 1 <= done_r[0] < 50 and done_r[1]
     assert done_k == done_r
     assert_same(ker, ref)
+    # a chunk that ends exactly on that step still asks for the rebuild (a servo's one-step chunks)
+    again = copy_system(s)
+    assert run_kernel(again, done_r[0], 0, 0.7, 0.0, half_skin2)[0] == (done_r[0], True)
+    assert run_kernel(copy_system(s), done_r[0] - 1, 0, 0.7, 0.0, half_skin2)[0] == (done_r[0] - 1, False)
 
 
 def test_contact_forces_and_integrate_alone_match_reference():
@@ -264,7 +268,7 @@ def test_cohesive_contacts_match_reference(seed, alpha, beta_visc):
     ker, ref = copy_system(s), copy_system(s)
     done_k, breaks_k = run_kernel(ker, 30, 0, alpha, beta_visc, 1e9)
     done_r, breaks_r = run_reference(ref, 30, 0, alpha, beta_visc, 1e9)
-    assert done_k == done_r == 30
+    assert done_k == done_r == (30, False)
     assert_same(ker, ref)
     np.testing.assert_array_equal(ker["law"], ref["law"])
     np.testing.assert_array_equal(ker["damage"], ref["damage"])

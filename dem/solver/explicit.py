@@ -131,6 +131,7 @@ class Simulation:
         self.history: dict[str, list] = {"step": [], "time": []}
         self.breaks = {"contact_i": [], "contact_j": [], "step": [], "mode": [], "x": [], "y": []}
         self.n_rebuilds = 0
+        self._rebuild_due = False  # set by each chunk: the kernel asks for a neighbour-list rebuild
         self._x_ref = np.zeros(n)
         self._y_ref = np.zeros(n)
         self.rebuild()
@@ -356,7 +357,7 @@ class Simulation:
         brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count = bufs
         brk_count[0] = 0
         dt = self.dt
-        done = kernels.run_chunk(
+        done, rebuild = kernels.run_chunk(
             n_steps, self.step, dt, self.alpha, self.beta_visc,
             p.x, p.y, p.theta, p.vx, p.vy, p.omega, p.r, self._mass, self._inertia,
             self.force, self.f_ext, self.dof_mode, self.dof_value,
@@ -376,6 +377,7 @@ class Simulation:
             self.breaks["y"].extend(brk_y[:k].tolist())
         self.step += done
         self.time += done * dt
+        self._rebuild_due = bool(rebuild)
         return done
 
     def _advance(self, n_steps, bar=None, stop=None):
@@ -399,7 +401,9 @@ class Simulation:
             since_div += done
             if bar is not None:
                 bar.update(done)
-            if done < want:  # a particle moved beyond skin / 2
+            # a particle moved beyond skin / 2 in the chunk's last step (the kernel's flag, not done < want:
+            # a servo's one-step chunks are always done whole, and before 2026-12-18 never rebuilt)
+            if self._rebuild_due:
                 self._check(budget)
                 since_div = 0
                 self.rebuild()

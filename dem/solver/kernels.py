@@ -463,8 +463,10 @@ def run_chunk(n_steps, step0, dt, alpha, beta_visc,
               brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count):
     """Run up to n_steps steps; stop early (after the step) when the neighbour list must be rebuilt.
 
-    Returns the number of steps done. On return ``force`` holds the contact + wall forces of the
-    last step (the reaction that boundary groups report).
+    Returns (steps done, rebuild): rebuild is True when the last step moved a particle more than
+    skin / 2 from its position at the last build (also when that step was the chunk's last: a caller
+    that runs one step at a time, a servo, must still rebuild). On return ``force`` holds the contact +
+    wall forces of the last step (the reaction that boundary groups report).
     """
     buf = np.empty(_N_ROWS * BLOCK)
     plain = np.empty(x.size, np.uint8)
@@ -477,8 +479,8 @@ def run_chunk(n_steps, step0, dt, alpha, beta_visc,
         wall_forces(x, y, r, wnx, wny, woff, wkn, force, wall_force)
         if _integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_mode, dof_value,
                       x_ref, y_ref, half_skin2, energy, plain):
-            return s + 1
-    return n_steps
+            return s + 1, True
+    return n_steps, False
 
 
 @njit(cache=True)

@@ -152,8 +152,8 @@ def integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_m
 def run_steps(n_steps, step0, dt, alpha, beta_visc, x, y, th, vx, vy, w, r, mass, inertia, force, f_ext,
               dof_mode, dof_value, ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage,
               wnx, wny, woff, wkn, wall_force, x_ref, y_ref, half_skin2, energy, breaks):
-    """Reference of :func:`dem.solver.kernels.run_chunk`: returns the number of steps done (it stops after
-    the step in which a particle moved more than skin / 2)."""
+    """Reference of :func:`dem.solver.kernels.run_chunk`: returns (steps done, rebuild); it stops after
+    the step in which a particle moved more than skin / 2 (rebuild True)."""
     for s in range(n_steps):
         force[:, :] = 0.0
         contact_forces(step0 + s, dt, beta_visc, x, y, vx, vy, w, r, mass, ci, cj, law, kn, ks, fn, fs,
@@ -161,5 +161,5 @@ def run_steps(n_steps, step0, dt, alpha, beta_visc, x, y, th, vx, vy, w, r, mass
         wall_forces(x, y, r, wnx, wny, woff, wkn, force, wall_force)
         if integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_mode, dof_value,
                      x_ref, y_ref, half_skin2, energy):
-            return s + 1
-    return n_steps
+            return s + 1, True
+    return n_steps, False
