@@ -586,3 +586,25 @@ def test_plate_friction_is_its_own_key(packing):
     assert not np.array_equal(free.force_h, base.force_h)  # the plates slide without friction
     with pytest.raises(Exception, match="plate_mu"):
         W.run_cohesive(build_wst_interface(packing.particles, g), AC, weak, plate_mu=-1.0, progress=False)
+
+
+@pytest.mark.parametrize("kw", [dict(servo_every=1, delta_max=6e-5),
+                                dict(servo_every=3, servo_k="contact", delta_max=6e-5),
+                                dict(servo_every=1, stop_opening_factor=1.5, delta_max=1e-3)])
+def test_compiled_servo_is_the_python_servo(packing, kw):
+    """The held plates' ramp and eq 4.15 compiled inside the chunks of steps (the default) give the run of
+    the Python servo after every step, bit for bit: curves, energy records, breaks, where and why the run
+    ends, the final state."""
+    spec = build_wst_interface(packing.particles, InterfaceGeometry(**GEOM))
+    weak = W.CohesiveMaterial(1e6, 1.0, 1.4e4, 1.4e4, 1.0)
+    common = dict(v_h=0.02, record_every=50, progress=False, **kw)
+    ref = W.run_cohesive(spec, AC, weak, servo_in_kernel=False, **common)
+    fast = W.run_cohesive(spec, AC, weak, **common)
+    assert ref.n_steps == fast.n_steps and ref.stop_reason == fast.stop_reason
+    assert ref.n_ruptured > 0 or kw["delta_max"] < 1e-4
+    for name in ("step", "delta_h", "force_h", "force_v", "uy_plates", "force_v_plates", "fracture_energy",
+                 "stored_energy", "y_load", "m_support", "plate_moment"):
+        np.testing.assert_array_equal(getattr(fast, name), getattr(ref, name), err_msg=name)
+    assert fast.breaks == ref.breaks
+    for name in ("x", "y", "vx", "vy", "omega"):
+        np.testing.assert_array_equal(getattr(fast.particles, name), getattr(ref.particles, name), err_msg=name)

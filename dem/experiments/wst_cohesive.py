@@ -73,6 +73,7 @@ from dem.errors import ConfigError
 from dem.laws import COHESIVE, LINEAR
 from dem.laws.cohesive import dissipated_energy as cohesive_dissipated_energy
 from dem.laws.cohesive import energy_width_factor
+from dem.solver import kernels
 from dem.solver.explicit import ContactMaterial, Simulation
 from dem.specimens.wst_interface import CohesiveSpecimen
 from dem.state import Contacts
@@ -211,6 +212,60 @@ def _plates_vertical_stiffness_kernel(plate, ci, cj, law, kn, ks, fn, x, y, line
     return s1, s2
 
 
+@njit(cache=True)
+def _servo_chunk_kernel(n_steps, step0, dt, alpha, beta_visc,
+                        x, y, th, vx, vy, w, r, mass, inertia, force, f_ext, dof_mode, dof_value,
+                        ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage,
+                        wnx, wny, woff, wkn, wall_force,
+                        x_ref, y_ref, half_skin2, energy,
+                        brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count,
+                        left, right, plate, linear, run_start, servo_every, ramp, ramped, v_h, eta, tan_w,
+                        dt_servo, k_fixed, active):
+    """:func:`dem.solver.kernels.run_chunk` with the held plates' ramp and servo of eq 4.15 after every
+    step whose number from ``run_start`` is a multiple of ``servo_every``: the same operations, in the
+    same order, as the Python servo of :func:`run_cohesive` (``servo_in_kernel=False``), which is its
+    reference (bit-identical runs, tests/test_wst_cohesive.py). ``left``, ``right``: the plates'
+    particles; ``plate``: 0 / 1 / 2 per particle; ``ramped``: int64[1], 1 once the opening ramp (``ramp``
+    steps) is done; ``active``: the gain is the plates' current vertical stiffness
+    (:func:`_plates_vertical_stiffness_kernel`, ``k_fixed`` where it is 0), else ``k_fixed``.
+    Returns (steps done, rebuild) as run_chunk."""
+    buf = np.empty(kernels._N_ROWS * kernels.BLOCK)
+    plain = np.empty(x.size, np.uint8)
+    kernels.plain_particles(f_ext, dof_mode, plain)  # the plates' dof_mode stays VELOCITY
+    for s in range(n_steps):
+        force[:, :] = 0.0
+        kernels._contact_forces(step0 + s, dt, beta_visc, x, y, vx, vy, w, r, mass,
+                                ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage,
+                                force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, buf)
+        kernels.wall_forces(x, y, r, wnx, wny, woff, wkn, force, wall_force)
+        moved = kernels._integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_mode,
+                                   dof_value, x_ref, y_ref, half_skin2, energy, plain)
+        step = step0 + s + 1
+        if (step - run_start) % servo_every == 0:
+            if ramped[0] == 0:  # opening velocity ramped up from 0 (no impact of the rigid plates)
+                frac = min(1.0, (step - run_start) / ramp)
+                kernels.set_dof(left, 0, kernels.VELOCITY, -0.5 * v_h * frac, dof_mode, dof_value, vx)
+                kernels.set_dof(right, 0, kernels.VELOCITY, 0.5 * v_h * frac, dof_mode, dof_value, vx)
+                if frac >= 1.0:
+                    ramped[0] = 1
+            fxl, fyl, _ = kernels.group_sum(force, left)
+            fxr, fyr, _ = kernels.group_sum(force, right)
+            fh = 0.5 * (fxl - fxr)
+            fv = 0.5 * (fyl + fyr)
+            k = k_fixed
+            if active:  # the plates' current vertical stiffness (k_fixed if they touch nothing)
+                kl, kr = _plates_vertical_stiffness_kernel(plate, ci, cj, law, kn, ks, fn, x, y, linear)
+                k = 0.5 * (kl + kr)
+                if not k > 0:
+                    k = k_fixed
+            vv = eta * (fv - fh * tan_w) / (k * dt_servo)  # eq 4.15
+            kernels.set_dof(left, 1, kernels.VELOCITY, vv, dof_mode, dof_value, vy)
+            kernels.set_dof(right, 1, kernels.VELOCITY, vv, dof_mode, dof_value, vy)
+        if moved:
+            return s + 1, True
+    return n_steps, False
+
+
 def _plate_vertical_stiffness(sim, inside):
     """Vertical stiffness of the plate ``inside`` (bool per particle) on the specimen now [N/m]: the sum
     over its load-carrying contacts with the other particles (bonded ones, and law (a) ones in
@@ -288,7 +343,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
                  alpha=0.7, beta_visc=0.0, record_every=200, stop_fraction=0.02,
                  stop_opening_factor=None, window_force_fraction=None, delta_max=None, max_steps=20_000_000,
                  progress=None, energy_width="radius", profile_bins=0, plate_rotation="held",
-                 plate_mu=None) -> CohesiveResult:
+                 plate_mu=None, servo_in_kernel=True) -> CohesiveResult:
     """Open a cohesive WST (servo of eq 4.15) or DTT specimen at v_h [m/s] until rupture, or until delta_h
     reaches ``stop_opening_factor`` (> 1, None: off) x the opening at the largest F_h so far and F_h is at
     most ``window_force_fraction`` (0 < f < 1; None: no force condition) x F_h,max, or ``delta_max`` [m]
@@ -300,7 +355,10 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     ``plate_rotation``: "held" (the thesis's walls) or "free" (hinged plates, WST only; module docstring).
     ``plate_mu``: friction coefficient of the contacts between the WST's loading plates and the specimen
     (None: the AC's mu. Given, the plate particles take material id 2, whose contact material differs from
-    the AC's only in mu. Ignored by the DTT, whose pins are bonded)."""
+    the AC's only in mu. Ignored by the DTT, whose pins are bonded).
+    ``servo_in_kernel``: held plates under the servo run their ramp and eq 4.15 compiled inside each chunk
+    of steps (``_servo_chunk_kernel``); False runs them in Python after every step, the reference that the
+    tests compare with (bit-identical, 10-20 % slower)."""
     if test not in ("wst", "dtt"):
         raise ConfigError(f"test = {test!r}; allowed: wst, dtt")
     if not (v_h > 0 and math.isfinite(v_h)):
@@ -471,15 +529,26 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
             raise ConfigError(f"ramp_opening = {ramp_opening!r} m; it must be >= 0")
         ramp = max(int(math.ceil(2.0 * ramp_opening / (v_h * sim.dt))), 1)
 
+    # held plates under the servo: the ramp and eq 4.15 run compiled inside every chunk (_servo_chunk_kernel),
+    # so that stop only reads the records; servo_in_kernel=False keeps them here, in Python (the reference)
+    compiled = bool(servo_in_kernel) and test == "wst" and servo and not free
+    if compiled:
+        run_start = np.int64(step0)
+        left_idx, right_idx = plate_idx
+        ramped = np.zeros(1, np.int64)
+        gain = (left_idx, right_idx, plate_id, np.int8(LINEAR), run_start, np.int64(servo_every), np.int64(ramp),
+                ramped, float(v_h), float(eta), tan_w, dt_servo, float(k_servo), servo_k == "active")
+        sim.chunk_kernel = lambda args: _servo_chunk_kernel(*args, *gain)
+
     def stop(s):
-        if not state["ramped"]:  # opening velocity ramped up from 0 (no impact of the rigid plates)
+        if not compiled and not state["ramped"]:  # opening velocity ramped up from 0 (no impact of the plates)
             frac = min(1.0, (s.step - step0) / ramp)
             plate_vel[0, 0], plate_vel[1, 0] = -0.5 * v_h * frac, 0.5 * v_h * frac
             if not free:
                 s.set_velocity("left", vx=plate_vel[0, 0])
                 s.set_velocity("right", vx=plate_vel[1, 0])
             state["ramped"] = frac >= 1.0
-        if test == "wst" and servo:
+        if test == "wst" and servo and not compiled:
             fxl, fyl, _ = s.reaction("left")
             fxr, fyr, _ = s.reaction("right")
             fh = 0.5 * (fxl - fxr)
@@ -522,6 +591,10 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
 
     t0 = time.perf_counter()
     check = int(servo_every) if test == "wst" and (servo or free) else min(int(servo_every) * 10, 100)
+    if compiled and check == 1:
+        # the stop rules read the records only, so asking at each record ends a run at the step at which
+        # asking after every step would (servo_every > 1 keeps its steps: a run ends at one of them)
+        check = int(record_every)
     done = sim.run_until(stop, max_steps, check_every=check, desc=test)
     wall = time.perf_counter() - t0
     step, dh, fh, fv, fv_plates, uy = _series(sim)

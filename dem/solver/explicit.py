@@ -83,6 +83,12 @@ class Simulation:
         run at most this often [steps] when ``check_every`` is smaller (a servo asking every step), and
         always before ``stop`` ends a run, at every neighbour-list rebuild and at the end of a run.
     progress: show a tqdm bar on stderr (None: only when stderr is a terminal).
+
+    ``chunk_kernel`` (attribute, None by default): a function of the argument tuple of
+    :func:`dem.solver.kernels.run_chunk` that runs a chunk in its place and returns (steps done, rebuild)
+    as it does: the same steps plus per-step work of its own compiled in the loop (the WST's plate servo,
+    :func:`dem.experiments.wst_cohesive.run_cohesive`), which a ``stop`` callback would otherwise do in
+    Python after every one-step chunk.
     """
 
     def __init__(self, particles: Particles, contacts: Contacts | None = None, walls: Walls | None = None,
@@ -132,6 +138,7 @@ class Simulation:
         self.breaks = {"contact_i": [], "contact_j": [], "step": [], "mode": [], "x": [], "y": []}
         self.n_rebuilds = 0
         self._rebuild_due = False  # set by each chunk: the kernel asks for a neighbour-list rebuild
+        self.chunk_kernel = None  # None: kernels.run_chunk (class docstring)
         self._x_ref = np.zeros(n)
         self._y_ref = np.zeros(n)
         self.rebuild()
@@ -357,14 +364,17 @@ class Simulation:
         brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count = bufs
         brk_count[0] = 0
         dt = self.dt
-        done, rebuild = kernels.run_chunk(
-            n_steps, self.step, dt, self.alpha, self.beta_visc,
-            p.x, p.y, p.theta, p.vx, p.vy, p.omega, p.r, self._mass, self._inertia,
-            self.force, self.f_ext, self.dof_mode, self.dof_value,
-            c.i, c.j, c.law, c.kn, c.ks, c.fn, c.fs, c.fn_max, c.fs_max, c.mu, c.param, c.damage,
-            w.nx, w.ny, w.offset, w.kn, self.wall_force,
-            self._x_ref, self._y_ref, (0.5 * self.skin) ** 2, self.energy,
-            brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count)
+        args = (n_steps, self.step, dt, self.alpha, self.beta_visc,
+                p.x, p.y, p.theta, p.vx, p.vy, p.omega, p.r, self._mass, self._inertia,
+                self.force, self.f_ext, self.dof_mode, self.dof_value,
+                c.i, c.j, c.law, c.kn, c.ks, c.fn, c.fs, c.fn_max, c.fs_max, c.mu, c.param, c.damage,
+                w.nx, w.ny, w.offset, w.kn, self.wall_force,
+                self._x_ref, self._y_ref, (0.5 * self.skin) ** 2, self.energy,
+                brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count)
+        if self.chunk_kernel is None:
+            done, rebuild = kernels.run_chunk(*args)
+        else:
+            done, rebuild = self.chunk_kernel(args)
         k = int(brk_count[0])
         if k:
             idx = brk_idx[:k]
