@@ -557,6 +557,12 @@ def test_energy_account_of_an_interface_wst(packing):
     e0, e7 = out[0.0], out[0.7]
     assert -0.01 * e0["work"] < e0["other"] < 0.1 * e0["work"]  # measured 4.7 %
     assert e7["other"] > 0.3 * e7["work"]  # measured 53 % at 20 mm/s on this 40 mm specimen
+    # the solver's exact accounts: its step-by-step work is the records' trapezoid to within the records'
+    # sampling, local damping is 0 without it, and with it a part of "other"
+    for e in (e0, e7):
+        assert e["boundary_work"] == pytest.approx(e["work"], rel=0.03)  # measured 1.5 % apart without damping
+    assert e0["damping"] == 0.0
+    assert 0.0 < e7["damping"] < e7["other"]
 
 
 def test_plate_friction_is_its_own_key(packing):

@@ -166,6 +166,10 @@ class CohesiveResult:
     #: friction coefficient of the contacts between the loading plates and the specimen (wst: plate_mu, or
     #: the AC's mu when plate_mu is None; dtt: nan, its pins are bonded)
     plate_mu: float = math.nan
+    #: the solver's exact accounts over the run [J]: the work of every driven degree of freedom on the
+    #: specimen (summed step by step; the plates', the support does none) and what local damping dissipated
+    boundary_work: float = math.nan
+    damping_energy: float = math.nan
 
 
 def _series(sim):
@@ -618,7 +622,8 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
                           np.asarray(rec_pivot[:step.size], float) if test == "wst" else None,
                           np.asarray(rec_fracture[:step.size], float).reshape(-1, 2),
                           np.asarray(rec_stored[:step.size], float),
-                          (ac.mu if plate_mu is None else float(plate_mu)) if test == "wst" else math.nan)
+                          (ac.mu if plate_mu is None else float(plate_mu)) if test == "wst" else math.nan,
+                          float(sim.energy[1]), float(sim.energy[2]))
 
 
 @njit(cache=True)
@@ -669,17 +674,23 @@ def energy_budget(res: "CohesiveResult") -> dict:
     the specimen on each plate), ``fracture`` (the cohesive contacts' damage: AC + interface),
     ``fracture_ac``, ``fracture_interface``, ``stored`` (elastic + kinetic energy still in the specimen) and
     ``other`` = work - fracture - stored: what local damping, the contact dashpots and friction dissipated (plus the
-    trapezoid error of the work over the records and the estimate of the damaged contacts' dissipation:
-    :func:`dem.laws.cohesive.dissipated_energy`)."""
+    trapezoid error of the work over the records and the error of ``fracture``, an estimate: the damaged
+    contacts' dissipation of :func:`dem.laws.cohesive.dissipated_energy` reads their mode from their
+    current forces, and a broken contact is booked at its U_c whatever its path; measured up to ~7 % of
+    the work too high in the homogeneous WST, where ``other`` turns negative: docs/cohesive.md, seventh
+    session). Exact, from the solver: ``boundary_work`` (the work of the driven degrees of freedom, step by
+    step; equal to ``work`` up to the trapezoid's error) and ``damping`` (local damping)."""
     if res.step.size == 0:
-        return {k: math.nan for k in ("work", "fracture", "fracture_ac", "fracture_interface", "stored", "other")}
+        return {k: math.nan for k in ("work", "fracture", "fracture_ac", "fracture_interface", "stored", "other",
+                                      "boundary_work", "damping")}
     w = released_energy(res.delta_h, res.force_h)
     if res.force_v_plates is not None:  # wst: both plates move vertically by uy_plates
         w -= released_energy(res.uy_plates, 2.0 * np.asarray(res.force_v, float))
     frac = float(res.fracture_energy[-1].sum())
     stored = float(res.stored_energy[-1])
     return {"work": w, "fracture": frac, "fracture_ac": float(res.fracture_energy[-1, 0]),
-            "fracture_interface": float(res.fracture_energy[-1, 1]), "stored": stored, "other": w - frac - stored}
+            "fracture_interface": float(res.fracture_energy[-1, 1]), "stored": stored, "other": w - frac - stored,
+            "boundary_work": res.boundary_work, "damping": res.damping_energy}
 
 
 def released_energy(delta_h, force_h) -> float:
