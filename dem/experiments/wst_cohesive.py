@@ -237,13 +237,10 @@ def _servo_chunk_kernel(n_steps, step0, dt, alpha, beta_visc,
     plain = np.empty(x.size, np.uint8)
     kernels.plain_particles(f_ext, dof_mode, plain)  # the plates' dof_mode stays VELOCITY
     for s in range(n_steps):
-        force[:, :] = 0.0
-        kernels._contact_forces(step0 + s, dt, beta_visc, x, y, vx, vy, w, r, mass,
-                                ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage,
-                                force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, buf)
-        kernels.wall_forces(x, y, r, wnx, wny, woff, wkn, force, wall_force)
-        moved = kernels._integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_mode,
-                                   dof_value, x_ref, y_ref, half_skin2, energy, plain)
+        moved = kernels.one_step(step0 + s, dt, alpha, beta_visc, x, y, th, vx, vy, w, r, mass, inertia, force,
+                                 f_ext, dof_mode, dof_value, ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu,
+                                 param, damage, wnx, wny, woff, wkn, wall_force, x_ref, y_ref, half_skin2,
+                                 energy, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, buf, plain)
         step = step0 + s + 1
         if (step - run_start) % servo_every == 0:
             if ramped[0] == 0:  # opening velocity ramped up from 0 (no impact of the rigid plates)
@@ -362,7 +359,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     the AC's only in mu. Ignored by the DTT, whose pins are bonded).
     ``servo_in_kernel``: held plates under the servo run their ramp and eq 4.15 compiled inside each chunk
     of steps (``_servo_chunk_kernel``); False runs them in Python after every step, the reference that the
-    tests compare with (bit-identical, 10-20 % slower)."""
+    tests compare with (bit-identical and slower: docs/cohesive.md, seventh session)."""
     if test not in ("wst", "dtt"):
         raise ConfigError(f"test = {test!r}; allowed: wst, dtt")
     if not (v_h > 0 and math.isfinite(v_h)):

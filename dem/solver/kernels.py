@@ -472,15 +472,29 @@ def run_chunk(n_steps, step0, dt, alpha, beta_visc,
     plain = np.empty(x.size, np.uint8)
     plain_particles(f_ext, dof_mode, plain)  # f_ext and dof_mode do not change within a chunk
     for s in range(n_steps):
-        force[:, :] = 0.0
-        _contact_forces(step0 + s, dt, beta_visc, x, y, vx, vy, w, r, mass,
-                        ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage,
-                        force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, buf)
-        wall_forces(x, y, r, wnx, wny, woff, wkn, force, wall_force)
-        if _integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_mode, dof_value,
-                      x_ref, y_ref, half_skin2, energy, plain):
+        if one_step(step0 + s, dt, alpha, beta_visc, x, y, th, vx, vy, w, r, mass, inertia, force, f_ext,
+                    dof_mode, dof_value, ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage,
+                    wnx, wny, woff, wkn, wall_force, x_ref, y_ref, half_skin2, energy,
+                    brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, buf, plain):
             return s + 1, True
     return n_steps, False
+
+
+@njit(cache=True)
+def one_step(step, dt, alpha, beta_visc, x, y, th, vx, vy, w, r, mass, inertia, force, f_ext,
+             dof_mode, dof_value, ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage,
+             wnx, wny, woff, wkn, wall_force, x_ref, y_ref, half_skin2, energy,
+             brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, buf, plain):
+    """One explicit step of :func:`run_chunk` (contact and wall forces, then the update of every degree
+    of freedom; ``buf``: the force loop's block buffer, ``plain``: :func:`plain_particles`); returns
+    True when a particle has moved more than skin / 2 since the last neighbour-list build."""
+    force[:, :] = 0.0
+    _contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
+                    ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage,
+                    force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, buf)
+    wall_forces(x, y, r, wnx, wny, woff, wkn, force, wall_force)
+    return _integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_mode, dof_value,
+                      x_ref, y_ref, half_skin2, energy, plain)
 
 
 @njit(cache=True)
