@@ -592,7 +592,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
 
     t0 = time.perf_counter()
     check = int(servo_every) if test == "wst" and (servo or free) else min(int(servo_every) * 10, 100)
-    if compiled and check == 1:
+    if compiled and check == 1 and int(record_every) > 0:
         # the stop rules read the records only, so asking at each record ends a run at the step at which
         # asking after every step would (servo_every > 1 keeps its steps: a run ends at one of them)
         check = int(record_every)
