@@ -172,3 +172,71 @@ def test_dissipated_energy_is_the_work_of_a_load_unload_cycle(angle, frac):
     # the ends: nothing before damage, U_c once broken
     assert cohesive.dissipated_energy(KN, KS, FN, FS, UC, fn, fs, 0.0) == 0.0
     assert cohesive.dissipated_energy(KN, KS, FN, FS, UC, 0.0, 0.0, 1.0) == UC
+
+
+def path_account(path_n, path_s):
+    """(work of the contact force along the path by the trapezoid rule, damage dissipation summed step by
+    step (damage_dissipation), free energy psi at the end, final damage) for a displacement path."""
+    d = 0.0
+    w = diss = 0.0
+    f_prev = np.zeros(2)
+    for k in range(1, len(path_n)):
+        fn, fs, d_new = cohesive.forces(KN, KS, FN, FS, UC, path_n[k], path_s[k], d)
+        diss += cohesive.damage_dissipation(KN, KS, path_n[k], path_s[k], d, d_new)
+        d = d_new
+        f = np.array([fn, fs])
+        w += 0.5 * np.dot(f + f_prev, [path_n[k] - path_n[k - 1], path_s[k] - path_s[k - 1]])
+        f_prev = f
+    dn, ds = path_n[-1], path_s[-1]
+    psi = 0.5 * (1 - d) * (KN * max(dn, 0.0) ** 2 + KS * ds**2) + 0.5 * KN * min(dn, 0.0) ** 2
+    return w, diss, psi, d
+
+
+@pytest.mark.parametrize("angle", [90.0, 0.0, 30.0, 60.0])
+def test_damage_dissipation_of_a_fixed_mode_path(angle):
+    """Summed over a path of fixed mode, the free-energy drop Y dD is the area of Figure C.1: U_c at
+    rupture, and at any intermediate damage the closed form dissipated_energy (0.5 kappa f_max D)."""
+    th = math.radians(angle)
+    dirn = np.array([math.sin(th) / KN, math.cos(th) / KS])
+    dirn /= np.linalg.norm(dirn)
+    fmax = cohesive.peak_force(FN, FS, th)
+    s = np.linspace(0, 1.2 * (2 * UC / fmax) / (dirn @ [math.sin(th), math.cos(th)]), 20_001)
+    w, diss, psi, d = path_account(s * dirn[0], s * dirn[1])
+    assert d == 1.0 and psi == 0.0
+    assert diss == pytest.approx(UC, rel=5e-4)  # O(1/n) at the kinks, as the work
+    assert diss == pytest.approx(w, rel=5e-4)
+    part = s[: s.size // 4]  # into softening, not broken
+    w, diss, psi, d = path_account(part * dirn[0], part * dirn[1])
+    assert 0.5 < d < 1.0
+    fn, fs, _ = cohesive.forces(KN, KS, FN, FS, UC, part[-1] * dirn[0], part[-1] * dirn[1], d)
+    assert diss == pytest.approx(cohesive.dissipated_energy(KN, KS, FN, FS, UC, fn, fs, d), rel=2e-3)
+    assert w == pytest.approx(diss + psi, rel=1e-3)  # work = dissipated + stored (O(1/n) steps)
+
+
+def test_damage_dissipation_follows_a_change_of_mode():
+    """Tension into softening, then shear at a held opening until rupture: the damage was driven by two
+    modes, and the work done on the contact (all dissipated: psi = 0 at D = 1) is not U_c. The step sum
+    follows the work; the closed form of dissipated_energy, which books U_c at rupture, does not."""
+    n = 20_001
+    dmax = 2 * UC / FN
+    a = np.linspace(0.0, 0.3 * dmax, n)
+    path_n = np.concatenate([a, np.full(n, a[-1])])
+    path_s = np.concatenate([np.zeros(n), np.linspace(0.0, 6 * UC / FS, n)])
+    w, diss, psi, d = path_account(path_n, path_s)
+    assert d == 1.0 and psi == 0.0
+    assert diss == pytest.approx(w, rel=5e-4)
+    assert diss < 0.9 * UC  # measured 0.808 U_c: the mode change lowered the energy to rupture
+
+
+def test_damage_dissipation_is_zero_off_the_envelope():
+    """Unloading and reloading inside the envelope leave D alone: no dissipation; compression neither."""
+    dn_e = FN / KN
+    dmax = 2 * UC / FN
+    peak = 0.5 * (dn_e + dmax)
+    _, _, d1 = cohesive.forces(KN, KS, FN, FS, UC, peak, 0.0, 0.0)
+    for x in np.concatenate([np.linspace(peak, -peak, 51), np.linspace(-peak, peak, 51)]):
+        _, _, d = cohesive.forces(KN, KS, FN, FS, UC, x, 0.0, d1)
+        assert cohesive.damage_dissipation(KN, KS, x, 0.0, d1, d) == 0.0
+    assert cohesive.damage_dissipation(KN, KS, -1e-3, 0.0, 0.2, 0.5) == pytest.approx(0.0)  # no tensile part
+    assert cohesive.damage_dissipation(KN, KS, 1e-6, 2e-6, 0.2, 0.5) == pytest.approx(
+        0.5 * (KN * 1e-12 + KS * 4e-12) * 0.3, rel=1e-12)

@@ -67,6 +67,7 @@ def random_system(seed, n_side=11, radius=1e-3, law_p=(0.4, 0.45, 0.15), cohesiv
         param[coh, 0] = rng.normal(0.0, 2e-7, nc)  # accumulated shear displacement
         param[coh, 1] = 0.5 * fn_max[coh] ** 2 / kn[coh] * rng.uniform(0.5, 20.0, nc)  # U_c
         damage[coh] = np.where(rng.random(nc) < 0.3, rng.uniform(0.0, 0.9, nc), 0.0)
+    material = rng.integers(0, 3, m).astype(np.int16)  # 1: the second cohesive account
     mass = 2400.0 * np.pi * r * r
     inertia = 0.5 * mass * r * r
     v_scale = 0.05
@@ -90,8 +91,9 @@ def random_system(seed, n_side=11, radius=1e-3, law_p=(0.4, 0.45, 0.15), cohesiv
     return dict(x=x, y=y, th=th, vx=vx, vy=vy, w=w, r=r, mass=mass, inertia=inertia,
                 force=np.zeros((n, 3)), f_ext=f_ext, dof_mode=dof_mode, dof_value=dof_value,
                 ci=ci, cj=cj, law=law, kn=kn, ks=ks, fn=fn, fs=fs, fn_max=fn_max, fs_max=fs_max, mu=mu,
-                param=param, damage=damage, wnx=walls.nx, wny=walls.ny, woff=walls.offset, wkn=walls.kn,
-                wall_force=np.zeros((walls.n, 2)), x_ref=x.copy(), y_ref=y.copy(), energy=np.zeros(3), dt=dt)
+                param=param, damage=damage, material=material, wnx=walls.nx, wny=walls.ny, woff=walls.offset, wkn=walls.kn,
+                wall_force=np.zeros((walls.n, 2)), x_ref=x.copy(), y_ref=y.copy(), energy=np.zeros(kernels.N_ENERGY),
+                dt=dt)
 
 
 def copy_system(s):
@@ -115,7 +117,7 @@ def run_kernel(s, n_steps, step0, alpha, beta_visc, half_skin2):
         n_steps, step0, s["dt"], alpha, beta_visc, s["x"], s["y"], s["th"], s["vx"], s["vy"], s["w"], s["r"],
         s["mass"], s["inertia"], s["force"], s["f_ext"], s["dof_mode"], s["dof_value"],
         s["ci"], s["cj"], s["law"], s["kn"], s["ks"], s["fn"], s["fs"], s["fn_max"], s["fs_max"], s["mu"],
-        s["param"], s["damage"], s["wnx"], s["wny"], s["woff"], s["wkn"], s["wall_force"], s["x_ref"], s["y_ref"],
+        s["param"], s["damage"], s["material"], s["wnx"], s["wny"], s["woff"], s["wkn"], s["wall_force"], s["x_ref"], s["y_ref"],
         half_skin2, s["energy"], buf["brk_idx"], buf["brk_step"], buf["brk_mode"], buf["brk_x"], buf["brk_y"],
         buf["brk_count"])
     k = int(buf["brk_count"][0])
@@ -130,7 +132,7 @@ def run_reference(s, n_steps, step0, alpha, beta_visc, half_skin2):
         n_steps, step0, s["dt"], alpha, beta_visc, s["x"], s["y"], s["th"], s["vx"], s["vy"], s["w"], s["r"],
         s["mass"], s["inertia"], s["force"], s["f_ext"], s["dof_mode"], s["dof_value"],
         s["ci"], s["cj"], s["law"], s["kn"], s["ks"], s["fn"], s["fs"], s["fn_max"], s["fs_max"], s["mu"],
-        s["param"], s["damage"], s["wnx"], s["wny"], s["woff"], s["wkn"], s["wall_force"], s["x_ref"], s["y_ref"],
+        s["param"], s["damage"], s["material"], s["wnx"], s["wny"], s["woff"], s["wkn"], s["wall_force"], s["x_ref"], s["y_ref"],
         half_skin2, s["energy"], breaks)
     return done, breaks
 
@@ -155,6 +157,11 @@ def test_run_chunk_matches_reference(seed, alpha, beta_visc):
         np.testing.assert_allclose(bk[3:], br[3:], rtol=RTOL)
     assert ref["energy"][2] > 0.0 if alpha > 0 else ref["energy"][2] == 0.0
     assert ref["energy"][0] > 0.0
+    # the laws' dissipation accounts are exercised: bonds breaking, Coulomb slip, dashpots
+    e = ref["energy"]
+    assert e[kernels.E_BOND] > 0.0 and e[kernels.E_FRICTION] > 0.0
+    assert e[kernels.E_DASHPOT] > 0.0 if beta_visc > 0 else e[kernels.E_DASHPOT] == 0.0
+    assert e[kernels.E_COHESIVE] == e[kernels.E_COHESIVE_1] == 0.0  # no cohesive contact here
 
 
 @pytest.mark.parametrize("beta_visc", [0.0, 0.03])
@@ -196,10 +203,10 @@ def test_contact_forces_and_integrate_alone_match_reference():
     bufs = (np.zeros(nb, np.int64), np.zeros(nb, np.int64), np.zeros(nb, np.int8), np.zeros(nb), np.zeros(nb),
             np.zeros(1, np.int64))
     common = ("x", "y", "vx", "vy", "w", "r", "mass", "ci", "cj", "law", "kn", "ks", "fn", "fs", "fn_max", "fs_max",
-              "mu", "param", "damage", "force")
-    kernels.contact_forces(3, s["dt"], 0.01, *(ker[k] for k in common), *bufs)
-    reference.contact_forces(3, s["dt"], 0.01, *(ref[k] for k in common), [])
-    assert_same(ker, ref, ("force", "fn", "fs"))
+              "mu", "param", "damage", "material", "force")
+    kernels.contact_forces(3, s["dt"], 0.01, *(ker[k] for k in common), *bufs, ker["energy"])
+    reference.contact_forces(3, s["dt"], 0.01, *(ref[k] for k in common), [], ref["energy"])
+    assert_same(ker, ref, ("force", "fn", "fs", "energy"))
     args = ("x", "y", "th", "vx", "vy", "w", "mass", "inertia", "force", "f_ext", "dof_mode", "dof_value",
             "x_ref", "y_ref")
     mk = kernels.integrate(s["dt"], 0.7, *(ker[k] for k in args), 1e9, ker["energy"])
@@ -213,7 +220,7 @@ def test_contact_order_does_not_change_the_result():
     s = random_system(7)
     perm = np.random.default_rng(0).permutation(s["ci"].size)
     shuffled = copy_system(s)
-    for k in ("ci", "cj", "law", "kn", "ks", "fn", "fs", "fn_max", "fs_max", "mu", "param", "damage"):
+    for k in ("ci", "cj", "law", "kn", "ks", "fn", "fs", "fn_max", "fs_max", "mu", "param", "damage", "material"):
         shuffled[k] = s[k][perm].copy()
     ref = copy_system(shuffled)
     run_kernel(shuffled, 10, 0, 0.7, 0.0, 1e9)
@@ -255,8 +262,9 @@ def test_coincident_centres_raise_as_the_scalar_law_does():
     with pytest.raises(ZeroDivisionError):
         kernels.contact_forces(0, 1e-6, 0.0, x, y, z, z, z, r, np.ones(2), np.array([0]), np.array([1]),
                                np.array([BOND], np.int8), one, one, np.zeros(1), np.zeros(1), one, one, one,
-                               np.zeros((1, 4)), np.zeros(1), np.zeros((2, 3)), np.zeros(1, np.int64), np.zeros(1, np.int64),
-                               np.zeros(1, np.int8), np.zeros(1), np.zeros(1), np.zeros(1, np.int64))
+                               np.zeros((1, 4)), np.zeros(1), np.zeros(1, np.int16), np.zeros((2, 3)),
+                               np.zeros(1, np.int64), np.zeros(1, np.int64), np.zeros(1, np.int8), np.zeros(1),
+                               np.zeros(1), np.zeros(1, np.int64), np.zeros(kernels.N_ENERGY))
 
 
 @pytest.mark.parametrize("seed, alpha, beta_visc", [(11, 0.7, 0.0), (12, 0.3, 0.03)])
@@ -280,3 +288,5 @@ def test_cohesive_contacts_match_reference(seed, alpha, beta_visc):
     assert np.any(ref["damage"][still] > s["damage"][still]) and np.any(ref["damage"][still] == 0.0)
     assert {b[0] for b in breaks_r if coh0[b[0]]} == set(np.nonzero(ruptured)[0])
     assert np.all(ref["damage"][coh0] >= s["damage"][coh0])  # damage never decreases
+    # both cohesive accounts (material 1 and the others) take the damage's dissipation
+    assert ref["energy"][kernels.E_COHESIVE] > 0.0 and ref["energy"][kernels.E_COHESIVE_1] > 0.0

@@ -17,7 +17,8 @@ KS = KN / KR
 
 def one_step(xj, vj=(0.0, 0.0), wi=0.0, wj=0.0, law=BOND, fs0=0.0, fn_max=np.inf, fs_max=np.inf,
              dt=1e-7, mu=0.5, r=(R, R), kn=KN, ks=KS, param0=0.0):
-    """Evaluate the force loop once for particle i at the origin and j at xj; returns (contacts, force)."""
+    """Evaluate the force loop once for particle i at the origin and j at xj; returns (contacts, force,
+    (the break buffers, the energy accounts))."""
     x = np.array([0.0, xj[0]])
     y = np.array([0.0, xj[1]])
     vx = np.array([0.0, vj[0]])
@@ -30,9 +31,11 @@ def one_step(xj, vj=(0.0, 0.0), wi=0.0, wj=0.0, law=BOND, fs0=0.0, fn_max=np.inf
     force = np.zeros((2, 3))
     bi = np.zeros(1, np.int64); bs = np.zeros(1, np.int64); bm = np.zeros(1, np.int8)
     bx = np.zeros(1); by = np.zeros(1); bc = np.zeros(1, np.int64)
+    energy = np.zeros(kernels.N_ENERGY)
     kernels.contact_forces(7, dt, 0.0, x, y, vx, vy, w, rr, mass, c.i, c.j, c.law, c.kn, c.ks, c.fn, c.fs,
-                           c.fn_max, c.fs_max, c.mu, c.param, c.damage, force, bi, bs, bm, bx, by, bc)
-    return c, force, (bi, bs, bm, bx, by, bc)
+                           c.fn_max, c.fs_max, c.mu, c.param, c.damage, c.material, force, bi, bs, bm, bx, by, bc,
+                           energy)
+    return c, force, (bi, bs, bm, bx, by, bc, energy)
 
 
 def test_stiffness_eq_3_5_unequal_radii():
@@ -78,6 +81,10 @@ def test_bond_breaks_exactly_at_fn_max_in_tension():
     assert c.law[0] == LINEAR and brk[5][0] == 1 and brk[2][0] == BREAK_TENSION and brk[1][0] == 7
     assert c.fn[0] == 0.0 and c.fs[0] == 0.0 and np.all(f == 0.0)
     assert brk[3][0] == pytest.approx(R + 0.5005 * fn_max / KN)  # break position: the contact point
+    # the bond's spring energy at its rupture is booked as dissipated by rupture, nothing else
+    e = brk[6]
+    assert e[kernels.E_BOND] == pytest.approx(0.5 * (1.001 * fn_max) ** 2 / KN, rel=1e-9)
+    assert e[kernels.E_FRICTION] == e[kernels.E_COHESIVE] == e[kernels.E_DASHPOT] == 0.0
 
 
 def test_bond_breaks_exactly_at_fs_max_in_shear():
@@ -87,6 +94,7 @@ def test_bond_breaks_exactly_at_fs_max_in_shear():
     assert c.law[0] == BOND and brk[5][0] == 0
     c, _, brk = one_step((2 * R, 0.0), vj=(0.0, -v), fs0=-1.001 * fs_max, fs_max=fs_max, fn_max=1e9, dt=dt)
     assert c.law[0] == LINEAR and brk[2][0] == BREAK_SHEAR and c.fs[0] == 0.0
+    assert brk[6][kernels.E_BOND] == pytest.approx(0.5 * (1.001 * fs_max) ** 2 / KS, rel=1e-12)
     # an increment that carries |fs| over fs_max breaks it too
     inc = 0.002 * fs_max / (KS * dt)
     c, _, brk = one_step((2 * R, 0.0), vj=(0.0, inc), fs0=0.999 * fs_max, fs_max=fs_max, fn_max=1e9, dt=dt)
@@ -94,8 +102,12 @@ def test_bond_breaks_exactly_at_fs_max_in_shear():
 
 
 def test_broken_bond_carries_no_tension_but_compression():
-    c, f, _ = one_step((2 * R + 1e-6, 0.0), law=LINEAR)
+    c, f, brk = one_step((2 * R + 1e-6, 0.0), law=LINEAR)
     assert c.fn[0] == 0.0 and c.fs[0] == 0.0 and np.all(f == 0)
+    assert brk[6][kernels.E_FRICTION] == 0.0  # it held no shear force
+    # an opening contact forgets its shear force: the spring's energy is booked with friction
+    c, _, brk = one_step((2 * R + 1e-6, 0.0), law=LINEAR, fs0=40.0)
+    assert c.fs[0] == 0.0 and brk[6][kernels.E_FRICTION] == pytest.approx(0.5 * 40.0**2 / KS, rel=1e-14)
     c, f, _ = one_step((2 * R - 1e-7, 0.0), law=LINEAR)
     assert c.fn[0] == pytest.approx(-KN * 1e-7, rel=1e-8)
     assert f[0, 0] == pytest.approx(-KN * 1e-7, rel=1e-8)  # i pushed towards -x
@@ -103,8 +115,14 @@ def test_broken_bond_carries_no_tension_but_compression():
 
 def test_linear_coulomb_limit():
     dt = 1e-7
-    c, _, _ = one_step((2 * R - 1e-7, 0.0), vj=(0.0, 10.0), law=LINEAR, mu=0.5, dt=dt)
+    c, _, brk = one_step((2 * R - 1e-7, 0.0), vj=(0.0, 10.0), law=LINEAR, mu=0.5, dt=dt)
     assert c.fs[0] == pytest.approx(0.5 * KN * 1e-7, rel=1e-8)  # KS*10*dt = 5.7e3 N > mu|fn| = 1e3 N
+    # slip dissipates the trial spring energy above the capped one
+    trial = KS * 10.0 * dt
+    assert brk[6][kernels.E_FRICTION] == pytest.approx(0.5 * (trial**2 - c.fs[0] ** 2) / KS, rel=1e-6)
+    # a sticking contact dissipates nothing
+    _, _, brk = one_step((2 * R - 1e-7, 0.0), vj=(0.0, 0.01), law=LINEAR, mu=0.5, dt=dt)
+    assert brk[6][kernels.E_FRICTION] == 0.0
     assert linear.shear_force(KS, 0.5, 0.0, -1.0, -100.0) == -50.0
     assert linear.shear_force(KS, 0.5, 3.0, 0.0, 0.0) == 0.0
 

@@ -530,39 +530,36 @@ def test_plane_force_profile_balances_the_opening_force(packing):
 
 
 def test_energy_account_of_an_interface_wst(packing):
-    """The plates' work = fracture (the contacts' damage) + stored (elastic + kinetic) + other (damping,
-    friction). Without local damping or dashpots, other is only the plates' friction and the estimates'
-    error: a few percent of the work; the thesis's local damping (alpha 0.7) dissipates more than that.
-    The interface's fracture energy cannot exceed the U_c of all its contacts, nor fall below the U_c of
-    those that ruptured."""
+    """The solver's accounts close the energy balance: the plates' work (summed step by step) = fracture
+    (the contacts' damage) + friction + dashpots + local damping + stored (elastic + kinetic) to the time
+    integration's error, with and without local damping and dashpots. The records' trapezoid of the
+    work agrees with the step-by-step sum; the interface's fracture energy is positive, never decreases,
+    and stays below the U_c of all its contacts."""
     g = InterfaceGeometry(**GEOM)
     weak = W.CohesiveMaterial(1e6, 1.0, 1.4e4, 1.4e4, 1.0)
     out = {}
-    for alpha in (0.0, 0.7):
+    for alpha, beta in ((0.0, 0.0), (0.7, 0.0), (0.0, 0.05)):
         spec = build_wst_interface(packing.particles, g)
         res = W.run_cohesive(spec, AC, weak, v_h=0.02, record_every=50, stop_opening_factor=1.5,
-                             window_force_fraction=0.3, delta_max=1e-3, alpha=alpha, progress=False)
+                             window_force_fraction=0.3, delta_max=1e-3, alpha=alpha, beta_visc=beta, progress=False)
         e = W.energy_budget(res)
         p = spec.particles
         ci, cj = spec.pairs
         u_c = weak.g_c * p.thickness * np.minimum(p.r[ci], p.r[cj])
         itf = spec.interface_contact
-        broken = {(min(a, b), max(a, b)) for a, b in zip(res.breaks["contact_i"], res.breaks["contact_j"])}
-        u_broken = sum(u for a, b, u, m in zip(ci, cj, u_c, itf) if m and (min(a, b), max(a, b)) in broken)
-        assert res.n_ruptured > 0 and u_broken > 0
-        assert u_broken - 1e-12 <= e["fracture_interface"] <= u_c[itf].sum()
-        assert e["fracture"] - e["fracture_interface"] == pytest.approx(0.0, abs=1e-9 * e["work"])  # AC intact
-        assert np.all(np.diff(res.fracture_energy[:, 1]) >= -1e-12 * e["work"])  # damage never heals
-        out[alpha] = e
-    e0, e7 = out[0.0], out[0.7]
-    assert -0.01 * e0["work"] < e0["other"] < 0.1 * e0["work"]  # measured 4.7 %
-    assert e7["other"] > 0.3 * e7["work"]  # measured 53 % at 20 mm/s on this 40 mm specimen
-    # the solver's exact accounts: its step-by-step work is the records' trapezoid to within the records'
-    # sampling, local damping is 0 without it, and with it a part of "other"
-    for e in (e0, e7):
+        assert res.n_ruptured > 0
+        assert 0.0 < e["fracture_interface"] <= u_c[itf].sum()
+        assert e["fracture_ac"] == 0.0  # the AC stays intact
+        assert np.all(np.diff(res.fracture_energy[:, 1]) >= 0.0)  # damage never heals
+        # measured residual -0.6 %, -0.1 %, -0.2 % of the work; before the friction account, "other"
+        # (work - fracture - stored) was 4.7 % of it without damping
+        assert abs(e["residual"]) < 0.01 * e["boundary_work"]
         assert e["boundary_work"] == pytest.approx(e["work"], rel=0.03)  # measured 1.5 % apart without damping
-    assert e0["damping"] == 0.0
-    assert 0.0 < e7["damping"] < e7["other"]
+        assert e["friction"] > 0.0  # the ruptured contacts and the plates slide
+        out[(alpha, beta)] = e
+    assert out[(0.0, 0.0)]["damping"] == out[(0.0, 0.0)]["dashpot"] == 0.0
+    assert out[(0.7, 0.0)]["damping"] > 0.3 * out[(0.7, 0.0)]["boundary_work"]  # measured 49 % at 20 mm/s
+    assert out[(0.0, 0.05)]["dashpot"] > 0.0 and out[(0.0, 0.05)]["damping"] == 0.0
 
 
 def test_plate_friction_is_its_own_key(packing):

@@ -239,9 +239,8 @@ def run_main(args) -> int:
     mode = np.array([1 if m == "tension" else 2 for m in br["mode"]], dtype=np.int8)
     data = {
         "fracture_energy": (("step", "contact_material"), res.fracture_energy,
-                            {"units": "J", "long_name": "energy dissipated by damage in the cohesive contacts "
-                             "(U_c of each ruptured contact plus the dissipated part of each damaged one), AC "
-                             "and interface"}),
+                            {"units": "J", "long_name": "energy dissipated by damage in the cohesive contacts, "
+                             "AC and interface (the solver's account, summed step by step)"}),
         "stored_energy": ("step", res.stored_energy, {"units": "J", "long_name": "elastic energy of the contact "
                           "springs plus kinetic energy"}),
         "F_h": ("step", res.force_h, {"units": "N", "long_name": "horizontal splitting force F_h"}),
@@ -308,8 +307,8 @@ def run_main(args) -> int:
         # G_IC = the work of F_h (which also holds friction, damping and the elastic energy still stored)
         "G_fracture_ac": budget["fracture_ac"] / (spec.ligament * t),
         "G_fracture_interface": budget["fracture_interface"] / (spec.ligament * t),
-        # the energy account at the end [J] (dem.experiments.wst_cohesive.energy_budget): other = damping
-        # and friction
+        # the energy account at the end [J] (dem.experiments.wst_cohesive.energy_budget): the solver's exact
+        # accounts (fracture, friction, dashpot, damping, boundary_work), stored, and residual (their closure)
         **{f"energy_{k}": v for k, v in budget.items()},
         # where the recorded curve ends, in units of its peak (a window that ends high leaves G_i open)
         "F_end_over_F_max": float(res.force_h[-1] / res.f_max) if res.f_max > 0 else math.nan,

@@ -71,7 +71,6 @@ from numba import njit
 from dem.analysis.crack_plane import plane_force_profile
 from dem.errors import ConfigError
 from dem.laws import COHESIVE, LINEAR
-from dem.laws.cohesive import dissipated_energy as cohesive_dissipated_energy
 from dem.laws.cohesive import energy_width_factor
 from dem.solver import kernels
 from dem.solver.explicit import ContactMaterial, Simulation
@@ -156,20 +155,24 @@ class CohesiveResult:
     #: (wst; held plates: their couple about their centroid, which their held rotation carries)
     plate_moment: np.ndarray | None = None
     pivot: np.ndarray | None = None  #: (records, 2, 2): (x, y) of each plate's pivot, its centroid [m] (wst)
-    #: (records, 2): energy [J] the cohesive contacts have dissipated by damage, AC (material 0) and
-    #: interface (material 1): U_c of each ruptured contact plus dissipated_energy of each damaged one
+    #: (records, 2): energy [J] the cohesive contacts have dissipated by damage since the run's start, AC
+    #: (material 0 and the plates') and interface (material 1): the solver's exact account, summed step by
+    #: step in the force loop (dem.laws.cohesive.damage_dissipation; any path, mixed-mode included)
     fracture_energy: np.ndarray | None = None
     #: per record: elastic energy of the contact springs (secant springs of damaged contacts) plus the
-    #: kinetic energy [J]; the work of the plates minus this and fracture_energy is what friction and
-    #: damping dissipated
+    #: kinetic energy [J]
     stored_energy: np.ndarray | None = None
     #: friction coefficient of the contacts between the loading plates and the specimen (wst: plate_mu, or
     #: the AC's mu when plate_mu is None; dtt: nan, its pins are bonded)
     plate_mu: float = math.nan
-    #: the solver's exact accounts over the run [J]: the work of every driven degree of freedom on the
-    #: specimen (summed step by step; the plates', the support does none) and what local damping dissipated
+    #: the solver's exact accounts over the run [J] (dem.solver.kernels.E_*): the work of every driven
+    #: degree of freedom on the specimen (summed step by step; the plates', the support does none), what
+    #: local damping, friction (Coulomb slip and the shear springs of contacts that open: the ruptured
+    #: contacts, the plates') and the contact dashpots dissipated
     boundary_work: float = math.nan
     damping_energy: float = math.nan
+    friction_energy: float = math.nan
+    dashpot_energy: float = math.nan
 
 
 def _series(sim):
@@ -219,7 +222,7 @@ def _plates_vertical_stiffness_kernel(plate, ci, cj, law, kn, ks, fn, x, y, line
 @njit(cache=True)
 def _servo_chunk_kernel(n_steps, step0, dt, alpha, beta_visc,
                         x, y, th, vx, vy, w, r, mass, inertia, force, f_ext, dof_mode, dof_value,
-                        ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage,
+                        ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage, material,
                         wnx, wny, woff, wkn, wall_force,
                         x_ref, y_ref, half_skin2, energy,
                         brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count,
@@ -239,7 +242,7 @@ def _servo_chunk_kernel(n_steps, step0, dt, alpha, beta_visc,
     for s in range(n_steps):
         moved = kernels.one_step(step0 + s, dt, alpha, beta_visc, x, y, th, vx, vy, w, r, mass, inertia, force,
                                  f_ext, dof_mode, dof_value, ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu,
-                                 param, damage, wnx, wny, woff, wkn, wall_force, x_ref, y_ref, half_skin2,
+                                 param, damage, material, wnx, wny, woff, wkn, wall_force, x_ref, y_ref, half_skin2,
                                  energy, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, buf, plain)
         step = step0 + s + 1
         if (step - run_start) % servo_every == 0:
@@ -454,19 +457,15 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     x_plane = 0.5 * spec.geometry.width  # the crack plane of the specimen (dem.specimens.wst_interface)
     plane_force, plane_count = [], []  # per record (profile_bins > 0)
     rec_theta, rec_moment, rec_pivot = [], [], []  # per record (wst): the plates' rotation, moment, pivot
-    # the fracture-energy record: U_c and material of every initial cohesive pair (a ruptured contact turns
-    # law (a) and detection drops it once its particles part, so its U_c is booked at its break)
-    u_c_of = {(int(a), int(b)): (float(u), int(mt)) for a, b, u, mt in
-              zip(contacts.i, contacts.j, contacts.param[:, 1], contacts.material)}
-    broken_energy = np.zeros(2)
-    n_booked = 0  # breaks booked so far
+    # the fracture-energy record: the solver's exact accounts of the cohesive contacts' damage (AC,
+    # interface), from the start of this run
+    e_start = sim.energy.copy()
     rec_fracture = []
     rec_stored = []  # per record: elastic energy of the contact springs plus kinetic energy [J]
 
     def record_extras(s, n_records):
         """Extend the per-record extras to n_records entries with the current state: y_load and m_support
         (wst), the crack plane's force profile (profile_bins > 0), the energy account."""
-        nonlocal n_booked
         if test == "wst" and n_records > len(y_load):
             k = n_records - len(y_load)
             y_load.extend([load_height(s, ("left", "right"), y_bottom)] * k)
@@ -480,15 +479,8 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
             plane_count.extend([n] * k)
         if n_records > len(rec_fracture):
             k = n_records - len(rec_fracture)
-            br = s.breaks
-            for a, b in zip(br["contact_i"][n_booked:], br["contact_j"][n_booked:]):
-                u, mt = u_c_of.get((min(a, b), max(a, b)), (0.0, 0))
-                broken_energy[1 if mt == 1 else 0] += u
-            n_booked = len(br["contact_i"])
-            c = s.c
-            live = _damage_energy_kernel(c.law, c.material, c.kn, c.ks, c.fn_max, c.fs_max, c.param, c.fn, c.fs,
-                                         c.damage, np.int8(COHESIVE))
-            rec_fracture.extend([broken_energy + live] * k)
+            e = s.energy - e_start
+            rec_fracture.extend([np.array([e[kernels.E_COHESIVE], e[kernels.E_COHESIVE_1]])] * k)
             rec_stored.extend([s.strain_energy() + s.kinetic_energy()] * k)
         if test == "wst" and n_records > len(rec_theta):
             k = n_records - len(rec_theta)
@@ -620,19 +612,8 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
                           np.asarray(rec_fracture[:step.size], float).reshape(-1, 2),
                           np.asarray(rec_stored[:step.size], float),
                           (ac.mu if plate_mu is None else float(plate_mu)) if test == "wst" else math.nan,
-                          float(sim.energy[1]), float(sim.energy[2]))
-
-
-@njit(cache=True)
-def _damage_energy_kernel(law, material, kn, ks, fn_max, fs_max, param, fn, fs, damage, cohesive_law_id):
-    """(AC, interface) energy [J] dissipated by the damaged, unbroken cohesive contacts
-    (:func:`dem.laws.cohesive.dissipated_energy`; material 0 AC, 1 interface)."""
-    out = np.zeros(2)
-    for c in range(law.size):
-        if law[c] == cohesive_law_id and damage[c] > 0.0:
-            e = cohesive_dissipated_energy(kn[c], ks[c], fn_max[c], fs_max[c], param[c, 1], fn[c], fs[c], damage[c])
-            out[1 if material[c] == 1 else 0] += e
-    return out
+                          *(float(sim.energy[k] - e_start[k]) for k in (kernels.E_WORK, kernels.E_DAMPING,
+                                                                        kernels.E_FRICTION, kernels.E_DASHPOT)))
 
 
 def support_moment(sim, group, x_plane) -> float:
@@ -666,28 +647,33 @@ def load_height(sim, groups, y_bottom) -> float:
 
 
 def energy_budget(res: "CohesiveResult") -> dict:
-    """The energy account of a run at its last record [J]: ``work`` of the loading groups on the specimen
-    (F_h d delta_h, plus for a WST the plates' vertical work -2 F_v d u_y: F_v is the mean upward force of
-    the specimen on each plate), ``fracture`` (the cohesive contacts' damage: AC + interface),
-    ``fracture_ac``, ``fracture_interface``, ``stored`` (elastic + kinetic energy still in the specimen) and
-    ``other`` = work - fracture - stored: what local damping, the contact dashpots and friction dissipated (plus the
-    trapezoid error of the work over the records and the error of ``fracture``, an estimate: the damaged
-    contacts' dissipation of :func:`dem.laws.cohesive.dissipated_energy` reads their mode from their
-    current forces, and a broken contact is booked at its U_c whatever its path; measured up to ~7 % of
-    the work too high in the homogeneous WST, where ``other`` turns negative: docs/cohesive.md, seventh
-    session). Exact, from the solver: ``boundary_work`` (the work of the driven degrees of freedom, step by
-    step; equal to ``work`` up to the trapezoid's error) and ``damping`` (local damping)."""
+    """The energy account of a run at its last record [J].
+
+    ``work``: of the loading groups on the specimen from the records (F_h d delta_h, plus for a WST the
+    plates' vertical work -2 F_v d u_y: F_v is the mean upward force of the specimen on each plate; the
+    trapezoid rule over the records); ``boundary_work``: the same work summed step by step by the solver.
+    What the solver's force loop and integration dissipated, each summed step by step
+    (:mod:`dem.solver.kernels`): ``fracture`` (the cohesive contacts' damage, ``fracture_ac`` +
+    ``fracture_interface``), ``friction`` (Coulomb slip, and the shear springs of contacts that open),
+    ``dashpot`` (the contact dashpots), ``damping`` (local damping). ``stored``: elastic energy of the contact
+    springs plus kinetic energy at the end. ``other`` = work - fracture - stored (friction, dashpots, damping
+    and the records' trapezoid error); ``residual`` = boundary_work - every account - stored: the error of
+    the time integration (the forces' work over a step against the energy they store), which closes the
+    account, small against the work (tests/test_wst_cohesive.py)."""
+    keys = ("work", "fracture", "fracture_ac", "fracture_interface", "stored", "other", "boundary_work",
+            "damping", "friction", "dashpot", "residual")
     if res.step.size == 0:
-        return {k: math.nan for k in ("work", "fracture", "fracture_ac", "fracture_interface", "stored", "other",
-                                      "boundary_work", "damping")}
+        return {k: math.nan for k in keys}
     w = released_energy(res.delta_h, res.force_h)
     if res.force_v_plates is not None:  # wst: both plates move vertically by uy_plates
         w -= released_energy(res.uy_plates, 2.0 * np.asarray(res.force_v, float))
     frac = float(res.fracture_energy[-1].sum())
     stored = float(res.stored_energy[-1])
+    dissipated = frac + res.friction_energy + res.dashpot_energy + res.damping_energy
     return {"work": w, "fracture": frac, "fracture_ac": float(res.fracture_energy[-1, 0]),
             "fracture_interface": float(res.fracture_energy[-1, 1]), "stored": stored, "other": w - frac - stored,
-            "boundary_work": res.boundary_work, "damping": res.damping_energy}
+            "boundary_work": res.boundary_work, "damping": res.damping_energy, "friction": res.friction_energy,
+            "dashpot": res.dashpot_energy, "residual": res.boundary_work - dissipated - stored}
 
 
 def released_energy(delta_h, force_h) -> float:

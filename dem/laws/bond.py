@@ -44,3 +44,15 @@ def break_mode(fn, fs, fn_max, fs_max):
     if abs(fs) >= fs_max:
         return BREAK_SHEAR
     return 0
+
+
+@njit(cache=True)
+def released_energy(kn, ks, fn, fs):
+    """Energy [J] a bond's springs hold when it breaks at forces fn, fs [N] and its forces are set to
+    zero: fn^2 / (2 kn) for a tensile fn (a compressed contact keeps its normal spring under law (a))
+    plus fs^2 / (2 ks). Lost from the springs without passing to the particles: the solver books it as
+    dissipated by rupture (:mod:`dem.solver.kernels`)."""
+    e = 0.5 * fn * fn / kn if fn > 0.0 and kn > 0.0 else 0.0
+    if ks > 0.0:
+        e += 0.5 * fs * fs / ks
+    return e

@@ -135,14 +135,33 @@ def _finish(kn, ks, u_c, delta_n, delta_s, d_old, ke, fmax, delta):
 
 
 @njit(cache=True)
+def damage_dissipation(kn, ks, delta_n, delta_s, d_old, d_new):
+    """Energy [J] a cohesive contact dissipates when its damage grows from d_old to d_new at the
+    displacements delta_n, delta_s [m]: the drop of the contact's free energy
+    psi = 0.5 (1 - D) (kn delta_n+^2 + ks delta_s^2) + 0.5 kn delta_n-^2 at fixed displacement,
+    Y (d_new - d_old) with Y = 0.5 (kn delta_n+^2 + ks delta_s^2) the energy the undamaged springs would
+    hold. psi is the potential of the law's forces (eq 4.6 with the undamaged compression of the module
+    docstring: f = d psi / d delta), so the work of the contact forces is d psi + Y dD along any path,
+    mixed-mode or not: summed over the steps, the exact dissipation (to the time step), which for a
+    path of fixed mode reaches U_c at D = 1 (the area of Figure C.1). Not in the thesis: the solver's
+    fracture-energy account (:mod:`dem.solver.kernels`, docs/cohesive.md)."""
+    if not d_new > d_old:
+        return 0.0
+    dn = delta_n if delta_n > 0.0 else 0.0
+    return 0.5 * (kn * dn * dn + ks * delta_s * delta_s) * (d_new - d_old)
+
+
+@njit(cache=True)
 def dissipated_energy(kn, ks, fn_max, fs_max, u_c, f_n, f_s, d):
     """Energy [J] a cohesive contact of damage d has dissipated: the area between the envelope of
     Figure C.1 (rise to f_max at delta_e, linear softening to 0 at delta_max) and the secant (1 - d) k_e
     it unloads along, 0.5 kappa f_max d, with kappa the largest displacement along the force direction,
     kappa = delta_max delta_e / (delta_max - d (delta_max - delta_e)) (eq 4.14 solved for delta). The mode
     (theta, eq 4.7) is read from the current forces f_n, f_s [N] (a compressed contact: pure shear; no
-    force: pure tension), so for a contact whose mode changed along its path this is an estimate; d = 1
-    gives U_c exactly. Not in the thesis: the campaign's fracture-energy record (docs/cohesive.md)."""
+    force: pure tension): exact for a path of fixed mode, and d = 1 gives U_c; a contact whose mode
+    changed along its path dissipated something else, which only the step-by-step sum of
+    :func:`damage_dissipation` (the solver's account) follows. Not in the thesis; the closed form the
+    tests hold that sum to (docs/cohesive.md)."""
     if d <= 0.0:
         return 0.0
     if d >= 1.0:

@@ -31,3 +31,17 @@ def shear_force(ks, mu, fs_old, d_delta_s, fn):
     if fs < -lim:
         return -lim
     return fs
+
+
+@njit(cache=True)
+def slip_energy(ks, fs_old, d_delta_s, fs):
+    """Energy [J] dissipated by Coulomb slip in a step: the mean of the step's old and new shear forces
+    fs_old, fs [N] times the slip, (fs_old + ks d_delta_s - fs) / ks (the part of the increment the capped
+    spring did not take): the work of the mean force over the increment less the change of the spring's
+    energy fs^2 / (2 ks). 0 when the contact sticks, and 0 when it carries no shear force (mu = 0).
+    A contact that opens and forgets its shear force (fs = 0) releases fs_old^2 / (2 ks) plus the step's
+    O(dt) work, which this also gives."""
+    trial = fs_old + ks * d_delta_s
+    if trial == fs or not ks > 0.0:
+        return 0.0
+    return 0.5 * (fs_old + fs) * (trial - fs) / ks

@@ -130,7 +130,7 @@ class Simulation:
         self.dof_mode = np.zeros((n, 3), np.int8)
         self.dof_value = np.zeros((n, 3))
         self.wall_force = np.zeros((self.walls.n, 2))
-        self.energy = np.zeros(3)  # |boundary work|, boundary work, local damping dissipation [J]
+        self.energy = np.zeros(kernels.N_ENERGY)  # the solver's energy accounts [J] (kernels.E_*)
         self.step = 0
         self.time = 0.0
         self.groups: dict[str, Group] = {}
@@ -367,7 +367,7 @@ class Simulation:
         args = (n_steps, self.step, dt, self.alpha, self.beta_visc,
                 p.x, p.y, p.theta, p.vx, p.vy, p.omega, p.r, self._mass, self._inertia,
                 self.force, self.f_ext, self.dof_mode, self.dof_value,
-                c.i, c.j, c.law, c.kn, c.ks, c.fn, c.fs, c.fn_max, c.fs_max, c.mu, c.param, c.damage,
+                c.i, c.j, c.law, c.kn, c.ks, c.fn, c.fs, c.fn_max, c.fs_max, c.mu, c.param, c.damage, c.material,
                 w.nx, w.ny, w.offset, w.kn, self.wall_force,
                 self._x_ref, self._y_ref, (0.5 * self.skin) ** 2, self.energy,
                 brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count)

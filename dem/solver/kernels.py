@@ -32,6 +32,22 @@ from dem.laws import linear as linear_law
 FREE = 0  #: degree of freedom integrated from its forces
 VELOCITY = 1  #: degree of freedom driven at a prescribed velocity (0 = fixed)
 
+# The solver's energy accounts [J], slots of the ``energy`` array the kernels add to (Simulation.energy).
+# The integration books the boundary's work and local damping; the force loop books what the contact
+# laws dissipate, each as the drop of the stored spring energy when a law's internal variable updates at
+# the step's displacement (damage, slip, rupture), so that work = kinetic + spring energy + the
+# dissipations to the time integration's error, for any path (tests/test_energy_account.py).
+E_ABS_WORK = 0  #: sum of |work| of the driven degrees of freedom and external forces
+E_WORK = 1  #: work of the boundary (driven degrees of freedom, external forces) on the particles
+E_DAMPING = 2  #: Cundall's local damping
+E_COHESIVE = 3  #: cohesive damage (eq 4.14), contacts of material 0 (the WST's asphalt concrete)
+E_COHESIVE_1 = 4  #: cohesive damage, contacts of material 1 (the WST's interface band)
+E_BOND = 5  #: the springs of bonds at their rupture
+E_FRICTION = 6  #: Coulomb slip of law (a), and the shear spring a law (a) contact forgets when it opens
+E_DASHPOT = 7  #: the viscous contact dashpots (eq A.4)
+N_ENERGY = 8
+ENERGY_NAMES = ("abs_work", "work", "damping", "cohesive", "cohesive_1", "bond", "friction", "dashpot")
+
 
 #: contacts per block of the force loop; the block's buffer (_N_ROWS rows of BLOCK) stays in L1
 #: (a 4x larger block, spilling L1, measured 1.5x slower)
@@ -119,13 +135,21 @@ def _record_break(c, step, mode, bx, by, brk_idx, brk_step, brk_mode, brk_x, brk
 
 @njit(cache=True)
 def _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks, fn, fs, fn_max, fs_max,
-                  mu, param, damage, force, buf, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count):
+                  mu, param, damage, material, force, buf, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count,
+                  energy):
     """Pass 2 of the force loop: contact laws of contacts c0 .. c0 + nb - 1 and their forces on the particles.
 
     The block is walked in runs of equal ``ci`` (the list is sorted by i): particle i's force is summed
     in registers, starting from ``force[i]`` and stored back at the end of the run. The additions
     happen in the same order as contact by contact, so the result is bit-identical for any order.
+    The laws' dissipation is summed in registers and added to ``energy`` (slots E_COHESIVE ..
+    E_DASHPOT) at the end of the block.
     """
+    e_coh0 = 0.0
+    e_coh1 = 0.0
+    e_bond = 0.0
+    e_fric = 0.0
+    e_visc = 0.0
     one = np.uint64(1)
     k = np.uint64(0)
     nbu = np.uint64(nb)
@@ -150,6 +174,7 @@ def _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks
                 if mode != 0:
                     _record_break(c, step, mode, x[i] + a_i * nx, y[i] + a_i * ny, brk_idx, brk_step, brk_mode,
                                   brk_x, brk_y, brk_count)
+                    e_bond += bond_law.released_energy(kn[c], ks[c], f_n, f_s)
                     law[c] = LINEAR
                     f_n = linear_law.normal_force(kn[c], delta_n)
                     f_s = 0.0
@@ -158,7 +183,10 @@ def _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks
                 if delta_n < 0.0:
                     f_n = linear_law.normal_force(kn[c], delta_n)
                     f_s = linear_law.shear_force(ks[c], mu[c], fs[c], vt * dt, f_n)
+                    e_fric += linear_law.slip_energy(ks[c], fs[c], vt * dt, f_s)
                 else:
+                    if fs[c] != 0.0:  # it opens and forgets its shear force
+                        e_fric += linear_law.slip_energy(ks[c], fs[c], vt * dt, 0.0)
                     f_n = 0.0
                     f_s = 0.0
                     active = False
@@ -168,9 +196,16 @@ def _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks
             elif lw == COHESIVE:
                 delta_s = param[c, 0] + vt * dt
                 param[c, 0] = delta_s
+                d_old = damage[c]
                 f_n, f_s, d = cohesive_law.forces(kn[c], ks[c], fn_max[c], fs_max[c], param[c, 1], delta_n,
-                                                  delta_s, damage[c])
+                                                  delta_s, d_old)
                 damage[c] = d
+                if d > d_old:
+                    e = cohesive_law.damage_dissipation(kn[c], ks[c], delta_n, delta_s, d_old, d)
+                    if material[c] == 1:
+                        e_coh1 += e
+                    else:
+                        e_coh0 += e
                 if d >= 1.0:
                     _record_break(c, step, cohesive_mode(kn[c], ks[c], delta_n, delta_s), x[i] + a_i * nx,
                                   y[i] + a_i * ny, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count)
@@ -186,9 +221,14 @@ def _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks
             fs[c] = f_s
             if beta_visc > 0.0 and active:
                 m_eff = mass[i] * mass[j] / (mass[i] + mass[j])
-                f_n += 2.0 * beta_visc * math.sqrt(m_eff * kn[c]) * buf[_VN + k]
+                vn = buf[_VN + k]
+                c_n = 2.0 * beta_visc * math.sqrt(m_eff * kn[c])
+                f_n += c_n * vn
+                e_visc += c_n * vn * vn * dt
                 if lw != BAR:
-                    f_s += 2.0 * beta_visc * math.sqrt(m_eff * ks[c]) * vt
+                    c_s = 2.0 * beta_visc * math.sqrt(m_eff * ks[c])
+                    f_s += c_s * vt
+                    e_visc += c_s * vt * vt * dt
             fx = f_n * nx - f_s * ny
             fy = f_n * ny + f_s * nx
             fxi += fx
@@ -206,6 +246,11 @@ def _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks
         force[i, 0] = fxi
         force[i, 1] = fyi
         force[i, 2] = mzi
+    energy[E_COHESIVE] += e_coh0
+    energy[E_COHESIVE_1] += e_coh1
+    energy[E_BOND] += e_bond
+    energy[E_FRICTION] += e_fric
+    energy[E_DASHPOT] += e_visc
 
 
 @njit(cache=True)
@@ -272,8 +317,8 @@ def _scatter_block(c0, nb, ciu, cju, fn, fs, force, buf):
 
 @njit(cache=True)
 def _contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
-                    ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage,
-                    force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, buf):
+                    ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage, material,
+                    force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, energy, buf):
     # unsigned indices: Numba then emits no negative-index wraparound for each array access
     ciu = ci.view(np.uint64)
     cju = cj.view(np.uint64)
@@ -288,14 +333,15 @@ def _contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
             _scatter_block(c0, nb, ciu, cju, fn, fs, force, buf)
         else:
             _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks, fn, fs, fn_max,
-                          fs_max, mu, param, damage, force, buf, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count)
+                          fs_max, mu, param, damage, material, force, buf, brk_idx, brk_step, brk_mode, brk_x,
+                          brk_y, brk_count, energy)
         c0 += nb
 
 
 @njit(cache=True)
 def contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
-                   ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage,
-                   force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count):
+                   ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage, material,
+                   force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, energy):
     """Update every contact's forces for one step and add them to ``force`` (n, 3): fx, fy, moment.
 
     Broken bonds, and cohesive contacts whose damage reaches D = 1 (thesis 4.3.1.4), are switched to the
@@ -309,8 +355,8 @@ def contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
     """
     buf = np.empty(_N_ROWS * BLOCK)
     _contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
-                    ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage,
-                    force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, buf)
+                    ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage, material,
+                    force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, energy, buf)
 
 
 @njit(cache=True)
@@ -457,7 +503,7 @@ def integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_m
 @njit(cache=True)
 def run_chunk(n_steps, step0, dt, alpha, beta_visc,
               x, y, th, vx, vy, w, r, mass, inertia, force, f_ext, dof_mode, dof_value,
-              ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage,
+              ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage, material,
               wnx, wny, woff, wkn, wall_force,
               x_ref, y_ref, half_skin2, energy,
               brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count):
@@ -473,7 +519,7 @@ def run_chunk(n_steps, step0, dt, alpha, beta_visc,
     plain_particles(f_ext, dof_mode, plain)  # f_ext and dof_mode do not change within a chunk
     for s in range(n_steps):
         if one_step(step0 + s, dt, alpha, beta_visc, x, y, th, vx, vy, w, r, mass, inertia, force, f_ext,
-                    dof_mode, dof_value, ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage,
+                    dof_mode, dof_value, ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage, material,
                     wnx, wny, woff, wkn, wall_force, x_ref, y_ref, half_skin2, energy,
                     brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, buf, plain):
             return s + 1, True
@@ -482,7 +528,7 @@ def run_chunk(n_steps, step0, dt, alpha, beta_visc,
 
 @njit(cache=True)
 def one_step(step, dt, alpha, beta_visc, x, y, th, vx, vy, w, r, mass, inertia, force, f_ext,
-             dof_mode, dof_value, ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage,
+             dof_mode, dof_value, ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage, material,
              wnx, wny, woff, wkn, wall_force, x_ref, y_ref, half_skin2, energy,
              brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, buf, plain):
     """One explicit step of :func:`run_chunk` (contact and wall forces, then the update of every degree
@@ -490,8 +536,8 @@ def one_step(step, dt, alpha, beta_visc, x, y, th, vx, vy, w, r, mass, inertia, 
     True when a particle has moved more than skin / 2 since the last neighbour-list build."""
     force[:, :] = 0.0
     _contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
-                    ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage,
-                    force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, buf)
+                    ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage, material,
+                    force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, energy, buf)
     wall_forces(x, y, r, wnx, wny, woff, wkn, force, wall_force)
     return _integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_mode, dof_value,
                       x_ref, y_ref, half_skin2, energy, plain)

@@ -30,6 +30,12 @@ _linear_normal = linear_law.normal_force.py_func
 _linear_shear = linear_law.shear_force.py_func
 _bar_normal = bar_law.normal_force.py_func
 _cohesive_forces = cohesive_law.forces.py_func
+_damage_dissipation = cohesive_law.damage_dissipation.py_func
+_bond_released = bond_law.released_energy.py_func
+_slip_energy = linear_law.slip_energy.py_func
+
+# slots of the energy accounts (dem.solver.kernels.E_*)
+E_COHESIVE, E_COHESIVE_1, E_BOND, E_FRICTION, E_DASHPOT = 3, 4, 5, 6, 7
 
 
 def _cohesive_mode(kn, ks, delta_n, delta_s):
@@ -38,11 +44,13 @@ def _cohesive_mode(kn, ks, delta_n, delta_s):
 
 
 def contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass, ci, cj, law, kn, ks, fn, fs, fn_max, fs_max,
-                   mu, param, damage, force, breaks):
+                   mu, param, damage, material, force, breaks, energy):
     """Add every contact's force to ``force`` (n, 3); update law, fn, fs, param, damage in place.
 
     ``breaks`` (a list) gets one ``(contact, step, mode, x, y)`` per bond that breaks and per cohesive
-    contact whose damage reaches 1 (it then follows the linear law (a), thesis 4.3.1.4).
+    contact whose damage reaches 1 (it then follows the linear law (a), thesis 4.3.1.4). ``energy``
+    gets the laws' dissipation: cohesive damage (material 1 apart), the springs of breaking bonds,
+    Coulomb slip and the shear spring of an opening contact, the dashpots (slots E_COHESIVE .. E_DASHPOT).
     """
     for c in range(len(ci)):
         i, j = int(ci[c]), int(cj[c])
@@ -55,6 +63,7 @@ def contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass, ci, cj, law, k
             mode = _break_mode(f_n, f_s, fn_max[c], fs_max[c])
             if mode != 0:
                 breaks.append((c, step, mode, x[i] + a_i * nx, y[i] + a_i * ny))
+                energy[E_BOND] += _bond_released(kn[c], ks[c], f_n, f_s)
                 law[c] = LINEAR
                 f_n = _linear_normal(kn[c], delta_n)
                 f_s = 0.0
@@ -63,7 +72,9 @@ def contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass, ci, cj, law, k
             if delta_n < 0.0:
                 f_n = _linear_normal(kn[c], delta_n)
                 f_s = _linear_shear(ks[c], mu[c], fs[c], vt * dt, f_n)
+                energy[E_FRICTION] += _slip_energy(ks[c], fs[c], vt * dt, f_s)
             else:
+                energy[E_FRICTION] += _slip_energy(ks[c], fs[c], vt * dt, 0.0) if fs[c] != 0.0 else 0.0
                 f_n, f_s, active = 0.0, 0.0, False
         elif lw == BAR:
             f_n = _bar_normal(kn[c], d, param[c, 0])
@@ -73,6 +84,8 @@ def contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass, ci, cj, law, k
             param[c, 0] = delta_s
             f_n, f_s, dmg = _cohesive_forces(kn[c], ks[c], fn_max[c], fs_max[c], param[c, 1], delta_n, delta_s,
                                              damage[c])
+            energy[E_COHESIVE_1 if material[c] == 1 else E_COHESIVE] += _damage_dissipation(
+                kn[c], ks[c], delta_n, delta_s, damage[c], dmg)
             damage[c] = dmg
             if dmg >= 1.0:
                 breaks.append((c, step, _cohesive_mode(kn[c], ks[c], delta_n, delta_s), x[i] + a_i * nx,
@@ -87,9 +100,13 @@ def contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass, ci, cj, law, k
         fs[c] = f_s
         if beta_visc > 0.0 and active:
             m_eff = mass[i] * mass[j] / (mass[i] + mass[j])
-            f_n += 2.0 * beta_visc * math.sqrt(m_eff * kn[c]) * vn
+            c_n = 2.0 * beta_visc * math.sqrt(m_eff * kn[c])
+            f_n += c_n * vn
+            energy[E_DASHPOT] += c_n * vn * vn * dt
             if lw != BAR:
-                f_s += 2.0 * beta_visc * math.sqrt(m_eff * ks[c]) * vt
+                c_s = 2.0 * beta_visc * math.sqrt(m_eff * ks[c])
+                f_s += c_s * vt
+                energy[E_DASHPOT] += c_s * vt * vt * dt
         fx = f_n * nx - f_s * ny
         fy = f_n * ny + f_s * nx
         force[i, 0] += fx
@@ -150,14 +167,14 @@ def integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_m
 
 
 def run_steps(n_steps, step0, dt, alpha, beta_visc, x, y, th, vx, vy, w, r, mass, inertia, force, f_ext,
-              dof_mode, dof_value, ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage,
+              dof_mode, dof_value, ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage, material,
               wnx, wny, woff, wkn, wall_force, x_ref, y_ref, half_skin2, energy, breaks):
     """Reference of :func:`dem.solver.kernels.run_chunk`: returns (steps done, rebuild); it stops after
     the step in which a particle moved more than skin / 2 (rebuild True)."""
     for s in range(n_steps):
         force[:, :] = 0.0
         contact_forces(step0 + s, dt, beta_visc, x, y, vx, vy, w, r, mass, ci, cj, law, kn, ks, fn, fs,
-                       fn_max, fs_max, mu, param, damage, force, breaks)
+                       fn_max, fs_max, mu, param, damage, material, force, breaks, energy)
         wall_forces(x, y, r, wnx, wny, woff, wkn, force, wall_force)
         if integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_mode, dof_value,
                      x_ref, y_ref, half_skin2, energy):
