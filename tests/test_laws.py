@@ -117,9 +117,9 @@ def test_linear_coulomb_limit():
     dt = 1e-7
     c, _, brk = one_step((2 * R - 1e-7, 0.0), vj=(0.0, 10.0), law=LINEAR, mu=0.5, dt=dt)
     assert c.fs[0] == pytest.approx(0.5 * KN * 1e-7, rel=1e-8)  # KS*10*dt = 5.7e3 N > mu|fn| = 1e3 N
-    # slip dissipates the trial spring energy above the capped one
+    # slip dissipates the step's mean shear force (from 0 to the cap) times the slip (trial - cap) / ks
     trial = KS * 10.0 * dt
-    assert brk[6][kernels.E_FRICTION] == pytest.approx(0.5 * (trial**2 - c.fs[0] ** 2) / KS, rel=1e-6)
+    assert brk[6][kernels.E_FRICTION] == pytest.approx(0.5 * c.fs[0] * (trial - c.fs[0]) / KS, rel=1e-6)
     # a sticking contact dissipates nothing
     _, _, brk = one_step((2 * R - 1e-7, 0.0), vj=(0.0, 0.01), law=LINEAR, mu=0.5, dt=dt)
     assert brk[6][kernels.E_FRICTION] == 0.0
