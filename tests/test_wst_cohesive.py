@@ -556,6 +556,12 @@ def test_energy_account_of_an_interface_wst(packing):
         assert abs(e["residual"]) < 0.01 * e["boundary_work"]
         assert e["boundary_work"] == pytest.approx(e["work"], rel=0.03)  # measured 1.5 % apart without damping
         assert e["friction"] > 0.0  # the ruptured contacts and the plates slide
+        # the band opens in tension, one mode: each ruptured contact dissipated its U_c (measured 0.01 %
+        # apart), and the damaged ones that hold dissipated the rest
+        assert e["fracture_ruptured_interface"] == pytest.approx(e["u_c_ruptured_interface"], rel=0.01)
+        assert e["fracture_holding_interface"] > 0.0
+        assert e["fracture_ruptured_interface"] + e["fracture_holding_interface"] == pytest.approx(
+            e["fracture_interface"], rel=1e-12)
         out[(alpha, beta)] = e
     assert out[(0.0, 0.0)]["damping"] == out[(0.0, 0.0)]["dashpot"] == 0.0
     assert out[(0.7, 0.0)]["damping"] > 0.3 * out[(0.7, 0.0)]["boundary_work"]  # measured 49 % at 20 mm/s

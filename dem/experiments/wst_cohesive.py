@@ -173,6 +173,12 @@ class CohesiveResult:
     damping_energy: float = math.nan
     friction_energy: float = math.nan
     dashpot_energy: float = math.nan
+    #: (2,) AC, interface: of fracture_energy at the end, the part dissipated by the contacts that still hold
+    #: (D < 1, diffuse damage) [J]; the rest was dissipated by the contacts that ruptured
+    fracture_holding: np.ndarray | None = None
+    #: (2,) AC, interface: sum of U_c (eq 4.13) over the contacts that ruptured [J], what they would have
+    #: dissipated had each followed the envelope of one mode (Figure C.1)
+    u_c_ruptured: np.ndarray | None = None
 
 
 def _series(sim):
@@ -449,6 +455,10 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     tan_w = math.tan(WEDGE_HALF_ANGLE)
     dt_servo = int(servo_every) * sim.dt
     n_coh0 = contacts.m
+    # U_c and material of every initial cohesive pair (a ruptured contact turns law (a), and detection drops it
+    # once its particles part): for the ruptured contacts' U_c at the end
+    u_c_of = {(int(a), int(b)): (float(u), int(mt)) for a, b, u, mt in
+              zip(contacts.i, contacts.j, contacts.param[:, 1], contacts.material)}
 
     state = {"fmax": 0.0, "d_at_fmax": 0.0, "ramped": False, "reason": ""}
     y_bottom = float(np.min(p.y - p.r))
@@ -597,6 +607,15 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         raise RuntimeError(f"{test}: no complete rupture within {max_steps} steps ({where})")
     n_rupt = len(sim.breaks["step"])
     record_extras(sim, step.size)  # the last record can come after the last stop call
+    c = sim.c
+    holding = c.law == COHESIVE
+    itf_c = c.material == 1
+    fracture_holding = np.array([float(np.sum(c.param[holding & ~itf_c, 2])),
+                                 float(np.sum(c.param[holding & itf_c, 2]))])
+    u_c_ruptured = np.zeros(2)
+    for a, b in zip(sim.breaks["contact_i"], sim.breaks["contact_j"]):
+        u, mt = u_c_of.get((min(a, b), max(a, b)), (0.0, 0))
+        u_c_ruptured[1 if mt == 1 else 0] += u
     return CohesiveResult(step, dh, fh, fv, uy, float(fh.max(initial=0.0)), p.n, n_coh0,
                           int(np.count_nonzero(spec.interface_contact)), spec.n_cut, n_rupt, sim.dt, sim.step, wall,
                           k_servo, state["reason"], {k: list(v) for k, v in sim.breaks.items()}, p,
@@ -613,7 +632,8 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
                           np.asarray(rec_stored[:step.size], float),
                           (ac.mu if plate_mu is None else float(plate_mu)) if test == "wst" else math.nan,
                           *(float(sim.energy[k] - e_start[k]) for k in (kernels.E_WORK, kernels.E_DAMPING,
-                                                                        kernels.E_FRICTION, kernels.E_DASHPOT)))
+                                                                        kernels.E_FRICTION, kernels.E_DASHPOT)),
+                          fracture_holding, u_c_ruptured)
 
 
 def support_moment(sim, group, x_plane) -> float:
@@ -654,14 +674,18 @@ def energy_budget(res: "CohesiveResult") -> dict:
     trapezoid rule over the records); ``boundary_work``: the same work summed step by step by the solver.
     What the solver's force loop and integration dissipated, each summed step by step
     (:mod:`dem.solver.kernels`): ``fracture`` (the cohesive contacts' damage, ``fracture_ac`` +
-    ``fracture_interface``), ``friction`` (Coulomb slip, and the shear springs of contacts that open),
+    ``fracture_interface``; of these, ``fracture_ruptured_ac`` / ``_interface`` by the contacts that ruptured,
+    against ``u_c_ruptured_ac`` / ``_interface``, the sum of their U_c, and ``fracture_holding_ac`` /
+    ``_interface`` by those that still hold), ``friction`` (Coulomb slip, and the shear springs of contacts that open),
     ``dashpot`` (the contact dashpots), ``damping`` (local damping). ``stored``: elastic energy of the contact
     springs plus kinetic energy at the end. ``other`` = work - fracture - stored (friction, dashpots, damping
     and the records' trapezoid error); ``residual`` = boundary_work - every account - stored: the error of
     the time integration (the forces' work over a step against the energy they store), which closes the
     account, small against the work (tests/test_wst_cohesive.py)."""
+    split = tuple(f"{k}_{m}" for k in ("fracture_ruptured", "u_c_ruptured", "fracture_holding")
+                  for m in ("ac", "interface"))
     keys = ("work", "fracture", "fracture_ac", "fracture_interface", "stored", "other", "boundary_work",
-            "damping", "friction", "dashpot", "residual")
+            "damping", "friction", "dashpot", "residual") + split
     if res.step.size == 0:
         return {k: math.nan for k in keys}
     w = released_energy(res.delta_h, res.force_h)
@@ -673,7 +697,11 @@ def energy_budget(res: "CohesiveResult") -> dict:
     return {"work": w, "fracture": frac, "fracture_ac": float(res.fracture_energy[-1, 0]),
             "fracture_interface": float(res.fracture_energy[-1, 1]), "stored": stored, "other": w - frac - stored,
             "boundary_work": res.boundary_work, "damping": res.damping_energy, "friction": res.friction_energy,
-            "dashpot": res.dashpot_energy, "residual": res.boundary_work - dissipated - stored}
+            "dashpot": res.dashpot_energy, "residual": res.boundary_work - dissipated - stored,
+            **{f"fracture_ruptured_{m}": float(res.fracture_energy[-1, k] - res.fracture_holding[k])
+               for k, m in enumerate(("ac", "interface"))},
+            **{f"u_c_ruptured_{m}": float(res.u_c_ruptured[k]) for k, m in enumerate(("ac", "interface"))},
+            **{f"fracture_holding_{m}": float(res.fracture_holding[k]) for k, m in enumerate(("ac", "interface"))}}
 
 
 def released_energy(delta_h, force_h) -> float:

@@ -26,7 +26,9 @@ printed, what the issue specifies) or ``"diameter"`` (the section of eq 4.11). M
 docs/cohesive.md; the rows of the scorecard are measured with the default.
 
 Sign convention (dem.laws): delta_n > 0 opens the contact; f_n > 0 is tension. Units: N, m, J.
-Per-contact storage: ``param[:, 0]`` accumulated shear displacement delta_s [m], ``param[:, 1]`` U_c [J].
+Per-contact storage: ``param[:, 0]`` accumulated shear displacement delta_s [m], ``param[:, 1]`` U_c [J],
+``param[:, 2]`` the energy the contact has dissipated by damage so far [J] (the solver's account,
+:func:`damage_dissipation` summed step by step).
 """
 import math
 

@@ -202,6 +202,7 @@ def _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks
                 damage[c] = d
                 if d > d_old:
                     e = cohesive_law.damage_dissipation(kn[c], ks[c], delta_n, delta_s, d_old, d)
+                    param[c, 2] += e
                     if material[c] == 1:
                         e_coh1 += e
                     else:

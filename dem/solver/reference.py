@@ -84,8 +84,9 @@ def contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass, ci, cj, law, k
             param[c, 0] = delta_s
             f_n, f_s, dmg = _cohesive_forces(kn[c], ks[c], fn_max[c], fs_max[c], param[c, 1], delta_n, delta_s,
                                              damage[c])
-            energy[E_COHESIVE_1 if material[c] == 1 else E_COHESIVE] += _damage_dissipation(
-                kn[c], ks[c], delta_n, delta_s, damage[c], dmg)
+            e = _damage_dissipation(kn[c], ks[c], delta_n, delta_s, damage[c], dmg)
+            param[c, 2] += e
+            energy[E_COHESIVE_1 if material[c] == 1 else E_COHESIVE] += e
             damage[c] = dmg
             if dmg >= 1.0:
                 breaks.append((c, step, _cohesive_mode(kn[c], ks[c], delta_n, delta_s), x[i] + a_i * nx,
