@@ -34,9 +34,9 @@ VELOCITY = 1  #: degree of freedom driven at a prescribed velocity (0 = fixed)
 
 # The solver's energy accounts [J], slots of the ``energy`` array the kernels add to (Simulation.energy).
 # The integration books the boundary's work and local damping; the force loop books what the contact
-# laws dissipate, each as the drop of the stored spring energy when a law's internal variable updates at
-# the step's displacement (damage, slip, rupture), so that work = kinetic + spring energy + the
-# dissipations to the time integration's error, for any path (tests/test_energy_account.py).
+# laws dissipate (damage, rupture, slip, dashpots: each law module's pure function, the part of the
+# step's work that its springs do not store), so that work = kinetic + spring energy + the dissipations
+# to the time integration's error, for any path (tests/test_energy_account.py).
 E_ABS_WORK = 0  #: sum of |work| of the driven degrees of freedom and external forces
 E_WORK = 1  #: work of the boundary (driven degrees of freedom, external forces) on the particles
 E_DAMPING = 2  #: Cundall's local damping
@@ -346,7 +346,8 @@ def contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
     """Update every contact's forces for one step and add them to ``force`` (n, 3): fx, fy, moment.
 
     Broken bonds, and cohesive contacts whose damage reaches D = 1 (thesis 4.3.1.4), are switched to the
-    linear law and recorded in the break buffers. A cohesive contact accumulates its shear displacement
+    linear law and recorded in the break buffers. ``energy`` (N_ENERGY) gets the laws' dissipation (slots E_COHESIVE ..
+    E_DASHPOT; ``material`` picks the cohesive slot). A cohesive contact accumulates its shear displacement
     in ``param[c, 0]`` and keeps its damage in ``damage[c]`` (never decreasing).
 
     The loop runs in blocks of BLOCK contacts, in passes: gather, geometry (the square roots and
