@@ -346,9 +346,10 @@ def contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
     """Update every contact's forces for one step and add them to ``force`` (n, 3): fx, fy, moment.
 
     Broken bonds, and cohesive contacts whose damage reaches D = 1 (thesis 4.3.1.4), are switched to the
-    linear law and recorded in the break buffers. ``energy`` (N_ENERGY) gets the laws' dissipation (slots E_COHESIVE ..
-    E_DASHPOT; ``material`` picks the cohesive slot). A cohesive contact accumulates its shear displacement
-    in ``param[c, 0]`` and keeps its damage in ``damage[c]`` (never decreasing).
+    linear law and recorded in the break buffers. ``energy`` (N_ENERGY) gets the laws' dissipation
+    (slots E_COHESIVE .. E_DASHPOT; ``material`` picks the cohesive slot). A cohesive contact accumulates
+    its shear displacement in ``param[c, 0]`` and its damage dissipation in ``param[c, 2]``, and keeps its
+    damage in ``damage[c]`` (never decreasing).
 
     The loop runs in blocks of BLOCK contacts, in passes: gather, geometry (the square roots and
     divisions, vectorized), then laws and force scatter (vectorized bond law for a block whose contacts
