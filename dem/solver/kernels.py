@@ -225,11 +225,11 @@ def _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks
                 vn = buf[_VN + k]
                 c_n = 2.0 * beta_visc * math.sqrt(m_eff * kn[c])
                 f_n += c_n * vn
-                e_visc += c_n * vn * vn * dt
+                e_visc += c_n * vn * vn
                 if lw != BAR:
                     c_s = 2.0 * beta_visc * math.sqrt(m_eff * ks[c])
                     f_s += c_s * vt
-                    e_visc += c_s * vt * vt * dt
+                    e_visc += c_s * vt * vt
             fx = f_n * nx - f_s * ny
             fy = f_n * ny + f_s * nx
             fxi += fx
@@ -251,7 +251,7 @@ def _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks
     energy[E_COHESIVE_1] += e_coh1
     energy[E_BOND] += e_bond
     energy[E_FRICTION] += e_fric
-    energy[E_DASHPOT] += e_visc
+    energy[E_DASHPOT] += e_visc * dt  # c v^2 summed over the block, times the step
 
 
 @njit(cache=True)
