@@ -682,26 +682,26 @@ def energy_budget(res: "CohesiveResult") -> dict:
     and the records' trapezoid error); ``residual`` = boundary_work - every account - stored: the error of
     the time integration (the forces' work over a step against the energy they store), which closes the
     account, small against the work (tests/test_wst_cohesive.py)."""
-    split = tuple(f"{k}_{m}" for k in ("fracture_ruptured", "u_c_ruptured", "fracture_holding")
-                  for m in ("ac", "interface"))
-    keys = ("work", "fracture", "fracture_ac", "fracture_interface", "stored", "other", "boundary_work",
-            "damping", "friction", "dashpot", "residual") + split
+    mats = ("ac", "interface")
     if res.step.size == 0:
-        return {k: math.nan for k in keys}
+        return {k: math.nan for k in ("work", "fracture", "fracture_ac", "fracture_interface", "stored", "other",
+                                      "boundary_work", "damping", "friction", "dashpot", "residual")
+                + tuple(f"{k}_{m}" for k in ("fracture_ruptured", "u_c_ruptured", "fracture_holding") for m in mats)}
     w = released_energy(res.delta_h, res.force_h)
     if res.force_v_plates is not None:  # wst: both plates move vertically by uy_plates
         w -= released_energy(res.uy_plates, 2.0 * np.asarray(res.force_v, float))
     frac = float(res.fracture_energy[-1].sum())
     stored = float(res.stored_energy[-1])
     dissipated = frac + res.friction_energy + res.dashpot_energy + res.damping_energy
-    return {"work": w, "fracture": frac, "fracture_ac": float(res.fracture_energy[-1, 0]),
-            "fracture_interface": float(res.fracture_energy[-1, 1]), "stored": stored, "other": w - frac - stored,
-            "boundary_work": res.boundary_work, "damping": res.damping_energy, "friction": res.friction_energy,
-            "dashpot": res.dashpot_energy, "residual": res.boundary_work - dissipated - stored,
-            **{f"fracture_ruptured_{m}": float(res.fracture_energy[-1, k] - res.fracture_holding[k])
-               for k, m in enumerate(("ac", "interface"))},
-            **{f"u_c_ruptured_{m}": float(res.u_c_ruptured[k]) for k, m in enumerate(("ac", "interface"))},
-            **{f"fracture_holding_{m}": float(res.fracture_holding[k]) for k, m in enumerate(("ac", "interface"))}}
+    out = {"work": w, "fracture": frac, "fracture_ac": float(res.fracture_energy[-1, 0]),
+           "fracture_interface": float(res.fracture_energy[-1, 1]), "stored": stored, "other": w - frac - stored,
+           "boundary_work": res.boundary_work, "damping": res.damping_energy, "friction": res.friction_energy,
+           "dashpot": res.dashpot_energy, "residual": res.boundary_work - dissipated - stored}
+    for k, m in enumerate(mats):
+        out[f"fracture_ruptured_{m}"] = float(res.fracture_energy[-1, k] - res.fracture_holding[k])
+        out[f"u_c_ruptured_{m}"] = float(res.u_c_ruptured[k])
+        out[f"fracture_holding_{m}"] = float(res.fracture_holding[k])
+    return out
 
 
 def released_energy(delta_h, force_h) -> float:

@@ -18,6 +18,7 @@ from dem.laws import bond as bond_law
 from dem.laws import cohesive as cohesive_law
 from dem.laws import linear as linear_law
 from dem.laws import geometry
+from dem.solver.kernels import E_BOND, E_COHESIVE, E_COHESIVE_1, E_DASHPOT, E_FRICTION  # the accounts' slots
 
 FREE = 0
 VELOCITY = 1
@@ -33,9 +34,6 @@ _cohesive_forces = cohesive_law.forces.py_func
 _damage_dissipation = cohesive_law.damage_dissipation.py_func
 _bond_released = bond_law.released_energy.py_func
 _slip_energy = linear_law.slip_energy.py_func
-
-# slots of the energy accounts (dem.solver.kernels.E_*)
-E_COHESIVE, E_COHESIVE_1, E_BOND, E_FRICTION, E_DASHPOT = 3, 4, 5, 6, 7
 
 
 def _cohesive_mode(kn, ks, delta_n, delta_s):
