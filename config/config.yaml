@@ -184,6 +184,7 @@ cohesive_law:             # Section 4.3.1, used by wst_cohesive, wst_interface a
   plate_mu: null           # friction between the WSTs' loading plates and the specimen (cohesive WSTs, interface
                            # WSTs, the AC calibration's WST); null: mu. 0 keeps the material's friction and
                            # takes the plates' out (measured with mu 0 for all: Tables 4.2-4.3 flat, G slope 0.654)
+                           # The default is a choice (thesis silent): docs/cohesive.md, "The plates' friction"
 wst_cohesive:             # Section 4.3.2: preliminary checks of the cohesive law on a homogeneous WST; geometry and
                           # boundary conditions in docs/cohesive.md (a from the top face; servo of eq 4.15)
   material:               # contact values of 4.3.2 (E = 5.4 GPa, nu = 0.34 in the thesis)
