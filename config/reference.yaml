@@ -192,8 +192,9 @@ rows:
     thesis: converged
     unit: "1"
     tolerance: {kind: max, value: 0.02}
-    section: "4.3.2.1 (no visible change at or below 0.5 mm/s)"
-    why: '"No visible change" in a figure: about a line width, 1-2 % of the force axis.'
+    section: "4.3.2.1, Figure 4.6 (at or below 0.5 mm/s 'curves of an almost identical shape')"
+    why: '"Almost identical" curves in a figure, no number printed: about a line width, 1-2 % of the force
+      axis (our reading).'
 
   - id: wst_coh.size_spread_GIC
     quantity: (max - min) / mean of G_IC over the mean radii 1, 2, 3, 4 mm
@@ -201,15 +202,18 @@ rows:
     unit: "1"
     tolerance: {kind: max, value: 0.10}
     section: "4.3.2.2"
-    why: The issue's and the thesis's criterion, a spread of at most 10 %.
+    why: The issue's criterion, a spread of at most 10 %. The thesis prints no number ("independent on the
+      particle size", "an identical energy release", 4.3.2.2, Figure 4.7).
 
   - id: wst_coh.GIC_over_Gc
     quantity: released energy per ligament area G_IC over the contact G_c (asphalt concrete)
     thesis: 1.2
     unit: "1"
     tolerance: {kind: relative, value: 0.10}
-    section: "4.3.2.2, 4.4 (G_IC = 120 N/m for G_c = 100 N/m)"
-    why: G_IC itself may vary by 10 % with the particle size (wst_coh.size_spread_GIC), so 10 % here.
+    section: "4.4.2.1 (G_IC = 120 N/m 'due to the calibration' for G_c = 100 N/m); 4.3.2.2 says only that
+      G_c 'effectively defines' G_IC"
+    why: A choice, no precision printed; G_IC itself may vary by 10 % with the particle size
+      (wst_coh.size_spread_GIC), so 10 % here.
 
   - id: wst_int.Fv_over_Fh_band
     quantity: F_v/F_h during the whole interface WST at the thesis's opening rate (wst_interface.servo_check,
@@ -218,8 +222,9 @@ rows:
     thesis: 0.1228
     unit: "1"
     tolerance: {kind: range, low: 0.11, high: 0.13}
-    section: "4.4.2.2, eq 4.15"
-    why: The thesis's band of the servo-controlled ratio, 0.11-0.13.
+    section: "4.4.2.2, eq 4.15, Figure 4.12"
+    why: The thesis's band of the servo-controlled ratio, 0.11-0.13; 0.1228 = tan(7 deg). Its text writes
+      "F_h/F_v ... ranging from 0.11 to 0.13", read as F_v/F_h (the inverse would be 7.7-9.1).
 
   - id: wst_int.Ei_slope
     quantity: slope of the IM-identified E_i against the DEM input E_int
@@ -227,7 +232,8 @@ rows:
     unit: "1"
     tolerance: {kind: absolute, value: 0.05}
     section: "4.4.4.1, Table 4.1"
-    why: The identified values of Tables 4.1-4.4 are printed with two significant figures (+-5 %).
+    why: Table 4.1 prints E_i = E_int in every row ("perfect linearity", one significant figure); +-0.05 is
+      our allowance for a slope through three points (a choice).
 
   - id: wst_int.Sigma_slope
     quantity: slope of the IM-identified Sigma_i against the DEM input Sigma_int
@@ -235,7 +241,9 @@ rows:
     unit: "1"
     tolerance: {kind: absolute, value: 0.05}
     section: "4.4.4.2, Table 4.2"
-    why: Two significant figures in Table 4.2 (and its row c disagrees with Table 4.1), so +-0.05.
+    why: Table 4.2's five rows (three significant figures) give 1.163 through the origin, 1.165 with an
+      intercept; its row c (1.62e4 at Sigma_int 1.4e4) disagrees with Table 4.1 (1.16e4 for the same inputs).
+      +-0.05 is our allowance for a slope of five means of three specimens (a choice).
 
   - id: wst_int.G_slope
     quantity: slope of the IM-identified G_i against the DEM input G_int
@@ -243,7 +251,8 @@ rows:
     unit: "1"
     tolerance: {kind: absolute, value: 0.05}
     section: "4.4.4.3, Table 4.3"
-    why: Two significant figures in Table 4.3, so +-0.05.
+    why: The thesis prints no slope; Table 4.3 gives 1.161 through the origin, 1.135 with an intercept and
+      23/20 = 1.15 at its row e; 1.15 is the issue's reading. +-0.05 covers the three readings.
 
   - id: im.converged_n
     quantity: smallest number of IM springs above which F_h(delta_h) changes by less than 1 %
@@ -251,18 +260,22 @@ rows:
     unit: "1"
     tolerance: {kind: max, value: 20}
     section: "4.4.3.5, Figure 4.18"
-    why: The thesis finds converged results above 20 springs; converging with fewer is consistent.
+    why: '"A convergent result is obtained for more than 20 springs" (and "substantially the same for n equal
+      to 10 to 25"); the 1 % criterion is ours, the thesis reads Figure 4.18. Converging with fewer is consistent.'
 
   - id: dtt.best_a
-    quantity: initial crack length of the direct tension test that best matches the homogeneous IM
+    quantity: initial crack length a of the DEM direct tension test whose mean peak stress F_h,max/(H t) is
+      nearest the strength Sigma_i the IM identifies on the WST of the same interface (the homogeneous IM's
+      peak); our reading of "an ideal fit", which names no reference (docs/cohesive.md)
     thesis: 0.014
     unit: m
     tolerance: {kind: absolute, value: 0.001}
     section: "4.5, Figures 4.24, 4.25"
-    why: A choice among a = 0, a -> 0 and 14 mm; agreement means the same choice.
+    why: A choice among the three crack lengths the thesis runs (0, one row of bonds, 14 mm); +-1 mm only
+      tells them apart.
 
   - id: kim.K_IC
-    quantity: K_IC from eq 4.1 for F_h,max = 2.8 kN, b = 110 mm, t = 50 mm
+    quantity: K_IC from eq 4.1 for F_h,max = 2.8 kN, b = 110 mm, t = 50 mm, a = 27.5 mm (Appendix D)
     thesis: 0.82e+6
     unit: Pa m^0.5
     tolerance: {kind: relative, value: 0.02}

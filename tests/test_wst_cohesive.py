@@ -351,6 +351,12 @@ def test_table_slopes_from_im_fits(tmp_path):
         fit = tmp_path / f"f{k}.json"
         fit.write_text(json.dumps({"E_i_over_w_i": e / 0.002, "Sigma_i": 1.16 * s, "G_i": 1.15 * g}))
         points.append(f"{name}={mean}={fit}")
+    # Table 4.4: two bands, the stiffness inversely proportional to the thickness, Sigma_i and G_i falling
+    for k, (w_i, s_i, g_i) in enumerate([(0.008, 1.42e4, 5.59), (0.002, 1.62e4, 6.5)]):
+        mean = _curve_file(tmp_path / f"w{k}.nc", d, f, int_E=1e6, int_sigma=1.4e4, int_g_c=5.5, w_i=w_i)
+        fit = tmp_path / f"fw{k}.json"
+        fit.write_text(json.dumps({"E_i_over_w_i": 1e6 / w_i, "Sigma_i": s_i, "G_i": g_i}))
+        points.append(f"w={mean}={fit}")
     args = argparse.Namespace(points=points, dtt=[], dtt_reference=None, outdir=str(tmp_path / "out"),
                               metrics=str(tmp_path / "m.json"))
     assert table_main(args) == 0
@@ -359,6 +365,9 @@ def test_table_slopes_from_im_fits(tmp_path):
     assert m["wst_int.Sigma_slope"] == pytest.approx(1.16)
     assert m["wst_int.G_slope"] == pytest.approx(1.15)
     assert (tmp_path / "out" / "table4_2.csv").read_text().count("\n") == 3
+    assert m["wst_int.stiffness_vs_inverse_thickness"] == pytest.approx(1.0)
+    assert m["wst_int.G_change_thin_to_thick"] == pytest.approx(5.59 / 6.5 - 1.0)
+    assert m["wst_int.Sigma_change_thin_to_thick"] == pytest.approx(1.42 / 1.62 - 1.0)
 
 
 def test_size_check_groups_one_nominal_radius_across_seeds():

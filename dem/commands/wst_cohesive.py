@@ -717,6 +717,9 @@ def table_main(args) -> int:
     if len(by["w"]) >= 2:
         w_sorted = sorted(by["w"], key=lambda r: r["w_i"])
         metrics["wst_int.G_change_thin_to_thick"] = w_sorted[-1]["G_i"] / w_sorted[0]["G_i"] - 1.0
+        # Table 4.4 keeps G_i at 6.5 N/m and lowers Sigma_i by 1.62/1.42: its text's "14 %" is the strength's
+        # change (docs/cohesive.md), so both are reported
+        metrics["wst_int.Sigma_change_thin_to_thick"] = w_sorted[-1]["Sigma_i"] / w_sorted[0]["Sigma_i"] - 1.0
         # stiffness inversely proportional to thickness: slope of E_i/w_i against 1/w_i through the origin,
         # over the E_int of the sweep (1.0 means E_i = E_int at every thickness)
         metrics["wst_int.stiffness_vs_inverse_thickness"] = slope_through_origin(
