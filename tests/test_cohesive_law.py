@@ -41,6 +41,42 @@ def test_area_under_curve_is_fracture_energy(angle):
     assert fmax / ke < dmax  # softening branch exists for these numbers
 
 
+@pytest.mark.parametrize("angle, ke_hand, fmax_hand", [
+    # eq 4.9, 4.10 by hand for fn_max = 8 kN, fs_max = 4 kN, k_s = k_n / 4.5:
+    # 45 deg: k_e = 2 kn ks / (kn + ks), f_max = 2 fn fs / (fn + fs) = 5,333.3 N
+    (45.0, 2 * KN * KS / (KN + KS), 2 * 8e3 * 4e3 / 12e3),
+    # 30 deg (cos^2 = 3/4, sin^2 = 1/4): k_e = kn ks / (0.75 kn + 0.25 ks), f_max = 32e6 / 7e3 = 4,571.4 N
+    (30.0, KN * KS / (0.75 * KN + 0.25 * KS), 8e3 * 4e3 / (0.75 * 8e3 + 0.25 * 4e3)),
+])
+def test_mixed_mode_peak_and_slope_with_unequal_strengths(angle, ke_hand, fmax_hand):
+    """The force a contact reaches along a fixed mixed-mode direction is eq 4.10's f_max, on the slope of
+    eq 4.9, and the area under |f| - delta (eq 4.8) is U_c: with fn_max != fs_max and k_n != k_s, so that a
+    wrong interpolation in theta (e.g. fn sin^2 + fs cos^2) fails."""
+    fn_max, fs_max = 8e3, 4e3
+    th = math.radians(angle)
+    dirn = np.array([math.sin(th) / KN, math.cos(th) / KS])  # k_n dn : k_s ds = sin : cos
+    dirn /= np.linalg.norm(dirn)
+    dmax = 2 * UC / fmax_hand
+    s = np.linspace(0.0, 1.5 * dmax / (dirn @ [math.sin(th), math.cos(th)]), 40_001)
+    d = 0.0
+    f_mag = np.empty(s.size)
+    along = np.empty(s.size)
+    for k, sk in enumerate(s):
+        dn, ds = sk * dirn
+        fn, fs, d = cohesive.forces(KN, KS, fn_max, fs_max, UC, dn, ds, d)
+        f_mag[k] = math.hypot(fn, fs)
+        along[k] = dn * math.sin(th) + ds * math.cos(th)  # eq 4.8
+        if k:  # the force keeps the direction theta of eq 4.7 while it softens
+            assert math.atan2(fn, fs) == pytest.approx(th, abs=1e-9) or f_mag[k] == 0.0
+    assert d == 1.0
+    assert f_mag.max() == pytest.approx(fmax_hand, rel=1e-4)
+    k1 = np.searchsorted(along, 0.5 * fmax_hand / ke_hand)  # on the elastic branch
+    assert f_mag[k1] / along[k1] == pytest.approx(ke_hand, rel=1e-9)
+    # delta_e = f_max / k_e, to one step of the path
+    assert along[np.argmax(f_mag)] == pytest.approx(fmax_hand / ke_hand, abs=1.01 * (along[1] - along[0]))
+    assert np.trapezoid(f_mag, along) == pytest.approx(UC, rel=2e-4)  # eq 4.12: 0.5 f_max delta_max = U_c
+
+
 def test_unload_reload_follows_damaged_slope_and_dissipates_nothing():
     dn_e = FN / KN
     dmax = 2 * UC / FN

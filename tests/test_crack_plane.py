@@ -109,8 +109,10 @@ def test_command_groups_packings_by_radius(tmp_path):
     small = [r["GIC_straight_over_Gc"] for r in runs[:2]]
     assert groups[0]["GIC_straight_over_Gc"] == pytest.approx(np.mean(small), rel=1e-12)
     assert groups[1]["GIC_straight_over_Gc"] == pytest.approx(runs[2]["GIC_straight_over_Gc"], rel=1e-12)
-    # a straight cut through a disordered bonded packing releases less than G_c per area (docs/cohesive.md)
-    assert all(0.2 < r["GIC_straight_over_Gc"] < 1.2 for r in runs)
+    # a straight cut through a disordered bonded packing releases less than G_c per area: about
+    # 2 Z phi <min R> / (pi^2 <R>), 0.5-0.7 at Z = 3.9-4.3, phi = 0.83 (docs/cohesive.md); 1 would take a
+    # hexagonal-like network, Z ~ 5.5-7 (the hexagonal lattice, Z = 6: 2/sqrt(3), test above)
+    assert all(0.3 < r["GIC_straight_over_Gc"] < 1.0 for r in runs)
     assert json.loads(d["provenance"]["config"])["w_i"] == 0.0
     assert all(r["G_band_capacity_over_Gc"] == 0.0 for r in runs)  # no band
     # with a band: its contacts include every contact a straight crack below the tip cuts, so the band

@@ -99,23 +99,30 @@ def test_work_equals_energy_plus_dissipation(block, law, alpha, beta_visc):
 
 
 def test_the_residual_is_the_time_steps_error(block):
-    """Strong bonds: the account closes to rounding; bonds that snap leave a residual of first order in
-    the time step (measured -1.74 % of the work at the default dt, -0.54 % at a quarter of it)."""
+    """The residual is first order in the time step. Strong bonds (none breaks): the boundary's work is
+    booked with the force at the start of each step (a left-point rule), a residual of 0.083 % of the work
+    at the default dt that halves with dt (measured 0.0833 / 0.0417 / 0.0208 % at dt, dt/2, dt/4). Bonds
+    that snap add the error of their rupture within a step: -1.74 / -1.19 / -0.54 % at dt, dt/2, dt/4."""
     _, work, stored, booked = run_block(block, None, 0.0, 0.0, ((0.0, V, 1200),))
     res = [work - stored - booked]
     _, work4, stored4, booked4 = run_block(block, None, 0.0, 0.0, ((0.0, V, 1200),), dt_factor=0.25)
     res.append(work4 - stored4 - booked4)
     assert abs(res[0]) > 0.005 * work  # snapping bonds: a visible error ...
     assert abs(res[1]) < 0.5 * abs(res[0])  # ... that falls with the time step
-    p = block.copy()
-    sim = Simulation(p, make_bonds(p, 2e9, 2.5, sigma_n=2e9, sigma_s=4e9), alpha=0.0, record_every=0)
-    sim.add_group("bottom", np.nonzero(p.y - p.r < 0.1 * HEIGHT)[0])
-    sim.add_group("top", np.nonzero(p.y + p.r > 0.9 * HEIGHT)[0])
-    sim.fix("bottom")
-    sim.set_velocity("top", vx=0.0, vy=V, omega=0.0)
-    sim.run(1199)
-    v_before = (p.vx.copy(), p.vy.copy(), p.omega.copy())
-    sim.run(1)
-    assert not sim.breaks["step"]
-    assert free_kinetic_energy(sim, v_before) + sim.strain_energy() == pytest.approx(sim.energy[kernels.E_WORK],
-                                                                                   rel=2e-3)
+    strong = []
+    for dt_factor in (1.0, 0.5):
+        p = block.copy()
+        sim = Simulation(p, make_bonds(p, 2e9, 2.5, sigma_n=2e9, sigma_s=4e9), alpha=0.0, record_every=0)
+        sim.dt *= dt_factor
+        sim.add_group("bottom", np.nonzero(p.y - p.r < 0.1 * HEIGHT)[0])
+        sim.add_group("top", np.nonzero(p.y + p.r > 0.9 * HEIGHT)[0])
+        sim.fix("bottom")
+        sim.set_velocity("top", vx=0.0, vy=V, omega=0.0)
+        sim.run(int(1200 / dt_factor) - 1)
+        v_before = (p.vx.copy(), p.vy.copy(), p.omega.copy())
+        sim.run(1)
+        assert not sim.breaks["step"]
+        w = sim.energy[kernels.E_WORK]
+        strong.append((w - free_kinetic_energy(sim, v_before) - sim.strain_energy()) / w)
+    assert abs(strong[0]) < 2e-3  # an intact block closes 20 x better than a torn one ...
+    assert strong[1] / strong[0] == pytest.approx(0.5, abs=0.02)  # ... and exactly at first order

@@ -12,11 +12,12 @@ R = 1e-3
 KN = 20e9 * 2 * R / (2 * R)
 
 
-def shadow_energy_run(sim, n_steps):
+def shadow_energy_run(sim, n_steps, fn=None):
     """Run one step at a time; return the leapfrog invariant E_n = 1/2 m v(n-1/2).v(n+1/2) + U(x_n).
 
     For a linear system this quantity is exactly conserved by central differences; the plain
-    (half-step) kinetic plus strain energy oscillates by O((omega dt)^2).
+    (half-step) kinetic plus strain energy oscillates by O((omega dt)^2). ``fn``: a list that receives the
+    first contact's normal force after every step.
     """
     p = sim.p
     m, inertia = p.mass, p.inertia
@@ -27,17 +28,32 @@ def shadow_energy_run(sim, n_steps):
         u = sim.strain_energy()
         ke = 0.5 * np.sum(m * (v0[0] * p.vx + v0[1] * p.vy)) + 0.5 * np.sum(inertia * v0[2] * p.omega)
         out.append(ke + u)
+        if fn is not None:
+            fn.append(float(sim.c.fn[0]))
     return np.array(out)
 
 
 def test_undamped_bonded_pair_conserves_energy():
     sim = bonded_pair(alpha=0.0, record_every=0)
     sim.p.vx[:] = [-0.01, 0.01]  # axial vibration of a free pair
-    e = shadow_energy_run(sim, 10_000)
+    fn = []
+    e = shadow_energy_run(sim, 10_000, fn)
     assert np.ptp(e) / e.mean() < 1e-6
     assert sim.c.law[0] != 0  # still bonded
-    # the pair really vibrated: normal force changed sign many times
-    assert abs(sim.c.fn[0]) > 0
+    # the pair really vibrated, at the two-body frequency omega = sqrt(k_n / (m/2)) as central differences
+    # integrate it, sin(omega_h dt / 2) = omega dt / 2 (omega dt = 1.0 here: omega_h 4.7 % above omega);
+    # the normal force changes sign twice per period
+    fn = np.asarray(fn)
+    crossings = np.count_nonzero(np.sign(fn[1:]) != np.sign(fn[:-1]))
+    omega = np.sqrt(KN / (0.5 * sim.p.mass[0]))
+    omega_h = 2.0 / sim.dt * np.arcsin(0.5 * omega * sim.dt)
+    assert crossings == pytest.approx(10_000 * sim.dt * omega_h / np.pi, abs=2)
+    assert crossings > 20
+    # amplitude: the kinetic energy 2 (1/2 m v^2) stored at the turning points, 1/2 k_n d^2 = m v^2, in the
+    # leapfrog's discrete solution d_n = A sin(omega_h n dt), A = v dt / sin(omega_h dt): 1/sqrt(1 - (omega
+    # dt/2)^2) = 1.154 x the continuous amplitude (its samples come within 1e-3 of the turning points)
+    amplitude = 0.01 * np.sqrt(2 * KN * sim.p.mass[0]) / np.sqrt(1.0 - (0.5 * omega * sim.dt) ** 2)
+    assert np.abs(fn).max() == pytest.approx(amplitude, rel=1e-3)
 
 
 def test_undamped_pair_with_shear_and_rotation_conserves_energy():
