@@ -13,8 +13,7 @@ EPS = 150e-6
 
 def test_first_cycle_hand_value():
     # eq 5.9: D(1) = (C (1 - alpha) eps^(1+beta) / (1 + beta))^(1/(1-alpha)) = (1e9 * 3 / 4 * 1.5e-4^4)^(1/3)
-    k = 1e9 * 3.0 / 4.0 * 1.5e-4**4
-    assert k == pytest.approx(3.796875e-7, rel=1e-12)
+    k = 1e9 * 3.0 / 4.0 * 1.5e-4**4  # 3.796875e-7
     assert l2r.first_cycle_damage(EPS, C, ALPHA, BETA) == pytest.approx(k ** (1 / 3), rel=1e-12)
     assert l2r.first_cycle_damage(EPS, C, ALPHA, BETA) == pytest.approx(0.0072410, rel=1e-4)
 

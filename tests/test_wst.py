@@ -67,6 +67,13 @@ def test_brittle_split_breaks_the_ligament(packing):
     # bonds also break at the corners of the rigid plates in so small a specimen)
     assert np.median(np.abs(bx - 0.5 * L)) < 4 * R
     assert np.mean(by < res.load_line) >= 0.6
-    # the elastic part of F_h(delta_h) is linear and positive
-    k = np.argmax(res.force_h)
-    assert np.all(res.force_h[1:k // 2] > 0)
+    # the elastic part of F_h(delta_h) is linear and positive: a straight line through the rise from
+    # 0.25 F_max to the peak (past the plates' start-up transient of the first records; elastic waves of
+    # the small specimen ride on it) leaves an rms residual below 2 % of F_max (measured 0.9 %, 14 records)
+    f, d = np.asarray(res.force_h), np.asarray(res.delta_h)
+    k = np.argmax(f)
+    assert np.all(f[1:k + 1] > 0)
+    rise = (np.arange(f.size) <= k) & (f >= 0.25 * res.f_max)
+    slope, icpt = np.polyfit(d[rise], f[rise], 1)
+    rms = np.sqrt(np.mean((f[rise] - slope * d[rise] - icpt) ** 2))
+    assert np.count_nonzero(rise) >= 8 and slope > 0 and rms < 0.02 * res.f_max
