@@ -28,6 +28,7 @@ def copy_workflow(dst: Path) -> Path:
     shutil.copy(ROOT / "Snakefile", dst / "Snakefile")
     shutil.copytree(ROOT / "workflow", dst / "workflow", ignore=IGNORE)
     shutil.copytree(ROOT / "config", dst / "config", ignore=IGNORE)
+    shutil.copytree(ROOT / "profiles", dst / "profiles", ignore=IGNORE)  # the default workflow profile
     return dst
 
 
@@ -172,6 +173,8 @@ def e2e(tmp_path_factory):
     shutil.copytree(ROOT / "dem", snapshot / "dem", ignore=IGNORE)
     p = snakemake(work, "-j2", "--configfile", "config/ci.yaml", package_root=snapshot, timeout=900)
     assert p.returncode == 0, f"{p.output[-4000:]}\n{logs_of(work)}"
+    # a plain `snakemake` run reads profiles/default (its scheduler setting, docs/workflow.md)
+    assert "Using workflow specific profile profiles/default" in p.output, p.output[:2000]
     return types.SimpleNamespace(dir=work, package=snapshot)
 
 
