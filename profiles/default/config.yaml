@@ -7,5 +7,7 @@
 # chain of timers, and none ends (Snakemake 9.27: after 173 finished jobs of `make reproduce`, 145 pending
 # 1-s timers in the main process, which used 30 % of a core on thread churn: py-spy, 2026-12-18,
 # docs/workflow.md). Local runs of this workflow start a few hundred jobs in hours, so the limit never binds;
-# a one-hour span keeps the chains but lets each wake once an hour.
-max-jobs-per-timespan: "10000/1h"
+# a ten-second span keeps the chains but lets each wake ten times less often. Not longer: the timers are
+# non-daemon threads, so Snakemake cannot exit before the last one fires (with 1 h it finished the reduced
+# workflow in 2.5 min, then hung).
+max-jobs-per-timespan: "1000/10s"
