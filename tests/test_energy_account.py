@@ -37,12 +37,12 @@ def free_kinetic_energy(sim, v_before=None):
                  + 0.5 * np.sum(p.inertia * free[:, 2] * a[2] * p.omega))
 
 
-def run_block(particles, law, alpha, beta_visc, phases, dt_factor=1.0):
+def run_block(particles, law, alpha, beta_visc, phases, dt_factor=1.0, sigma_n=2e6):
     """Clamp the block's bottom rows and drive its top rows through ``phases`` ((vx, vy, steps), ...);
     returns (simulation, work, stored, booked): the driven rows' work and what the accounts booked (the
     solver's sums) and the change of kinetic (the leapfrog's, at the last step) and spring energy [J]."""
     p = particles.copy()
-    sim = Simulation(p, contacts(p, law), alpha=alpha, beta_visc=beta_visc, record_every=0)
+    sim = Simulation(p, contacts(p, law, sigma_n), alpha=alpha, beta_visc=beta_visc, record_every=0)
     sim.dt *= dt_factor
     sim.add_group("bottom", np.nonzero(p.y - p.r < 0.1 * HEIGHT)[0])
     sim.add_group("top", np.nonzero(p.y + p.r > 0.9 * HEIGHT)[0])
@@ -60,10 +60,10 @@ def run_block(particles, law, alpha, beta_visc, phases, dt_factor=1.0):
     return sim, e[kernels.E_WORK], stored, booked
 
 
-def contacts(particles, law):
+def contacts(particles, law, sigma_n=2e6):
     """Bonds (law (b)) or cohesive contacts of eq 4.6-4.14 between touching particles, strong enough
-    that the block deforms before they rupture."""
-    c = make_bonds(particles, 2e9, 2.5, sigma_n=2e6, sigma_s=4e6)
+    that the block deforms before they rupture (sigma_n [Pa], sigma_s = 2 sigma_n)."""
+    c = make_bonds(particles, 2e9, 2.5, sigma_n=sigma_n, sigma_s=2 * sigma_n)
     if law == COHESIVE:
         r = particles.r
         c = Contacts(c.i, c.j, COHESIVE, c.kn, c.ks, fn_max=c.fn_max, fs_max=c.fs_max, mu=0.5)
@@ -111,18 +111,8 @@ def test_the_residual_is_the_time_steps_error(block):
     assert abs(res[1]) < 0.5 * abs(res[0])  # ... that falls with the time step
     strong = []
     for dt_factor in (1.0, 0.5):
-        p = block.copy()
-        sim = Simulation(p, make_bonds(p, 2e9, 2.5, sigma_n=2e9, sigma_s=4e9), alpha=0.0, record_every=0)
-        sim.dt *= dt_factor
-        sim.add_group("bottom", np.nonzero(p.y - p.r < 0.1 * HEIGHT)[0])
-        sim.add_group("top", np.nonzero(p.y + p.r > 0.9 * HEIGHT)[0])
-        sim.fix("bottom")
-        sim.set_velocity("top", vx=0.0, vy=V, omega=0.0)
-        sim.run(int(1200 / dt_factor) - 1)
-        v_before = (p.vx.copy(), p.vy.copy(), p.omega.copy())
-        sim.run(1)
-        assert not sim.breaks["step"]
-        w = sim.energy[kernels.E_WORK]
-        strong.append((w - free_kinetic_energy(sim, v_before) - sim.strain_energy()) / w)
+        sim, w, stored, booked = run_block(block, None, 0.0, 0.0, ((0.0, V, 1200),), dt_factor, sigma_n=2e9)
+        assert not sim.breaks["step"] and booked == 0.0
+        strong.append((w - stored) / w)
     assert abs(strong[0]) < 2e-3  # an intact block closes 20 x better than a torn one ...
     assert strong[1] / strong[0] == pytest.approx(0.5, abs=0.02)  # ... and exactly at first order
