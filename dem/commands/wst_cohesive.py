@@ -535,6 +535,9 @@ def add_figures_arguments(p):
     p.add_argument("--sweep", nargs="*", default=[], metavar="NAME=MEAN.nc",
                    help="mean curves of the sweeps, NAME in E, Sigma, G, w (Figures 4.19a-4.21a, 4.23)")
     p.add_argument("--dtt", nargs="*", default=[], help="DTT runs (Figure 4.25)")
+    p.add_argument("--dtt-reference", default=None, help="IM fit (im_fit.json) of the WST point whose "
+                   "interface the DTT carries: its homogeneous IM (every spring at the same opening) is drawn "
+                   "beside the DTT curves (Figure 4.25)")
 
 
 def _save(fig, path):
@@ -641,11 +644,20 @@ def figures_main(args) -> int:
         fig, ax = plt.subplots(figsize=(5, 4))
         for a in sorted(by_a):
             grid, fh, _, _ = mean_curve(by_a[a])
-            h = float(by_a[a][0]["attrs"]["H"])
-            ax.plot(grid * 1e3, fh / h, lw=1, label=f"DEM a = {a * 1e3:g} mm (mean of {len(by_a[a])})")
+            h, t = float(by_a[a][0]["attrs"]["H"]), float(by_a[a][0]["attrs"]["t"])
+            ax.plot(grid * 1e3, fh / (h * t), lw=1, label=f"DEM a = {a * 1e3:g} mm (mean of {len(by_a[a])})")
+        title = "Direct tension test (thesis Figure 4.25, DEM side)"
+        if args.dtt_reference:
+            # the homogeneous IM of Section 4.5: all springs open together, so F_h/(H t) follows the bilinear
+            # law of eq 4.17-4.19 itself: Sigma_i at delta_e = Sigma_i/(E_i/w_i), zero at delta_max = 2 G_i/Sigma_i
+            fit = json.loads(Path(args.dtt_reference).read_text())
+            s_i, k_i, g_i = float(fit["Sigma_i"]), float(fit["E_i_over_w_i"]), float(fit["G_i"])
+            ax.plot([0.0, s_i / k_i * 1e3, 2.0 * g_i / s_i * 1e3], [0.0, s_i, 0.0], "k--", lw=1,
+                    label=f"homogeneous IM of the WST fit ($\\Sigma_i$ = {s_i:.3g} Pa, $G_i$ = {g_i:.3g} N/m)")
+            title = "DTT: DEM and the homogeneous IM (thesis Figure 4.25)"
         ax.set_xlabel(r"$\delta_h$ [mm]")
-        ax.set_ylabel(r"$F_h / H$ [Pa] (t = 1 m)")
-        ax.set_title("Direct tension test (thesis Figure 4.25, DEM side)", fontsize=9)
+        ax.set_ylabel(r"$F_h / (H t)$ [Pa]")
+        ax.set_title(title, fontsize=9)
         ax.legend(fontsize=7)
         fig.tight_layout()
         _save(fig, out / "fig4_25_dtt.png")

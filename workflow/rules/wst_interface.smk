@@ -573,11 +573,14 @@ rule wst_cohesive_figures:
         default=wsti_default_runs,
         means=wsti_means,
         dtt=dtt_runs,
+        # the IM fit the DTT is compared with (Figure 4.25's homogeneous IM); defined with the IM rules below
+        dtt_reference=lambda wildcards: wsti_dtt_reference() if WSTI["im_fit"] else [],
     output:
         directory("results/figures/wst_cohesive"),
     params:
         code=code_version("wst-cohesive-figures"),
         sweep=wsti_sweep_figure_args,
+        dtt_reference=lambda wildcards, input: f"--dtt-reference {input.dtt_reference}" if input.dtt_reference else "",
     log:
         "results/logs/wst_cohesive/figures.log",
     benchmark:
@@ -585,7 +588,7 @@ rule wst_cohesive_figures:
     threads: 1
     shell:
         "python -m dem wst-cohesive-figures --outdir {output} --rate {input.rate} --size {input.sizes} "
-        "--default-runs {input.default} --sweep {params.sweep} --dtt {input.dtt} > {log} 2>&1"
+        "--default-runs {input.default} --sweep {params.sweep} --dtt {input.dtt} {params.dtt_reference} > {log} 2>&1"
 
 
 # --- IM fits: `python -m dem im-fit` (dem/analysis/interface_model.py) ---------------------------------
