@@ -648,11 +648,13 @@ def figures_main(args) -> int:
             ax.plot(grid * 1e3, fh / (h * t), lw=1, label=f"DEM a = {a * 1e3:g} mm (mean of {len(by_a[a])})")
         title = "Direct tension test (thesis Figure 4.25, DEM side)"
         if args.dtt_reference:
-            # the homogeneous IM of Section 4.5: all springs open together, so F_h/(H t) follows the bilinear
-            # law of eq 4.17-4.19 itself: Sigma_i at delta_e = Sigma_i/(E_i/w_i), zero at delta_max = 2 G_i/Sigma_i
+            # the homogeneous IM of Section 4.5 (all springs open together): per unit ligament area, the law itself
+            from dem.analysis.interface_model import homogeneous_curve
+
             fit = json.loads(Path(args.dtt_reference).read_text())
             s_i, k_i, g_i = float(fit["Sigma_i"]), float(fit["E_i_over_w_i"]), float(fit["G_i"])
-            ax.plot([0.0, s_i / k_i * 1e3, 2.0 * g_i / s_i * 1e3], [0.0, s_i, 0.0], "k--", lw=1,
+            d_im = np.array([0.0, s_i / k_i, 2.0 * g_i / s_i])  # its corners: 0, delta_e, delta_max
+            ax.plot(d_im * 1e3, homogeneous_curve(d_im, 1.0, 1.0, k_i, s_i, g_i), "k--", lw=1,
                     label=f"homogeneous IM of the WST fit ($\\Sigma_i$ = {s_i:.3g} Pa, $G_i$ = {g_i:.3g} N/m)")
             title = "DTT: DEM and the homogeneous IM (thesis Figure 4.25)"
         ax.set_xlabel(r"$\delta_h$ [mm]")
