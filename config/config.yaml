@@ -144,7 +144,7 @@ fatigue:                  # Sections 5.4-5.7: L2R contact damage (docs/fatigue.m
   integrator: adaptive     # adaptive (exact step) | forward (eq 5.11, fixed dn_cycles)
   tol: 0.02                # adaptive: largest damage increment per step
   dn_cycles: 100.0         # forward: cycle jump Delta_N_C
-  forward_start: cycle1    # forward: cycle1 (eq 5.9 at N = 1, the thesis) | jump
+  forward_start: jump      # forward: jump (D(dN_C) of eq 5.7; the thesis's stable lives) | cycle1 (eq 5.9 at N = 1)
   stop_ratio: 0.4          # runs end at F/F0 = 0.4 (the fatigue life of Section 5.7)
   residual_stiffness: 1.0e-6   # stiffness scale of D = 1 contacts (0: refuse singular systems)
   beam:                    # Section 5.5.1 (lengths in m)
@@ -159,7 +159,7 @@ fatigue:                  # Sections 5.4-5.7: L2R contact damage (docs/fatigue.m
   coarse_packing: fatigue4pb_r2.9   # the default run again on this packing (R_mean 2.9 mm); null: none
   sweeps:                  # Section 5.6; each value replaces the default, the others stay
     dn_cycles: [100.0, 500.0, 1000.0, 2000.0, 4000.0]   # forward integrator (Figure 5.13a)
-    dn_cycles_jump: [500.0, 1000.0, 2000.0, 4000.0]     # the same, forward_start: jump (docs/fatigue.md)
+    dn_cycles_cycle1: [100.0, 500.0, 1000.0, 2000.0, 4000.0]   # the same, forward_start: cycle1 (docs/fatigue.md)
     c: [1.0e+9, 1.0e+10, 2.0e+10, 4.0e+10]              # Figures 5.13b, 5.14
     c_forward: [1.0e+10, 4.0e+10]                        # the C sweep with the forward integrator too
     alpha: [-1.0, -1.5, -2.0, -2.5]                      # Figure 5.16
@@ -172,19 +172,9 @@ fatigue:                  # Sections 5.4-5.7: L2R contact damage (docs/fatigue.m
   tc:                      # Section 5.4: three samples
     seeds: [1, 2, 3]
 cohesive_law:             # Section 4.3.1, used by wst_cohesive, wst_interface and the DTT
-  energy_width: radius     # the section of eq 4.13: radius (U_c = G_c t min(R_i, R_j), as printed, the issue's
-                           # choice) | diameter (U_c = G_c 2 t min(R_i, R_j): the section 2 t min(R_i, R_j)
-                           # of eq 4.11 that carries sigma; the thesis uses one section for the strength and
-                           # half of it for the energy). Measured: diameter doubles G_IC/G_c (docs/cohesive.md)
-  mu: 0.5                  # friction coefficient of a cohesive contact once ruptured (D = 1: law (a), "only the
-                           # elasticity in compression remains", 4.3.1) and of the contacts detection creates, the
-                           # loading plates' included: the thesis gives no value (a choice). Measured: the
-                           # plates' friction carries the IM's G_i excess of some specimens (interface WST seed 2:
-                           # G_i 1.49 G_int with 0.5, 0.71 with 0; docs/cohesive.md, sixth session)
-  plate_mu: null           # friction between the WSTs' loading plates and the specimen (cohesive WSTs, interface
-                           # WSTs, the AC calibration's WST); null: mu. 0 keeps the material's friction and
-                           # takes the plates' out (measured with mu 0 for all: Tables 4.2-4.3 flat, G slope 0.654)
-                           # The default is a choice (thesis silent): docs/cohesive.md, "The plates' friction"
+  energy_width: diameter   # section of eq 4.13: diameter (2 t min R, eq 4.11's; Tables 4.1-4.4) | radius (as printed)
+  mu: 0.5                  # friction of ruptured cohesive contacts and of new contacts (thesis silent; docs/cohesive.md)
+  plate_mu: 0.0            # friction between the WSTs' loading plates and the specimen: 0, PFC's walls (docs/cohesive.md)
 wst_cohesive:             # Section 4.3.2: preliminary checks of the cohesive law on a homogeneous WST; geometry and
                           # boundary conditions in docs/cohesive.md (a from the top face; servo of eq 4.15)
   material:               # contact values of 4.3.2 (E = 5.4 GPa, nu = 0.34 in the thesis)
@@ -208,9 +198,7 @@ wst_cohesive:             # Section 4.3.2: preliminary checks of the cohesive la
                            # F_v/F_h 0.075-0.129 over the whole interface WST at 10 mm/s); contact (one contact's
                            # k_n: oscillates before the peak) | sum (all initial contacts: lags; docs/cohesive.md)
   stop_fraction: 0.02
-  delta_max: 1.0e-4        # m: the checks end at delta_h = 100 um: measured (R 2 mm, 10 mm/s) F_h falls to 7 % of
-                          # its peak by then, then stays at about 8 % (the halves pivot on the support and press
-                          # at the bottom: friction, not fracture), so G_IC integrated further grows without end
+  delta_max: 2.0e-4        # m: the checks end at 17 x the contact rupture opening 2 G_c/sigma (12 um)
   record_every: 200
   rate_check:             # Figure 4.6: one specimen at every rate (the thesis: R_mean = 1 mm; ours 2 mm, 8 x cheaper)
     packing: wst_coh_r2
@@ -229,10 +217,10 @@ wst_cohesive:             # Section 4.3.2: preliminary checks of the cohesive la
     Sigma_t: 2.0e+6          # Pa, AC target tensile strength (thesis 4.4.4)
     G_IC: 120.0              # N/m, AC target energy release rate
     dtt_packing: wst_coh_block
-    wst_packing: wst_coh_r2
+    wst_packing: wst_coh_r1  # the thesis's R_mean = 1 mm (4.4.2.1)
     seeds: [1]
-    v_h: 0.005
-    delta_max: 4.0e-4      # m, WST end (the contact G_c/sigma is 4 x that of the checks; see delta_max above)
+    v_h: 0.001               # m/s, the thesis's rate (4.4.2.2)
+    delta_max: 8.0e-4        # m, WST end: 4 x the checks' window, as the contact G_c/sigma
 
 wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); campaign design and costs in docs/cohesive.md
   packing: wst_interface

@@ -167,6 +167,40 @@ def test_engine_two_particles_dissipate_u_c(angle):
     assert abs(fx[-1]) + abs(fy[-1]) == 0.0
 
 
+@pytest.mark.parametrize("energy_width, c_factor", [("radius", 1.0), ("diameter", 2.0)])
+def test_sections_of_eq_4_11_and_4_13_on_two_unequal_disks(energy_width, c_factor):
+    """Two disks R_i = 1 mm, R_j = 1.5 mm, t = 0.5 m, built by the campaigns' contact builder and pulled
+    apart in pure tension through the engine: the peak force is sigma_n 2 t min(R_i, R_j) (eq 4.11) and the
+    area under f-delta is G_c c t min(R_i, R_j) (eq 4.12-4.13), c = 1 (radius) or 2 (diameter)."""
+    from dem.experiments.wst_cohesive import CohesiveMaterial, cohesive_contacts
+    from dem.solver.explicit import Simulation
+    from dem.state import Particles
+
+    r_i, r_j, t = 1e-3, 1.5e-3, 0.5
+    sigma, g_c = 4e6, 100.0
+    p = Particles(np.array([0.0, r_i + r_j]), np.array([0.0, 0.0]), np.array([r_i, r_j]), thickness=t)
+    mat = CohesiveMaterial(2e10, 4.5, sigma, sigma, g_c)
+    c = cohesive_contacts(p, np.array([0]), np.array([1]), np.array([False]), mat, None, energy_width)
+    fn_max_hand = sigma * 2 * t * 1e-3                   # 4,000 N
+    u_c_hand = g_c * c_factor * t * 1e-3                 # 0.05 J (radius) or 0.1 J (diameter)
+    assert c.fn_max[0] == pytest.approx(fn_max_hand, rel=1e-14)
+    assert c.param[0, 1] == pytest.approx(u_c_hand, rel=1e-14)
+    sim = Simulation(p, c, alpha=0.0, dt=1e-7, record_every=1, check_every=10_000, progress=False)
+    sim.add_group("i", [0])
+    sim.add_group("j", [1])
+    d_max = 2 * u_c_hand / fn_max_hand                 # eq 4.12: 25 um or 50 um
+    n = 4000
+    sim.fix("i")
+    sim.set_velocity("j", vx=1.3 * d_max / (n * sim.dt), vy=0.0, omega=0.0)
+    sim.run(n)
+    h = sim.history_arrays()
+    fx, ux = h["j.fx"], h["j.ux"]
+    area = -np.sum(0.5 * (fx[1:] + fx[:-1]) * np.diff(ux)) - 0.5 * fx[0] * ux[0]
+    assert -fx.min() == pytest.approx(fn_max_hand, rel=2e-3)   # one displacement step of 4000 past the peak
+    assert area == pytest.approx(u_c_hand, rel=5e-3)
+    assert sim.c.damage[0] == 1.0 and fx[-1] == 0.0
+
+
 def test_trig_free_forces_equal_the_theta_form():
     """cohesive.forces (no trigonometry, the kernels' law) against forces_theta (eq 4.7-4.10 with theta)
     over random tension / compression / shear / mixed states, damaged or not, and the degenerate cases."""

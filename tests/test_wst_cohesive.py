@@ -50,7 +50,7 @@ def test_cohesive_contact_parameters(packing):
     spec = build_wst_interface(packing.particles, InterfaceGeometry(**GEOM))
     p = spec.particles
     ci, cj = spec.pairs
-    c = W.cohesive_contacts(p, ci, cj, spec.interface_contact, AC, ITF)
+    c = W.cohesive_contacts(p, ci, cj, spec.interface_contact, AC, ITF, energy_width="radius")
     rmin = np.minimum(p.r[ci], p.r[cj])
     itf = spec.interface_contact
     e = np.where(itf, ITF.e_cmod, AC.e_cmod)
@@ -59,8 +59,8 @@ def test_cohesive_contact_parameters(packing):
     np.testing.assert_allclose(c.fn_max, np.where(itf, ITF.sigma_n, AC.sigma_n) * 2 * p.thickness * rmin)  # 4.11
     np.testing.assert_allclose(c.param[:, 1], np.where(itf, ITF.g_c, AC.g_c) * p.thickness * rmin)  # eq 4.13
     assert np.all(c.param[:, 0] == 0.0) and np.all(c.damage == 0.0)
-    # energy_width "diameter" (dem.laws.cohesive): U_c on the section of eq 4.11, the rest unchanged
-    c2 = W.cohesive_contacts(p, ci, cj, spec.interface_contact, AC, ITF, energy_width="diameter")
+    # energy_width "diameter" (the default, dem.laws.cohesive): U_c on the section of eq 4.11, the rest unchanged
+    c2 = W.cohesive_contacts(p, ci, cj, spec.interface_contact, AC, ITF)
     np.testing.assert_allclose(c2.param[:, 1], 2.0 * c.param[:, 1], rtol=1e-15)
     np.testing.assert_array_equal(c2.fn_max, c.fn_max)
     np.testing.assert_array_equal(c2.kn, c.kn)
@@ -579,7 +579,7 @@ def test_energy_account_of_an_interface_wst(packing):
 
 def test_plate_friction_is_its_own_key(packing):
     """plate_mu: the contacts between the loading plates and the specimen take it, every other contact
-    keeps the materials' mu; without it the run is the same as before (plates of the AC's mu)."""
+    keeps the materials' mu; the default is 0 (the thesis's PFC walls), None gives the plates the AC's mu."""
     from dem.laws import LINEAR
 
     g = InterfaceGeometry(**GEOM)
@@ -587,8 +587,8 @@ def test_plate_friction_is_its_own_key(packing):
     kw = dict(v_h=0.02, record_every=50, delta_max=2e-5, progress=False)
     spec = build_wst_interface(packing.particles, g)
     x0, material0 = spec.particles.x.copy(), spec.particles.material.copy()
-    base = W.run_cohesive(spec, AC, weak, **kw)
-    free = W.run_cohesive(spec, AC, weak, plate_mu=0.0, **kw)
+    base = W.run_cohesive(spec, AC, weak, plate_mu=None, **kw)
+    free = W.run_cohesive(spec, AC, weak, **kw)
     # a run moves and re-labels a copy: the specimen is left as built, so it can be run again from its start
     np.testing.assert_array_equal(spec.particles.x, x0)
     np.testing.assert_array_equal(spec.particles.material, material0)

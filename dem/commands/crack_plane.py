@@ -17,7 +17,7 @@ from dem.errors import ConfigError
 
 
 def add_arguments(p):
-    from dem.laws.cohesive import ENERGY_WIDTHS
+    from dem.laws.cohesive import DEFAULT_ENERGY_WIDTH, ENERGY_WIDTHS
     from dem.specimens.wst_interface import PLATE_CONTACTS, InterfaceGeometry
 
     d = InterfaceGeometry()
@@ -31,7 +31,7 @@ def add_arguments(p):
     p.add_argument("--plate-contact", choices=PLATE_CONTACTS, default=d.plate_contact,
                    help="WST plates: as for wst-cohesive (they do not cross the crack plane, so G_straight does "
                         "not depend on it; n_contacts and Z do)")
-    p.add_argument("--energy-width", choices=tuple(ENERGY_WIDTHS), default="radius",
+    p.add_argument("--energy-width", choices=tuple(ENERGY_WIDTHS), default=DEFAULT_ENERGY_WIDTH,
                    help="the section of eq 4.13 the contact G_c refers to (dem.laws.cohesive): each crossing "
                         "contact releases G_c t min(R_i, R_j) (radius) or twice that (diameter)")
     p.add_argument("--out", required=True, help="JSON: per packing and the mean")

@@ -38,8 +38,8 @@ BAND_MIN_FRACTION = 0.05
 
 # ------------------------------------------------------------------------------------------------ run
 def add_run_arguments(p):
-    from dem.experiments.wst_cohesive import PLATE_ROTATIONS, SERVO_K
-    from dem.laws.cohesive import ENERGY_WIDTHS
+    from dem.experiments.wst_cohesive import DEFAULT_PLATE_MU, PLATE_ROTATIONS, SERVO_K
+    from dem.laws.cohesive import DEFAULT_ENERGY_WIDTH, ENERGY_WIDTHS
     from dem.specimens.wst_interface import DTT_GRIPS, PLATE_CONTACTS, InterfaceGeometry
 
     d = InterfaceGeometry()
@@ -70,9 +70,9 @@ def add_run_arguments(p):
     p.add_argument("--mu", type=float, default=0.5,
                    help="friction coefficient of the cohesive contacts once ruptured (law (a)) and of the contacts "
                         "detection creates; the thesis is silent (docs/cohesive.md)")
-    p.add_argument("--plate-mu", type=float, default=None,
-                   help="friction coefficient between the WST's loading plates and the specimen (default: --mu; the "
-                        "thesis is silent: docs/cohesive.md, sixth session)")
+    p.add_argument("--plate-mu", type=float, default=DEFAULT_PLATE_MU,
+                   help="friction coefficient between the WST's loading plates and the specimen (default: 0, the "
+                        "thesis's PFC walls; docs/cohesive.md)")
     p.add_argument("--int-mu", type=float, default=None,
                    help="the same for the interface band's contacts (default: --mu; a diagnostic)")
     p.add_argument("--int-E", type=float, default=None, help="interface Young's modulus E_int [Pa]")
@@ -81,7 +81,7 @@ def add_run_arguments(p):
     p.add_argument("--int-g-c", type=float, default=None, help="interface contact G_c [N/m]")
     p.add_argument("--fit", default=None, help="elastic fit.json (E/E_cmod of eq 3.12) for --int-E")
     p.add_argument("--thesis-fit", action="store_true", help="use the thesis's eq 3.12 for --int-E")
-    p.add_argument("--energy-width", choices=tuple(ENERGY_WIDTHS), default="radius",
+    p.add_argument("--energy-width", choices=tuple(ENERGY_WIDTHS), default=DEFAULT_ENERGY_WIDTH,
                    help="the section of eq 4.13: U_c = G_c t min(R_i, R_j) (radius, as printed) or "
                         "G_c 2 t min(R_i, R_j) (diameter, the section of eq 4.11); dem.laws.cohesive")
     p.add_argument("--v-h", type=float, default=1e-3, help="opening rate [m/s]")

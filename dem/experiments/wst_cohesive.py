@@ -71,7 +71,7 @@ from numba import njit
 from dem.analysis.crack_plane import plane_force_profile
 from dem.errors import ConfigError
 from dem.laws import COHESIVE, LINEAR
-from dem.laws.cohesive import energy_width_factor
+from dem.laws.cohesive import DEFAULT_ENERGY_WIDTH, energy_width_factor
 from dem.solver import kernels
 from dem.solver.explicit import ContactMaterial, Simulation
 from dem.specimens.wst_interface import CohesiveSpecimen
@@ -102,7 +102,7 @@ class CohesiveMaterial:
 
 
 def cohesive_contacts(p, ci, cj, interface, ac: CohesiveMaterial, itf: CohesiveMaterial | None,
-                      energy_width="radius") -> Contacts:
+                      energy_width=DEFAULT_ENERGY_WIDTH) -> Contacts:
     """Cohesive contacts (law COHESIVE) for the pairs: kn, ks by eq 3.5, fn_max, fs_max by eq 4.11,
     U_c = G_c c t min(R_i, R_j) (eq 4.13; c = 1 for ``energy_width`` "radius", 2 for "diameter":
     :mod:`dem.laws.cohesive`) in param[:, 1], param[:, 0] = 0 (no shear displacement yet)."""
@@ -301,6 +301,9 @@ def _plate_vertical_stiffness_reference(sim, inside):
 
 
 PLATE_ROTATIONS = ("held", "free")
+#: friction coefficient between the WST's loading plates and the specimen: 0, the thesis's PFC walls (it gives
+#: them no friction, and PFC's linear wall contact has fric = 0 unless set); docs/cohesive.md
+DEFAULT_PLATE_MU = 0.0
 
 
 @njit(cache=True)
@@ -352,8 +355,8 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
                  v_h=1e-3, eta=0.5, servo=True, servo_every=1, servo_k="active", ramp_steps=2000, ramp_opening=None,
                  alpha=0.7, beta_visc=0.0, record_every=200, stop_fraction=0.02,
                  stop_opening_factor=None, window_force_fraction=None, delta_max=None, max_steps=20_000_000,
-                 progress=None, energy_width="radius", profile_bins=0, plate_rotation="held",
-                 plate_mu=None, servo_in_kernel=True) -> CohesiveResult:
+                 progress=None, energy_width=DEFAULT_ENERGY_WIDTH, profile_bins=0, plate_rotation="held",
+                 plate_mu=DEFAULT_PLATE_MU, servo_in_kernel=True) -> CohesiveResult:
     """Open a cohesive WST (servo of eq 4.15) or DTT specimen at v_h [m/s] until rupture, or until delta_h
     reaches ``stop_opening_factor`` (> 1, None: off) x the opening at the largest F_h so far and F_h is at
     most ``window_force_fraction`` (0 < f < 1; None: no force condition) x F_h,max, or ``delta_max`` [m]
@@ -364,8 +367,8 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     ``beta_visc``: critical damping ratio of the contact dashpots (thesis eq 3.1-3.2: 0.003; 0: none).
     ``plate_rotation``: "held" (the thesis's walls) or "free" (hinged plates, WST only; module docstring).
     ``plate_mu``: friction coefficient of the contacts between the WST's loading plates and the specimen
-    (None: the AC's mu. Given, the plate particles take material id 2, whose contact material differs from
-    the AC's only in mu. Ignored by the DTT, whose pins are bonded).
+    (default :data:`DEFAULT_PLATE_MU`; None: the AC's mu. A number gives the plate particles material id 2,
+    whose contact material differs from the AC's only in mu. Ignored by the DTT, whose pins are bonded).
     ``servo_in_kernel``: held plates under the servo run their ramp and eq 4.15 compiled inside each chunk
     of steps (``_servo_chunk_kernel``); False runs them in Python after every step, the reference that the
     tests compare with (bit-identical and slower: docs/cohesive.md, seventh session)."""

@@ -19,11 +19,13 @@ Choices (the thesis is silent):
 
 Ambiguity of eq 4.11 against eq 4.13 (the thesis is explicit but not consistent): the strength divides the
 peak force by the contact's cross-section 2 t min(R_i, R_j) (eq 4.11), the energy release rate divides U_c
-by t min(R_i, R_j) (eq 4.13), half that section. If G_c is read as "the energy per unit of propagated
-area" of the same section that carries sigma, U_c = G_c 2 t min(R_i, R_j): twice the literal energy. The
-choice is ``energy_width`` (config key ``cohesive_law.energy_width``): ``"radius"`` (default: eq 4.13 as
-printed, what the issue specifies) or ``"diameter"`` (the section of eq 4.11). Measured consequences in
-docs/cohesive.md; the rows of the scorecard are measured with the default.
+by t min(R_i, R_j) (eq 4.13), half that section. The thesis's own data read both on one section: its IM
+fits give G_i/G_int = 1.18-1.20 where Sigma_i/Sigma_int = 1.16 (Tables 4.1-4.4), and G_c = 100 N/m
+"corresponding to" G_IC = 120 N/m (4.4.2.1), while with the section of eq 4.13 as printed the energy factor
+is half the strength factor whatever the fabric (the same contacts break across the plane, with the same
+min R weights). The choice is ``energy_width`` (config key ``cohesive_law.energy_width``): ``"diameter"``
+(default, :data:`DEFAULT_ENERGY_WIDTH`: U_c = G_c 2 t min(R_i, R_j), the section of eq 4.11) or
+``"radius"`` (eq 4.13 as printed). Evidence and measurements in docs/cohesive.md.
 
 Sign convention (dem.laws): delta_n > 0 opens the contact; f_n > 0 is tension. Units: N, m, J.
 Per-contact storage: ``param[:, 0]`` accumulated shear displacement delta_s [m], ``param[:, 1]`` U_c [J],
@@ -180,6 +182,8 @@ def dissipated_energy(kn, ks, fn_max, fs_max, u_c, f_n, f_s, d):
 
 #: the width of the section whose area divides U_c in eq 4.13, in units of min(R_i, R_j) (module docstring)
 ENERGY_WIDTHS = {"radius": 1.0, "diameter": 2.0}
+#: the default reading: the section of eq 4.11, as the thesis's Tables 4.1-4.4 and 4.4.2.1 read it
+DEFAULT_ENERGY_WIDTH = "diameter"
 
 
 def energy_width_factor(energy_width: str) -> float:

@@ -435,13 +435,13 @@ properties:
       sweeps:
         type: object
         additionalProperties: false
-        required: [dn_cycles, dn_cycles_jump, c, c_forward, alpha, beta, eps_max]
+        required: [dn_cycles, dn_cycles_cycle1, c, c_forward, alpha, beta, eps_max]
         properties:
           dn_cycles:
             type: array
             items:
               $ref: "#/$defs/dn_cycles"
-          dn_cycles_jump:
+          dn_cycles_cycle1:
             type: array
             items:
               $ref: "#/$defs/dn_cycles"
@@ -490,12 +490,12 @@ properties:
     description: reading of the bilinear cohesive law of thesis 4.3.1 (dem/laws/cohesive.py; docs/cohesive.md)
     type: object
     additionalProperties: false
-    required: [energy_width, mu]
+    required: [energy_width, mu, plate_mu]
     properties:
       energy_width:
         description: >-
-          the section of eq 4.13: U_c = G_c t min(R_i, R_j) (radius, as printed) or G_c 2 t min(R_i, R_j)
-          (diameter, the section of eq 4.11 that carries sigma)
+          the section of eq 4.13: U_c = G_c 2 t min(R_i, R_j) (diameter, the section of eq 4.11 that carries
+          sigma, as the thesis's Tables 4.1-4.4 read it) or G_c t min(R_i, R_j) (radius, eq 4.13 as printed)
         enum: [radius, diameter]
       mu:
         description: >-
@@ -506,10 +506,11 @@ properties:
         maximum: 10
       plate_mu:
         description: >-
-          friction coefficient between the WSTs' loading plates and the specimen; null: mu (the thesis is silent)
-        oneOf:
-          - {type: "null"}
-          - {type: number, minimum: 0, maximum: 10}
+          friction coefficient between the WSTs' loading plates and the specimen (0: the thesis's PFC walls)
+        unit: "1"
+        type: number
+        minimum: 0
+        maximum: 10
 
   wst_cohesive:
     description: cohesive WST preliminary checks and AC calibration (thesis 4.3.2; docs/cohesive.md)
