@@ -86,7 +86,7 @@ fatigue:                  # the coarse beam, 10 times faster damage (C), coarse 
   forward_start: jump
   sweeps:
     dn_cycles: [1000.0, 2000.0]
-    dn_cycles_jump: []
+    dn_cycles_cycle1: []
     c: [1.0e+10, 4.0e+10]
     c_forward: []
     alpha: [-2.0]

@@ -18,8 +18,11 @@ Two integrators (``integrator``):
   strain it gives D = D(1) (1 + dN_C/(1 - alpha)) for any eps_a, i.e. the equivalent of
   (1 + dN_C/(1 - alpha))^(1 - alpha) cycles instead of 1 + dN_C (alpha = -2, dN_C = 100: ~42,900 cycles
   in one step of 100; dN_C = 1000: D(1) x 334, every contact above ~0.52 eps_max fails at once).
-  ``forward_start = "cycle1"`` (default) is the thesis's text; ``"jump"`` starts the forward steps from
-  D(dN_C) of eq 5.7 instead (exact at constant strain), an alternative reading of "the first cycle".
+  ``forward_start = "jump"`` (default, :data:`DEFAULT_FORWARD_START`) starts the forward steps from
+  D(dN_C) of eq 5.7 (exact at constant strain); ``"cycle1"`` is the literal text (eq 5.9 at N = 1, then
+  eq 5.11). The thesis reports stable lives for dN_C < 1000 (5.6.1.1), which the literal start cannot give
+  (at dN_C = 500 its first jump breaks every contact above about 0.59 eps_max: a life of about 500
+  cycles); so its own stability claim says its scheme did not start that way (docs/fatigue.md).
 * ``"adaptive"``: the step that is exact at constant strain, D^(1-alpha) += (1-alpha) C eps_a^(1+beta) dN
   / (1+beta), from N = 0, with dN chosen at every step so that no contact's D grows by more than
   ``tol`` (or past 1: a contact reaching 1 lands on it exactly). Its only error is the change of the
@@ -49,6 +52,8 @@ from dem.laws import l2r
 
 INTEGRATORS = ("forward", "adaptive")
 FORWARD_STARTS = ("cycle1", "jump")
+#: the start of the forward scheme (module docstring: the thesis's stable lives rule out "cycle1")
+DEFAULT_FORWARD_START = "jump"
 
 
 @dataclass
@@ -73,7 +78,7 @@ class FatigueParams:
     max_cycles: float = 1e9
     residual_stiffness: float = 1e-6
     snapshot_ratios: tuple = (0.7, 0.4)
-    forward_start: str = "cycle1"
+    forward_start: str = DEFAULT_FORWARD_START
 
     def validate(self):
         l2r.check_parameters(self.c, self.alpha, self.beta)

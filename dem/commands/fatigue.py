@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from dem.errors import ConfigError
-from dem.fatigue import FORWARD_STARTS, INTEGRATORS, FatigueParams
+from dem.fatigue import DEFAULT_FORWARD_START, FORWARD_STARTS, INTEGRATORS, FatigueParams
 
 
 def _law_arguments(p):
@@ -40,7 +40,7 @@ def _law_arguments(p):
     p.add_argument("--integrator", choices=INTEGRATORS, default="adaptive",
                    help="adaptive (exact step, default) or forward (eq 5.11, fixed --dn-cycles)")
     p.add_argument("--dn-cycles", type=float, default=100.0, help="forward: cycle jump dN_C (default 100)")
-    p.add_argument("--forward-start", choices=FORWARD_STARTS, default="cycle1",
+    p.add_argument("--forward-start", choices=FORWARD_STARTS, default=DEFAULT_FORWARD_START,
                    help="forward: cycle1 = eq 5.9 at N = 1 (thesis); jump = eq 5.7 at N = dN_C")
     p.add_argument("--tol", type=float, default=0.02,
                    help="adaptive: largest damage increment per step (default 0.02)")
@@ -261,8 +261,8 @@ def fatigue_metrics(runs, spec, young=11e9):
         if spec.get("default"):
             m["fatigue.forward100_over_adaptive"] = n100 / m["fatigue.N04_150"]
     if spec.get("default"):
-        for k, t in (spec.get("dnc_jump") or {}).items():
-            m[f"fatigue.dNc{float(k):g}_jump.life_over_adaptive"] = (float(get(t)["cycles_to_stop"])
+        for k, t in (spec.get("dnc_cycle1") or {}).items():
+            m[f"fatigue.dNc{float(k):g}_cycle1.life_over_adaptive"] = (float(get(t)["cycles_to_stop"])
                                                                     / m["fatigue.N04_150"])
     cs = {float(k): v for k, v in (spec.get("c") or {}).items()}
     if len(cs) >= 2:
@@ -399,8 +399,8 @@ def figures_main(args) -> int:
         fig, axs = plt.subplots(1, 3, figsize=(13, 3.8))
         for k, d in sorted(dnc.items()):
             axs[0].plot(d["n_cycles"], d["ratio"], label=f"forward, $\\Delta N_C$ = {k:g}")
-        for k, d in sorted(group("dnc_jump").items()):
-            axs[0].plot(d["n_cycles"], d["ratio"], ":", label=f"forward (jump start), $\\Delta N_C$ = {k:g}")
+        for k, d in sorted(group("dnc_cycle1").items()):
+            axs[0].plot(d["n_cycles"], d["ratio"], ":", label=f"forward (start eq 5.9 at N = 1), $\\Delta N_C$ = {k:g}")
         if spec.get("default") in runs:
             d = runs[spec["default"]]
             axs[0].plot(d["n_cycles"], d["ratio"], "k--", label=f"adaptive, tol {d.attrs['tol']:g}")

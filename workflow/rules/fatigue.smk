@@ -43,8 +43,8 @@ def _fatigue_spec():
     if FAT["coarse_packing"]:
         spec["r29"] = _fat_run(packing=FAT["coarse_packing"])
     spec["dnc"] = {repr(float(d)): _fat_run(integrator="forward", dn_cycles=float(d)) for d in sw["dn_cycles"]}
-    spec["dnc_jump"] = {repr(float(d)): _fat_run(integrator="forward", forward_start="jump", dn_cycles=float(d))
-                        for d in sw["dn_cycles_jump"]}
+    spec["dnc_cycle1"] = {repr(float(d)): _fat_run(integrator="forward", forward_start="cycle1", dn_cycles=float(d))
+                          for d in sw["dn_cycles_cycle1"]}
     spec["c"] = {repr(float(c)): _fat_run(c=float(c)) for c in sw["c"]}
     spec["c_forward"] = {repr(float(c)): _fat_run(c=float(c), integrator="forward") for c in sw["c_forward"]}
     spec["alpha"] = {repr(float(a)): _fat_run(alpha=float(a)) for a in sw["alpha"]}
