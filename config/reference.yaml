@@ -1,5 +1,6 @@
 # Every number of the thesis that this repository reproduces, compared by `python -m dem scorecard` with
-# the metrics files of the campaigns (flat JSON objects: row id -> number) into results/scorecard.csv/.md.
+# the metrics files of the campaigns (flat JSON objects: row id -> number, or a seed ensemble
+# {"mean": m, "std": s, "n": k}, dem/ensemble.py) into results/scorecard.csv/.md.
 #
 # Row keys:
 #   id        campaign.quantity; the key a campaign's metrics.json uses
@@ -11,6 +12,17 @@
 #   section   where the thesis states it
 #   why       why this tolerance: from the thesis's stated precision, its seed spread or its own claim,
 #             never from our results
+#   converged n.a. (a rate-independent number: static or implicit solves, closed formulas), or
+#             {metric: <the campaign's rate-check metric>, max: <largest change>}: the row's flag is yes when
+#             that metric is <= max, no when it is larger or was not computed (shown, never changes the status)
+# Optional keys:
+#   thesis_specimens  how many specimens the thesis's number comes from (1: one beam, one plate); our value
+#             is the mean over the campaign's seeds, shown with their std, and `why` says how the tolerance
+#             counts that scatter
+#   reading   {sentence: the thesis's words, tested: the reading this row tests and why, other: the other
+#             reading, other_metric: the metric holding that reading's value}, for a sentence with two readings
+#   info      why the thesis's own text makes the number impossible: status INFO (shown, not counted)
+#   reason    the Markdown's one-line reason (default: the first sentence of why, or of info)
 # A row whose metric no campaign has produced yet is MISSING. Numbers: write 1.0e+9, not 1e9 (PyYAML).
 
 rows:
@@ -22,6 +34,7 @@ rows:
     thesis: 0.297
     unit: "1"
     tolerance: {kind: absolute, value: 0.01}
+    converged: n.a.
     section: "3.4.4, eq 3.11 (text: nu = 0.30, Section 3.5.3.1)"
     why: >-
       The thesis prints 0.30 (+-0.005 of rounding) and a seed spread of about 1 % of nu (0.003 per seed,
@@ -32,6 +45,7 @@ rows:
     thesis: 0.582
     unit: "1"
     tolerance: {kind: relative, value: 0.02}
+    converged: n.a.
     section: "3.4.4, eq 3.12 (text: E = 11.6 GPa at E_cmod = 20 GPa, Section 3.5.3.1)"
     why: >-
       Seed spread of E about 0.5 % (0.22 % for a mean of 5, 0.7 % at 3 standard errors) plus the
@@ -42,6 +56,7 @@ rows:
     thesis: 0.339
     unit: "1"
     tolerance: {kind: absolute, value: 0.01}
+    converged: n.a.
     section: "3.4.4, eq 3.11 (asphalt concrete nu = 0.34, Chapters 4, 5)"
     why: Same precision as elastic.nu_kr3.5 (printed to two decimals, 1 % seed spread of nu).
 
@@ -50,6 +65,7 @@ rows:
     thesis: 0.537
     unit: "1"
     tolerance: {kind: relative, value: 0.02}
+    converged: n.a.
     section: "3.4.4, eq 3.12 (the thesis rounds E to 11 GPa at E_cmod = 20 GPa)"
     why: >-
       Same as elastic.E_over_Ecmod_kr3.5 (0.5 % seed spread, fit residual); compared with the value of
@@ -60,6 +76,7 @@ rows:
     thesis: linear
     unit: "1"
     tolerance: {kind: min, value: 0.999}
+    converged: n.a.
     section: "3.4.2, Figure 3.5"
     why: >-
       The thesis finds E linear in E_cmod with about 0.5 % seed scatter; residuals of 0.5 % of E over
@@ -70,6 +87,7 @@ rows:
     thesis: 0.005
     unit: "1"
     tolerance: {kind: max, value: 0.01}
+    converged: n.a.
     section: "3.4.2, 3.4.3 (about 0.5 % standard deviation)"
     why: >-
       "About 0.5 %" from 5 seeds: a sample standard deviation of 5 values is uncertain by about 35 %, so
@@ -80,6 +98,7 @@ rows:
     thesis: independent
     unit: "1"
     tolerance: {kind: max, value: 0.005}
+    converged: n.a.
     section: "3.4.2 (no effect of E_cmod on nu)"
     why: >-
       The thesis reports nu to two decimals; a change below half of its last digit (0.005) is invisible
@@ -92,6 +111,7 @@ rows:
     thesis: 2.4e+6
     unit: Pa
     tolerance: {kind: relative, value: 0.05}
+    converged: {metric: crack.rate_change, max: 2.0e-2}
     section: "3.5.3.1, Figure 3.11"
     why: >-
       Printed with two significant figures (+-2 %) and identified graphically from the mean of 5 plates;
@@ -102,6 +122,7 @@ rows:
     thesis: 0.4e+6
     unit: Pa m^0.5
     tolerance: {kind: range, low: 0.35e+6, high: 0.45e+6}
+    converged: {metric: crack.rate_change, max: 2.0e-2}
     section: "3.5.3.1, Figure 3.11"
     why: 'One significant figure: every value that rounds to 0.4 MPa m^0.5 agrees.'
 
@@ -110,6 +131,7 @@ rows:
     thesis: 0.20
     unit: "1"
     tolerance: {kind: relative, value: 0.05}
+    converged: {metric: crack.rate_change, max: 2.0e-2}
     section: "3.5.3.1, eq 3.18"
     why: alpha is Sigma^t times exact constants, so it carries crack.sigma_t's 5 %.
 
@@ -118,6 +140,7 @@ rows:
     thesis: 1.36
     unit: "1"
     tolerance: {kind: relative, value: 0.125}
+    converged: {metric: crack.rate_change, max: 2.0e-2}
     section: "3.5.3.1, eq 3.19"
     why: >-
       beta is K_IC times exact constants; K_IC = 0.4 MPa m^0.5 has one significant figure (+-12.5 %), so
@@ -128,6 +151,7 @@ rows:
     thesis: 2.5
     unit: "1"
     tolerance: {kind: relative, value: 0.2}
+    converged: {metric: crack.rate_change, max: 2.0e-2}
     section: "3.5.3.1, Figure 3.11, Appendix B"
     why: >-
       r is chosen to draw a curve through 12 mean points and only shapes the transition near a_t; the
@@ -138,6 +162,7 @@ rows:
     thesis: 0.007
     unit: m
     tolerance: {kind: relative, value: 0.25}
+    converged: {metric: crack.rate_change, max: 2.0e-2}
     section: "3.5.3.1"
     why: a_t goes as K_IC^2, so it carries twice the 12.5 % of the one-digit K_IC.
 
@@ -146,6 +171,7 @@ rows:
     thesis: 11.6e+9
     unit: Pa
     tolerance: {kind: relative, value: 0.02}
+    converged: n.a.
     section: "3.5.3.1"
     why: Same elastic precision as elastic.E_over_Ecmod_kr3.5 (0.5 % seed spread, three digits printed).
 
@@ -154,6 +180,7 @@ rows:
     thesis: 0.30
     unit: "1"
     tolerance: {kind: absolute, value: 0.01}
+    converged: n.a.
     section: "3.5.3.1"
     why: Same as elastic.nu_kr3.5 (two decimals, 1 % seed spread).
 
@@ -162,6 +189,7 @@ rows:
     thesis: quasi-static
     unit: "1"
     tolerance: {kind: max, value: 0.02}
+    converged: n.a.
     section: "3.5.3.1, Appendix A.4 (quasi-static loading)"
     why: >-
       The thesis's plates are loaded quasi-statically (Appendix A.4) without a stated rate; issue 4 asks
@@ -172,6 +200,7 @@ rows:
     thesis: quasi-static
     unit: "1"
     tolerance: {kind: max, value: 0.02}
+    converged: n.a.
     section: "3.6.1 (v_h = 1e-4 m/s promises a quasi-static system)"
     why: >-
       The thesis's 1e-4 m/s is beyond our time budget; ours must be as quasi-static, i.e. halving it must
@@ -182,6 +211,7 @@ rows:
     thesis: 1.0
     unit: "1"
     tolerance: {kind: range, low: 0.8, high: 1.2}
+    converged: {metric: wst_brittle.rate_change, max: 2.0e-2}
     section: "3.6.2, Figure 3.13"
     why: The thesis's own acceptance band, +-20 % for every a/b from 0.3 to 0.8.
 
@@ -192,6 +222,7 @@ rows:
     thesis: converged
     unit: "1"
     tolerance: {kind: max, value: 0.02}
+    converged: n.a.
     section: "4.3.2.1, Figure 4.6 (at or below 0.5 mm/s 'curves of an almost identical shape')"
     why: '"Almost identical" curves in a figure, no number printed: about a line width, 1-2 % of the force
       axis (our reading).'
@@ -201,6 +232,7 @@ rows:
     thesis: independent
     unit: "1"
     tolerance: {kind: max, value: 0.10}
+    converged: {metric: wst_coh.rate_converged, max: 2.0e-2}
     section: "4.3.2.2"
     why: The issue's criterion, a spread of at most 10 %. The thesis prints no number ("independent on the
       particle size", "an identical energy release", 4.3.2.2, Figure 4.7).
@@ -210,6 +242,7 @@ rows:
     thesis: 1.2
     unit: "1"
     tolerance: {kind: relative, value: 0.10}
+    converged: {metric: wst_coh.rate_converged, max: 2.0e-2}
     section: "4.4.2.1 (G_IC = 120 N/m 'due to the calibration' for G_c = 100 N/m); 4.3.2.2 says only that
       G_c 'effectively defines' G_IC"
     why: A choice, no precision printed; G_IC itself may vary by 10 % with the particle size
@@ -222,6 +255,7 @@ rows:
     thesis: 0.1228
     unit: "1"
     tolerance: {kind: range, low: 0.11, high: 0.13}
+    converged: {metric: wst_coh.rate_converged, max: 2.0e-2, note: "the servo check runs at the cohesive WST rate check's 1 mm/s; no interface run at 0.5 mm/s"}
     section: "4.4.2.2, eq 4.15, Figure 4.12"
     why: The thesis's band of the servo-controlled ratio, 0.11-0.13; 0.1228 = tan(7 deg). Its text writes
       "F_h/F_v ... ranging from 0.11 to 0.13", read as F_v/F_h (the inverse would be 7.7-9.1).
@@ -231,6 +265,7 @@ rows:
     thesis: 1.0
     unit: "1"
     tolerance: {kind: absolute, value: 0.05}
+    converged: {metric: wst_int.rate_change, max: 2.0e-2}
     section: "4.4.4.1, Table 4.1"
     why: Table 4.1 prints E_i = E_int in every row ("perfect linearity", one significant figure); +-0.05 is
       our allowance for a slope through three points (a choice).
@@ -240,6 +275,7 @@ rows:
     thesis: 1.16
     unit: "1"
     tolerance: {kind: absolute, value: 0.05}
+    converged: {metric: wst_int.rate_change, max: 2.0e-2}
     section: "4.4.4.2, Table 4.2"
     why: Table 4.2's five rows (three significant figures) give 1.163 through the origin, 1.165 with an
       intercept; its row c (1.62e4 at Sigma_int 1.4e4) disagrees with Table 4.1 (1.16e4 for the same inputs).
@@ -250,35 +286,70 @@ rows:
     thesis: 1.15
     unit: "1"
     tolerance: {kind: absolute, value: 0.05}
+    converged: {metric: wst_int.rate_change, max: 2.0e-2}
     section: "4.4.4.3, Table 4.3"
     why: The thesis prints no slope; Table 4.3 gives 1.161 through the origin, 1.135 with an intercept and
       23/20 = 1.15 at its row e; 1.15 is the issue's reading. +-0.05 covers the three readings.
 
   - id: im.converged_n
-    quantity: smallest number of IM springs above which F_h(delta_h) changes by less than 1 %
-    thesis: 20
+    quantity: >-
+      smallest n of interface_model.convergence.n_values such that the IM curve F_h(delta_h) of it and of every
+      larger n differs from that of n_ref springs by at most 1 % (relative L2 norm over the opening grid, and
+      the peak), Figure 4.18's set-up (dem.analysis.interface_model.convergence_study)
+    thesis: more than 20, by 25
     unit: "1"
-    tolerance: {kind: max, value: 20}
+    tolerance: {kind: range, low: 21, high: 25}
+    converged: n.a.
     section: "4.4.3.5, Figure 4.18"
-    why: '"A convergent result is obtained for more than 20 springs" (and "substantially the same for n equal
-      to 10 to 25"); the 1 % criterion is ours, the thesis reads Figure 4.18. Converging with fewer is consistent.'
+    why: >-
+      The thesis's two sentences bound n: converged "for more than 20 springs" (so not at 20) and the results
+      "substantially the same for n equal to 10 to 25" (so reached by 25); 21 to 25 is that bound. The 1 %
+      criterion is ours (the thesis reads Figure 4.18 by eye).
+    reading:
+      sentence: >-
+        "The results are substantially the same for n equal to 10 to 25 springs. A convergent result is
+        obtained for more than 20 springs."
+      tested: >-
+        convergence is first reached above 20 springs and no later than 25 (21 <= n <= 25): "more than 20"
+        says where convergence starts, and 25 is the last n the thesis shows as the same.
+      other: >-
+        n <= 20 (converging with fewer springs than the thesis also passes), the earlier form of this row:
+        it does not test the thesis's "more than 20".
 
   - id: dtt.best_a
     quantity: initial crack length a of the DEM direct tension test whose mean peak stress F_h,max/(H t) is
-      nearest the strength Sigma_i the IM identifies on the WST of the same interface (the homogeneous IM's
-      peak); our reading of "an ideal fit", which names no reference (docs/cohesive.md)
+      nearest the interface's tensile strength Sigma^t_int (the DTT's input contact strength, 14,000 Pa in
+      the thesis's list); the other reference, the IM's Sigma_i of the WST, gives dtt.best_a_vs_Sigma_i
     thesis: 0.014
     unit: m
     tolerance: {kind: absolute, value: 0.001}
+    converged: {metric: wst_int.rate_change, max: 2.0e-2}
     section: "4.5, Figures 4.24, 4.25"
     why: A choice among the three crack lengths the thesis runs (0, one row of bonds, 14 mm); +-1 mm only
       tells them apart.
+    reading:
+      sentence: >-
+        "Parallely, the expected result for a perfectly homogeneous situation (no initial crack), where all the
+        interface behaves uniformly, follows exactly the triangular shape of the spring force-displacement law
+        ... such interpretation overestimates the tensile strength ... The DTT with an infinitely small initial
+        crack a -> 0 ... keep overestimating the tensile strength Sigma^t. An ideal fit is observed with an
+        initial crack a = 14 mm" (4.5)
+      tested: >-
+        the DTT peaks are compared with the interface's tensile strength Sigma^t_int = 14,000 Pa, the only
+        Sigma^t of the interface the paragraph prints: the homogeneous curve (the spring law, whose peak is the
+        IM's Sigma_i) is itself said to overestimate "the tensile strength", so that strength cannot be the
+        homogeneous curve's peak.
+      other: >-
+        the homogeneous IM's peak, the Sigma_i the IM identifies on the WST of the same interface (the earlier
+        form of this row)
+      other_metric: dtt.best_a_vs_Sigma_i
 
   - id: kim.K_IC
     quantity: K_IC from eq 4.1 for F_h,max = 2.8 kN, b = 110 mm, t = 50 mm, a = 27.5 mm (Appendix D)
     thesis: 0.82e+6
     unit: Pa m^0.5
     tolerance: {kind: relative, value: 0.02}
+    converged: n.a.
     section: "4.2, eq 4.1"
     why: A closed formula; two significant figures printed (+-0.6 %) and f(a/b) accurate to 0.5 %.
 
@@ -289,50 +360,85 @@ rows:
     thesis: identical
     unit: "1"
     tolerance: {kind: max, value: 0.01}
+    converged: n.a.
     section: "5.5.2, Figure 5.11"
     why: The thesis's curves coincide to the resolution of its figure, about 1 % of the F_v/F_v0 axis.
 
   - id: fatigue.Fv0_vs_beam
-    quantity: F_v0 at 150 um/m over the Euler-Bernoulli force 2 E I eps_max/(A h) (E = 11 GPa, t = 1 m)
+    quantity: >-
+      F_v0 at 150 um/m over the Euler-Bernoulli force 2 E I eps_max/(A h) (E = 11 GPa, t = 1 m), the mean
+      over the default beams of fatigue.ensemble_seeds (one packing each)
     thesis: 0.9933
+    thesis_specimens: 1
     unit: "1"
     tolerance: {kind: relative, value: 0.02}
+    converged: n.a.
     section: "5.5.1, 5.8.4, Table 5.1 (13,658 N against 13,750 N)"
-    why: F_v0 scales with E, which the elastic calibration reproduces to 2 %.
+    why: >-
+      F_v0 scales with E, which the elastic calibration reproduces to 2 %. The thesis's 13,658 N is one beam
+      (Table 5.1's NR beam), so it carries a specimen scatter of its own, like our seed std; the 2 % does not
+      include it: the row judges our seed mean and shows the std and (ours - thesis) in seed std beside it.
 
   - id: fatigue.N04_150
-    quantity: cycles to F_v/F_v0 = 0.4 at 150 um/m, default L2R parameters, R_mean = 1.45 mm
+    quantity: >-
+      cycles to F_v/F_v0 = 0.4 at 150 um/m, default L2R parameters, R_mean = 1.45 mm, the mean over the
+      default beams of fatigue.ensemble_seeds (one packing each)
     thesis: 256523
+    thesis_specimens: 1
     unit: cycles
     tolerance: {kind: relative, value: 0.2}
+    converged: n.a.
     section: "5.6.4, Figure 5.21"
     why: >-
-      Life goes as eps^-(1+beta) = eps^-4: the 2 % elastic tolerance alone moves it by 8 %, and the
-      thesis averages only three beams; 20 %.
+      Life goes as eps^-(1+beta) = eps^-4: the 2 % elastic tolerance alone moves it by 8 %, and a life is a
+      noisier number than a stiffness; 20 %. The thesis's 256,523 is one simulation (Figure 5.21's damage map
+      of the parametric study, whose beam has 8,282 particles, 5.5.2), not the three-beam mean of 5.7, so it
+      carries one packing's scatter; the 20 % does not include it: the row judges our seed mean and shows the
+      std and (ours - thesis) in seed std beside it (the seeds' lives spread by tens of %, docs/fatigue.md).
 
   - id: fatigue.N04_150_r2.9
-    quantity: cycles to F_v/F_v0 = 0.4 at 150 um/m, default parameters, R_mean = 2.9 mm (as printed)
+    quantity: >-
+      cycles to F_v/F_v0 = 0.4 at 150 um/m, default parameters, R_mean = 2.9 mm (as printed), the mean over
+      the 2.9 mm beams of fatigue.ensemble_seeds
     thesis: 256523
+    thesis_specimens: 1
     unit: cycles
     tolerance: {kind: relative, value: 0.2}
+    converged: n.a.
     section: "5.5.1, 5.6.4, Figure 5.21 (mean radius printed as 2.9 mm)"
     why: >-
       Same precision as fatigue.N04_150. The thesis's particle counts imply 1.45 mm, so at most one of the
       two rows can pass; the pair shows how much the resolution changes the life.
+    info: >-
+      8,282 particles cannot have R_mean = 2.9 mm in 630 x 100 mm. With R uniform over [R_min, 1.6 R_min]
+      and a mean of 2.9 mm (R_min = 2.231 mm, R_max = 3.569 mm), the mean of R^2 is
+      (R_max^3 - R_min^3) / (3 (R_max - R_min)) = 8.559 mm^2, so 8,282 disks cover
+      8,282 pi 8.559 = 222,700 mm^2: 3.5 times the 63,000 mm^2 of the beam (a dense random packing covers
+      about 0.86 of it: about 2,000 disks). With R_mean = 1.45 mm they cover 55,700 mm^2, 0.88 of the beam:
+      the thesis's beams are the 1.45 mm beams of fatigue.N04_150. Shown, with the life of our 2.9 mm
+      beams, to say how much the resolution changes the life; not counted.
+    reason: 8,282 particles of R_mean = 2.9 mm would cover 3.5 times the 630 x 100 mm beam (arithmetic below)
 
   - id: fatigue.N04_115
-    quantity: cycles to F_v/F_v0 = 0.4 at 115 um/m, default L2R parameters, R_mean = 1.45 mm
+    quantity: >-
+      cycles to F_v/F_v0 = 0.4 at 115 um/m, default L2R parameters, R_mean = 1.45 mm, the mean over the
+      default beams of fatigue.ensemble_seeds at 115 um/m
     thesis: 739703
+    thesis_specimens: 1
     unit: cycles
     tolerance: {kind: relative, value: 0.2}
+    converged: n.a.
     section: "5.6.4, Figure 5.21"
-    why: Same precision as fatigue.N04_150.
+    why: >-
+      Same precision as fatigue.N04_150, and the same single simulation (Figure 5.21, 739,703 x 115^4 =
+      256,523 x 150^4): the 20 % does not include its specimen scatter; our seed std is shown beside the mean.
 
   - id: fatigue.dNc_stable
     quantity: largest relative change of the life for Delta_N_C < 1000 against Delta_N_C = 100
     thesis: stable
     unit: "1"
     tolerance: {kind: max, value: 0.02}
+    converged: n.a.
     section: "5.6.1.1"
     why: The issue's criterion, within 2 % of the Delta_N_C = 100 life.
 
@@ -341,6 +447,7 @@ rows:
     thesis: collapse
     unit: "1"
     tolerance: {kind: max, value: 0.02}
+    converged: n.a.
     section: "5.6.1.2, 5.6.1.3, Figure 5.14"
     why: 'Curves that superpose in the figure: within 1-2 % of the F_v/F_v0 axis.'
 
@@ -349,6 +456,7 @@ rows:
     thesis: collapse
     unit: "1"
     tolerance: {kind: max, value: 0.02}
+    converged: n.a.
     section: "5.6.4, Figure 5.20"
     why: As fatigue.C_collapse.
 
@@ -360,6 +468,7 @@ rows:
     thesis: 3
     unit: "1"
     tolerance: {kind: absolute, value: 0}
+    converged: n.a.
     section: "5.4, Figure 5.8"
     why: 'A count: the same three phases or not.'
 
@@ -370,6 +479,7 @@ rows:
     thesis: 0.005-0.12
     unit: "1"
     tolerance: {kind: max, value: 0.12}
+    converged: n.a.
     section: "5.8.1.1"
     why: The thesis reports errors below 0.5 % in one place and 10-12 % in another; its worse figure.
 
@@ -378,6 +488,7 @@ rows:
     thesis: 1.0
     unit: "1"
     tolerance: {kind: min, value: 0.999}
+    converged: n.a.
     section: "5.8.2, Figure 5.29"
     why: The whole range must be reachable for the K_t sweep of the thesis.
 
@@ -386,18 +497,28 @@ rows:
     thesis: 0.3
     unit: "1"
     tolerance: {kind: range, low: 0.25, high: 0.35}
+    converged: n.a.
     section: "5.8.2.1"
     why: >-
-      "About 0.3", one significant figure: everything that rounds to 0.3. Ambiguous in the thesis: "5/32
-      ~ 0.156 corresponds to the maximum reduction of nearly 84 %, while the observed reduction at
-      K_t = 0.47 GPa/m is approximately 0.3" can also be read as the ratio F_v0(0.47)/F_v0(bonded) = 0.3 (the
-      number set next to 5/32); our ratio is 0.294 (docs/fiber.md). The row keeps the literal reading.
+      "About 0.3", one significant figure: everything that rounds to 0.3.
+    reading:
+      sentence: >-
+        "The ratio I_min/I_max = 5/32 ~ 0.156 corresponds to the maximum reduction of nearly 84 % on initial
+        force F_v, while the observed reduction at K_t = 0.47 GPa/m is approximately 0.3." (5.8.2.1)
+      tested: >-
+        the literal one: 0.3 is a "reduction", the word the sentence uses for the 84 % it stands parallel to,
+        so the loss 1 - F_v0(0.47)/F_v0(bonded) = 0.3 (this row's metric).
+      other: >-
+        0.3 is the ratio F_v0(0.47)/F_v0(bonded), set as 5/32 ~ 0.156 is (a ratio written as a decimal, where
+        the reduction is written in %), i.e. a loss of 0.7; that reading's value is the ratio's metric.
+      other_metric: interface.Fv0_ratio_Kt0.47
 
   - id: coupled.Fv0_R_150_Kt1.48
     quantity: F_v0 of the reinforced beam, 150 um/m, K_t = 1.48 GPa/m (NR 13,658 N; reduction 10 %)
     thesis: 12241
     unit: N
     tolerance: {kind: relative, value: 0.03}
+    converged: n.a.
     section: "5.8.4, Table 5.1"
     why: F_v0 scales with E (2 % calibration tolerance) and the thesis's beams match beam theory to 0.7 %.
 
@@ -406,6 +527,7 @@ rows:
     thesis: 11228
     unit: N
     tolerance: {kind: relative, value: 0.03}
+    converged: n.a.
     section: "5.8.4, Table 5.1"
     why: As coupled.Fv0_R_150_Kt1.48.
 
@@ -414,6 +536,7 @@ rows:
     thesis: 10945
     unit: N
     tolerance: {kind: relative, value: 0.03}
+    converged: n.a.
     section: "5.8.4, Table 5.1"
     why: As coupled.Fv0_R_150_Kt1.48.
 
@@ -422,6 +545,7 @@ rows:
     thesis: 10106
     unit: N
     tolerance: {kind: relative, value: 0.03}
+    converged: n.a.
     section: "5.8.4, Table 5.1"
     why: As coupled.Fv0_R_150_Kt1.48.
 
@@ -430,6 +554,7 @@ rows:
     thesis: 2
     unit: "1"
     tolerance: {kind: range, low: 1.5, high: 2.5}
+    converged: n.a.
     section: "5.8.3, Figure 5.34 (the bars nearly double the life)"
     why: '"Nearly double", one significant figure: 1.5 to 2.5.'
 
@@ -438,5 +563,6 @@ rows:
     thesis: modest gain
     unit: "1"
     tolerance: {kind: range, low: 1.0, high: 1.5}
+    converged: n.a.
     section: "5.8.3, Figure 5.34 (a modest gain, visible after F_v/F_v0 = 0.7)"
     why: A gain (above 1) that is modest, well short of the smooth interface's doubling.
