@@ -190,19 +190,21 @@ def test_e2e_outputs_exist_and_parse(e2e):
     fit = json.loads((res / "elastic" / "fit.json").read_text())
     assert {"nu_a", "nu_b", "e_c", "e_d"} <= set(fit)
     metrics = json.loads((res / "elastic" / "metrics.json").read_text())
-    assert all(v is None or isinstance(v, (int, float)) for v in metrics.values())
+    assert all(v is None or isinstance(v, (int, float)) or {"mean", "std", "n"} <= set(v) for v in metrics.values())
     assert isinstance(json.loads((res / "elastic" / "calibration.json").read_text()), dict)
     assert len([f for f in (res / "figures" / "elastic").iterdir() if f.is_file()]) >= 3  # Figures 3.5-3.7
 
     with open(res / "scorecard.csv") as f:
         rows = list(csv.DictReader(f))
-    assert list(rows[0]) == ["id", "quantity", "unit", "thesis", "ours", "tolerance", "status", "section"]
-    assert {r["status"] for r in rows} <= {"PASS", "FAIL", "MISSING"}
+    assert list(rows[0]) == ["id", "quantity", "unit", "thesis", "thesis_specimens", "ours", "ours_std", "n_seeds",
+                             "tolerance", "status", "by_tolerance", "converged", "rate_check", "section", "reason"]
+    assert {r["status"] for r in rows} <= {"PASS", "FAIL", "INFO", "MISSING"}
+    assert {r["converged"] for r in rows} <= {"yes", "no", "n.a."}
     ref_ids = [r["id"] for r in read_yaml(e2e.dir / "config" / "reference.yaml")["rows"]]
     assert [r["id"] for r in rows] == ref_ids
     elastic = {r["id"]: r["status"] for r in rows if r["id"].startswith("elastic.")}
     assert len(elastic) == 7 and "MISSING" not in elastic.values(), elastic  # the campaign fills its rows
-    assert re.search(r"\d+ PASS, \d+ FAIL, \d+ MISSING of \d+", (res / "scorecard.md").read_text())
+    assert re.search(r"\d+ PASS, \d+ FAIL, \d+ INFO, \d+ MISSING of \d+", (res / "scorecard.md").read_text())
     for log in ("scorecard.log", "elastic/fit.log", "packings/elastic/seed1.log"):
         assert (res / "logs" / log).exists()
     # the band check: the IM's three readings of the servo check's WST, and the crack plane's forces of both runs
