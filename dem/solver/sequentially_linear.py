@@ -143,62 +143,120 @@ def critical_factors_reference(fn1, fs1, fn_max, fs_max, intact):
 
 
 @njit(cache=True)
-def _cluster_side(i, j, adj_ptr, adj_c, adj_o, active, held):
-    """Bidirectional breadth-first search over the active contacts from particles i and j.
-
-    Returns (flag, nodes): flag 0 when the two searches meet (i and j still linked), 1 when the search from
-    i ran out first, 2 when that from j did; nodes are the particles of the exhausted side. A side that
-    reaches a held particle (some prescribed degree of freedom) stops being searched (it is supported)
-    unless both are held; then flag is 0 too (nothing floats)."""
+def lost_load_paths(adj_ptr, adj_c, adj_o, intact, held, removed):
+    """Particles [mask] that no longer take part in carrying load: not linked by intact bonds to any held
+    particle (one with a prescribed degree of freedom), or hanging from the rest by a single bond (a
+    bridge of the bond graph whose far side holds no support: a rigid-body mechanism, rotation about the
+    bond's contact point). Held particles are merged into one root node; a depth-first search from it
+    finds the bridges (Tarjan: low[v] > disc[parent v], parallel bonds told apart by their ids); the whole
+    subtree below a bridge goes. Particles already ``removed`` are ignored."""
     n = held.size
-    mark = np.zeros(n, np.int8)
-    qa = np.empty(n, np.int64)
-    qb = np.empty(n, np.int64)
-    mark[i] = 1
-    mark[j] = 2
-    qa[0] = i
-    qb[0] = j
-    ha, ta, hb, tb = 0, 1, 0, 1
-    sup_a = held[i]
-    sup_b = held[j]
-    while True:
-        if sup_a and sup_b:
-            return 0, qa[:0]
-        # expand one node of side a (unless supported), then one of side b
-        if not sup_a:
-            if ha == ta:
-                return 1, qa[:ta]
-            p = qa[ha]
-            ha += 1
-            for k in range(adj_ptr[p], adj_ptr[p + 1]):
-                if not active[adj_c[k]]:
-                    continue
-                q = adj_o[k]
-                if mark[q] == 2:
-                    return 0, qa[:0]
-                if mark[q] == 0:
-                    mark[q] = 1
-                    qa[ta] = q
-                    ta += 1
-                    if held[q]:
-                        sup_a = True
-        if not sup_b:
-            if hb == tb:
-                return 2, qb[:tb]
-            p = qb[hb]
-            hb += 1
-            for k in range(adj_ptr[p], adj_ptr[p + 1]):
-                if not active[adj_c[k]]:
-                    continue
-                q = adj_o[k]
-                if mark[q] == 1:
-                    return 0, qa[:0]
-                if mark[q] == 0:
-                    mark[q] = 2
-                    qb[tb] = q
-                    tb += 1
-                    if held[q]:
-                        sup_b = True
+    root = n
+    disc = np.full(n + 1, -1, np.int64)
+    low = np.zeros(n + 1, np.int64)
+    par = np.full(n + 1, -1, np.int64)      # parent node
+    pedge = np.full(n + 1, -1, np.int64)    # bond id of the tree edge to the parent
+    order = np.empty(n + 1, np.int64)       # discovery order
+    # the root's neighbours are those of every held particle: walk them through a list of held particles
+    held_list = np.nonzero(held & ~removed)[0]
+    stack_node = np.empty(n + 1, np.int64)
+    stack_pos = np.empty(n + 1, np.int64)   # next adjacency position (for the root: index into held_list x)
+    stack_sub = np.empty(n + 1, np.int64)   # for the root: position inside the current held particle's list
+    t = 0
+    disc[root] = 0
+    low[root] = 0
+    order[0] = root
+    t = 1
+    sp = 0
+    stack_node[0] = root
+    stack_pos[0] = 0
+    stack_sub[0] = -1
+    while sp >= 0:
+        v = stack_node[sp]
+        # next (bond, neighbour) of v
+        c = -1
+        w = -1
+        if v == root:
+            while stack_pos[sp] < held_list.size:
+                h = held_list[stack_pos[sp]]
+                if stack_sub[sp] < 0:
+                    stack_sub[sp] = adj_ptr[h]
+                if stack_sub[sp] < adj_ptr[h + 1]:
+                    k = stack_sub[sp]
+                    stack_sub[sp] = k + 1
+                    c = adj_c[k]
+                    w = adj_o[k]
+                    break
+                stack_pos[sp] += 1
+                stack_sub[sp] = -1
+        else:
+            if stack_pos[sp] < adj_ptr[v + 1]:
+                k = stack_pos[sp]
+                stack_pos[sp] = k + 1
+                c = adj_c[k]
+                w = adj_o[k]
+        if c < 0:  # v is done
+            sp -= 1
+            if sp >= 0:
+                u = stack_node[sp]
+                if low[v] < low[u]:
+                    low[u] = low[v]
+            continue
+        if not intact[c] or removed[w]:
+            continue
+        if held[w]:
+            w = root
+        if w == v or c == pedge[v]:
+            continue
+        if disc[w] >= 0:
+            if disc[w] < low[v]:
+                low[v] = disc[w]
+            continue
+        disc[w] = t
+        low[w] = t
+        order[t] = w
+        t += 1
+        par[w] = v
+        pedge[w] = c
+        sp += 1
+        stack_node[sp] = w
+        stack_pos[sp] = adj_ptr[w]
+        stack_sub[sp] = -1
+    out = np.zeros(n, np.bool_)
+    for k in range(1, t):
+        v = order[k]
+        u = par[v]
+        if low[v] > disc[u] or (u != root and out[u]):
+            out[v] = True
+    for p in range(n):
+        if not held[p] and not removed[p] and disc[p] < 0:
+            out[p] = True
+    return out
+
+
+def lost_load_paths_reference(particles_n, i, j, intact, held, removed):
+    """Brute-force form of :func:`lost_load_paths`: a particle goes when it is not linked to a held
+    particle, or when some single intact bond, once cut, unlinks it (connected components, one bond at a
+    time)."""
+    import scipy.sparse as sps
+
+    n = particles_n
+    keep = intact & ~removed[i] & ~removed[j]
+
+    def unlinked(mask):
+        ii, jj = i[mask], j[mask]
+        g = sps.coo_matrix((np.ones(ii.size), (ii, jj)), shape=(n + 1, n + 1))
+        hh = np.nonzero(held & ~removed)[0]
+        g2 = sps.coo_matrix((np.ones(hh.size), (hh, np.full(hh.size, n))), shape=(n + 1, n + 1))
+        _, lab = connected_components(g + g2, directed=False)
+        return (lab[:n] != lab[n]) & ~held & ~removed
+
+    out = unlinked(keep)
+    for c in np.nonzero(keep)[0]:
+        m2 = keep.copy()
+        m2[c] = False
+        out |= unlinked(m2)
+    return out
 
 
 # ------------------------------------------------------------------------------------------- result
@@ -433,41 +491,11 @@ class SequentiallyLinear:
         self._detached.extend(idx.tolist())
         self._detached_event.extend([event] * idx.size)
 
-    def _prune(self, start, s, data, event):
-        """Remove fully free particles held by fewer than 2 intact bonds, from ``start`` outwards."""
-        stack = list(start)
-        while stack:
-            p = stack.pop()
-            if self._removed[p] or self._held[p]:
-                continue
-            lo, hi = self._adj_ptr[p], self._adj_ptr[p + 1]
-            cs = self._adj_c[lo:hi]
-            live = self._intact[cs]
-            if np.count_nonzero(live) >= 2:
-                continue
-            nb = self._adj_o[lo:hi][live]
-            self._remove_particles([p], s, data, event)
-            stack.extend(nb.tolist())
-
-    def _floating(self, i, j, s, data, event):
-        """Remove the cluster cut loose by the break of a bond between i and j, if it holds no support."""
-        if self._removed[i] or self._removed[j]:
-            return
-        flag, nodes = _cluster_side(i, j, self._adj_ptr, self._adj_c, self._adj_o, self._intact, self._held)
-        if flag != 0 and not self._held[nodes].any():
-            self._remove_particles(nodes.copy(), s, data, event)
-
-    def _initial_clusters(self, s, data):
-        """Remove clusters linked by intact bonds to no prescribed dof, and dangling particles, before the
-        first solve (e.g. grains cut loose by a crack)."""
-        n = self.p.n
-        b = self.bonds
-        g = sp.coo_matrix((np.ones(self.m), (b.i, b.j)), shape=(n, n))
-        n_comp, label = connected_components(g, directed=False)
-        sup = np.zeros(n_comp, bool)
-        np.logical_or.at(sup, label, self._held)
-        self._remove_particles(np.nonzero(~sup[label] & ~self._held)[0], s, data, -1)
-        self._prune(np.arange(n), s, data, -1)
+    def _lost(self, s, data, event):
+        """Remove the particles that lost their load path (:func:`lost_load_paths`)."""
+        out = lost_load_paths(self._adj_ptr, self._adj_c, self._adj_o, self._intact, self._held, self._removed)
+        if out.any():
+            self._remove_particles(np.nonzero(out)[0], s, data, event)
 
     def _factorise(self, data):
         qs = self.qs
@@ -566,7 +594,7 @@ class SequentiallyLinear:
         self._unit = float(np.abs(data[self._diag_pos[self._diag_pos >= 0]]).mean()) if data.size else 1.0
         if np.any(self._diag_pos < 0):
             raise ConfigError("a free degree of freedom has no stiffness entry (a particle without contacts)")
-        self._initial_clusters(s, data)
+        self._lost(s, data, -1)
         max_events = m if max_events is None else int(max_events)
         b = self.bonds
         kn, ks = b.kn, b.ks
@@ -604,9 +632,7 @@ class SequentiallyLinear:
             k = len(ev["lam"]) - 1
             self._intact[c] = False
             self._set_scale(s, data, c, 0.0)
-            i, j = int(b.i[c]), int(b.j[c])
-            self._prune([i, j], s, data, k)
-            self._floating(i, j, s, data, k)
+            self._lost(s, data, k)
             u, x0, dn, ds, fn1, fs1 = self._solve_closed(s, data, x0)
             sol = qs._finish(u, s, 0, False)
             f1 = float(measure(sol))

@@ -1,0 +1,236 @@
+"""Sequentially linear rupture solver (dem.solver.sequentially_linear): physics checks on small specimens."""
+import numpy as np
+import pytest
+
+from dem.bonding import make_bonds
+from dem.errors import ConfigError
+from dem.laws import BREAK_SHEAR, BREAK_TENSION
+from dem.solver.implicit import SingularSystemError
+from dem.solver.sequentially_linear import (SequentiallyLinear, add_contact_block, add_contact_block_reference,
+                                            critical_factors, critical_factors_reference, lost_load_paths,
+                                            lost_load_paths_reference)
+from dem.state import Contacts, Particles
+
+R = 1e-3
+E_CMOD = 20e9
+K_RATIO = 3.5
+KN = E_CMOD * 1.0 * 2 * R / (2 * R)  # eq 3.5, t = 1 m, equal radii: 2e10 N/m
+
+
+def pair(fn_max=7.2e3, fs_max=7.2e3, **kw):
+    p = Particles(x=[0.0, 2 * R], y=[0.0, 0.0], r=[R, R])
+    c = make_bonds(p, E_CMOD, K_RATIO, fn_max=fn_max, fs_max=fs_max, bond_gap=1e-12)
+    assert c.m == 1
+    sla = SequentiallyLinear(p, c, **kw)
+    sla.add_group("i", [0])
+    sla.add_group("j", [1])
+    sla.fix("i")
+    return sla
+
+
+def test_single_bond_in_tension_breaks_at_fn_max_and_the_load_drops_to_zero():
+    sla = pair()
+    sla.prescribe("j", ux=1e-6, uy=0.0, rotation=0.0)  # unit pattern: open the bond by 1 um
+    res = sla.run(lambda sol: sol.reaction("j")[0] * -1.0)  # the support pulls j along +x
+    assert res.n_events == 1 and res.stopped_by == "stop_fraction"
+    assert res.break_mode[0] == BREAK_TENSION
+    # lambda = fn_max / (kn * 1 um); the force at break is fn_max; nothing is left after it
+    assert res.load_factor[0] == pytest.approx(7.2e3 / (KN * 1e-6), rel=1e-12)
+    assert res.peak_force == pytest.approx(7.2e3, rel=1e-12)
+    assert res.break_fn[0] == pytest.approx(7.2e3, rel=1e-12)
+    assert res.force_unit_after[0] == 0.0
+    # released energy = fn_max^2 / (2 kn) = all the energy the pair held
+    e = 7.2e3**2 / (2 * KN)
+    assert res.energy_released[0] == pytest.approx(e, rel=1e-12)
+    assert res.energy_drop()[0] == pytest.approx(e, rel=1e-12)
+    assert res.break_x[0] == pytest.approx(R) and res.break_y[0] == pytest.approx(0.0, abs=1e-15)
+
+
+def test_single_bond_in_shear_breaks_at_fs_max():
+    sla = pair(fs_max=3.0e3)
+    sla.prescribe("j", ux=0.0, uy=1e-6, rotation=0.0)  # slide j along t = (0, 1)
+    res = sla.run(lambda sol: -sol.reaction("j")[1])
+    ks = KN / K_RATIO
+    assert res.break_mode[0] == BREAK_SHEAR
+    assert res.load_factor[0] == pytest.approx(3.0e3 / (ks * 1e-6), rel=1e-12)
+    assert abs(res.break_fs[0]) == pytest.approx(3.0e3, rel=1e-12)
+    assert res.energy_released[0] == pytest.approx(3.0e3**2 / (2 * ks), rel=1e-12)
+
+
+def test_criterion_matches_the_bond_law():
+    rng = np.random.default_rng(3)
+    m = 500
+    fn1 = rng.normal(size=m)
+    fs1 = rng.normal(size=m)
+    fs1[:20] = 0.0
+    fn1[20:40] = 0.0
+    fn_max = rng.uniform(0.5, 2, m)
+    fs_max = rng.uniform(0.5, 2, m)
+    intact = rng.random(m) < 0.9
+    lam, mode = critical_factors(fn1, fs1, fn_max, fs_max, intact)
+    lam_r, mode_r = critical_factors_reference(fn1, fs1, fn_max, fs_max, intact)
+    np.testing.assert_array_equal(mode, mode_r)
+    np.testing.assert_allclose(lam, lam_r, rtol=1e-15)
+    from dem.laws import bond
+    for c in np.nonzero(np.isfinite(lam))[0][:100]:  # just below: holds; at lambda: breaks in that mode
+        assert bond.break_mode(lam[c] * (1 - 1e-9) * fn1[c], lam[c] * (1 - 1e-9) * fs1[c], fn_max[c], fs_max[c]) == 0
+        assert bond.break_mode(lam[c] * (1 + 1e-12) * fn1[c], lam[c] * (1 + 1e-12) * fs1[c], fn_max[c],
+                               fs_max[c]) == mode[c]
+
+
+def chain(fn_max):
+    """A straight chain of len(fn_max) + 1 disks along x, every disk's y and rotation held."""
+    n = len(fn_max) + 1
+    p = Particles(x=2 * R * np.arange(n), y=np.zeros(n), r=np.full(n, R))
+    c = make_bonds(p, E_CMOD, K_RATIO, fn_max=1.0, fs_max=1e9, bond_gap=1e-12)
+    assert c.m == n - 1
+    c.fn_max[:] = fn_max
+    sla = SequentiallyLinear(p, c)
+    sla.add_group("left", [0])
+    sla.add_group("right", [n - 1])
+    sla.add_group("guides", np.arange(1, n - 1))
+    sla.fix("left")
+    sla.prescribe("guides", uy=0.0, rotation=0.0)
+    sla.prescribe("right", ux=1e-6, uy=0.0, rotation=0.0)
+    return sla, c
+
+
+def test_a_chain_breaks_at_its_weakest_link():
+    fn_max = [7.0e3, 6.5e3, 5.0e3, 6.9e3]
+    sla, c = chain(fn_max)
+    res = sla.run(lambda sol: -sol.reaction("right")[0])
+    assert res.n_events == 1 and res.break_contact[0] == 2
+    # in series every link carries the same force: the chain fails at min(fn_max) = 5 kN
+    assert res.peak_force == pytest.approx(5.0e3, rel=1e-10)
+    assert res.load_factor[0] == pytest.approx(5.0e3 / (KN / 4) / 1e-6, rel=1e-10)
+    assert res.force_unit_after[0] == pytest.approx(0.0, abs=1e-6 * res.force_unit_before[0])
+    # the weakest link releases its own fn^2/(2 kn); the chain loses the energy of all four links
+    e1 = 5.0e3**2 / (2 * KN)
+    assert res.energy_released[0] == pytest.approx(e1, rel=1e-10)
+    assert res.energy_drop()[0] == pytest.approx(4 * e1, rel=1e-10)
+
+
+@pytest.fixture(scope="module")
+def small_plate():
+    from dem.experiments.tension_quasi_static import uniaxial_tension_quasi_static
+    from dem.packing import generate_packing
+
+    pk = generate_packing(0.012, 0.036, 0.0008, seed=1, progress=False)
+    res = uniaxial_tension_quasi_static(pk.particles, pk.width, pk.height, e_cmod=2e10, k_ratio=3.5,
+                                        fn_max=7.2e3, fs_max=7.2e3, half_crack=0.002)
+    return pk, res
+
+
+def test_released_energy_identities_on_a_small_plate(small_plate):
+    _, res = small_plate
+    r = res.rupture
+    assert r.n_events >= 3 and r.stopped_by == "stop_fraction"
+    # Clapeyron at every event: the contacts' energy = the supports' work on the prescribed displacements
+    np.testing.assert_allclose(r.energy_unit_before, r.work_unit_before, rtol=1e-8)
+    np.testing.assert_allclose(r.energy_unit_before, 0.5 * r.force_unit_before * res.l0, rtol=1e-8)
+    # each break at fixed load releases at least its own bond's spring energy (its share of the drop)
+    assert np.all(r.energy_drop() >= r.energy_released * (1 - 1e-9))
+    assert np.all(r.energy_released > 0)
+    # envelope: work of the supports (area under Sigma-eps times the volume) = stored energy at the end +
+    # the drops at the breaks
+    d, f = r.envelope()
+    work = res.l0 * float(np.sum(0.5 * (f[1:] + f[:-1]) * np.diff(d)))
+    stored_end = r.envelope_factor[-1] ** 2 * r.energy_unit_after[-1]
+    assert work == pytest.approx(stored_end + r.energy_drop(envelope=True).sum(), rel=1e-9)
+    # the equilibrium path and the envelope share the peak
+    assert r.peak_force == pytest.approx(float(np.max(r.envelope_force_before)), rel=1e-12)
+
+
+def test_lost_load_path_search_matches_brute_force():
+    rng = np.random.default_rng(7)
+    for trial in range(30):
+        n = 40
+        m = 70
+        i = rng.integers(0, n, m)
+        j = rng.integers(0, n, m)
+        ok = i != j
+        i, j = np.minimum(i, j)[ok], np.maximum(i, j)[ok]
+        m = i.size
+        intact = rng.random(m) < 0.8
+        held = rng.random(n) < 0.1
+        removed = np.zeros(n, bool)
+        ends = np.concatenate([i, j])
+        order = np.argsort(ends, kind="stable")
+        ptr = np.searchsorted(ends[order], np.arange(n + 1)).astype(np.int64)
+        adj_c = np.concatenate([np.arange(m), np.arange(m)])[order]
+        adj_o = np.concatenate([j, i])[order]
+        got = lost_load_paths(ptr, adj_c, adj_o, intact, held, removed)
+        want = lost_load_paths_reference(n, i, j, intact, held, removed)
+        np.testing.assert_array_equal(got, want)
+
+
+def test_dangling_particle_is_removed_not_solved_into_nan():
+    # a held pair pulled apart plus a third disk hanging from one of them by a single bond: a mechanism
+    # (it rolls about the contact point); the solver removes it and says so
+    p = Particles(x=[0.0, 2 * R, 0.0], y=[0.0, 0.0, 2 * R], r=[R, R, R])
+    c = make_bonds(p, E_CMOD, K_RATIO, fn_max=7.2e3, fs_max=7.2e3, bond_gap=1e-12)
+    assert c.m == 2
+    sla = SequentiallyLinear(p, c)
+    sla.add_group("i", [0])
+    sla.add_group("j", [1])
+    sla.fix("i")
+    sla.prescribe("j", ux=1e-6, uy=0.0, rotation=0.0)
+    res = sla.run(lambda sol: -sol.reaction("j")[0])
+    assert res.detached_particles.tolist() == [2] and res.detached_event.tolist() == [-1]
+    assert res.peak_force == pytest.approx(7.2e3, rel=1e-12) and np.isfinite(res.force).all()
+
+
+def test_cluster_cut_loose_by_a_break_is_removed():
+    # 0 fixed, 1 pulled along x, both through disk 2 (bonds 0-2, 2-1); a triangle 2-3-4 sits on 2. When the
+    # weakest bond 0-2 breaks, {2, 3, 4} hangs from 1 by the single bond 2-1 (a mechanism): it is removed
+    from dem.laws import BOND
+    x = [0.0, 4 * R, 2 * R, 2 * R, 2 * R + np.sqrt(3) * R]
+    y = [0.0, 0.0, 0.0, 2 * R, 3 * R]
+    p = Particles(x=x, y=y, r=np.full(5, R))
+    i = np.array([0, 1, 2, 2, 3])
+    j = np.array([2, 2, 3, 4, 4])
+    c = Contacts(i, j, BOND, np.full(5, KN), np.full(5, KN / K_RATIO), fn_max=[5.0e3, 7.2e3, 7.2e3, 7.2e3, 7.2e3],
+                 fs_max=np.full(5, 7.2e3))
+    sla = SequentiallyLinear(p, c)
+    sla.add_group("i", [0])
+    sla.add_group("j", [1])
+    sla.fix("i")
+    sla.prescribe("j", ux=1e-6, uy=0.0, rotation=0.0)
+    res = sla.run(lambda sol: -sol.reaction("j")[0])
+    assert res.n_events == 1 and res.break_contact[0] == 0
+    assert res.peak_force == pytest.approx(5.0e3, rel=1e-10)
+    assert sorted(res.detached_particles.tolist()) == [2, 3, 4] and set(res.detached_event.tolist()) == {0}
+    assert res.force_unit_after[0] == 0.0 and np.isfinite(res.force).all()
+
+
+def test_a_mechanism_the_removal_does_not_cover_is_a_clear_error():
+    # j held along x only: its y and rotation are free with one bond (one shear equation for two unknowns)
+    sla = pair()
+    sla.prescribe("j", ux=1e-6)
+    with pytest.raises(SingularSystemError, match="singular"):
+        sla.run(lambda sol: -sol.reaction("j")[0])
+
+
+def test_unsupported_laws_and_bad_keys_are_config_errors():
+    p = Particles(x=[0.0, 2 * R], y=[0.0, 0.0], r=[R, R])
+    c = make_bonds(p, E_CMOD, K_RATIO, fn_max=7.2e3, fs_max=7.2e3, bond_gap=1e-12)
+    c2 = Contacts(c.i, c.j, 2, c.kn, c.ks, fn_max=c.fn_max, fs_max=c.fs_max)  # cohesive
+    with pytest.raises(ConfigError, match="explicit"):
+        SequentiallyLinear(p, c2)
+    with pytest.raises(ConfigError, match="closure"):
+        SequentiallyLinear(p, c, closure="friction")
+    sla = SequentiallyLinear(p, c)
+    with pytest.raises(ConfigError, match="prescribed"):
+        sla.run(lambda sol: 0.0)
+
+
+def test_in_place_block_update_matches_reference():
+    rng = np.random.default_rng(1)
+    data = rng.normal(size=50)
+    d2 = data.copy()
+    pos = rng.integers(-1, 50, size=(6, 6))
+    pn = rng.normal(size=(6, 6))
+    ps = rng.normal(size=(6, 6))
+    add_contact_block(data, pos, 2.0, 3.0, pn, ps)
+    add_contact_block_reference(d2, pos, 2.0, 3.0, pn, ps)
+    np.testing.assert_allclose(data, d2, rtol=1e-14)
