@@ -80,8 +80,12 @@ def test_fit_recovers_coefficients_and_seed_spread(runs):
     assert f["e_d_std"] == pytest.approx(D * 0.01, rel=1e-9)
     assert f["thesis"] == THESIS and f["r2_nu"] == pytest.approx(1.0)
     m = metrics(ds, f)
-    assert m["elastic.nu_kr3.5"] == pytest.approx(A * np.log(3.5) + B)
-    assert m["elastic.E_over_Ecmod_kr4.5"] == pytest.approx(C * np.log(4.5) + D)
+    assert m["elastic.nu_kr3.5"]["mean"] == pytest.approx(A * np.log(3.5) + B)
+    assert m["elastic.E_over_Ecmod_kr4.5"]["mean"] == pytest.approx(C * np.log(4.5) + D)
+    # the seed ensembles: nu_b shifts by (-0.01, 0, 0.01) over the seeds, so nu by the same (std 0.01)
+    assert m["elastic.nu_kr3.5"]["std"] == pytest.approx(0.01, rel=1e-9) and m["elastic.nu_kr3.5"]["n"] == 3
+    # E scales by (1 - 0.01, 1, 1 + 0.01): E/E_cmod at 4.5 by the same, std 0.01 (C ln 4.5 + D)
+    assert m["elastic.E_over_Ecmod_kr4.5"]["std"] == pytest.approx(0.01 * (C * np.log(4.5) + D), rel=1e-9)
     assert m["elastic.E_linear_in_Ecmod"] == pytest.approx(1.0, abs=1e-12)   # the seed means are on a line
     assert m["elastic.seed_spread_E"] == pytest.approx(0.01, rel=1e-6)
     assert m["elastic.nu_independent_of_Ecmod"] == pytest.approx(0.0, abs=1e-12)

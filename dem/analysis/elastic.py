@@ -171,7 +171,7 @@ def evaluate(coeffs, k_ratio):
 
 # ------------------------------------------------------------------------------------------ metrics
 def metrics(ds, fitd) -> dict:
-    """Scorecard rows (flat, numbers; null where the data do not allow it).
+    """Scorecard rows (flat: numbers or seed ensembles; null where the data do not allow it).
 
     elastic.nu_kr3.5, elastic.E_over_Ecmod_kr3.5, elastic.nu_kr4.5, elastic.E_over_Ecmod_kr4.5: our fit at
     k_ratio 3.5 and 4.5. elastic.E_linear_in_Ecmod: R^2 of the straight line E = s E_cmod + i through the
@@ -179,12 +179,26 @@ def metrics(ds, fitd) -> dict:
     (ddof = 1), averaged over every (E_cmod, k_ratio) run by two or more seeds, as a fraction.
     elastic.nu_independent_of_Ecmod: max over the E_cmod sweep (k_ratio = 1) of |nu(E_cmod) - mean nu|,
     nu being the seed mean [-]; 0 means independent.
+
+    The four fitted rows are seed ensembles (dem.ensemble): the per-seed fits of eq 3.11, 3.12 evaluated at
+    k_ratio, whose mean is the mean fit's value (the forms are linear in their coefficients). The other three
+    are one number each: R^2 and the nu deviation are properties of the seed means, and the seed spread is
+    itself the scatter.
     """
+    from dem.ensemble import ensemble
+
     out = {}
+    per_seed = fitd.get("per_seed") or {}
+    seeds = [int(s) for s in per_seed]
     for kr in (3.5, 4.5):
-        nu, er = evaluate(fitd, kr)
-        out[f"elastic.nu_kr{kr}"] = float(nu)
-        out[f"elastic.E_over_Ecmod_kr{kr}"] = float(er)
+        if per_seed:
+            vals = [evaluate(p, kr) for p in per_seed.values()]
+            out[f"elastic.nu_kr{kr}"] = ensemble([v[0] for v in vals], seeds, "per-seed fits of eq 3.11")
+            out[f"elastic.E_over_Ecmod_kr{kr}"] = ensemble([v[1] for v in vals], seeds, "per-seed fits of eq 3.12")
+        else:
+            nu, er = evaluate(fitd, kr)
+            out[f"elastic.nu_kr{kr}"] = float(nu)
+            out[f"elastic.E_over_Ecmod_kr{kr}"] = float(er)
     k1 = np.nonzero(np.isclose(ds.k_ratio.values, 1.0))[0]
     r2 = None
     dev = None
