@@ -54,6 +54,9 @@ elastic:
 cracked_plate:
   seeds: [1, 2]
   half_crack: [0.0, 0.003, 0.006, 0.009]
+  rate_check:              # one short and one long plate at half the velocity
+    seeds: [1]
+    half_crack: [0.0, 0.009]
 
 wst_brittle:
   seeds: [1]

@@ -110,9 +110,9 @@ cracked_plate:            # Section 3.5.3.1: 12 crack lengths 0 <= 2a <= 77 mm, 
   velocity: 0.01           # m/s, relative velocity of the clamped bands (quasi-static: see rate_check)
   ends: clamped            # clamped | free: x and rotation of the loaded bands held or free (docs/rupture.md)
   stop_fraction: 0.5       # a run ends when Sigma < stop_fraction x Sigma_max after the peak
-  rate_check:              # the same plate at half the velocity: Sigma_max must change by < 2 %
-    seed: 1
-    half_crack: 0.0
+  rate_check:              # these plates again at half the velocity: Sigma_max must change by < 2 % (the worst)
+    seeds: [1]
+    half_crack: [0.0, 0.028, 0.0385]   # m: the strength's a = 0 and two of the long cracks K_IC is fitted on
 
 wst_brittle:              # Section 3.6: a/b from 0.3 to 0.8, 5 seeds; geometry in docs/rupture.md
   seeds: [1, 2, 3, 4, 5]

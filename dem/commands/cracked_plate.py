@@ -150,15 +150,20 @@ def add_fit_arguments(p):
     p.add_argument("--metrics", required=True, help="scorecard metrics JSON")
     p.add_argument("--short-max", type=float, default=None, help="largest 'short' half crack [m]")
     p.add_argument("--long-min", type=float, default=None, help="smallest 'long' half crack [m]")
-    p.add_argument("--rate-check", nargs=2, metavar=("RUN_V.nc", "RUN_HALF_V.nc"), default=None,
-                   help="the same plate at the campaign's rate and at half of it (quasi-static check)")
+    p.add_argument("--rate-check", nargs="+", metavar="RUN.nc", default=None,
+                   help="pairs RUN_V.nc RUN_HALF_V.nc: a plate at the campaign's rate and the same plate at half "
+                        "of it (quasi-static check), one pair per (crack length, seed); the metric is the worst")
 
 
 def fit_main(args) -> int:
     import xarray as xr
 
     from dem.analysis import lefm
+    from dem.ensemble import ensemble
     from dem.io import atomic_path
+
+    if args.rate_check and len(args.rate_check) % 2:
+        raise ConfigError(f"--rate-check takes pairs RUN_V.nc RUN_HALF_V.nc; got {len(args.rate_check)} files")
 
     with xr.open_dataset(args.data, engine="h5netcdf") as d:
         a = d["a"].values
@@ -167,6 +172,7 @@ def fit_main(args) -> int:
         nu2 = d["nu_2d"].sel(a=a.min()).values
         e_ctt = d["E"].values
         nu_ctt = d["nu"].values
+        seeds_all = d["seed"].values
         width = float(d.attrs["width"])
         r_mean = float(d.attrs["r_mean"])
         t = float(d.attrs["thickness"])
@@ -174,13 +180,14 @@ def fit_main(args) -> int:
     b = 0.5 * width
     mean = lefm.fit_cracked_plate(np.broadcast_to(a, smax.shape), smax, b, short_max=args.short_max,
                                   long_min=args.long_min)
-    per_seed = []
+    per_seed, per_seed_ok = [], []
     for k in range(smax.shape[0]):
         try:
             per_seed.append(lefm.fit_cracked_plate(a, smax[k], b, short_max=mean["short_max"],
                                                    long_min=mean["long_min"]))
+            per_seed_ok.append(True)
         except (ValueError, RuntimeError):
-            pass
+            per_seed_ok.append(False)
     out = dict(mean)
     out["alpha"] = float(lefm.alpha_from_strength(mean["sigma_t"], fn_max, r_mean, t))
     out["beta"] = float(lefm.beta_from_toughness(mean["K_IC"], fn_max, r_mean, t))
@@ -196,12 +203,21 @@ def fit_main(args) -> int:
     out["E_2d"] = out["E"] if np.isfinite(out["E"]) else out["E_2d_tension"]
     out["n_seeds"] = int(smax.shape[0])
     out["units"] = {"sigma_t": "Pa", "K_IC": "Pa m^0.5", "a_t": "m", "alpha": "1", "beta": "1", "r": "1"}
-    metrics = {"crack.sigma_t": out["sigma_t"], "crack.K_IC": out["K_IC"], "crack.alpha": out["alpha"],
-               "crack.beta": out["beta"], "crack.r": out["r"], "crack.a_t": out["a_t"],
-               "crack.E": out["E"], "crack.nu": out["nu"]}
+    seeds = [int(s) for s in seeds_all]
+    fitted = [k for k in range(smax.shape[0]) if per_seed_ok[k]]
+    per = {key: [f[key] for f in per_seed] for key in ("sigma_t", "K_IC", "r", "a_t")}
+    per["alpha"] = [float(lefm.alpha_from_strength(v, fn_max, r_mean, t)) for v in per["sigma_t"]]
+    per["beta"] = [float(lefm.beta_from_toughness(v, fn_max, r_mean, t)) for v in per["K_IC"]]
+    note = ("the fit to every seed's plates (the thesis fits the mean of its plates); std over the per-seed "
+            "fits with the same short and long ranges")
+    metrics = {f"crack.{key}": ensemble(per[key], [seeds[k] for k in fitted], note, value=out[key])
+               for key in ("sigma_t", "K_IC", "alpha", "beta", "r", "a_t")}
+    ok = np.isfinite(e_ctt)
+    metrics["crack.E"] = ensemble(e_ctt, seeds, "CTT of each uncracked plate") if ok.any() else out["E"]
+    metrics["crack.nu"] = ensemble(nu_ctt, seeds, "CTT of each uncracked plate") if ok.any() else out["nu"]
     if args.rate_check:
-        out["rate_check"] = rate_change(*args.rate_check, "sigma_max")
-        metrics["crack.rate_change"] = out["rate_check"]["relative_change"]
+        out["rate_check"] = rate_checks(args.rate_check, "sigma_max")
+        metrics["crack.rate_change"] = out["rate_check"]["worst_relative_change"]
     for path, obj in ((args.out, out), (args.metrics, metrics)):
         with atomic_path(path) as tmp:
             tmp.write_text(json.dumps(obj, indent=2, sort_keys=True) + "\n")
@@ -218,6 +234,22 @@ def rate_change(run_v, run_half_v, variable):
             peaks.append(float(d[variable]))
     return {"peak_v": peaks[0], "peak_half_v": peaks[1],
             "relative_change": abs(peaks[1] - peaks[0]) / abs(peaks[1]), "runs": [str(run_v), str(run_half_v)]}
+
+
+def rate_checks(paths, variable):
+    """rate_change of every pair (run at v, run at v/2) of ``paths``; the worst change is the check's value."""
+    import xarray as xr
+
+    pairs = []
+    for run_v, run_half in zip(paths[0::2], paths[1::2]):
+        rc = rate_change(run_v, run_half, variable)
+        with xr.open_dataset(run_half, engine="h5netcdf") as d:
+            rc["half_crack"] = float(d.attrs.get("half_crack", float("nan")))
+            rc["seed"] = int(d.attrs.get("seed", -1))
+        pairs.append(rc)
+    worst = max(pairs, key=lambda rc: rc["relative_change"])
+    return {"pairs": pairs, "worst_relative_change": worst["relative_change"],
+            "worst_half_crack": worst["half_crack"], "worst_seed": worst["seed"]}
 
 
 # --------------------------------------------------------------------------- figures

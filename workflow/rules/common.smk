@@ -301,18 +301,29 @@ def cracked_plate_args(wildcards):
                      engine_args("beta_visc", "alpha")])
 
 
+_CRACK_RC = CRACK["rate_check"]
+_crack_rc_off = [a for a in _CRACK_RC["half_crack"] if number_tag(a * 1e3) not in CRACK_A]
+if _crack_rc_off:
+    raise WorkflowError(f"config error: cracked_plate.rate_check.half_crack {_crack_rc_off} m; each must be one of "
+                        f"cracked_plate.half_crack {CRACK['half_crack']} (the check reruns campaign plates)")
+
+
 def cracked_plate_half_rate_args(wildcards):
-    rc = CRACK["rate_check"]
-    return " ".join([cli_args({"half_crack": rc["half_crack"], **_crack_law(), "velocity": 0.5 * CRACK["velocity"],
-                               "ends": CRACK["ends"], "stop_fraction": CRACK["stop_fraction"], "quiet": True}),
+    return " ".join([cli_args({"half_crack": CRACK_A[wildcards.a], **_crack_law(),
+                               "velocity": 0.5 * CRACK["velocity"], "ends": CRACK["ends"],
+                               "stop_fraction": CRACK["stop_fraction"], "quiet": True}),
                      engine_args("beta_visc", "alpha")])
 
 
-def cracked_plate_rate_pair(wildcards=None):
-    """The campaign's run at the rate-check point and the same plate at half the rate."""
-    rc = CRACK["rate_check"]
-    return [f"results/cracked_plate/runs/a{number_tag(rc['half_crack'] * 1e3)}mm_seed{rc['seed']}.nc",
-            "results/cracked_plate/rate_check/half_rate.nc"]
+def cracked_plate_rate_pairs(wildcards=None):
+    """Per (crack length, seed) of the rate check: the campaign's run and the same plate at half the rate."""
+    out = []
+    for a in _CRACK_RC["half_crack"]:
+        tag = number_tag(a * 1e3)
+        for seed in _CRACK_RC["seeds"]:
+            out += [f"results/cracked_plate/runs/a{tag}mm_seed{seed}.nc",
+                    f"results/cracked_plate/rate_check/a{tag}mm_seed{seed}.nc"]
+    return out
 
 
 def cracked_plate_picture(wildcards=None):

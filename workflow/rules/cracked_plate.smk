@@ -1,8 +1,9 @@
 # Cracked plates in tension (thesis Section 3.5.3.1): 2b x 3(2b) plates with a central crack 2a, pulled by
 # clamped bands; Sigma_max(seed, a) aggregated to results/cracked_plate/cracked_plate.nc, fitted
 # (strength, toughness, energetic model, alpha, beta: fit.json and the scorecard metrics) and drawn
-# (Figure 3.11 and a broken plate). A second run of one plate at half the loading rate is the
-# quasi-static check. Helpers (CRACK, cracked_plate_*): the cracked-plate section of common.smk.
+# (Figure 3.11 and a broken plate). The plates of rate_check (several crack lengths, short and long, at its
+# seeds) run again at half the loading rate: the quasi-static check over the range the fits use, its metric
+# the worst change. Helpers (CRACK, cracked_plate_*): the cracked-plate section of common.smk.
 
 
 rule cracked_plate_run:
@@ -28,17 +29,20 @@ rule cracked_plate_run:
 
 rule cracked_plate_half_rate:
     input:
-        packing=packing_path("cracked_plate", CRACK["rate_check"]["seed"]),
+        packing=packing_path("cracked_plate"),
     output:
-        "results/cracked_plate/rate_check/half_rate.nc",
+        "results/cracked_plate/rate_check/a{a}mm_seed{seed}.nc",
     params:
         code=code_version("cracked-plate"),
         args=cracked_plate_half_rate_args,
     log:
-        "results/logs/cracked_plate/rate_check.log",
+        "results/logs/cracked_plate/rate_check/a{a}mm_seed{seed}.log",
     benchmark:
-        "results/benchmarks/cracked_plate/rate_check.tsv",
+        "results/benchmarks/cracked_plate/rate_check/a{a}mm_seed{seed}.tsv",
     threads: THREADS
+    wildcard_constraints:
+        a=wildcard_regex(CRACK_A),
+        seed=r"\d+",
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem cracked-plate --packing {input.packing} {params.args} "
         "--out {output} > {log} 2>&1"
@@ -64,7 +68,7 @@ rule cracked_plate_aggregate:
 rule cracked_plate_fit:
     input:
         data="results/cracked_plate/cracked_plate.nc",
-        rate=cracked_plate_rate_pair,
+        rate=cracked_plate_rate_pairs,
     output:
         fit="results/cracked_plate/fit.json",
         metrics="results/cracked_plate/metrics.json",

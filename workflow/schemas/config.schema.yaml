@@ -280,18 +280,23 @@ properties:
       stop_fraction:
         $ref: "#/$defs/stop_fraction"
       rate_check:
+        description: plates run again at half the velocity (row crack.rate_change, the worst change)
         type: object
         additionalProperties: false
-        required: [seed, half_crack]
+        required: [seeds, half_crack]
         properties:
-          seed:
-            type: integer
-            minimum: 0
+          seeds:
+            $ref: "#/$defs/seeds"
           half_crack:
+            description: half crack lengths of the check, each one of cracked_plate.half_crack
             unit: m
-            type: number
-            minimum: 0
-            maximum: 1
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              type: number
+              minimum: 0
+              maximum: 1
 
   wst_brittle:
     description: brittle wedge-splitting tests against LEFM (thesis Section 3.6)
