@@ -86,6 +86,7 @@ fatigue:                  # the coarse beam, 10 times faster damage (C), coarse 
     zone_length: 0.004
     zone_height: 0.006
   coarse_packing: null
+  ensemble_seeds: [1, 2]
   forward_start: jump
   sweeps:
     dn_cycles: [1000.0, 2000.0]

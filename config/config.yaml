@@ -155,6 +155,7 @@ fatigue:                  # Sections 5.4-5.7: L2R contact damage (docs/fatigue.m
     zone_length: 0.01      # damage-free zone around each support, along x
     zone_height: 0.015     # ... and across y
   seed: 1                  # packing seed of every sweep run
+  ensemble_seeds: [1, 2, 3, 4, 5]   # the default beam (150, 115 um/m) and the coarse beam on each: rows' seed mean and std
   symmetry: true           # also run -delta_v (Section 5.5.2)
   coarse_packing: fatigue4pb_r2.9   # the default run again on this packing (R_mean 2.9 mm); null: none
   sweeps:                  # Section 5.6; each value replaces the default, the others stay

@@ -117,10 +117,10 @@ def test_thesis_scale_dry_run(tmp_path):
     p = snakemake(tmp_path, "-n")
     assert p.returncode == 0, p.output[-3000:]
     counts = job_counts(p.output)
-    # 5 seeds of 3 packing families (elastic, cracked plate, brittle WST); fatigue: 3 beams, the 2.9 mm beam,
-    # 3 tension-compression bars; cohesive WST (issue 5): 4 radii x 3 seeds, the AC block (1 seed) and the
-    # interface specimen (3 seeds)
-    assert counts["packing"] + counts["packing_calibration"] == 15 + 7 + 16
+    # 5 seeds of 3 packing families (elastic, cracked plate, brittle WST); fatigue: 5 beams and 5 beams of
+    # 2.9 mm (fatigue.ensemble_seeds), 3 tension-compression bars; cohesive WST (issue 5): 4 radii x 3 seeds,
+    # the AC block (1 seed) and the interface specimen (3 seeds)
+    assert counts["packing"] + counts["packing_calibration"] == 15 + 13 + 16
     # the packings of the calibration chains that gate the interface campaign start first (order only):
     # elastic (5 seeds), the AC calibration's block (1) and WST (wst_coh_r2: 3 seeds), the interface (3)
     assert counts["packing_calibration"] == 5 + 1 + 3 + 3

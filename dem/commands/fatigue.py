@@ -200,8 +200,10 @@ def add_aggregate_arguments(p):
     p.add_argument("--metrics", required=True, help="scorecard metrics JSON (row id -> number)")
     p.add_argument("--spec", required=True,
                    help="JSON: the role of each run tag: {'default': tag, 'minus': tag, 'r29': tag, 'eps115': "
-                        "tag, 'dnc': {dN: tag}, 'c': {C: tag}, 'eps': {eps: tag}, 'tc': [tags], "
-                        "'calibration': {eps: [tags]}} (missing roles give no metric)")
+                        "tag, 'default_seeds': [tags], 'eps115_seeds': [tags], 'r29_seeds': [tags] (the same "
+                        "beam on several packings: seed ensembles), 'dnc': {dN: tag}, 'c': {C: tag}, "
+                        "'eps': {eps: tag}, 'tc': [tags], 'calibration': {eps: [tags]}} (missing roles give no "
+                        "metric)")
     p.add_argument("--young", type=float, default=11e9, help="E [Pa] of the beam-theory force (default 11 GPa)")
     p.add_argument("runs", nargs="+", help="run netCDF files; the tag of a run is its file name without .nc")
 
@@ -225,8 +227,15 @@ def _curve(ds):
 
 def fatigue_metrics(runs, spec, young=11e9):
     """Scorecard metrics (config/reference.yaml ids fatigue.*) and supplementary figures, from run datasets
-    keyed by tag and the role spec (see ``fatigue-aggregate --spec``)."""
+    keyed by tag and the role spec (see ``fatigue-aggregate --spec``).
+
+    fatigue.Fv0_vs_beam, fatigue.N04_150, fatigue.N04_115 and fatigue.N04_150_r2.9 are seed ensembles
+    (dem.ensemble) over the beams of the roles default_seeds, eps115_seeds and r29_seeds (one packing each),
+    else the single run of default, eps115, r29. The sweeps' rows are one packing's (the role default's): the
+    symmetry and the collapses are identities of the law on any one packing, and the Delta_N_C ratios compare
+    runs on the same packing, so a seed spread would only repeat them."""
     from dem.analysis.beam import collapse_spread, curve_difference, mean_at_equal_ratio
+    from dem.ensemble import ensemble
 
     m = {}
 
@@ -235,21 +244,39 @@ def fatigue_metrics(runs, spec, young=11e9):
             raise ConfigError(f"--spec names run {tag!r}, which is not among the run files")
         return runs[tag]
 
+    def fv0_over_beam(d):
+        h, a, t = float(d.attrs["height"]), float(d.attrs["span"]), float(d.attrs["thickness"])
+        return float(d["F0"]) / (2.0 * young * t * h**3 / 12.0 * float(d.attrs["eps_max"]) / (a * h))
+
+    def life(d):
+        return float(d["cycles_to_stop"])
+
+    def over_seeds(role, single, of, note):
+        """An ensemble of of(run) over the role's runs (one per packing seed), else of(the single run)."""
+        tags = spec.get(role) or []
+        if tags:
+            ds = [get(t) for t in tags]
+            return ensemble([of(d) for d in ds], [int(d.attrs["seed"]) for d in ds], note)
+        return of(get(spec[single])) if spec.get(single) else None
+
+    beams = "one beam per packing seed"
+    for key, role, single, of in (("fatigue.Fv0_vs_beam", "default_seeds", "default", fv0_over_beam),
+                                  ("fatigue.N04_150", "default_seeds", "default", life),
+                                  ("fatigue.N04_115", "eps115_seeds", "eps115", life),
+                                  ("fatigue.N04_150_r2.9", "r29_seeds", "r29", life)):
+        v = over_seeds(role, single, of, beams)
+        if v is not None:
+            m[key] = v
+    n_default = None
     if spec.get("default"):
         d = get(spec["default"])
-        m["fatigue.N04_150"] = float(d["cycles_to_stop"])
-        h, a, t = float(d.attrs["height"]), float(d.attrs["span"]), float(d.attrs["thickness"])
-        f_eb = 2.0 * young * t * h**3 / 12.0 * float(d.attrs["eps_max"]) / (a * h)
-        m["fatigue.Fv0_vs_beam"] = float(d["F0"]) / f_eb
+        n_default = life(d)  # the sweeps' packing: the Delta_N_C runs below compare with it
+        m["fatigue.default.N04_150"] = n_default
         m["fatigue.default.F_v0_N"] = float(d["F0"])
         m["fatigue.default.F_v0_over_timoshenko"] = float(d["F0"]) / float(d["F_timoshenko"])
         if spec.get("minus"):
             dm = get(spec["minus"])
             m["fatigue.symmetry"] = curve_difference(*_curve(d), *_curve(dm))
-    if spec.get("r29"):
-        m["fatigue.N04_150_r2.9"] = float(get(spec["r29"])["cycles_to_stop"])
-    if spec.get("eps115"):
-        m["fatigue.N04_115"] = float(get(spec["eps115"])["cycles_to_stop"])
     dnc = {float(k): v for k, v in (spec.get("dnc") or {}).items()}
     if 100.0 in dnc:
         n100 = float(get(dnc[100.0])["cycles_to_stop"])
@@ -258,12 +285,12 @@ def fatigue_metrics(runs, spec, young=11e9):
             m["fatigue.dNc_stable"] = max(diffs)
         for k, t in dnc.items():
             m[f"fatigue.dNc{k:g}.life_over_dNc100"] = float(get(t)["cycles_to_stop"]) / n100
-        if spec.get("default"):
-            m["fatigue.forward100_over_adaptive"] = n100 / m["fatigue.N04_150"]
-    if spec.get("default"):
+        if n_default is not None:
+            m["fatigue.forward100_over_adaptive"] = n100 / n_default
+    if n_default is not None:
         for k, t in (spec.get("dnc_cycle1") or {}).items():
             m[f"fatigue.dNc{float(k):g}_cycle1.life_over_adaptive"] = (float(get(t)["cycles_to_stop"])
-                                                                    / m["fatigue.N04_150"])
+                                                                      / n_default)
     cs = {float(k): v for k, v in (spec.get("c") or {}).items()}
     if len(cs) >= 2:
         m["fatigue.C_collapse"] = collapse_spread([_curve(get(t)) for t in cs.values()], list(cs))
@@ -326,8 +353,11 @@ def aggregate_main(args) -> int:
     write_netcdf(ds, args.out)
     with atomic_path(args.metrics) as tmp:
         Path(tmp).write_text(json.dumps(metrics, indent=2, sort_keys=True) + "\n")
+    def show(v):
+        return f"{v['mean']:.6g} +- {v['std'] or 0:.3g} (n = {v['n']})" if isinstance(v, dict) else f"{v:.6g}"
+
     print(f"wrote {args.out} ({len(tags)} runs) and {args.metrics}: " + ", ".join(
-        f"{k} = {v:.6g}" for k, v in sorted(metrics.items()) if k.count(".") == 1), file=sys.stderr)
+        f"{k} = {show(v)}" for k, v in sorted(metrics.items()) if k.count(".") == 1), file=sys.stderr)
     return 0
 
 

@@ -50,9 +50,16 @@ def _fatigue_spec():
     spec["alpha"] = {repr(float(a)): _fat_run(alpha=float(a)) for a in sw["alpha"]}
     spec["beta"] = {repr(float(b)): _fat_run(beta=float(b)) for b in sw["beta"]}
     spec["eps"] = {repr(float(e)): _fat_run(eps_max=float(e)) for e in sw["eps_max"]}
-    e115 = [t for e, t in spec["eps"].items() if abs(float(e) - 115e-6) < 1e-12]
+    e115 = [(float(e), t) for e, t in spec["eps"].items() if abs(float(e) - 115e-6) < 1e-12]
     if e115:
-        spec["eps115"] = e115[0]
+        spec["eps115"] = e115[0][1]
+    # the scorecard's ensembles: the same beams on every packing of ensemble_seeds
+    ens = FAT["ensemble_seeds"]
+    spec["default_seeds"] = [_fat_run(seed=s) for s in ens]
+    if e115:
+        spec["eps115_seeds"] = [_fat_run(eps_max=e115[0][0], seed=s) for s in ens]
+    if FAT["coarse_packing"]:
+        spec["r29_seeds"] = [_fat_run(packing=FAT["coarse_packing"], seed=s) for s in ens]
     cal = FAT["calibration"]
     spec["calibration"] = {repr(float(e)): [_fat_run(c=float(cal["c"]), eps_max=float(e), seed=s)
                                             for s in cal["seeds"]] for e in cal["eps_max"]}

@@ -368,7 +368,8 @@ properties:
     type: object
     additionalProperties: false
     required: [e_cmod, k_ratio, young, c, alpha, beta, eps_max, integrator, tol, dn_cycles, forward_start,
-               stop_ratio, residual_stiffness, beam, seed, symmetry, coarse_packing, sweeps, calibration, tc]
+               stop_ratio, residual_stiffness, beam, seed, ensemble_seeds, symmetry, coarse_packing, sweeps,
+               calibration, tc]
     properties:
       e_cmod:
         $ref: "#/$defs/e_cmod"
@@ -432,6 +433,9 @@ properties:
       seed:
         type: integer
         minimum: 0
+      ensemble_seeds:
+        description: packings of the default beam at 150 and 115 um/m and of the coarse beam (rows fatigue.Fv0_vs_beam, fatigue.N04_*, seed mean and std)
+        $ref: "#/$defs/seeds"
       symmetry:
         type: boolean
       coarse_packing:
