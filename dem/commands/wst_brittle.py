@@ -155,8 +155,13 @@ def aggregate_main(args) -> int:
                        "does not follow from its own eq 3.19 (about 0.2 MPa m^0.5)",
                **provenance({"runs": list(args.runs), "crack_fit": args.crack_fit})},
     )
-    worst = float(mean_ratio[np.nanargmax(np.abs(mean_ratio - 1.0))])
-    metrics = {"wst_brittle.peak_over_lefm": worst, "wst_brittle.K_IC": k_ic}
+    from dem.ensemble import ensemble
+
+    k_worst = int(np.nanargmax(np.abs(mean_ratio - 1.0)))
+    # the a/b whose seed-mean ratio is farthest from 1; the ensemble of its seeds (mean = that seed mean)
+    worst = ensemble(ratio[:, k_worst], seeds, f"F_max/F_LEFM of each seed at a/b = {abs_[k_worst]:g}")
+    metrics = {"wst_brittle.peak_over_lefm": worst, "wst_brittle.K_IC": k_ic,
+               "wst_brittle.worst_a_over_b": float(abs_[k_worst])}
     if args.rate_check:
         from dem.commands.cracked_plate import rate_change
 

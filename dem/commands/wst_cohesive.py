@@ -519,9 +519,17 @@ def calibrate_main(args) -> int:
            "reference_G_c": float(wst[0]["ac_g_c"]), "energy_width": widths[0], "elastic_calibration": cal}
     with atomic_path(args.out) as tmp:
         tmp.write_text(json.dumps(out, indent=2, sort_keys=True) + "\n")
+    from dem.ensemble import ensemble
+
+    def seeds_of(runs):
+        s = [int(a.get("seed", -1)) for a in runs]
+        return s if min(s) >= 0 and len(set(s)) == len(s) else None
+
+    # one ratio per run (one specimen per seed): the rows' ensembles
+    metrics = {"wst_coh.GIC_over_Gc": ensemble(r_g, seeds_of(wst), "one AC WST per packing seed"),
+               "wst_coh.Sigma_t_over_sigma_n": ensemble(r_sigma, seeds_of(dtt), "one AC DTT per packing seed")}
     with atomic_path(args.metrics) as tmp:
-        tmp.write_text(json.dumps({"wst_coh.GIC_over_Gc": g_ratio, "wst_coh.Sigma_t_over_sigma_n": sig_ratio},
-                                  indent=2, sort_keys=True) + "\n")
+        tmp.write_text(json.dumps(metrics, indent=2, sort_keys=True) + "\n")
     return 0
 
 
@@ -672,8 +680,9 @@ def add_table_arguments(p):
                    help="per sweep point: the sweep name (E, Sigma, G, w), its mean curve and its IM fit "
                         "(python -m dem im-fit: keys E_i_over_w_i, Sigma_i, G_i)")
     p.add_argument("--dtt", nargs="*", default=[], help="DTT runs (Section 4.5)")
-    p.add_argument("--dtt-reference", default=None, help="IM fit whose Sigma_i the DTT peak stresses are "
-                   "compared with (the WST point of the DTT's interface)")
+    p.add_argument("--dtt-reference", default=None, help="IM fit of the WST point of the DTT's interface: its "
+                   "Sigma_i is the other reference of the DTT peak stresses (dtt.best_a_vs_Sigma_i); dtt.best_a "
+                   "compares them with the DTT runs' own interface strength Sigma^t_int")
     p.add_argument("--outdir", required=True, help="results/wst_interface: tables (CSV)")
     p.add_argument("--metrics", required=True)
 
@@ -738,21 +747,36 @@ def table_main(args) -> int:
         # over the E_int of the sweep (1.0 means E_i = E_int at every thickness)
         metrics["wst_int.stiffness_vs_inverse_thickness"] = slope_through_origin(
             [r["E_int"] / r["w_i"] for r in w_sorted], [r["E_i_over_w_i"] for r in w_sorted])
-    if args.dtt and args.dtt_reference:
-        sigma_ref = float(json.loads(Path(args.dtt_reference).read_text())["Sigma_i"])
+    if args.dtt:
+        # dtt.best_a: the crack length whose mean peak stress is nearest the interface's tensile strength
+        # Sigma^t_int (the runs' input contact strength; the reading of config/reference.yaml); the IM's Sigma_i
+        # of the WST (the homogeneous IM's peak) is the other reading, dtt.best_a_vs_Sigma_i
+        from dem.ensemble import ensemble
+        from dem.errors import ConfigError
+
         by_a = {}
         for r in args.dtt:
             c = _read_curve(r)
             by_a.setdefault(float(c["attrs"]["a"]), []).append(c)
         peaks = {}
-        for a_, cs in by_a.items():
+        for a_, cs in sorted(by_a.items()):
             grid, fh, _, _ = mean_curve(cs)
-            peaks[a_] = float(fh.max()) / (float(cs[0]["attrs"]["H"]) * float(cs[0]["attrs"]["t"]))
-        best = min(peaks, key=lambda a_: abs(peaks[a_] - sigma_ref))
-        metrics["dtt.best_a"] = best
-        for k, v in sorted(peaks.items()):
-            metrics[f"dtt.peak_stress_a{k * 1e3:g}mm"] = v
-        metrics["dtt.Sigma_i_reference"] = sigma_ref
+            ht = float(cs[0]["attrs"]["H"]) * float(cs[0]["attrs"]["t"])
+            peaks[a_] = float(fh.max()) / ht
+            # each specimen's own peak: the seed scatter of the mean curve's peak stress
+            metrics[f"dtt.peak_stress_a{a_ * 1e3:g}mm"] = {
+                **ensemble([float(np.max(c["F_h"])) / ht for c in cs], note="std over each specimen's peak "
+                           "stress; mean: the peak of the mean curve, the value dtt.best_a reads"),
+                "mean": peaks[a_]}
+        sigma_int = sorted({float(cs[0]["attrs"]["int_sigma"]) for cs in by_a.values()})
+        if len(sigma_int) != 1:
+            raise ConfigError(f"the DTT runs have interface strengths {sigma_int} Pa; dtt.best_a needs one")
+        metrics["dtt.Sigma_int_reference"] = sigma_int[0]
+        metrics["dtt.best_a"] = min(peaks, key=lambda a_: abs(peaks[a_] - sigma_int[0]))
+        if args.dtt_reference:
+            sigma_ref = float(json.loads(Path(args.dtt_reference).read_text())["Sigma_i"])
+            metrics["dtt.best_a_vs_Sigma_i"] = min(peaks, key=lambda a_: abs(peaks[a_] - sigma_ref))
+            metrics["dtt.Sigma_i_reference"] = sigma_ref
     with atomic_path(args.metrics) as tmp:
         tmp.write_text(json.dumps(metrics, indent=2, sort_keys=True) + "\n")
     return 0
