@@ -203,12 +203,27 @@ def test_cluster_cut_loose_by_a_break_is_removed():
     assert res.force_unit_after[0] == 0.0 and np.isfinite(res.force).all()
 
 
-def test_a_mechanism_the_removal_does_not_cover_is_a_clear_error():
-    # j held along x only: its y and rotation are free with one bond (one shear equation for two unknowns)
+def test_a_mechanism_is_solved_with_exact_forces():
+    # j held along x only: its y and rotation are free with one bond (one shear equation for two
+    # unknowns, a disk free to roll about i): K_ff is singular, the system consistent, the forces unique
     sla = pair()
     sla.prescribe("j", ux=1e-6)
-    with pytest.raises(SingularSystemError, match="singular"):
-        sla.run(lambda sol: -sol.reaction("j")[0])
+    res = sla.run(lambda sol: -sol.reaction("j")[0])
+    assert res.n_events == 1 and res.break_mode[0] == BREAK_TENSION
+    assert res.load_factor[0] == pytest.approx(7.2e3 / (KN * 1e-6), rel=1e-9)
+    assert res.break_fs[0] == pytest.approx(0.0, abs=1e-6)
+
+
+def test_a_solve_that_fails_is_a_clear_error_not_a_nan(monkeypatch):
+    from dem.solver import sequentially_linear
+
+    def broken_pcg(matvec, precond, b, x0, tol, maxiter):
+        return np.full(b.size, np.nan), 1
+
+    sla, _ = chain([7.0e3, 6.0e3])
+    monkeypatch.setattr(sequentially_linear, "pcg", broken_pcg)
+    with pytest.raises(SingularSystemError, match="residual"):
+        sla.run(lambda sol: -sol.reaction("right")[0])
 
 
 def test_unsupported_laws_and_bad_keys_are_config_errors():

@@ -45,14 +45,21 @@ Energy bookkeeping [J] (tests/test_sequentially_linear.py asserts each identity)
   (the rest relaxes elsewhere: the kinetic energy the explicit engine's damping would take);
 - along the envelope, work of the supports = stored energy at the end + sum_k D_k^2 (W1(N_(k-1)) - W1(N_k)).
 
-Singular systems. Particles and clusters that lose every load path are *removed* (their remaining bonds
-are switched off, recorded as detached, not broken, and their degrees of freedom decoupled by a unit
-diagonal, which leaves every other unknown exactly as without them): a fully free particle held by fewer
-than 2 intact bonds (repeatedly, so dangling chains go too), and a cluster of particles no longer linked
-by intact bonds to any prescribed degree of freedom (found, after each break, by a bidirectional
-breadth-first search from the two particles of the broken bond). Any other mechanism (a cluster hanging
-by a single bond) is refused with :class:`dem.solver.implicit.SingularSystemError` by the factorisation's
-pivot test or the residual test: never a silent NaN.
+Mechanisms and singular systems. The only load is prescribed displacements, so ``K_ff u = -K_fp u_p``
+is always consistent (for a positive semi-definite K the range of K_fp lies in that of K_ff): a mechanism
+(a disk free to roll about its last bond, a thread of three disks held by two bonds, which the 20,622-disk
+cracked plate has at its free edges before any break) has solutions, all with the same contact forces.
+The kept factorisation, used only as the preconditioner, is that of ``K_ff + REGULARISATION x (mean
+diagonal) x I`` (always regular); conjugate gradients on K_ff itself give the solution, to ``cg_rtol``.
+A solve whose CG does not converge on a fresh factorisation, or whose residual exceeds
+:data:`dem.solver.implicit.RESIDUAL_TOL`, raises :class:`dem.solver.implicit.SingularSystemError`:
+never a silent NaN.
+Particles and clusters that lose every load path are *removed* (their remaining bonds switched off,
+recorded in ``detached_particles`` with the event, not as breaks; their degrees of freedom decoupled by a
+diagonal term, which leaves every other unknown exactly as without them): those linked by intact bonds to
+no prescribed degree of freedom, and those hanging from the rest by a single bond (a bridge of the bond
+graph; :func:`lost_load_paths`, after every break). They carry no force in any case; removing them keeps
+the null space small and the bookkeeping explicit.
 
 Units: SI (m, N, J); rotations in rad.
 """
@@ -68,14 +75,15 @@ from numba import njit
 from scipy.sparse.csgraph import connected_components
 
 from dem.errors import ConfigError
-from dem.laws import BAR, BOND, BREAK_SHEAR, BREAK_TENSION, LAW_NAMES
+from dem.laws import BOND, BREAK_SHEAR, BREAK_TENSION, LAW_NAMES
 from dem.laws import bond as bond_law
 from dem.solver.assembly import scatter_stiffness
-from dem.solver.block_ldl import BlockLDL
-from dem.solver.implicit import RESIDUAL_TOL, QuasiStaticSolver, SingularSystemError, _norm1
+from dem.solver.implicit import RESIDUAL_TOL, QuasiStaticSolver, SingularSystemError, StaticSolution, _norm1
 from dem.state import Contacts, Particles
 
 CLOSURES = ("normal", "stick", "none")
+#: the preconditioner factorises K_ff + REGULARISATION x (mean diagonal) x I (module docstring)
+REGULARISATION = 1e-8
 #: events recorded when the broken bond's other particles lose their load path (not a rupture)
 DETACHED = 3
 
@@ -95,6 +103,44 @@ def add_contact_block_reference(data, pos_c, a_n, a_s, pn_c, ps_c):
     """NumPy form of :func:`add_contact_block`."""
     keep = pos_c >= 0
     np.add.at(data, pos_c[keep], (a_n * pn_c + a_s * ps_c)[keep])
+
+
+@njit(cache=True)
+def relative_displacements(dofs, bn, bs, u, dn, ds):
+    """delta_n = B_n . u_e and delta_s = B_s . u_e [m] of contacts 0 .. dn.size - 1 (rotations scaled by
+    l_ref in u and in B_s, :mod:`dem.solver.implicit`), in place."""
+    for c in range(dn.size):
+        a = 0.0
+        b = 0.0
+        for k in range(6):
+            v = u[dofs[c, k]]
+            a += bn[c, k] * v
+            b += bs[c, k] * v
+        dn[c] = a
+        ds[c] = b
+
+
+@njit(cache=True)
+def particle_forces(ci, cj, nx, ny, a_i, a_j, fn, fs, n):
+    """(n, 3) total contact force and moment on each particle [N, N m], the sums of the explicit force loop
+    (and of ``QuasiStaticSolver._finish``)."""
+    force = np.zeros((n, 3))
+    for c in range(fn.size):
+        f_n = fn[c]
+        f_s = fs[c]
+        if f_n == 0.0 and f_s == 0.0:
+            continue
+        fx = f_n * nx[c] - f_s * ny[c]
+        fy = f_n * ny[c] + f_s * nx[c]
+        i = ci[c]
+        j = cj[c]
+        force[i, 0] += fx
+        force[i, 1] += fy
+        force[i, 2] += a_i[c] * f_s
+        force[j, 0] -= fx
+        force[j, 1] -= fy
+        force[j, 2] += a_j[c] * f_s
+    return force
 
 
 @njit(cache=True)
@@ -259,6 +305,98 @@ def lost_load_paths_reference(particles_n, i, j, intact, held, removed):
     return out
 
 
+# ------------------------------------------------------------------------------------------- preconditioner
+class LowRankPreconditioner:
+    """P^-1 = (M0 + U D U^T)^-1 by the Sherman-Morrison-Woodbury identity, M0 factorised once.
+
+    M0 is the regularised stiffness at the last factorisation; each column u of U (a contact's B_n or B_s
+    over the free unknowns, or a unit vector of a decoupled unknown) with weight d [N/m] is a change of
+    the stiffness since then (d < 0: a broken bond). Z = M0^-1 U is kept (one solve per column), the
+    capacitance S = D^-1 + U^T Z (k x k) is refactorised when columns are added, and
+    P^-1 r = y - Z S^-1 (U^T y) with y = M0^-1 r: one solve and one k-column product per application.
+    """
+
+    def __init__(self, fact, nf, capacity):
+        self.fact = fact
+        self.nf = nf
+        self.capacity = int(capacity)
+        self.z = np.empty((self.capacity, nf))
+        self.uidx = np.full((self.capacity, 6), nf, np.int64)  # nf: the padding slot (value 0)
+        self.uval = np.zeros((self.capacity, 6))
+        self.s = np.zeros((self.capacity, self.capacity))
+        self.k = 0
+        self._s_lu = None
+
+    def room(self, n_columns):
+        return self.k + n_columns <= self.capacity
+
+    def add(self, idx, val, d):
+        """Add the column u (entries val at free unknowns idx, <= 6) of weight d [N/m]."""
+        k = self.k
+        u = np.zeros(self.nf)
+        u[idx] = val
+        z = self.fact.solve(u)
+        self.z[k] = z
+        self.uidx[k, :idx.size] = idx
+        self.uval[k, :idx.size] = val
+        # S[k, l] = u_k . z_l = u_l . z_k (M0 symmetric)
+        zk = np.append(z, 0.0)
+        cross = np.add.reduce(zk[self.uidx[:k + 1]] * self.uval[:k + 1], axis=1)
+        self.s[k, :k + 1] = cross
+        self.s[:k + 1, k] = cross
+        self.s[k, k] += 1.0 / d
+        self.k = k + 1
+        self._s_lu = None
+
+    def solve(self, r):
+        y = self.fact.solve(r)
+        k = self.k
+        if k == 0:
+            return y
+        if self._s_lu is None:
+            import scipy.linalg as sla
+
+            self._s_lu = sla.lu_factor(self.s[:k, :k], check_finite=False)
+        import scipy.linalg as sla
+
+        ye = np.append(y, 0.0)
+        uty = np.add.reduce(ye[self.uidx[:k]] * self.uval[:k], axis=1)
+        w = sla.lu_solve(self._s_lu, uty, check_finite=False)
+        return y - w @ self.z[:k]
+
+
+def pcg(matvec, precond, b, x0, tol, maxiter):
+    """Preconditioned conjugate gradients on A x = b (A symmetric positive semi-definite, b in its range):
+    (x or None when |b - A x| > tol after maxiter iterations or the curvature is lost, iterations).
+    Dot products are plain reductions (as QuasiStaticSolver._pcg)."""
+    def dot(a, c):
+        return float(np.add.reduce(a * c))
+
+    x = precond(b) if x0 is None else x0.copy()
+    r = b - matvec(x)
+    if math.sqrt(dot(r, r)) <= tol:
+        return x, 0
+    z = precond(r)
+    d = z.copy()
+    rz = dot(r, z)
+    for it in range(1, maxiter + 1):
+        q = matvec(d)
+        dq = dot(d, q)
+        if not dq > 0:
+            return None, it
+        alpha = rz / dq
+        x += alpha * d
+        r -= alpha * q
+        if math.sqrt(dot(r, r)) <= tol:
+            return x, it
+        z = precond(r)
+        rz_new = dot(r, z)
+        d *= rz_new / rz
+        d += z
+        rz = rz_new
+    return None, maxiter
+
+
 # ------------------------------------------------------------------------------------------- result
 @dataclass
 class RuptureResult:
@@ -344,21 +482,19 @@ class SequentiallyLinear:
 
     particles, contacts: the stress-free bonded state (every contact law BOND, fn = fs = 0);
     closure: "normal" | "stick" | "none" (broken contacts in compression); refactor_iters: CG iterations
-    beyond which a new factorisation is made; cg_rtol: relative residual of the solves; l_ref, lu_solve:
-    as :class:`dem.solver.implicit.QuasiStaticSolver`; max_closure_iterations: repeats of a solve while
-    broken contacts change sign (more raises RuntimeError: the contact set cycles).
+    of one solve beyond which a new factorisation is made; max_columns: stiffness changes (columns of the
+    low-rank correction, 2 per broken bond) kept before a new factorisation; cg_rtol: relative residual
+    of the solves; l_ref: as :class:`dem.solver.implicit.QuasiStaticSolver`; max_closure_iterations: repeats
+    of a solve while broken contacts change sign (more raises RuntimeError: the contact set cycles).
 
     Boundary groups as the implicit solver's: :meth:`add_group`, :meth:`prescribe` (the values are the unit
     load pattern, lambda = 1), :meth:`fix`. Then :meth:`run`.
     """
 
-    def __init__(self, particles: Particles, contacts: Contacts, *, closure="normal", refactor_iters=40,
-                 cg_rtol=1e-10, l_ref=None, lu_solve="block", max_closure_iterations=50):
+    def __init__(self, particles: Particles, contacts: Contacts, *, closure="normal", refactor_iters=8,
+                 max_columns=160, cg_rtol=1e-10, l_ref=None, max_closure_iterations=50):
         if closure not in CLOSURES:
             raise ConfigError(f"closure = {closure!r}; allowed: {', '.join(CLOSURES)}")
-        if lu_solve != "block":
-            raise ConfigError(f"lu_solve = {lu_solve!r}; the sequentially linear solver uses 'block' (its CG "
-                              f"loop runs on the block factorisation)")
         bad = contacts.law != BOND
         if bad.any():
             law = int(contacts.law[np.nonzero(bad)[0][0]])
@@ -372,17 +508,16 @@ class SequentiallyLinear:
             raise ConfigError("contacts: fn_max and fs_max must be > 0 N")
         if int(refactor_iters) < 1:
             raise ConfigError(f"refactor_iters = {refactor_iters!r}; it must be >= 1")
+        if int(max_columns) < 2:
+            raise ConfigError(f"max_columns = {max_columns!r}; it must be >= 2")
         self.p = particles
         self.bonds = contacts
         self.m = contacts.m
         self.closure = closure
-        parts = [contacts]
-        if closure == "normal":  # a normal-only shadow of every bond (law BAR: kn, no shear) for closure
-            parts.append(Contacts(contacts.i, contacts.j, BAR, contacts.kn, contacts.ks))
-        self.qs = QuasiStaticSolver(particles, Contacts.concat(parts) if len(parts) > 1 else contacts,
-                                    l_ref=l_ref, refactor_iters=refactor_iters, cg_rtol=cg_rtol,
-                                    lu_solve=lu_solve)
+        self.qs = QuasiStaticSolver(particles, contacts, l_ref=l_ref, refactor_iters=refactor_iters,
+                                    cg_rtol=cg_rtol, lu_solve="block")
         self.refactor_iters = int(refactor_iters)
+        self.max_columns = int(max_columns)
         self.cg_rtol = float(cg_rtol)
         self.max_closure_iterations = int(max_closure_iterations)
         self.groups = self.qs.groups
@@ -408,7 +543,7 @@ class SequentiallyLinear:
     def fix(self, name, x=True, y=True, rotation=True):
         self.qs.fix(name, x, y, rotation)
 
-    # ------------------------------------------------------------------ internals
+    # ------------------------------------------------------------------ set-up
     def _setup(self):
         qs = self.qs
         n = self.p.n
@@ -428,150 +563,189 @@ class SequentiallyLinear:
         self._diag_pos = np.full(nf, -1, np.int64)
         on_diag = np.nonzero(indices == col)[0]
         self._diag_pos[col[on_diag]] = on_diag
+        if np.any(self._diag_pos < 0):
+            raise ConfigError("a free degree of freedom has no stiffness entry (a particle without contacts)")
         self._free = free
         self._nf = nf
         self._indices = indices
         self._indptr = indptr
         self._pos = pos
-        self._mode = mode
-        held = (qs.dof_mode != 0).any(axis=1)
-        self._held = held
+        self._held = (qs.dof_mode != 0).any(axis=1)
         dof_of = np.full(3 * n, -1, np.int64)
         dof_of[free] = np.arange(nf)
         self._dof_of = dof_of.reshape(n, 3)
+        self._free_dofs = dof_of[qs._dofs]            # (m, 6) free index of each contact dof, -1 prescribed
         u = np.zeros(3 * n)
         val = qs.dof_value.copy()
         val[:, 2] *= qs.l_ref
         pres = np.nonzero(mode != 0)[0]
         u[pres] = val.ravel()[pres]
         self._u_pres = u
+        # contacts that see a non-zero prescribed value: the only ones in the right-hand side
+        self._loaded = np.nonzero(np.any(u[qs._dofs] != 0.0, axis=1))[0]
 
-    def _assemble(self, s):
+    # ------------------------------------------------------------------ stiffness
+    def _assemble(self):
         qs = self.qs
-        data = scatter_stiffness(self._pos, s * qs.c.kn, s * qs.ks_eff, qs.Pn, qs.Ps, self._indices.size)
-        g = self._ground_dofs()
-        if g.size:
-            data[self._diag_pos[g]] += self._unit
-        return data
-
-    def _ground_dofs(self):
+        data = scatter_stiffness(self._pos, self._sn * qs.c.kn, self._ss * qs.ks_eff, qs.Pn, qs.Ps,
+                                 self._indices.size)
         idx = np.nonzero(self._removed)[0]
         d = self._dof_of[idx].ravel()
-        return d[d >= 0]
+        d = d[d >= 0]
+        data[self._diag_pos[d]] += self._unit
+        return data
 
     def _matrix(self, data):
         return sp.csc_matrix((data, self._indices, self._indptr), shape=(self._nf, self._nf))
 
-    def _set_scale(self, s, data, c, value):
-        """Change contact c's stiffness scale to value, updating the assembled data in place."""
-        ds = value - s[c]
-        if ds == 0.0:
+    def _set_scale(self, c, sn, ss):
+        """Set contact c's normal and shear stiffness scales; updates K_ff in place and books the change
+        for the low-rank preconditioner."""
+        dn = sn - self._sn[c]
+        ds = ss - self._ss[c]
+        if dn == 0.0 and ds == 0.0:
             return
         qs = self.qs
-        add_contact_block(data, self._pos[c], ds * qs.c.kn[c], ds * qs.ks_eff[c], qs.Pn[c], qs.Ps[c])
-        s[c] = value
+        add_contact_block(self._data, self._pos[c], dn * qs.c.kn[c], ds * qs.ks_eff[c], qs.Pn[c], qs.Ps[c])
+        self._sn[c] = sn
+        self._ss[c] = ss
+        fd = self._free_dofs[c]
+        keep = fd >= 0
+        if dn != 0.0:
+            self._pending.append((fd[keep], qs.Bn[c][keep], dn * qs.c.kn[c]))
+        if ds != 0.0 and qs.ks_eff[c] > 0:
+            self._pending.append((fd[keep], qs.Bs[c][keep], ds * qs.ks_eff[c]))
 
-    def _remove_particles(self, idx, s, data, event):
+    def _remove_particles(self, idx, event):
         """Switch off every contact of the particles idx and decouple their free dofs (module docstring)."""
         idx = np.asarray(idx, np.int64)
         idx = idx[~self._removed[idx]]
         if idx.size == 0:
             return
-        m = self.m
         for p in idx:
             for k in range(self._adj_ptr[p], self._adj_ptr[p + 1]):
                 c = self._adj_c[k]
-                for cc in ((c, c + m) if self.closure == "normal" else (c,)):
-                    self._set_scale(s, data, cc, 0.0)
+                self._set_scale(c, 0.0, 0.0)
                 self._intact[c] = False
         self._removed[idx] = True
         d = self._dof_of[idx].ravel()
         d = d[d >= 0]
-        data[self._diag_pos[d]] += self._unit
+        self._data[self._diag_pos[d]] += self._unit
+        for q in d:
+            self._pending.append((np.array([q]), np.array([1.0]), self._unit))
         self._detached.extend(idx.tolist())
         self._detached_event.extend([event] * idx.size)
 
-    def _lost(self, s, data, event):
+    def _lost(self, event):
         """Remove the particles that lost their load path (:func:`lost_load_paths`)."""
         out = lost_load_paths(self._adj_ptr, self._adj_c, self._adj_o, self._intact, self._held, self._removed)
         if out.any():
-            self._remove_particles(np.nonzero(out)[0], s, data, event)
+            self._remove_particles(np.nonzero(out)[0], event)
 
-    def _factorise(self, data):
-        qs = self.qs
-        k_ff = self._matrix(data)
-        fact = qs._factorise(k_ff)  # pivot test: SingularSystemError for a mechanism
-        self._fact = fact
-        self._fact_data = data.copy()
-        return fact
+    # ------------------------------------------------------------------ solves
+    def _factorise(self):
+        """Factorise K_ff + REGULARISATION x (mean diagonal) x I, the preconditioner (module docstring)."""
+        self._data[:] = self._assemble()  # a fresh sum: no drift of the in-place updates
+        reg = self._data.copy()
+        reg[self._diag_pos] += REGULARISATION * self._unit
+        fact = self.qs._factorise(self._matrix(reg))
+        self._prec = LowRankPreconditioner(fact, self._nf, self.max_columns)
+        self._pending = []
+        self.n_factorisations += 1
 
-    def _linear_solve(self, s, data, x0):
-        """u (3n, rotations scaled) of the unit pattern for scale s; CG on the kept factorisation."""
+    def _rhs(self):
+        """-(K u_p) over the free unknowns: the unit pattern's load, from the contacts it touches."""
         qs = self.qs
-        rhs = -qs._apply(s, self._u_pres)[self._free]
-        k_ff = self._matrix(data)
-        iters = 0
+        c = self._loaded
+        ue = self._u_pres[qs._dofs[c]]
+        gn = self._sn[c] * qs.c.kn[c] * np.einsum("mk,mk->m", qs.Bn[c], ue)
+        gs = self._ss[c] * qs.ks_eff[c] * np.einsum("mk,mk->m", qs.Bs[c], ue)
+        loc = qs.Bn[c] * gn[:, None] + qs.Bs[c] * gs[:, None]
+        f = np.bincount(qs._dofs[c].ravel(), loc.ravel(), minlength=qs.ndof)
+        return -f[self._free]
+
+    def _linear_solve(self, x0):
+        """u (3n, rotations scaled) of the unit pattern: CG on K_ff preconditioned by the kept factorisation
+        corrected by the changes since (:class:`LowRankPreconditioner`); a new factorisation when the
+        corrections fill up or CG needs more than refactor_iters iterations."""
+        rhs = self._rhs()
+        bnorm = math.sqrt(float(np.add.reduce(rhs * rhs)))
+        tol = self.cg_rtol * bnorm
+        k_ff = self._matrix(self._data)
         u_f = None
-        if self._fact is not None:
-            if np.array_equal(data, self._fact_data):
-                u_f = self._fact.solve(rhs)
-            else:
-                bnorm = math.sqrt(float(np.add.reduce(rhs * rhs)))
-                maxiter = self.refactor_iters
-                u_f, iters = self._fact.pcg(k_ff, rhs, x0, self.cg_rtol * bnorm, maxiter)
-                self.cg_iterations += iters
+        if bnorm == 0.0:
+            u_f = np.zeros_like(rhs)
+        elif self._prec is not None and self._prec.room(len(self._pending)):
+            for idx, val, d in self._pending:
+                self._prec.add(idx, val, d)
+            self._pending = []
+            u_f, it = pcg(k_ff.dot, self._prec.solve, rhs, x0, tol, self.refactor_iters)
+            self.cg_iterations += it
         if u_f is None:
-            data[:] = self._assemble(s)  # a fresh sum: no drift of the in-place updates
-            k_ff = self._matrix(data)
-            u_f = self._factorise(data).solve(rhs)
-            self.n_factorisations += 1
+            self._factorise()
+            maxiter = max(4 * self.refactor_iters, 50)
+            u_f, it = pcg(k_ff.dot, self._prec.solve, rhs, x0, tol, maxiter)
+            self.cg_iterations += it
+            if u_f is None:
+                raise SingularSystemError(
+                    f"conjugate gradients do not converge in {maxiter} iterations on a fresh factorisation "
+                    f"after {len(self._ev['lam'])} break(s) (an ill-conditioned or singular stiffness)")
         self.n_solves += 1
         res = np.linalg.norm(k_ff @ u_f - rhs)
         ref = np.linalg.norm(rhs) + _norm1(k_ff) * np.linalg.norm(u_f)
         if not np.all(np.isfinite(u_f)) or res > RESIDUAL_TOL * max(ref, 1e-300):
             raise SingularSystemError(f"singular or ill-conditioned stiffness after {len(self._ev['lam'])} "
                                       f"break(s): relative residual {res / max(ref, 1e-300):.2e} > "
-                                      f"{RESIDUAL_TOL:g} (a mechanism the lost-load-path removal does not cover)")
+                                      f"{RESIDUAL_TOL:g}")
         u = self._u_pres.copy()
         u[self._free] = u_f
         return u, u_f
 
-    def _contact_terms(self, s, u):
-        """(dn, ds, fn, fs) of every solver contact for the displacement u (3n, rotations scaled)."""
+    def _contact_terms(self, u):
+        """(dn, ds, fn, fs) of every bond for the displacement u (3n, rotations scaled) [m, m, N, N]."""
         qs = self.qs
-        ue = u[qs._dofs]
-        dn = np.einsum("mk,mk->m", qs.Bn, ue)
-        ds = np.einsum("mk,mk->m", qs.Bs, ue)
-        return dn, ds, s * qs.c.kn * dn, s * qs.ks_eff * ds
+        dn = np.empty(self.m)
+        ds = np.empty(self.m)
+        relative_displacements(qs._dofs, qs.Bn, qs.Bs, u, dn, ds)
+        return dn, ds, self._sn * qs.c.kn * dn, self._ss * qs.ks_eff * ds
 
-    def _solve_closed(self, s, data, x0):
+    def _solve_closed(self, x0):
         """Solve, switching broken contacts on in compression / off in tension until none changes."""
-        m = self.m
         for it in range(self.max_closure_iterations + 1):
-            u, u_f = self._linear_solve(s, data, x0)
+            u, u_f = self._linear_solve(x0)
             x0 = u_f
-            dn, ds, fn, fs = self._contact_terms(s, u)
+            dn, ds, fn, fs = self._contact_terms(u)
             if self.closure == "none":
                 return u, u_f, dn, ds, fn, fs
-            broken = ~self._intact & ~self._removed[self.bonds.i] & ~self._removed[self.bonds.j]
-            want = broken & (dn[:m] < 0.0)
-            slot = np.arange(m) + (m if self.closure == "normal" else 0)
-            cur = s[slot] > 0
-            change = np.nonzero(broken & (want != cur))[0]
+            b = self.bonds
+            broken = ~self._intact & ~self._removed[b.i] & ~self._removed[b.j]
+            want = broken & (dn < 0.0)
+            cur = broken & (self._sn > 0)
+            change = np.nonzero(want != cur)[0]
             if change.size == 0:
                 return u, u_f, dn, ds, fn, fs
             self.closure_iterations += 1
+            shear = 1.0 if self.closure == "stick" else 0.0
             for c in change:
-                self._set_scale(s, data, slot[c], 1.0 if want[c] else 0.0)
+                self._set_scale(c, 1.0, shear) if want[c] else self._set_scale(c, 0.0, 0.0)
         raise RuntimeError(f"closure of broken contacts: the set of closed contacts still changes after "
                            f"{self.max_closure_iterations} repeats of the solve")
+
+    def _solution(self, u, dn, ds, fn, fs):
+        """The unit solution as a :class:`dem.solver.implicit.StaticSolution` (for ``measure``)."""
+        qs = self.qs
+        c = self.bonds
+        force = particle_forces(c.i, c.j, qs.nx, qs.ny, qs.a_i, qs.a_j, fn, fs, self.p.n)
+        uu = u.reshape(-1, 3).copy()
+        uu[:, 2] /= qs.l_ref
+        return StaticSolution(uu, fn, fs, fn, fs, force, self._sn.copy(), dict(qs.groups))
 
     # ------------------------------------------------------------------ run
     def run(self, measure, *, stop_fraction=0.5, max_events=None, min_events=1) -> RuptureResult:
         """Trace the rupture path (module docstring).
 
         measure(sol) -> the measured force [N] of a unit solution (a
-        :class:`dem.solver.implicit.StaticSolution`, e.g. ``sol.reaction("top")[1]``), positive while the
+        :class:`dem.solver.implicit.StaticSolution`, e.g. ``-sol.reaction("top")[1]``), positive while the
         specimen carries the load. stop_fraction: the run ends after the first event at which the
         envelope's force after the break is below this x its peak (0 < stop_fraction < 1); max_events:
         a limit on the breaks (default: every bond).
@@ -581,20 +755,19 @@ class SequentiallyLinear:
         t0 = time.perf_counter()
         qs = self.qs
         self._setup()
-        mm = qs.c.m
         m = self.m
-        s = np.zeros(mm)
-        s[:m] = 1.0
+        self._sn = np.ones(m)
+        self._ss = np.ones(m)
         self._intact = np.ones(m, bool)
         self._removed = np.zeros(self.p.n, bool)
         self._detached, self._detached_event = [], []
-        self._fact = None
+        self._prec = None
+        self._pending = []
         self.n_solves = self.n_factorisations = self.cg_iterations = self.closure_iterations = 0
-        data = scatter_stiffness(self._pos, s * qs.c.kn, s * qs.ks_eff, qs.Pn, qs.Ps, self._indices.size)
-        self._unit = float(np.abs(data[self._diag_pos[self._diag_pos >= 0]]).mean()) if data.size else 1.0
-        if np.any(self._diag_pos < 0):
-            raise ConfigError("a free degree of freedom has no stiffness entry (a particle without contacts)")
-        self._lost(s, data, -1)
+        self._unit = 1.0
+        self._data = self._assemble()
+        self._unit = float(np.abs(self._data[self._diag_pos]).mean()) if self._nf else 1.0
+        self._lost(-1)
         max_events = m if max_events is None else int(max_events)
         b = self.bonds
         kn, ks = b.kn, b.ks
@@ -603,14 +776,13 @@ class SequentiallyLinear:
         peak = 0.0
         d_env = 0.0
         stopped_by = "max_events"
-        x0 = None
-        u, x0, dn, ds, fn1, fs1 = self._solve_closed(s, data, x0)
-        sol = qs._finish(u, s, 0, False)
+        u, x0, dn, ds, fn1, fs1 = self._solve_closed(None)
+        sol = self._solution(u, dn, ds, fn1, fs1)
         f1 = float(measure(sol))
-        w1 = self._energy(s, dn, ds, fn1, fs1)
+        w1 = self._energy(dn, ds, fn1, fs1)
         wb = self._boundary_work(sol)
         while len(ev["lam"]) < max_events:
-            lam, mode = critical_factors(fn1[:m], fs1[:m], b.fn_max, b.fs_max, self._intact)
+            lam, mode = critical_factors(fn1, fs1, b.fn_max, b.fs_max, self._intact)
             c = int(np.argmin(lam))
             lam_c = float(lam[c])
             if not math.isfinite(lam_c):
@@ -631,12 +803,12 @@ class SequentiallyLinear:
             # break it; remove what lost its load path; re-solve
             k = len(ev["lam"]) - 1
             self._intact[c] = False
-            self._set_scale(s, data, c, 0.0)
-            self._lost(s, data, k)
-            u, x0, dn, ds, fn1, fs1 = self._solve_closed(s, data, x0)
-            sol = qs._finish(u, s, 0, False)
+            self._set_scale(c, 0.0, 0.0)
+            self._lost(k)
+            u, x0, dn, ds, fn1, fs1 = self._solve_closed(x0)
+            sol = self._solution(u, dn, ds, fn1, fs1)
             f1 = float(measure(sol))
-            w1 = self._energy(s, dn, ds, fn1, fs1)
+            w1 = self._energy(dn, ds, fn1, fs1)
             wb = self._boundary_work(sol)
             ev["f1a"].append(f1)
             ev["w1a"].append(w1)
@@ -645,8 +817,8 @@ class SequentiallyLinear:
                 break
         return self._result(ev, stopped_by, time.perf_counter() - t0)
 
-    def _energy(self, s, dn, ds, fn, fs):
-        """W1 = 1/2 sum_c (fn dn + fs ds) over the solver's contacts [J per unit lambda^2]."""
+    def _energy(self, dn, ds, fn, fs):
+        """W1 = 1/2 sum_c (fn dn + fs ds) over the contacts [J per unit lambda^2]."""
         return 0.5 * float(np.add.reduce(fn * dn + fs * ds))
 
     def _boundary_work(self, sol):
