@@ -23,6 +23,7 @@
 #             reading, other_metric: the metric holding that reading's value}, for a sentence with two readings
 #   info      why the thesis's own text makes the number impossible: status INFO (shown, not counted)
 #   reason    the Markdown's one-line reason (default: the first sentence of why, or of info)
+#   single    why the row's value is one number, not a seed ensemble {mean, std, n}
 # A row whose metric no campaign has produced yet is MISSING. Numbers: write 1.0e+9, not 1e9 (PyYAML).
 
 rows:
@@ -77,6 +78,8 @@ rows:
     unit: "1"
     tolerance: {kind: min, value: 0.999}
     converged: n.a.
+    single: >-
+      R^2 of the line through the seed means: linearity, not the seed scatter (elastic.seed_spread_E is that).
     section: "3.4.2, Figure 3.5"
     why: >-
       The thesis finds E linear in E_cmod with about 0.5 % seed scatter; residuals of 0.5 % of E over
@@ -88,6 +91,8 @@ rows:
     unit: "1"
     tolerance: {kind: max, value: 0.01}
     converged: n.a.
+    single: >-
+      the seed spread itself.
     section: "3.4.2, 3.4.3 (about 0.5 % standard deviation)"
     why: >-
       "About 0.5 %" from 5 seeds: a sample standard deviation of 5 values is uncertain by about 35 %, so
@@ -99,6 +104,8 @@ rows:
     unit: "1"
     tolerance: {kind: max, value: 0.005}
     converged: n.a.
+    single: >-
+      a deviation of the seed means over the E_cmod sweep (their scatter is elastic.seed_spread_E's).
     section: "3.4.2 (no effect of E_cmod on nu)"
     why: >-
       The thesis reports nu to two decimals; a change below half of its last digit (0.005) is invisible
@@ -190,6 +197,8 @@ rows:
     unit: "1"
     tolerance: {kind: max, value: 0.02}
     converged: n.a.
+    single: >-
+      the worst of the rate-check pairs (crack lengths x seeds of cracked_plate.rate_check).
     section: "3.5.3.1, Appendix A.4 (quasi-static loading)"
     why: >-
       The thesis's plates are loaded quasi-statically (Appendix A.4) without a stated rate; issue 4 asks
@@ -201,6 +210,8 @@ rows:
     unit: "1"
     tolerance: {kind: max, value: 0.02}
     converged: n.a.
+    single: >-
+      one specimen at two rates (wst_brittle.rate_check).
     section: "3.6.1 (v_h = 1e-4 m/s promises a quasi-static system)"
     why: >-
       The thesis's 1e-4 m/s is beyond our time budget; ours must be as quasi-static, i.e. halving it must
@@ -223,6 +234,8 @@ rows:
     unit: "1"
     tolerance: {kind: max, value: 0.02}
     converged: n.a.
+    single: >-
+      one specimen at every rate, as the thesis's Figure 4.6.
     section: "4.3.2.1, Figure 4.6 (at or below 0.5 mm/s 'curves of an almost identical shape')"
     why: '"Almost identical" curves in a figure, no number printed: about a line width, 1-2 % of the force
       axis (our reading).'
@@ -233,6 +246,9 @@ rows:
     unit: "1"
     tolerance: {kind: max, value: 0.10}
     converged: {metric: wst_coh.rate_converged, max: 2.0e-2}
+    single: >-
+      a spread over the radii of the seed means; a spread per seed would count the seed scatter as a size
+      effect.
     section: "4.3.2.2"
     why: The issue's criterion, a spread of at most 10 %. The thesis prints no number ("independent on the
       particle size", "an identical energy release", 4.3.2.2, Figure 4.7).
@@ -256,6 +272,8 @@ rows:
     unit: "1"
     tolerance: {kind: range, low: 0.11, high: 0.13}
     converged: {metric: wst_coh.rate_converged, max: 2.0e-2, note: "the servo check runs at the cohesive WST rate check's 1 mm/s; no interface run at 0.5 mm/s"}
+    single: >-
+      the extreme over every run of the servo check (a band, not a mean).
     section: "4.4.2.2, eq 4.15, Figure 4.12"
     why: The thesis's band of the servo-controlled ratio, 0.11-0.13; 0.1228 = tan(7 deg). Its text writes
       "F_h/F_v ... ranging from 0.11 to 0.13", read as F_v/F_h (the inverse would be 7.7-9.1).
@@ -266,6 +284,10 @@ rows:
     unit: "1"
     tolerance: {kind: absolute, value: 0.05}
     converged: {metric: wst_int.rate_change, max: 2.0e-2}
+    single: >-
+      a slope through the IM fits of the sweep points' mean curves (three specimens each), as the thesis fits
+      its means of three specimens; per-specimen fits would triple the IM fits and their spread is not the
+      thesis's quantity.
     section: "4.4.4.1, Table 4.1"
     why: Table 4.1 prints E_i = E_int in every row ("perfect linearity", one significant figure); +-0.05 is
       our allowance for a slope through three points (a choice).
@@ -276,6 +298,8 @@ rows:
     unit: "1"
     tolerance: {kind: absolute, value: 0.05}
     converged: {metric: wst_int.rate_change, max: 2.0e-2}
+    single: >-
+      as wst_int.Ei_slope (IM fits of mean curves).
     section: "4.4.4.2, Table 4.2"
     why: Table 4.2's five rows (three significant figures) give 1.163 through the origin, 1.165 with an
       intercept; its row c (1.62e4 at Sigma_int 1.4e4) disagrees with Table 4.1 (1.16e4 for the same inputs).
@@ -287,6 +311,8 @@ rows:
     unit: "1"
     tolerance: {kind: absolute, value: 0.05}
     converged: {metric: wst_int.rate_change, max: 2.0e-2}
+    single: >-
+      as wst_int.Ei_slope (IM fits of mean curves).
     section: "4.4.4.3, Table 4.3"
     why: The thesis prints no slope; Table 4.3 gives 1.161 through the origin, 1.135 with an intercept and
       23/20 = 1.15 at its row e; 1.15 is the issue's reading. +-0.05 covers the three readings.
@@ -300,6 +326,8 @@ rows:
     unit: "1"
     tolerance: {kind: range, low: 21, high: 25}
     converged: n.a.
+    single: >-
+      the interface model is deterministic (no packing).
     section: "4.4.3.5, Figure 4.18"
     why: >-
       The thesis's two sentences bound n: converged "for more than 20 springs" (so not at 20) and the results
@@ -324,6 +352,9 @@ rows:
     unit: m
     tolerance: {kind: absolute, value: 0.001}
     converged: {metric: wst_int.rate_change, max: 2.0e-2}
+    single: >-
+      a choice among three crack lengths, read on the mean curves; each crack length's peak stress and its
+      seed std are the ensembles dtt.peak_stress_a*mm.
     section: "4.5, Figures 4.24, 4.25"
     why: A choice among the three crack lengths the thesis runs (0, one row of bonds, 14 mm); +-1 mm only
       tells them apart.
@@ -350,6 +381,8 @@ rows:
     unit: Pa m^0.5
     tolerance: {kind: relative, value: 0.02}
     converged: n.a.
+    single: >-
+      a closed formula of the thesis's numbers.
     section: "4.2, eq 4.1"
     why: A closed formula; two significant figures printed (+-0.6 %) and f(a/b) accurate to 0.5 %.
 
@@ -361,6 +394,8 @@ rows:
     unit: "1"
     tolerance: {kind: max, value: 0.01}
     converged: n.a.
+    single: >-
+      a difference of two runs on one packing: the symmetry is a property of the linear solve on any packing.
     section: "5.5.2, Figure 5.11"
     why: The thesis's curves coincide to the resolution of its figure, about 1 % of the F_v/F_v0 axis.
 
@@ -448,6 +483,8 @@ rows:
     unit: "1"
     tolerance: {kind: max, value: 0.02}
     converged: n.a.
+    single: >-
+      the collapse is an identity of the law (N C enters eq 5.7 as one product) on any one packing.
     section: "5.6.1.2, 5.6.1.3, Figure 5.14"
     why: 'Curves that superpose in the figure: within 1-2 % of the F_v/F_v0 axis.'
 
@@ -457,6 +494,8 @@ rows:
     unit: "1"
     tolerance: {kind: max, value: 0.02}
     converged: n.a.
+    single: >-
+      as fatigue.C_collapse (eps^(1+beta) N enters eq 5.7 as one product).
     section: "5.6.4, Figure 5.20"
     why: As fatigue.C_collapse.
 
@@ -469,6 +508,8 @@ rows:
     unit: "1"
     tolerance: {kind: absolute, value: 0}
     converged: n.a.
+    single: >-
+      the most common count over the bars (a count, not a mean); each bar's count is fatigue.tc<k>.n_phases.
     section: "5.4, Figure 5.8"
     why: 'A count: the same three phases or not.'
 

@@ -39,7 +39,7 @@ COLUMNS = ("id", "quantity", "unit", "thesis", "thesis_specimens", "ours", "ours
 MD_COLUMNS = ("id", "thesis", "ours (mean ± std, n seeds)", "unit", "tolerance", "status", "converged", "reason")
 KINDS = ("absolute", "relative", "min", "max", "range")
 ROW_KEYS = ("id", "quantity", "thesis", "unit", "tolerance", "section", "why", "converged")
-OPTIONAL_KEYS = ("thesis_specimens", "reading", "info", "reason")
+OPTIONAL_KEYS = ("thesis_specimens", "reading", "info", "reason", "single")
 READING_KEYS = ("sentence", "tested", "other", "other_metric")
 CONVERGED_KEYS = ("metric", "max", "note")
 NOT_APPLICABLE = "n.a."
@@ -107,7 +107,7 @@ def check_row(row, where="row") -> dict:
     for k in ("id", "quantity", "unit", "section", "why"):
         if not _text(row[k]):
             raise ConfigError(f"{where}.{k} = {row[k]!r}; must be a non-empty text")
-    for k in ("info", "reason"):
+    for k in ("info", "reason", "single"):
         if k in row and not _text(row[k]):
             raise ConfigError(f"{where}.{k} = {row[k]!r}; must be a non-empty text")
     if "thesis_specimens" in row and not (_is_int(row["thesis_specimens"]) and row["thesis_specimens"] >= 1):
@@ -420,6 +420,10 @@ def write_markdown(results, out, *, rows=(), metrics=None, extra_metrics=(), sou
                 v = metrics.get(rd["other_metric"])
                 s += f" (`{rd['other_metric']}` = {format_value(v) if mean_of(v) is not None else 'not computed'})"
             lines.append(_md_cell(s))
+    single = [r for r in rows if "single" in r]
+    if single:
+        lines += ["", "## Rows that are one number, not a seed ensemble", ""]
+        lines += [_md_cell(f"- `{r['id']}`: {r['single']}") for r in single]
     info = [r for r in rows if "info" in r]
     if info:
         lines += ["", "## Informational rows (INFO: not counted)", ""]

@@ -85,6 +85,7 @@ def test_evaluate_row_formats_columns():
     ({"reading": {"sentence": '"a sentence"'}}, "rows[0].reading.tested"),
     ({"reading": {"sentence": "s", "tested": "t", "colour": "red"}}, "rows[0].reading.colour"),
     ({"info": " "}, "rows[0].info"),
+    ({"single": ""}, "rows[0].single"),
 ])
 def test_bad_reference_rows_name_the_key(patch, key):
     base = {"id": "t.x", "quantity": "q", "thesis": 0.3, "unit": "1",
@@ -254,7 +255,7 @@ def test_markdown_shows_ensembles_flags_readings_and_info(tmp_path):
     rows = [full_row(id="t.a", converged={"metric": "t.rate", "max": 0.02}, thesis_specimens=1),
             full_row(id="t.b", info="Impossible by the thesis's own counts. More."),
             full_row(id="t.c", reading={"sentence": '"about 0.3"', "tested": "the loss", "other": "the ratio",
-                                        "other_metric": "t.c_other"})]
+                                        "other_metric": "t.c_other"}, single="a fit to the mean curve")]
     metrics = {"t.a": {"mean": 104.0, "std": 3.0, "n": 5}, "t.rate": 0.05, "t.b": 1.0, "t.c": 100.0,
                "t.c_other": 0.7}
     out = tmp_path / "s.md"
@@ -266,6 +267,7 @@ def test_markdown_shows_ensembles_flags_readings_and_info(tmp_path):
     assert "PASS rows not shown converged: `t.a`" in md
     assert '`t.c`: the thesis: "about 0.3" Tested: the loss Other reading: the ratio (`t.c_other` = 0.7)' in md
     assert "`t.b`: Impossible by the thesis's own counts. More." in md
+    assert "- `t.c`: a fit to the mean curve" in md
 
 
 def test_first_sentence():
