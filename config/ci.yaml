@@ -166,7 +166,7 @@ fiber:                    # one 0.4-scale beam, a coarse shear sweep, five coars
     zone_height: 0.006
   coupled_bar_offset: 0.004
   shear_test:
-    setups: [rigid_layers]
+    setups: [double_lap]
     kn_int: [2.0e+6, 2.0e+7, 2.0e+8, 2.0e+9]
   fatigue:
     tol: 0.2

@@ -317,11 +317,14 @@ fiber:                    # Section 5.8: fiber glass grids in 4PB (docs/fiber.md
   monotonic:              # Section 5.8.1.1
     delta_v: [7.67e-5, 9.0e-5, 1.0e-4]   # m
   shear_test:             # Section 5.8.2, Figure 5.29b, eq 5.21
-    setup: rigid_layers   # the set-up whose K_t(kn_int) is fitted and used: rigid_layers | double_lap | layer_ends
+    setup: double_lap     # fitted and used (docs/fiber.md): double_lap | rigid_layers | layer_ends
     setups: [rigid_layers, double_lap, layer_ends]   # all drawn in Figure 5.30's equivalent
     delta_s: 4.0e-4        # m
     kn_int: [2.0e+6, 6.3e+6, 2.0e+7, 6.3e+7, 2.0e+8, 6.3e+8, 2.0e+9]   # N/m
     degree: 3             # log10 K_t as a polynomial of log10 kn_int
+  fv0_sweep:              # F_v0(kn_int) / F_v0(bonded) of the interface and coupled beams, every seed
+    kn_int: [2.0e+6, 2.0e+7, 2.0e+8, 2.0e+9]   # N/m, the decades of the thesis's sweep (Figure 5.30)
+    eps_max: 1.500e-4
   fatigue:                # L2R parameters of Section 5.7 and the integrator (dem.fatigue)
     c: 8.7e+8
     alpha: -2.0

@@ -10,8 +10,9 @@ from dem.analysis.composite import composite_ei, eq520_ei, eq520_force, fiber_in
 from dem.cli import main as cli_main
 from dem.errors import ConfigError
 from dem.experiments.fatigue4pb import prune_loose
-from dem.experiments.fiber import (check_case, fit_kt_curve, kn_for_kt, monotonic_forces, reach_fraction,
-                                   setup_fiber_4pb, shear_test)
+from dem.experiments.fiber import (SWEEP_BARS, bar_kt_bound, check_case, fit_kt_curve, fv0_kn_sweep,
+                                   interface_kt, kn_for_kt, monotonic_forces, reach_fraction, setup_fiber_4pb,
+                                   shear_test)
 from dem.fatigue import FatigueParams, run_fatigue
 from dem.packing import generate_packing, save_packing
 from dem.solver.implicit import QuasiStaticSolver
@@ -144,6 +145,47 @@ def test_kt_monotone_in_kn_int(beam):
     # a double lap saturates: the layers' own compliance is in series with the interfaces
     kt, _ = shear_test(beam, [2e9, 2e10, 2e11], length=L, height=H, setup="double_lap", **MAT)
     assert kt[2] / kt[1] < 1.3
+
+
+def test_shear_test_kt_against_hand_values(beam):
+    """Eq 5.21 on the small beam. Rigid layers (soft interface, every particle moved with its layer): K_t is
+    the interface contacts' own stiffness per length, sum (k_n n_x^2 + k_s n_y^2) / (2 L t), by hand. The
+    double lap (the default set-up) stays below it and below the intact bar pushed on its whole end faces,
+    K_bar = E h / (2 L^2) with E of the packing (thesis 11 GPa; this coarse packing is softer), to which it
+    saturates for interfaces as stiff as the bonds (their k_n >= 2e10 x 2 / 2.6 = 1.54e10 N/m)."""
+    p, c0, _ = prune_loose(beam, **MAT)
+    mask = crossing_mask(p, c0, grid_lines(H))
+    dx, dy = p.x[c0.j] - p.x[c0.i], p.y[c0.j] - p.y[c0.i]
+    n_x2 = (dx**2 / (dx**2 + dy**2))[mask]
+    kns = np.array([2e4, 2e7, 2e9, 1.5e10])
+    hand = np.array([np.sum(kn * n_x2 + kn / 4.5 * (1 - n_x2)) / (2 * L * p.thickness) for kn in kns])
+    kt_rigid, info = shear_test(beam, kns[:2], length=L, height=H, setup="rigid_layers", **MAT)
+    assert kt_rigid[0] == pytest.approx(hand[0], rel=1e-6)        # rotations free: they barely move,
+    assert kt_rigid[1] == pytest.approx(hand[1], rel=1e-3)        # a little more for a stiffer interface
+    assert info["kt_interface"] == pytest.approx(hand[:2], rel=1e-12)
+    assert interface_kt(p, with_interface(c0, mask, 2e7, 4.5), mask, L) == pytest.approx(hand[1], rel=1e-12)
+    kt, info = shear_test(beam, kns, length=L, height=H, **MAT)    # the function's default: double_lap
+    k_bar = bar_kt_bound(beam, length=L, **MAT)
+    assert 0.8 * 11e9 < k_bar * 2 * L**2 / H < 1.0 * 11e9          # E = 9.4 GPa for R_mean = 2 mm
+    assert np.all(kt < hand) and np.all(kt <= k_bar)
+    assert np.all(np.diff(kt) > 0) and kt[-1] > 0.8 * k_bar        # saturates at the bar's stiffness
+    assert kt[-1] / kt[-2] < 1.5 and hand[-1] / hand[-2] == pytest.approx(7.5)
+    assert info["f_s"] == pytest.approx(kt * 2 * L * p.thickness * 0.4e-3, rel=1e-12)
+
+
+def test_fv0_kn_sweep(beam):
+    """F_v0(k_n,int) of the interface and coupled beams rises with k_n,int towards the bonded beam's; the
+    bars add stiffness at every k_n,int; a bonded beam with bars is stiffer than without."""
+    kns = [2e6, 2e8, 2e10]
+    out = fv0_kn_sweep(beam, kns, eps_max=150e-6, layout=LAYOUT, coupled_bar_offset=0.004, **MAT)
+    none, coupled = SWEEP_BARS.index("none"), SWEEP_BARS.index("coupled")
+    ratio = out["interface"] / out["bonded"][none]
+    assert out["bonded"][coupled] > out["bonded"][none]
+    assert np.all(np.diff(ratio, axis=1) > 0) and np.all(ratio[:, 0] < 0.5)
+    assert np.all(out["interface"][coupled] > out["interface"][none])
+    assert ratio[none, -1] == pytest.approx(1.0, abs=0.1)
+    prob, _ = setup_fiber_4pb(beam, layout=LAYOUT, interface=2e8, eps_max=150e-6, **MAT)
+    assert out["interface"][none, 1] == pytest.approx(prob.solve(np.ones(prob.m))[2], rel=1e-9)
 
 
 def test_interface_lowers_fv0(beam):

@@ -3,7 +3,7 @@
   python -m dem fiber-monotonic --packing P.h5 --e-cmod E --k-ratio K --delta-v 7.67e-5 9e-5 1e-4 --out M.nc
   python -m dem fiber-shear --packing P.h5 --e-cmod E --k-ratio K --kn-int 2e6 ... --setups S ... --out S.nc
   python -m dem fiber-fit --setup S --out fit.json SHEAR.nc ...
-  python -m dem fiber-fv0 --packing P.h5 --fit fit.json --cases JSON --out F.nc
+  python -m dem fiber-fv0 --packing P.h5 --fit fit.json --cases JSON [--kn-sweep 2e6 ...] --out F.nc
   python -m dem fiber-fatigue --packing P.h5 --fit fit.json --case NAME --cases JSON --out RUN.nc
 
 Reports (aggregate, figures): :mod:`dem.commands.fiber_report`.
@@ -148,10 +148,11 @@ def add_shear_arguments(p):
     p.add_argument("--e-cmod", type=float, required=True)
     p.add_argument("--k-ratio", type=float, required=True)
     p.add_argument("--kn-int", type=float, nargs="+", required=True, help="interface normal stiffnesses [N/m]")
-    p.add_argument("--setups", nargs="+", default=["rigid_layers"], help="shear-test set-ups (first: the fitted one)")
+    p.add_argument("--setups", nargs="+", default=["double_lap"], help="shear-test set-ups (dem.experiments.fiber)")
     p.add_argument("--delta-s", type=float, default=0.4e-3, help="imposed relative displacement [m]")
     p.add_argument("--k-ratio-int", type=float, default=4.5)
-    p.add_argument("--band", type=float, default=None, help="end band of the layer_ends/double_lap set-ups [m]")
+    p.add_argument("--band", type=float, default=None,
+                   help="end band of the layer_ends/double_lap set-ups [m] (default: the mean radius)")
     p.add_argument("--length", type=float, default=0.63, help="beam length L of eq 5.21 [m]")
     p.add_argument("--height", type=float, default=0.1, help="beam height [m]")
     p.add_argument("--quiet", action="store_true")
@@ -161,7 +162,7 @@ def add_shear_arguments(p):
 def shear_main(args) -> int:
     import xarray as xr
 
-    from dem.experiments.fiber import shear_test
+    from dem.experiments.fiber import bar_kt_bound, shear_test
     from dem.io import write_netcdf
     from dem.packing import load_packing
     from dem.provenance import provenance
@@ -172,31 +173,41 @@ def shear_main(args) -> int:
         raise ConfigError(f"fiber.shear_test.kn_int = {args.kn_int!r} N/m; each must be > 0")
     pk = load_packing(args.packing)
     seed = int(pk.params.get("seed", pk.stats.get("seed", -1)))
-    kts, fss = [], []
-    n_int = 0
+    kts, fss, kt_intact = [], [], []
+    n_int, kt_int = 0, None
     for setup in args.setups:
         kt, info = shear_test(pk.particles, kn, e_cmod=args.e_cmod, k_ratio=args.k_ratio, length=args.length,
                               height=args.height, delta_s=args.delta_s, setup=setup, band=args.band,
                               k_ratio_int=args.k_ratio_int)
         kts.append(kt)
         fss.append(info["f_s"])
-        n_int = info["n_interface"]
+        kt_intact.append(info["kt_intact"])
+        n_int, kt_int = info["n_interface"], info["kt_interface"]
+    kt_bar = bar_kt_bound(pk.particles, e_cmod=args.e_cmod, k_ratio=args.k_ratio, length=args.length,
+                          delta_s=args.delta_s, band=args.band)
     ds = xr.Dataset(
         {"kt": (("setup", "kn_int"), np.array(kts), {"units": "Pa/m", "long_name": "K_t (eq 5.21)"}),
-         "f_s": (("setup", "kn_int"), np.array(fss), {"units": "N", "long_name": "shear force F_s"})},
+         "f_s": (("setup", "kn_int"), np.array(fss), {"units": "N", "long_name": "shear force F_s"}),
+         "kt_intact": ("setup", np.array(kt_intact), {"units": "Pa/m", "long_name": "K_t of the intact beam "
+                                                      "(interface contacts = bonds): K_t,max"}),
+         "kt_interface": ("kn_int", kt_int, {"units": "Pa/m", "long_name": "the interfaces' own K_t "
+                                             "(rigid layers; the bound of every set-up)"})},
         coords={"setup": list(args.setups), "kn_int": ("kn_int", kn, {"units": "N/m"})},
         attrs={"title": "Shear test of the interface layers (thesis 5.8.2, Figure 5.29b, eq 5.21)",
-               "seed": seed, "n_interface": n_int, "delta_s": args.delta_s,
+               "seed": seed, "n_interface": n_int, "delta_s": args.delta_s, "kt_bar_bound": kt_bar,
                **provenance(_config(args), seed=seed)})
     write_netcdf(ds, args.out)
     if not args.quiet:
         for s, kt in zip(args.setups, kts):
             print(f"seed {seed} {s}: K_t = {np.round(kt / 1e9, 4)} GPa/m", file=sys.stderr)
+        print(f"seed {seed}: K_t of the intact beam {dict(zip(args.setups, np.round(np.array(kt_intact) / 1e9, 4)))} "
+              "GPa/m", file=sys.stderr)
+        print(f"seed {seed}: bar bound of the double lap {kt_bar / 1e9:.4f} GPa/m", file=sys.stderr)
     return 0
 
 
 def add_fit_arguments(p):
-    p.add_argument("--setup", default="rigid_layers", help="the shear-test set-up whose curve is fitted")
+    p.add_argument("--setup", default="double_lap", help="the shear-test set-up whose curve is fitted")
     p.add_argument("--degree", type=int, default=3)
     p.add_argument("--kt-range", type=float, nargs=2, default=[0.47e9, 1.63e9], help="thesis K_t range [Pa/m]")
     p.add_argument("--out", required=True)
@@ -252,13 +263,16 @@ def add_fv0_arguments(p):
     _material_args(p)
     p.add_argument("--fit", default=None, help="fit.json of fiber-fit (needed by cases with an interface)")
     p.add_argument("--cases", required=True, help="JSON: name -> {bars, kt, eps_max}")
+    p.add_argument("--kn-sweep", type=float, nargs="*", default=[],
+                   help="interface stiffnesses k_n,int of the F_v0(k_n,int) sweep [N/m] (none: no sweep)")
+    p.add_argument("--sweep-eps-max", type=float, default=150e-6, help="eps_max of the F_v0 sweep [-]")
     p.add_argument("--out", required=True)
 
 
 def fv0_main(args) -> int:
     import xarray as xr
 
-    from dem.experiments.fiber import initial_force, setup_case
+    from dem.experiments.fiber import SWEEP_BARS, fv0_kn_sweep, initial_force, setup_case
     from dem.io import write_netcdf
     from dem.provenance import provenance
 
@@ -287,18 +301,39 @@ def fv0_main(args) -> int:
             problem, _ = setup_case(p, cases[name], fit=fit["alternatives"][setup], **_case_kw(args))
             if problem is not None:
                 f0_alt[a, k] = initial_force(problem)
+    # F_v0(k_n,int) of the interface and coupled beams, and of both bonded (Table 5.1's ratio, whole relation)
+    kn_sweep = np.array(args.kn_sweep, dtype=np.float64)
+    if not np.all(np.isfinite(kn_sweep) & (kn_sweep > 0)):
+        raise ConfigError(f"fiber.fv0_sweep.kn_int = {args.kn_sweep!r} N/m; each must be > 0")
+    if not (np.isfinite(args.sweep_eps_max) and args.sweep_eps_max > 0):
+        raise ConfigError(f"fiber.fv0_sweep.eps_max = {args.sweep_eps_max!r}; it must be > 0 (a strain)")
+    sweep = {"bonded": np.zeros(len(SWEEP_BARS)), "interface": np.zeros((len(SWEEP_BARS), 0))}
+    if kn_sweep.size:
+        kw = _case_kw(args)
+        sweep = fv0_kn_sweep(p, kn_sweep, eps_max=args.sweep_eps_max, **kw)
     ds = xr.Dataset(
         {"fv0": ("case", f0, {"units": "N", "long_name": "initial force F_v0 per load point (nan: K_t unreachable)"}),
          "kn_int": ("case", kn, {"units": "N/m"}), "n_bars": ("case", nbars), "n_interface": ("case", nint),
          "fv0_alt": (("alt_setup", "case"), f0_alt,
-                     {"units": "N", "long_name": "F_v0 with the K_t curve of another shear-test set-up"})},
-        coords={"case": names, "alt_setup": alts},
+                     {"units": "N", "long_name": "F_v0 with the K_t curve of another shear-test set-up"}),
+         "fv0_sweep": (("sweep_bars", "kn_sweep"), sweep["interface"],
+                       {"units": "N", "long_name": "F_v0 per load point with interface contacts of k_n,int"}),
+         "fv0_sweep_bonded": ("sweep_bars", sweep["bonded"],
+                              {"units": "N", "long_name": "F_v0 per load point, bonded (no interface)"})},
+        coords={"case": names, "alt_setup": alts, "sweep_bars": list(SWEEP_BARS),
+                "kn_sweep": ("kn_sweep", kn_sweep, {"units": "N/m"})},
         attrs={"title": "Initial 4PB force of every fiber case (thesis 5.8, Table 5.1)", "seed": seed,
-               "cases": json.dumps(cases), **provenance(_config(args), seed=seed)})
+               "cases": json.dumps(cases), "sweep_eps_max": args.sweep_eps_max,
+               **provenance(_config(args), seed=seed)})
     write_netcdf(ds, args.out)
     if not args.quiet:
         for name, f in zip(names, f0):
             print(f"seed {seed} {name}: F_v0 = {f:.6g} N", file=sys.stderr)
+    for a, bars in enumerate(SWEEP_BARS):
+        if kn_sweep.size:
+            ratio = " ".join(f"{r:.4f}" for r in sweep["interface"][a] / sweep["bonded"][0])
+            print(f"seed {seed} bars {bars}: F_v0(k_n,int = {args.kn_sweep}) / F_v0(bonded) = {ratio}",
+                  file=sys.stderr)
     return 0
 
 

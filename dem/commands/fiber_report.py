@@ -2,6 +2,7 @@
 
   python -m dem fiber-aggregate --monotonic M.nc ... --shear S.nc ... --fit fit.json --fv0 F.nc ...
                                 --fatigue RUN.nc ... --out fiber.nc --metrics metrics.json
+                                --fv0-table fv0_sweep.md
   python -m dem fiber-figures --data fiber.nc --outdir results/figures/fiber
 
 Separate from :mod:`dem.commands.fiber` (the runs) so that editing a report does not change the code
@@ -16,6 +17,7 @@ import sys
 import numpy as np
 
 from dem.commands.fiber import _config, _fit, _write_json
+from dem.errors import ConfigError
 
 
 # ---------------------------------------------------------------------------------------------- aggregate
@@ -43,6 +45,8 @@ def add_aggregate_arguments(p):
     p.add_argument("--eq520-reading", default="consistent", help="consistent | literal (dem.analysis.composite)")
     p.add_argument("--out", required=True)
     p.add_argument("--metrics", required=True)
+    p.add_argument("--fv0-table", default=None,
+                   help="Markdown table of F_v0(k_n,int) / F_v0(bonded) per seed (the fiber-fv0 --kn-sweep)")
 
 
 def _cycles_at(n, ratio, level):
@@ -58,8 +62,11 @@ def aggregate_main(args) -> int:
     from dem.io import write_netcdf
     from dem.provenance import provenance
 
+    from dem.ensemble import ensemble
+
     fit = _fit(args.fit)
     data, attrs, metrics = {}, {}, {}
+    fv0_seed, fv0_seeds = {}, []
     # --- monotonic check (5.8.1.1)
     if args.monotonic:
         rows = []
@@ -97,16 +104,31 @@ def aggregate_main(args) -> int:
         metrics["fiber.EI_gain_over_theory"] = float(np.mean(gain))
     # --- shear test (5.8.2)
     if args.shear:
-        kts, seeds = [], []
+        kts, seeds, kt_int, kt_bar, kt_intact = [], [], [], [], []
         for path in args.shear:
             with xr.open_dataset(path, engine="h5netcdf") as d:
                 kts.append(d["kt"].values)
                 seeds.append(int(d.attrs["seed"]))
+                kt_int.append(d["kt_interface"].values if "kt_interface" in d else np.full(d.sizes["kn_int"], np.nan))
+                kt_bar.append(float(d.attrs.get("kt_bar_bound", np.nan)))
+                kt_intact.append(d["kt_intact"].values if "kt_intact" in d else np.full(d.sizes["setup"], np.nan))
                 setups = [str(s) for s in d["setup"].values]
                 kn = d["kn_int"].values
         order = np.argsort(seeds)
         data["shear_kt"] = (("shear_seed", "setup", "kn_int"), np.array(kts)[order], {"units": "Pa/m"})
         data["shear_kn_int"] = (("kn_int",), kn, {"units": "N/m"})
+        data["shear_kt_interface"] = (("shear_seed", "kn_int"), np.array(kt_int)[order],
+                                      {"units": "Pa/m", "long_name": "the interfaces' own K_t (rigid layers)"})
+        data["shear_kt_intact"] = (("shear_seed", "setup"), np.array(kt_intact)[order],
+                                   {"units": "Pa/m", "long_name": "K_t of the intact beam (K_t,max)"})
+        data["shear_kt_bar_bound"] = (("shear_seed",), np.array(kt_bar)[order],
+                                      {"units": "Pa/m", "long_name": "bound of the double lap's K_t (homogeneous bar)"})
+        if fit["setup"] in setups:
+            metrics["interface.Kt_max"] = ensemble(np.array(kt_intact)[order][:, setups.index(fit["setup"])],
+                                                   seeds=sorted(seeds),
+                                                   note=f"K_t of the intact beam, {fit['setup']} shear test, Pa/m")
+        metrics["interface.Kt_bar_bound"] = ensemble(np.array(kt_bar)[order], seeds=sorted(seeds),
+                                                     note="K_t bound of the double lap, intact bar, Pa/m")
         attrs["shear_setups"] = json.dumps(setups)
     attrs["kt_fit"] = json.dumps(fit)
     metrics["interface.Kt_range"] = float(fit["reach_fraction"])
@@ -129,6 +151,14 @@ def aggregate_main(args) -> int:
         attrs["fv0_cases"] = json.dumps(names)
         attrs["fv0_seeds"] = json.dumps([t[0] for t in tabs])
         fv0_case = {n: float(np.mean(fv0[:, k])) for k, n in enumerate(names)}
+        fv0_seed = {n: fv0[:, k] for k, n in enumerate(names)}
+        fv0_seeds = [t[0] for t in tabs]
+        sweep = _fv0_sweep(sorted(args.fv0), data, attrs, metrics, ensemble)
+        if args.fv0_table:
+            from dem.io import atomic_path
+
+            with atomic_path(args.fv0_table) as tmp:
+                tmp.write_text(_fv0_table(sweep, data, attrs, fit))
         with xr.open_dataset(args.fv0[0], engine="h5netcdf") as d:
             alts = [str(a) for a in d["alt_setup"].values]
         if alts:
@@ -187,20 +217,36 @@ def aggregate_main(args) -> int:
     def f(name):
         return fv0_case.get(name, float("nan"))
 
+    def per_seed(name):
+        return fv0_seed.get(name, np.full(max(len(fv0_seeds), 1), np.nan))
+
+    def reach_note(name):
+        """Why a case has no F_v0: its K_t lies outside the reach of the fitted shear-test curve."""
+        if name not in fv0_seed or np.isfinite(fv0_seed[name]).any():
+            return None
+        return (f"{name}: its K_t lies outside the {fit['setup']} shear test's reach {fit['kt_min'] / 1e9:.3g}-"
+                f"{fit['kt_max'] / 1e9:.3g} GPa/m (fiber.shear_test.kn_int); no beam")
+
+    def seed_ensemble(values, name):
+        seeds = fv0_seeds if len(fv0_seeds) == len(values) else None
+        return ensemble(values, seeds=seeds, note=reach_note(name) or "one beam per packing seed")
+
     a, b = ROW_CASES["interface.Fv0_loss_Kt0.47"]
-    metrics["interface.Fv0_loss_Kt0.47"] = 1.0 - f(a) / f(b)
-    metrics["interface.Fv0_ratio_Kt0.47"] = f(a) / f(b)
+    metrics["interface.Fv0_loss_Kt0.47"] = seed_ensemble(1.0 - per_seed(a) / per_seed(b), a)
+    metrics["interface.Fv0_ratio_Kt0.47"] = seed_ensemble(per_seed(a) / per_seed(b), a)
     for row in ("coupled.Fv0_R_150_Kt1.48", "coupled.Fv0_R_150_Kt1.38", "coupled.Fv0_R_135_Kt1.48",
                 "coupled.Fv0_R_135_Kt1.38"):
-        metrics[row] = f(ROW_CASES[row])
+        name = ROW_CASES[row]
+        metrics[row] = seed_ensemble(per_seed(name), name)
         nr = "NR_150" if row.startswith("coupled.Fv0_R_150") else "NR_135"
-        metrics[row.replace("Fv0_R", "Fv0_reduction")] = 1.0 - f(ROW_CASES[row]) / f(nr)
+        metrics[row.replace("Fv0_R", "Fv0_reduction")] = seed_ensemble(1.0 - per_seed(name) / per_seed(nr), name)
     for row in ("coupled.life_ratio_smooth", "fiber.life_ratio_stiff"):
         a, b = ROW_CASES[row]
         metrics[row] = life.get(a, float("nan")) / life.get(b, float("nan"))
     if "grid_150" in life and "NR_150" in life:
         metrics["fiber.life_ratio_bonded"] = life["grid_150"] / life["NR_150"]
-    metrics = {k: (v if v is not None and math.isfinite(v) else None) for k, v in metrics.items()}
+    metrics = {k: (v if isinstance(v, dict) or (v is not None and math.isfinite(v)) else None)
+               for k, v in metrics.items()}
     ds = xr.Dataset({k: xr.Variable(*v) for k, v in data.items()}, coords={"level": LEVELS},
                     attrs={"title": "Fiber glass grids in 4PB (thesis 5.8)", "metrics": json.dumps(metrics),
                            **attrs, **provenance(_config(args))})
@@ -209,6 +255,77 @@ def aggregate_main(args) -> int:
     for k, v in sorted(metrics.items()):
         print(f"{k} = {v}", file=sys.stderr)
     return 0
+
+
+def _fv0_sweep(paths, data, attrs, metrics, ensemble):
+    """F_v0(k_n,int) / F_v0(bonded, no bars) per seed of the fiber-fv0 --kn-sweep runs, into the dataset and
+    the (extra, unscored) metrics ``interface.Fv0_ratio_kn{k}`` and ``coupled.Fv0_ratio_kn{k}``. Returns
+    (seeds, bars, kn [N/m], ratio (seed, bars, kn), bonded ratio (seed, bars)) or None without a sweep."""
+    import xarray as xr
+
+    rows = []
+    for path in paths:
+        with xr.open_dataset(path, engine="h5netcdf") as d:
+            if "fv0_sweep" not in d or d.sizes.get("kn_sweep", 0) == 0:
+                return None
+            rows.append((int(d.attrs["seed"]), [str(b) for b in d["sweep_bars"].values], d["kn_sweep"].values,
+                         d["fv0_sweep"].values, d["fv0_sweep_bonded"].values, float(d.attrs["sweep_eps_max"])))
+    rows.sort(key=lambda r: r[0])
+    seeds, bars, kn = [r[0] for r in rows], rows[0][1], rows[0][2]
+    for r in rows[1:]:
+        if r[1] != bars or not np.array_equal(r[2], kn):
+            raise ConfigError(f"fiber-fv0 seed {r[0]}: its F_v0 sweep (bars {r[1]}, k_n,int {list(r[2])}) differs "
+                              f"from seed {seeds[0]}'s (bars {bars}, k_n,int {list(kn)})")
+    nr = bars.index("none")
+    ratio = np.array([r[3] / r[4][nr] for r in rows])
+    bonded = np.array([r[4] / r[4][nr] for r in rows])
+    data["fv0_sweep_ratio"] = (("fv0_seed", "sweep_bars", "kn_sweep"), ratio,
+                               {"units": "1", "long_name": "F_v0(k_n,int) / F_v0(bonded, no bars)"})
+    data["fv0_sweep_bonded_ratio"] = (("fv0_seed", "sweep_bars"), bonded,
+                                      {"units": "1", "long_name": "F_v0(bonded) / F_v0(bonded, no bars)"})
+    data["fv0_sweep_kn"] = (("kn_sweep",), kn, {"units": "N/m"})
+    attrs["fv0_sweep_bars"] = json.dumps(bars)
+    attrs["fv0_sweep_seeds"] = json.dumps(seeds)
+    attrs["fv0_sweep_eps_max"] = rows[0][5]
+    prefix = {"none": "interface", "coupled": "coupled"}
+    for a, b in enumerate(bars):
+        for k, x in enumerate(kn):
+            metrics[f"{prefix.get(b, b)}.Fv0_ratio_kn{x:.0e}"] = ensemble(
+                ratio[:, a, k], seeds=seeds, note="F_v0(k_n,int) / F_v0(bonded, no bars), one beam per seed")
+    return seeds, bars, kn, ratio, bonded
+
+
+def _fv0_table(sweep, data, attrs, fit):
+    """The Markdown table of the F_v0 sweep: one row per beam and k_n,int, the seeds' ratios, mean and std,
+    and K_t of the fitted set-up's shear test at that k_n,int (mean over the shear runs' seeds)."""
+    if sweep is None:
+        return "No F_v0(k_n,int) sweep (fiber.fv0_sweep.kn_int is empty).\n"
+    seeds, bars, kn, ratio, bonded = sweep
+    kt = {}
+    if "shear_kt" in data:
+        setups = json.loads(attrs["shear_setups"])
+        if fit["setup"] in setups:
+            kts = data["shear_kt"][1][:, setups.index(fit["setup"]), :].mean(axis=0)
+            kt = {float(x): float(v) for x, v in zip(data["shear_kn_int"][1], kts)}
+    label = {"none": "interface", "coupled": "coupled (bars + interface)"}
+    head = (f"# F_v0(k_n,int) / F_v0(bonded beam, no bars), eps_max = {attrs['fv0_sweep_eps_max']:.4g} "
+            f"(thesis 5.8.2.1, Table 5.1)\n\n"
+            f"K_t: the `{fit['setup']}` shear test at that k_n,int (eq 5.21, mean of the shear runs' seeds).\n\n"
+            "| beam | k_n,int [N/m] | K_t [GPa/m] | " + " | ".join(f"seed {s}" for s in seeds)
+            + " | mean | std |\n|---|---|---|" + "---|" * (len(seeds) + 2) + "\n")
+    lines = []
+    for a, b in enumerate(bars):
+        if b != "none":
+            vals = bonded[:, a]
+            lines.append(f"| {label.get(b, b)} | bonded | - | " + " | ".join(f"{v:.4f}" for v in vals)
+                         + f" | {vals.mean():.4f} | {vals.std(ddof=1) if vals.size > 1 else float('nan'):.4f} |")
+        for k, x in enumerate(kn):
+            vals = ratio[:, a, k]
+            k_t = kt.get(float(x))
+            lines.append(f"| {label.get(b, b)} | {x:.3g} | {'-' if k_t is None else f'{k_t / 1e9:.3f}'} | "
+                         + " | ".join(f"{v:.4f}" for v in vals)
+                         + f" | {vals.mean():.4f} | {vals.std(ddof=1) if vals.size > 1 else float('nan'):.4f} |")
+    return head + "\n".join(lines) + "\n"
 
 
 # ---------------------------------------------------------------------------------------------- figures
@@ -256,6 +373,8 @@ def figures_main(args) -> int:
     runs_by_case = {}
     for path in cfg.get("fatigue", []):
         with xr.open_dataset(path, engine="h5netcdf") as r:
+            if str(r.attrs["stopped_by"]) == "unreachable_kt":   # K_t outside the shear test's reach: no run
+                continue
             runs_by_case.setdefault(str(r.attrs["case"]), []).append((int(r.attrs["seed"]), path))
     for v in runs_by_case.values():
         v.sort()
@@ -302,6 +421,12 @@ def figures_main(args) -> int:
             ax.plot(kn, kt.mean(axis=0) / 1e9, "o-" if s == fit["setup"] else "o:", label=s)
         xx = np.linspace(fit["log10_kn_min"], fit["log10_kn_max"], 100)
         ax.plot(10 ** xx, 10 ** np.polyval(fit["coef_log10"], xx) / 1e9, "k--", lw=0.8, label=f"fit ({fit['setup']})")
+        if "shear_kt_interface" in ds and np.isfinite(ds["shear_kt_interface"].values).all():
+            ax.plot(kn, ds["shear_kt_interface"].values.mean(axis=0) / 1e9, "k:", lw=0.8,
+                    label="interfaces' own K_t (bound of every set-up)")
+        if "shear_kt_bar_bound" in ds and np.isfinite(ds["shear_kt_bar_bound"].values).all():
+            ax.axhline(ds["shear_kt_bar_bound"].values.mean() / 1e9, color="k", lw=0.8, ls="-.",
+                       label="intact bar (bound of double_lap)")
         ax.axhspan(0.47, 1.63, color="0.9", label="thesis K_t range")
         ax.set_xscale("log")
         ax.set_yscale("log")
@@ -310,6 +435,34 @@ def figures_main(args) -> int:
         ax.legend(fontsize=8)
         ax.set_title("Figure 5.30 equivalent (eq 5.21)")
         save(fig, "fig5_30_shear_test.png")
+
+    # F_v0(k_n,int) / F_v0(bonded): the interface and coupled beams over the thesis's k_n,int sweep
+    if "fv0_sweep_ratio" in ds:
+        bars = json.loads(ds.attrs["fv0_sweep_bars"])
+        seeds = json.loads(ds.attrs["fv0_sweep_seeds"])
+        kn = ds["fv0_sweep_kn"].values
+        ratio = ds["fv0_sweep_ratio"].values
+        fig, ax = plt.subplots(figsize=(6, 4.5))
+        label = {"none": "interface", "coupled": "coupled (bars + interface)"}
+        for a, b in enumerate(bars):
+            col = f"C{a}"
+            for k in range(len(seeds)):
+                ax.plot(kn, ratio[k, a], "o", ms=3, color=col, alpha=0.5)
+            ax.errorbar(kn, ratio[:, a].mean(axis=0), yerr=ratio[:, a].std(axis=0, ddof=1) if len(seeds) > 1 else None,
+                        fmt="-", color=col, capsize=3, label=f"{label.get(b, b)}, mean of {len(seeds)} seeds")
+            if b != "none":
+                ax.axhline(ds["fv0_sweep_bonded_ratio"].values[:, a].mean(), color=col, ls=":", lw=0.8,
+                           label=f"{label.get(b, b)}, bonded")
+        ax.axhline(1.0, color="k", lw=0.5)
+        ax.axhline(5 / 32, color="0.5", ls="--", lw=0.8, label="I_min/I_max = 5/32")
+        ax.set_xscale("log")
+        ax.set_xlabel(r"$k_{n,int}$ [N/m]")
+        ax.set_ylabel(r"$F_{v0}(k_{n,int}) / F_{v0}$(bonded, no bars)")
+        ax.set_ylim(0, 1.1)
+        ax.legend(fontsize=7)
+        ax.set_title(f"F_v0 against the interface stiffness, eps_max = {ds.attrs['fv0_sweep_eps_max'] * 1e6:.0f} um/m",
+                     fontsize=9)
+        save(fig, "fv0_kn_int.png")
 
     if "fatigue_life" not in ds:
         return 0

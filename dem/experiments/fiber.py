@@ -13,16 +13,18 @@ L2R damage of the asphalt contacts only. The implicit solver assembles BAR conta
 shear stiffness), as :mod:`dem.laws.bar` prescribes.
 
 Shear test (Figure 5.29b, eq 5.21), K_t = F_s / (2 L t delta_s). The thesis shows the test only in a
-figure this text lacks; *choice* (config key ``fiber.shear_test.setup``, default ``rigid_layers``; the
-function's own default ``layer_ends`` is kept for the tests):
+figure this text lacks; *choice* (config key ``fiber.shear_test.setup``, default ``double_lap``, the
+evidence in docs/fiber.md):
 
-* ``rigid_layers``: every particle is moved rigidly with its layer (middle layer by delta_s, outer layers
-  held; rotations free), so that only the interface contacts deform: K_t grows linearly with k_n,int.
-* ``double_lap``: the middle layer (particle centres between the interface lines) is pushed by delta_s
-  along x at its left end (the middle-layer particles whose edge lies within ``band`` of the left end),
-  the two outer layers are held in x at their right ends (same band): a double-lap joint whose two
+* ``double_lap`` (default): the middle layer (particle centres between the interface lines) is pushed by
+  delta_s along x at its left end (the middle-layer particles whose edge lies within ``band`` of the left
+  end), the two outer layers are held in x at their right ends (same band): a double-lap joint whose two
   interfaces carry F_s over the beam length L. The layers' own axial compliance is in series with the
-  interfaces, so K_t saturates for stiff interfaces (the trend of the thesis's Figure 5.30).
+  interfaces, so K_t saturates; its limit, the intact beam's K_t,max, is bounded by the homogeneous bar
+  (:func:`bar_kt_bound`).
+* ``rigid_layers``: every particle is moved rigidly with its layer (middle layer by delta_s, outer layers
+  held; rotations free), so that only the interface contacts deform: K_t is the interfaces' own stiffness,
+  :func:`interface_kt` (linear in k_n,int), an upper bound of every set-up's K_t.
 * ``layer_ends``: the middle layer pushed at both ends, the outer layers held at both ends.
 
 F_s: the horizontal force on the pushed particles. Units: m, N, Pa.
@@ -121,10 +123,12 @@ def monotonic_forces(particles, delta_vs, **kw):
 
 
 def shear_test(particles, kn_ints, *, e_cmod, k_ratio, length=0.63, height=0.1, delta_s=0.4e-3,
-               setup="layer_ends", band=None, k_ratio_int=4.5, bond_gap=None):
+               setup="double_lap", band=None, k_ratio_int=4.5, bond_gap=None):
     """K_t [Pa/m] of eq 5.21 for each interface stiffness kn_int [N/m] (module docstring).
 
-    band: end band for double_lap [m] (default: the mean radius). Returns (K_t array, info dict with F_s [N],
+    band: end band of double_lap and layer_ends [m] (default: the mean radius). Returns (K_t array, info
+    dict with F_s [N], kt_interface (:func:`interface_kt` of each kn_int [Pa/m]), kt_intact (K_t of the
+    intact beam, whose interface contacts keep the bonds' stiffness: the thesis's K_t,max [Pa/m]),
     n_interface, group sizes)."""
     if setup not in SHEAR_SETUPS:
         raise ConfigError(f"fiber.shear_test.setup = {setup!r}; allowed: {', '.join(SHEAR_SETUPS)}")
@@ -158,9 +162,10 @@ def shear_test(particles, kn_ints, *, e_cmod, k_ratio, length=0.63, height=0.1, 
     if push.size == 0 or hold.size == 0:
         raise ConfigError(f"shear test: empty end group (push {push.size}, hold {hold.size} particles); "
                           f"enlarge fiber.shear_test.band = {band!r} m")
-    kt, fs = [], []
-    for kn in kn_ints:
-        c = with_interface(c0, mask, kn, k_ratio_int)
+    kt, fs, kt_int = [], [], []
+    for kn in kn_ints + [None]:          # the last: the intact beam (interface contacts = bonds), K_t,max
+        c = c0 if kn is None else with_interface(c0, mask, kn, k_ratio_int)
+        kt_int.append(interface_kt(p, c, mask, length))
         s = QuasiStaticSolver(p, c)
         s.add_group("push", push)
         s.add_group("hold", hold)
@@ -175,8 +180,39 @@ def shear_test(particles, kn_ints, *, e_cmod, k_ratio, length=0.63, height=0.1, 
         f_s = -s.solve().reaction("push")[0]
         fs.append(f_s)
         kt.append(f_s / (2.0 * length * p.thickness * delta_s))
-    return np.array(kt), {"f_s": np.array(fs), "n_interface": int(mask.sum()), "n_push": int(push.size),
-                          "n_hold": int(hold.size), "n_particles": p.n}
+    return np.array(kt[:-1]), {"f_s": np.array(fs[:-1]), "kt_interface": np.array(kt_int[:-1]),
+                               "kt_intact": kt[-1], "n_interface": int(mask.sum()), "n_push": int(push.size),
+                               "n_hold": int(hold.size), "n_particles": p.n}
+
+
+def interface_kt(particles, contacts, mask, length):
+    """The interfaces' own shear stiffness K_t [Pa/m] (eq 5.21 with rigid layers): a relative displacement
+    delta_s of the middle layer stretches each interface contact by delta_s n_x along its normal and
+    delta_s n_y across it, so F_s = delta_s sum (k_n n_x^2 + k_s n_y^2) over the masked contacts, and
+    K_t = F_s / (2 L t delta_s). length: L [m]; the sum runs over both interface lines."""
+    p, c = particles, contacts
+    dx, dy = p.x[c.j] - p.x[c.i], p.y[c.j] - p.y[c.i]
+    d2 = dx * dx + dy * dy
+    k = (c.kn * dx * dx + c.ks * dy * dy) / d2
+    return float(np.sum(k[mask]) / (2.0 * length * p.thickness))
+
+
+def bar_kt_bound(particles, *, e_cmod, k_ratio, length=0.63, delta_s=0.4e-3, band=None, bond_gap=None):
+    """Upper bound [Pa/m] of the double lap's K_t for every interface no stiffer than the bonds: the intact
+    beam pushed by delta_s on its whole left end band and held on its whole right end band, F / (2 L t
+    delta_s). The double lap prescribes the same displacements on a subset of these particles, so its
+    minimum energy, hence its K_t, is lower; about E h / (2 L^2) for a bar of modulus E and height h."""
+    p, c, _ = prune_loose(particles, e_cmod, k_ratio, bond_gap)
+    band = float(np.mean(p.r)) if band is None else float(band)
+    x0, x1 = float(np.min(p.x - p.r)), float(np.max(p.x + p.r))
+    s = QuasiStaticSolver(p, c)
+    s.add_group("push", np.nonzero(p.x - p.r <= x0 + band)[0])
+    s.add_group("hold", np.nonzero(p.x + p.r >= x1 - band)[0])
+    s.add_group("pin", [int(np.argmin((p.x - 0.5 * (x0 + x1)) ** 2 + (p.y - np.mean(p.y)) ** 2))])
+    s.prescribe("push", ux=delta_s)
+    s.prescribe("hold", ux=0.0)
+    s.prescribe("pin", uy=0.0)
+    return -s.solve().reaction("push")[0] / (2.0 * length * p.thickness * delta_s)
 
 
 # ---------------------------------------------------------------------------------------------- cases
@@ -241,6 +277,31 @@ def setup_case(particles, case, *, fit=None, e_cmod, k_ratio, layout=None, e_f=7
     info["kn_int"] = float("nan") if kn_int is None else kn_int
     return problem, info
 
+
+#: the beams of the F_v0(k_n,int) sweep: bars of each (check_case's ``bars``: none | coupled)
+SWEEP_BARS = ("none", "coupled")
+
+
+def fv0_kn_sweep(particles, kn_ints, *, eps_max, e_cmod, k_ratio, layout=None, e_f=73e9, a_f=1.2e-4,
+                 coupled_bar_offset=0.0029, k_ratio_int=4.5):
+    """F_v0 [N] (per load point, eq 5.15's delta_v for eps_max) of the interface beam (no bars) and of the
+    coupled beam (bars ``coupled_bar_offset`` [m] inside the middle layer, Section 5.8.3) with interface
+    contacts of k_n,int = each of kn_ints [N/m], and of both beams bonded (no interface).
+
+    Returns {"bonded": array (SWEEP_BARS), "interface": array (SWEEP_BARS, kn_ints)}; F_v0(k_n,int) /
+    F_v0(bonded, no bars) is the stiffness ratio of Table 5.1 as a function of the interface stiffness."""
+    layout = dict(layout or {})
+    height = layout.get("height", 0.1)
+    bars_of = {"none": None, "coupled": grid_lines(height, coupled_bar_offset)}
+    kw = dict(e_cmod=e_cmod, k_ratio=k_ratio, eps_max=eps_max, layout=layout, e_f=e_f, a_f=a_f,
+              k_ratio_int=k_ratio_int)
+    bonded = np.zeros(len(SWEEP_BARS))
+    sweep = np.zeros((len(SWEEP_BARS), len(kn_ints)))
+    for a, name in enumerate(SWEEP_BARS):
+        bonded[a] = initial_force(setup_fiber_4pb(particles, bars=bars_of[name], **kw)[0])
+        for k, kn in enumerate(kn_ints):
+            sweep[a, k] = initial_force(setup_fiber_4pb(particles, bars=bars_of[name], interface=float(kn), **kw)[0])
+    return {"bonded": bonded, "interface": sweep}
 
 def fit_kt_curve(kn, kt, degree=3):
     """Least-squares fit of log10 K_t as a polynomial of log10 k_n,int (our K_t(k_n,int) curve).

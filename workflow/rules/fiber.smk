@@ -50,7 +50,9 @@ def _fiber_cases_json():
 
 
 def fiber_fv0_args(wildcards):
-    return f"{_fiber_material()} {_fiber_cases_json()}"
+    sw = FIBER["fv0_sweep"]
+    return (f"{_fiber_material()} {_fiber_cases_json()} {cli_args({'sweep_eps_max': sw['eps_max']})} "
+            f"--kn-sweep {' '.join(repr(float(k)) for k in sw['kn_int'])}")
 
 
 def fiber_fatigue_args(wildcards):
@@ -187,6 +189,7 @@ rule fiber_aggregate:
     output:
         data="results/fiber/fiber.nc",
         metrics="results/fiber/metrics.json",
+        fv0_table="results/fiber/fv0_sweep.md",
     params:
         code=code_version("fiber-aggregate"),
         reading=FIBER["eq520_reading"],
@@ -198,7 +201,8 @@ rule fiber_aggregate:
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem fiber-aggregate --monotonic {input.monotonic} "
         "--shear {input.shear} --fit {input.fit} --fv0 {input.fv0} --fatigue {input.fatigue} "
-        "--eq520-reading {params.reading} --out {output.data} --metrics {output.metrics} > {log} 2>&1"
+        "--eq520-reading {params.reading} --out {output.data} --metrics {output.metrics} "
+        "--fv0-table {output.fv0_table} > {log} 2>&1"
 
 
 rule fiber_figures:
@@ -220,6 +224,6 @@ rule fiber_figures:
 
 register_campaign(
     "fiber",
-    targets=["results/fiber/fiber.nc", "results/figures/fiber"],
+    targets=["results/fiber/fiber.nc", "results/fiber/fv0_sweep.md", "results/figures/fiber"],
     metrics="results/fiber/metrics.json",
 )

@@ -63,7 +63,7 @@ properties:
     type: object
     additionalProperties: false
     required: [packing, seeds, e_cmod, k_ratio, e_f, a_f, coupled_bar_offset, k_ratio_int, eq520_reading, layout,
-               monotonic, shear_test, fatigue, cases, fatigue_runs]
+               monotonic, shear_test, fv0_sweep, fatigue, cases, fatigue_runs]
     properties:
       packing:
         description: the packings entry of the beams (results/packings/{packing}/seed{seed}.h5)
@@ -157,6 +157,23 @@ properties:
             type: integer
             minimum: 1
             maximum: 5
+      fv0_sweep:
+        description: F_v0 of the interface and coupled beams for each kn_int, over F_v0 of the bonded beam
+        type: object
+        additionalProperties: false
+        required: [kn_int, eps_max]
+        properties:
+          kn_int:
+            description: interface normal contact stiffnesses (empty - no sweep)
+            unit: N/m
+            type: array
+            uniqueItems: true
+            items: {type: number, minimum: 1.0, maximum: 1.0e+13}
+          eps_max:
+            description: strain amplitude of eq 5.15 that sets delta_v
+            type: number
+            exclusiveMinimum: 0
+            maximum: 0.01
       fatigue:
         type: object
         additionalProperties: false
