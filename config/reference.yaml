@@ -40,6 +40,7 @@ rows:
     why: >-
       The thesis prints 0.30 (+-0.005 of rounding) and a seed spread of about 1 % of nu (0.003 per seed,
       0.0013 for a mean of 5); rounding plus 3 standard errors is 0.009, rounded up to 0.01.
+    reason: '0.30 printed (+-0.005) plus 3 standard errors of a 5-seed mean: 0.01'
 
   - id: elastic.E_over_Ecmod_kr3.5
     quantity: E/E_cmod at k_ratio = 3.5 from our fit E/E_cmod = c ln(k_ratio) + d
@@ -51,6 +52,7 @@ rows:
     why: >-
       Seed spread of E about 0.5 % (0.22 % for a mean of 5, 0.7 % at 3 standard errors) plus the
       rounding of 11.6 GPa (0.4 %), plus the unreported residual of the two-coefficient fit: 2 %.
+    reason: '0.5 % seed spread, 0.4 % rounding of 11.6 GPa, the fit''s residual: 2 %'
 
   - id: elastic.nu_kr4.5
     quantity: Poisson's ratio nu at k_ratio = 4.5 from our fit nu = a ln(k_ratio) + b
@@ -71,9 +73,10 @@ rows:
     why: >-
       Same as elastic.E_over_Ecmod_kr3.5 (0.5 % seed spread, fit residual); compared with the value of
       eq 3.12, not with the rounded 11 GPa (which alone would allow 4.5 %).
+    reason: 'as elastic.E_over_Ecmod_kr3.5, against eq 3.12 (not the rounded 11 GPa)'
 
   - id: elastic.E_linear_in_Ecmod
-    quantity: R^2 of the straight line E = s E_cmod + i through every (seed, E_cmod) run at k_ratio = 1
+    quantity: R^2 of the straight line E = s E_cmod + i through the seed-mean E at each E_cmod, k_ratio = 1
     thesis: linear
     unit: "1"
     tolerance: {kind: min, value: 0.999}
@@ -84,6 +87,7 @@ rows:
     why: >-
       The thesis finds E linear in E_cmod with about 0.5 % seed scatter; residuals of 0.5 % of E over
       E_cmod in {1, 5, 10, 20, 50} GPa give 1 - R^2 of about 5e-5, so 0.999 allows four times that scatter.
+    reason: '0.5 % seed scatter gives 1 - R^2 ~ 5e-5; 0.999 allows four times that'
 
   - id: elastic.seed_spread_E
     quantity: standard deviation over seeds of E divided by its mean, averaged over the sweep points
@@ -97,6 +101,7 @@ rows:
     why: >-
       "About 0.5 %" from 5 seeds: a sample standard deviation of 5 values is uncertain by about 35 %, so
       3 sigma is a factor 2; a smaller spread is no disagreement (a better packing), hence a maximum of 1 %.
+    reason: '"About 0.5 %" from 5 seeds, uncertain by a factor 2 at 3 sigma: at most 1 %'
 
   - id: elastic.nu_independent_of_Ecmod
     quantity: largest |nu - mean nu| over the E_cmod sweep (seed means, k_ratio = 1)
@@ -123,6 +128,7 @@ rows:
     why: >-
       Printed with two significant figures (+-2 %) and identified graphically from the mean of 5 plates;
       the thesis gives no seed spread of strengths, so 5 % allows the rounding plus a few % of scatter.
+    reason: 'two significant figures and a graphical fit of 5 plates: 5 %'
 
   - id: crack.K_IC
     quantity: toughness K_IC fitted to the long-crack nominal strengths with Tada's F(a/b)
@@ -152,6 +158,7 @@ rows:
     why: >-
       beta is K_IC times exact constants; K_IC = 0.4 MPa m^0.5 has one significant figure (+-12.5 %), so
       the three digits of 1.36 are not more precise than that.
+    reason: 'beta is K_IC times constants; K_IC has one significant figure: 12.5 %'
 
   - id: crack.r
     quantity: exponent r of the energetic transition model fitted to Sigma_max(a)
@@ -163,6 +170,7 @@ rows:
     why: >-
       r is chosen to draw a curve through 12 mean points and only shapes the transition near a_t; the
       thesis gives no uncertainty, so +-0.5 (20 %), a visible change of that curve, is the precision used.
+    reason: 'r only shapes the transition of a curve through 12 points: +-0.5 (20 %)'
 
   - id: crack.a_t
     quantity: transition length a_t = K_IC^2 / ((1.12 Sigma^t)^2 pi)
@@ -203,6 +211,7 @@ rows:
     why: >-
       The thesis's plates are loaded quasi-statically (Appendix A.4) without a stated rate; issue 4 asks
       that halving ours changes the peak by less than 2 %, which is the precision of crack.sigma_t.
+    reason: 'quasi-static loading (Appendix A.4): halving the rate moves the peak < 2 %'
 
   - id: wst_brittle.rate_change
     quantity: relative change of F_h,max of one brittle WST when the opening rate is halved
@@ -216,6 +225,7 @@ rows:
     why: >-
       The thesis's 1e-4 m/s is beyond our time budget; ours must be as quasi-static, i.e. halving it must
       leave the peak within 2 % (ten times finer than the +-20 % LEFM band it is compared with).
+    reason: 'as quasi-static as the thesis''s 0.1 mm/s: halving the rate moves the peak < 2 %'
 
   - id: wst_brittle.peak_over_lefm
     quantity: peak F_h over the LEFM prediction (eq 3.20, 3.21), at the a/b farthest from 1
@@ -271,7 +281,10 @@ rows:
     thesis: 0.1228
     unit: "1"
     tolerance: {kind: range, low: 0.11, high: 0.13}
-    converged: {metric: wst_coh.rate_converged, max: 2.0e-2, note: "the servo check runs at the cohesive WST rate check's 1 mm/s; no interface run at 0.5 mm/s"}
+    converged:
+      metric: wst_coh.rate_converged
+      max: 2.0e-2
+      note: the servo check runs at the cohesive WST rate check's 1 mm/s; no interface run at 0.5 mm/s
     single: >-
       the extreme over every run of the servo check (a band, not a mean).
     section: "4.4.2.2, eq 4.15, Figure 4.12"
@@ -291,6 +304,7 @@ rows:
     section: "4.4.4.1, Table 4.1"
     why: Table 4.1 prints E_i = E_int in every row ("perfect linearity", one significant figure); +-0.05 is
       our allowance for a slope through three points (a choice).
+    reason: 'Table 4.1 prints E_i = E_int (one significant figure); +-0.05 for a slope of three points'
 
   - id: wst_int.Sigma_slope
     quantity: slope of the IM-identified Sigma_i against the DEM input Sigma_int
@@ -304,6 +318,7 @@ rows:
     why: Table 4.2's five rows (three significant figures) give 1.163 through the origin, 1.165 with an
       intercept; its row c (1.62e4 at Sigma_int 1.4e4) disagrees with Table 4.1 (1.16e4 for the same inputs).
       +-0.05 is our allowance for a slope of five means of three specimens (a choice).
+    reason: 'Table 4.2 gives 1.163-1.165; +-0.05 for a slope of five means of three specimens'
 
   - id: wst_int.G_slope
     quantity: slope of the IM-identified G_i against the DEM input G_int
@@ -316,6 +331,7 @@ rows:
     section: "4.4.4.3, Table 4.3"
     why: The thesis prints no slope; Table 4.3 gives 1.161 through the origin, 1.135 with an intercept and
       23/20 = 1.15 at its row e; 1.15 is the issue's reading. +-0.05 covers the three readings.
+    reason: 'Table 4.3 gives 1.135-1.161 by three readings; +-0.05 covers them'
 
   - id: im.converged_n
     quantity: >-
@@ -343,6 +359,7 @@ rows:
       other: >-
         n <= 20 (converging with fewer springs than the thesis also passes), the earlier form of this row:
         it does not test the thesis's "more than 20".
+    reason: '"more than 20" and "the same for n equal to 10 to 25": 21 to 25'
 
   - id: dtt.best_a
     quantity: initial crack length a of the DEM direct tension test whose mean peak stress F_h,max/(H t) is
@@ -413,6 +430,7 @@ rows:
       F_v0 scales with E, which the elastic calibration reproduces to 2 %. The thesis's 13,658 N is one beam
       (Table 5.1's NR beam), so it carries a specimen scatter of its own, like our seed std; the 2 % does not
       include it: the row judges our seed mean and shows the std and (ours - thesis) in seed std beside it.
+    reason: 'F_v0 scales with E, reproduced to 2 % (one thesis beam; our seed std shown, not added)'
 
   - id: fatigue.N04_150
     quantity: >-
@@ -430,6 +448,7 @@ rows:
       of the parametric study, whose beam has 8,282 particles, 5.5.2), not the three-beam mean of 5.7, so it
       carries one packing's scatter; the 20 % does not include it: the row judges our seed mean and shows the
       std and (ours - thesis) in seed std beside it (the seeds' lives spread by tens of %, docs/fatigue.md).
+    reason: 'life ~ eps^-4: the 2 % elastic tolerance is 8 % of life; 20 % (one thesis beam; our seed std shown)'
 
   - id: fatigue.N04_150_r2.9
     quantity: >-
@@ -467,6 +486,7 @@ rows:
     why: >-
       Same precision as fatigue.N04_150, and the same single simulation (Figure 5.21, 739,703 x 115^4 =
       256,523 x 150^4): the 20 % does not include its specimen scatter; our seed std is shown beside the mean.
+    reason: 'as fatigue.N04_150 (one simulation; our seed std shown, not added)'
 
   - id: fatigue.dNc_stable
     quantity: largest relative change of the life for Delta_N_C < 1000 against Delta_N_C = 100
