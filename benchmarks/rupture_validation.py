@@ -5,7 +5,8 @@ each velocity of ``--velocities`` (the campaign's loading; halving the velocity 
 converged) and the sequentially linear run (:mod:`dem.experiments.tension_quasi_static`) of the same plate,
 both to 0.5 Sigma_max after the peak. Reported per plate: Sigma_max of each run, the relative differences,
 the Jaccard index |A & B| / |A | B| of the first 80 % broken bonds (80 % of the smaller of the two counts,
-in each run's own order), the break counts, the solver counters and the wall times.
+in each run's own order; also between the explicit runs at successive rates, the metric's own spread),
+the break counts, the solver counters and the wall times.
 
   nice python benchmarks/rupture_validation.py --packing P.h5 --half-crack 0 0.006 \
       --velocities 0.01 0.005 0.0025 --json out.json
@@ -55,11 +56,13 @@ def compare_plate(particles, width, height, half_crack, velocities, closure="nor
                             "energy_released": float(r.energy_released.sum())},
            "explicit": {}}
     qb = r.breaks()
+    ex_breaks = {}
     for v in velocities:
         t0 = time.perf_counter()
         ex = uniaxial_tension(particles, width, height, half_crack=half_crack, velocity=v, progress=False, **PLATE)
         wall = time.perf_counter() - t0
         jac, n80 = jaccard_first(ex.breaks, qb)
+        ex_breaks[v] = ex.breaks
         out["explicit"][str(v)] = {"sigma_max": ex.sigma_max, "n_breaks": len(ex.breaks["step"]),
                                    "n_steps": ex.n_steps, "wall_s": wall,
                                    "qs_minus_explicit": (qs.sigma_max - ex.sigma_max) / ex.sigma_max,
@@ -68,6 +71,9 @@ def compare_plate(particles, width, height, half_crack, velocities, closure="nor
     for a, b in zip(vs, vs[1:]):
         sa, sb = out["explicit"][str(a)]["sigma_max"], out["explicit"][str(b)]["sigma_max"]
         out.setdefault("rate_change", {})[f"{a}->{b}"] = (sb - sa) / sa
+        # the metric's own noise: the same explicit plate at two rates
+        out.setdefault("explicit_vs_explicit_jaccard_first80", {})[f"{a}-{b}"] = jaccard_first(ex_breaks[a],
+                                                                                               ex_breaks[b])[0]
     return out
 
 

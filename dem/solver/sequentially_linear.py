@@ -78,12 +78,13 @@ from dem.errors import ConfigError
 from dem.laws import BOND, BREAK_SHEAR, BREAK_TENSION, LAW_NAMES
 from dem.laws import bond as bond_law
 from dem.solver.assembly import scatter_stiffness
+from dem.solver.block_ldl import BlockLDL
 from dem.solver.implicit import RESIDUAL_TOL, QuasiStaticSolver, SingularSystemError, StaticSolution, _norm1
 from dem.state import Contacts, Particles
 
 CLOSURES = ("normal", "stick", "none")
 #: the preconditioner factorises K_ff + REGULARISATION x (mean diagonal) x I (module docstring)
-REGULARISATION = 1e-8
+REGULARISATION = 1e-10
 #: events recorded when the broken bond's other particles lose their load path (not a rupture)
 DETACHED = 3
 
@@ -648,9 +649,18 @@ class SequentiallyLinear:
         self._data[:] = self._assemble()  # a fresh sum: no drift of the in-place updates
         reg = self._data.copy()
         reg[self._diag_pos] += REGULARISATION * self._unit
-        fact = self.qs._factorise(self._matrix(reg))
+        k_reg = self._matrix(reg)
+        try:
+            fact = BlockLDL.factorise(self.qs._block_pattern(k_reg), k_reg)
+        except RuntimeError as e:  # SuperLU: "Factor is exactly singular"
+            raise SingularSystemError(f"singular stiffness: {e}") from None
+        if fact is None:  # SuperLU's order split a particle's block: the implicit solver's own path
+            fact = self.qs._factorise(k_reg)
+        elif not np.all(np.isfinite(fact.pivots) & (fact.pivots > 0)):
+            raise SingularSystemError("the regularised stiffness has a non-positive or non-finite pivot")
         self._prec = LowRankPreconditioner(fact, self._nf, self.max_columns)
         self._pending = []
+        self._k_norm = _norm1(self._matrix(self._data))
         self.n_factorisations += 1
 
     def _rhs(self):
@@ -679,12 +689,12 @@ class SequentiallyLinear:
             for idx, val, d in self._pending:
                 self._prec.add(idx, val, d)
             self._pending = []
-            u_f, it = pcg(k_ff.dot, self._prec.solve, rhs, x0, tol, self.refactor_iters)
+            u_f, it = pcg(k_ff.dot, self._prec.solve, rhs, None, tol, self.refactor_iters)
             self.cg_iterations += it
         if u_f is None:
             self._factorise()
             maxiter = max(4 * self.refactor_iters, 50)
-            u_f, it = pcg(k_ff.dot, self._prec.solve, rhs, x0, tol, maxiter)
+            u_f, it = pcg(k_ff.dot, self._prec.solve, rhs, None, tol, maxiter)
             self.cg_iterations += it
             if u_f is None:
                 raise SingularSystemError(
@@ -692,7 +702,7 @@ class SequentiallyLinear:
                     f"after {len(self._ev['lam'])} break(s) (an ill-conditioned or singular stiffness)")
         self.n_solves += 1
         res = np.linalg.norm(k_ff @ u_f - rhs)
-        ref = np.linalg.norm(rhs) + _norm1(k_ff) * np.linalg.norm(u_f)
+        ref = np.linalg.norm(rhs) + self._k_norm * np.linalg.norm(u_f)
         if not np.all(np.isfinite(u_f)) or res > RESIDUAL_TOL * max(ref, 1e-300):
             raise SingularSystemError(f"singular or ill-conditioned stiffness after {len(self._ev['lam'])} "
                                       f"break(s): relative residual {res / max(ref, 1e-300):.2e} > "
@@ -765,6 +775,7 @@ class SequentiallyLinear:
         self._pending = []
         self.n_solves = self.n_factorisations = self.cg_iterations = self.closure_iterations = 0
         self._unit = 1.0
+        self._k_norm = 0.0
         self._data = self._assemble()
         self._unit = float(np.abs(self._data[self._diag_pos]).mean()) if self._nf else 1.0
         self._lost(-1)
