@@ -249,3 +249,36 @@ def test_in_place_block_update_matches_reference():
     add_contact_block(data, pos, 2.0, 3.0, pn, ps)
     add_contact_block_reference(d2, pos, 2.0, 3.0, pn, ps)
     np.testing.assert_allclose(data, d2, rtol=1e-14)
+
+
+# ----------------------------------------------------------------------------- saw-tooth (eq 4.6-4.14)
+def test_sawtooth_conserves_u_c_and_its_envelope_tends_to_the_bilinear_law():
+    from dem.laws.sawtooth import envelope_error, teeth
+
+    k_e, f_max = 2e10, 100.0                 # delta_e = 5 nm
+    u_c = 0.3 * 2 * 1.0 * 1e-3               # G_c 0.3 N/m on a 2 mm section: 6e-4 J, delta_max = 12 um
+    errs = []
+    for n in (4, 8, 16, 32, 64, 128, 256):
+        t = teeth(k_e, f_max, u_c, n)
+        # the area under the saw-tooth path = the energy of its drops = U_c of the bilinear law
+        d, f = t.path()
+        area = float(np.sum(0.5 * (f[1:] + f[:-1]) * np.diff(d)))
+        assert area == pytest.approx(u_c, rel=1e-10)
+        assert t.drops().sum() == pytest.approx(u_c, rel=1e-10)
+        assert t.force_peak[0] == f_max and t.scale[0] == 1.0 and t.scale[-1] == 0.0
+        assert np.all(np.diff(t.scale) < 0)   # each tooth softer than the last
+        errs.append(envelope_error(t))
+    # doubling the teeth brings the envelope closer to the law, at first order in 1 / N (measured: 0.52,
+    # 0.34, 0.21, 0.13, 0.074, 0.042, 0.023 of f_max for delta_max / delta_e = 2400)
+    for a, b in zip(errs, errs[1:]):
+        assert b < 0.7 * a
+    assert errs[-1] < 0.03
+
+
+def test_sawtooth_brittle_contact_is_one_tooth():
+    from dem.laws.sawtooth import teeth
+
+    t = teeth(2e10, 100.0, 0.4 * 100.0 * 100.0 / 2e10, 8)   # U_c below f_max delta_e / 2
+    assert t.n_teeth == 1 and t.scale.tolist() == [1.0, 0.0]
+    with pytest.raises(ConfigError, match="n_teeth"):
+        teeth(2e10, 100.0, 1e-3, 1)
