@@ -33,6 +33,7 @@ rows:
   - id: elastic.nu_kr3.5
     quantity: Poisson's ratio nu at k_ratio = 3.5 from our fit nu = a ln(k_ratio) + b
     thesis: 0.297
+    thesis_specimens: 5
     unit: "1"
     tolerance: {kind: absolute, value: 0.01}
     converged: n.a.
@@ -45,6 +46,7 @@ rows:
   - id: elastic.E_over_Ecmod_kr3.5
     quantity: E/E_cmod at k_ratio = 3.5 from our fit E/E_cmod = c ln(k_ratio) + d
     thesis: 0.582
+    thesis_specimens: 5
     unit: "1"
     tolerance: {kind: relative, value: 0.02}
     converged: n.a.
@@ -57,6 +59,7 @@ rows:
   - id: elastic.nu_kr4.5
     quantity: Poisson's ratio nu at k_ratio = 4.5 from our fit nu = a ln(k_ratio) + b
     thesis: 0.339
+    thesis_specimens: 5
     unit: "1"
     tolerance: {kind: absolute, value: 0.01}
     converged: n.a.
@@ -66,6 +69,7 @@ rows:
   - id: elastic.E_over_Ecmod_kr4.5
     quantity: E/E_cmod at k_ratio = 4.5 from our fit E/E_cmod = c ln(k_ratio) + d
     thesis: 0.537
+    thesis_specimens: 5
     unit: "1"
     tolerance: {kind: relative, value: 0.02}
     converged: n.a.
@@ -121,6 +125,7 @@ rows:
   - id: crack.sigma_t
     quantity: tensile strength Sigma^t fitted to the short-crack nominal strengths
     thesis: 2.4e+6
+    thesis_specimens: 5
     unit: Pa
     tolerance: {kind: relative, value: 0.05}
     converged: {metric: crack.rate_change, max: 2.0e-2}
@@ -133,6 +138,7 @@ rows:
   - id: crack.K_IC
     quantity: toughness K_IC fitted to the long-crack nominal strengths with Tada's F(a/b)
     thesis: 0.4e+6
+    thesis_specimens: 5
     unit: Pa m^0.5
     tolerance: {kind: range, low: 0.35e+6, high: 0.45e+6}
     converged: {metric: crack.rate_change, max: 2.0e-2}
@@ -142,6 +148,7 @@ rows:
   - id: crack.alpha
     quantity: alpha = Sigma^t R_mean t / fn_max (eq 3.18)
     thesis: 0.20
+    thesis_specimens: 5
     unit: "1"
     tolerance: {kind: relative, value: 0.05}
     converged: {metric: crack.rate_change, max: 2.0e-2}
@@ -151,6 +158,7 @@ rows:
   - id: crack.beta
     quantity: beta = K_IC t sqrt(R_mean) / fn_max (eq 3.19)
     thesis: 1.36
+    thesis_specimens: 5
     unit: "1"
     tolerance: {kind: relative, value: 0.125}
     converged: {metric: crack.rate_change, max: 2.0e-2}
@@ -163,6 +171,7 @@ rows:
   - id: crack.r
     quantity: exponent r of the energetic transition model fitted to Sigma_max(a)
     thesis: 2.5
+    thesis_specimens: 5
     unit: "1"
     tolerance: {kind: relative, value: 0.2}
     converged: {metric: crack.rate_change, max: 2.0e-2}
@@ -175,6 +184,7 @@ rows:
   - id: crack.a_t
     quantity: transition length a_t = K_IC^2 / ((1.12 Sigma^t)^2 pi)
     thesis: 0.007
+    thesis_specimens: 5
     unit: m
     tolerance: {kind: relative, value: 0.25}
     converged: {metric: crack.rate_change, max: 2.0e-2}
@@ -184,6 +194,7 @@ rows:
   - id: crack.E
     quantity: Young's modulus E of the uncracked plates (CTT identification, eq 3.10)
     thesis: 11.6e+9
+    thesis_specimens: 5
     unit: Pa
     tolerance: {kind: relative, value: 0.02}
     converged: n.a.
@@ -193,6 +204,7 @@ rows:
   - id: crack.nu
     quantity: Poisson's ratio nu of the uncracked plates
     thesis: 0.30
+    thesis_specimens: 5
     unit: "1"
     tolerance: {kind: absolute, value: 0.01}
     converged: n.a.
@@ -230,6 +242,7 @@ rows:
   - id: wst_brittle.peak_over_lefm
     quantity: peak F_h over the LEFM prediction (eq 3.20, 3.21), at the a/b farthest from 1
     thesis: 1.0
+    thesis_specimens: 5
     unit: "1"
     tolerance: {kind: range, low: 0.8, high: 1.2}
     converged: {metric: wst_brittle.rate_change, max: 2.0e-2}
@@ -408,6 +421,7 @@ rows:
   - id: fatigue.symmetry
     quantity: largest |difference| of F_v/F_v0 between +delta_v and -delta_v over N_C
     thesis: identical
+    thesis_specimens: 1
     unit: "1"
     tolerance: {kind: max, value: 0.01}
     converged: n.a.
@@ -525,6 +539,7 @@ rows:
       phases I and II) + the convex-to-concave changes of the smoothed curvature, most common over the
       samples (dem.experiments.tension_compression.curvature_phases)
     thesis: 3
+    thesis_specimens: 3
     unit: "1"
     tolerance: {kind: absolute, value: 0}
     converged: n.a.
