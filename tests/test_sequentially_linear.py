@@ -229,7 +229,7 @@ def test_a_solve_that_fails_is_a_clear_error_not_a_nan(monkeypatch):
 def test_unsupported_laws_and_bad_keys_are_config_errors():
     p = Particles(x=[0.0, 2 * R], y=[0.0, 0.0], r=[R, R])
     c = make_bonds(p, E_CMOD, K_RATIO, fn_max=7.2e3, fs_max=7.2e3, bond_gap=1e-12)
-    c2 = Contacts(c.i, c.j, 2, c.kn, c.ks, fn_max=c.fn_max, fs_max=c.fs_max)  # cohesive
+    c2 = Contacts(c.i, c.j, 3, c.kn, c.ks, fn_max=c.fn_max, fs_max=c.fs_max)  # L2R fatigue law
     with pytest.raises(ConfigError, match="explicit"):
         SequentiallyLinear(p, c2)
     with pytest.raises(ConfigError, match="closure"):
@@ -282,3 +282,43 @@ def test_sawtooth_brittle_contact_is_one_tooth():
     assert t.n_teeth == 1 and t.scale.tolist() == [1.0, 0.0]
     with pytest.raises(ConfigError, match="n_teeth"):
         teeth(2e10, 100.0, 1e-3, 1)
+
+
+def cohesive_pair(n_teeth, u_c, fn_max=100.0, fs_max=100.0):
+    from dem.laws import COHESIVE
+
+    p = Particles(x=[0.0, 2 * R], y=[0.0, 0.0], r=[R, R])
+    param = np.zeros((1, 4))
+    param[0, 1] = u_c
+    c = Contacts([0], [1], COHESIVE, [KN], [KN / K_RATIO], fn_max=[fn_max], fs_max=[fs_max], param=param)
+    sla = SequentiallyLinear(p, c, n_teeth=n_teeth)
+    sla.add_group("i", [0])
+    sla.add_group("j", [1])
+    sla.fix("i")
+    return sla
+
+
+@pytest.mark.parametrize("direction", ["tension", "shear"])
+def test_two_particle_cohesive_sawtooth_dissipates_u_c(direction):
+    from dem.laws.sawtooth import teeth
+
+    u_c = 6e-4  # J: delta_max = 12 um >> delta_e = 5 nm
+    for n in (8, 16):
+        sla = cohesive_pair(n, u_c, fs_max=60.0)
+        if direction == "tension":
+            sla.prescribe("j", ux=1e-6, uy=0.0, rotation=0.0)
+            k_e, f_max, comp = KN, 100.0, 0
+        else:
+            sla.prescribe("j", ux=0.0, uy=1e-6, rotation=0.0)
+            k_e, f_max, comp = KN / K_RATIO, 60.0, 1
+        res = sla.run(lambda sol: -sol.reaction("j")[comp], stop_fraction=1e-9)
+        t = teeth(k_e, f_max, u_c, n)
+        assert res.n_events == n and res.is_break.tolist() == [False] * (n - 1) + [True]
+        # the path's peaks are the teeth's, the energy released over the teeth is U_c
+        np.testing.assert_allclose(np.abs(res.force), t.force_peak, rtol=1e-9)
+        np.testing.assert_allclose(res.load_factor * 1e-6, t.delta_peak, rtol=1e-9)
+        assert res.energy_released.sum() == pytest.approx(u_c, rel=1e-9)
+        # the envelope's work (the area under F - delta) is U_c too: nothing is left stored at the end
+        d, f = res.envelope()
+        work = 1e-6 * float(np.sum(0.5 * (f[1:] + f[:-1]) * np.diff(d)))
+        assert work == pytest.approx(u_c, rel=1e-9)

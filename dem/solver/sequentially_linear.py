@@ -75,7 +75,9 @@ from numba import njit
 from scipy.sparse.csgraph import connected_components
 
 from dem.errors import ConfigError
-from dem.laws import BOND, BREAK_SHEAR, BREAK_TENSION, LAW_NAMES
+from dem.laws import BOND, BREAK_SHEAR, BREAK_TENSION, COHESIVE, LAW_NAMES
+from dem.laws import cohesive as cohesive_law
+from dem.laws import sawtooth
 from dem.laws import bond as bond_law
 from dem.solver.assembly import scatter_stiffness
 from dem.solver.block_ldl import BlockLDL
@@ -187,6 +189,22 @@ def critical_factors_reference(fn1, fs1, fn_max, fs_max, intact):
         lam[c] = lc
         mode[c] = BREAK_TENSION if fn1[c] > 0 and fn_max[c] / fn1[c] <= lc else BREAK_SHEAR
     return lam, mode
+
+
+@njit(cache=True)
+def along_direction(kn, ks, dn, ds):
+    """Displacement [m] along the undamaged force direction of the cohesive law (eq 4.7-4.8,
+    :func:`dem.laws.cohesive.forces`): (dn+ a_n + |ds| a_s) / h with a_n = kn dn+, a_s = ks |ds|."""
+    m = dn.size
+    out = np.zeros(m)
+    for c in range(m):
+        d_p = dn[c] if dn[c] > 0.0 else 0.0
+        a_n = kn[c] * d_p
+        a_s = ks[c] * abs(ds[c])
+        h2 = a_n * a_n + a_s * a_s
+        if h2 > 0.0:
+            out[c] = (d_p * a_n + abs(ds[c]) * a_s) / math.sqrt(h2)
+    return out
 
 
 @njit(cache=True)
@@ -447,6 +465,12 @@ class RuptureResult:
     closure_iterations: int = 0
     wall_s: float = 0.0
     closure: str = "normal"
+    event_damage: np.ndarray = field(default_factory=lambda: np.zeros(0))
+
+    @property
+    def is_break(self) -> np.ndarray:
+        """Events that broke their contact (every bond event; a cohesive contact's last tooth)."""
+        return self.event_damage >= 1.0
 
     @property
     def n_events(self) -> int:
@@ -470,11 +494,13 @@ class RuptureResult:
         return lam**2 * (self.energy_unit_before - self.energy_unit_after)
 
     def breaks(self) -> dict:
-        """The breaks in the explicit solver's format (``Simulation.breaks``), event number for step."""
-        return {"contact_i": self.break_i.tolist(), "contact_j": self.break_j.tolist(),
-                "step": list(range(self.n_events)),
-                "mode": ["tension" if m == BREAK_TENSION else "shear" for m in self.break_mode],
-                "x": self.break_x.tolist(), "y": self.break_y.tolist()}
+        """The breaks in the explicit solver's format (``Simulation.breaks``), event number for step
+        (cohesive contacts: the event of their last tooth)."""
+        k = np.nonzero(self.is_break)[0] if self.event_damage.size else np.arange(self.n_events)
+        return {"contact_i": self.break_i[k].tolist(), "contact_j": self.break_j[k].tolist(),
+                "step": k.tolist(),
+                "mode": ["tension" if m == BREAK_TENSION else "shear" for m in self.break_mode[k]],
+                "x": self.break_x[k].tolist(), "y": self.break_y[k].tolist()}
 
 
 # ------------------------------------------------------------------------------------------- solver
@@ -493,15 +519,24 @@ class SequentiallyLinear:
     """
 
     def __init__(self, particles: Particles, contacts: Contacts, *, closure="normal", refactor_iters=8,
-                 max_columns=160, cg_rtol=1e-10, l_ref=None, max_closure_iterations=50):
+                 max_columns=160, cg_rtol=1e-10, l_ref=None, max_closure_iterations=50, n_teeth=32):
         if closure not in CLOSURES:
             raise ConfigError(f"closure = {closure!r}; allowed: {', '.join(CLOSURES)}")
-        bad = contacts.law != BOND
+        bad = (contacts.law != BOND) & (contacts.law != COHESIVE)
         if bad.any():
             law = int(contacts.law[np.nonzero(bad)[0][0]])
             raise ConfigError(f"contacts: law {LAW_NAMES.get(law, law)!r} on {int(bad.sum())} contact(s); the "
-                              f"sequentially linear solver supports brittle bonds (law 'bond') only, the "
-                              f"explicit solver (dem.solver.explicit) supports every law")
+                              f"sequentially linear solver supports brittle bonds (law 'bond') and the cohesive "
+                              f"law by saw-tooth (law 'cohesive'); the explicit solver (dem.solver.explicit) "
+                              f"supports every law")
+        self.cohesive = contacts.law == COHESIVE
+        if self.cohesive.any():
+            if not np.all(contacts.param[self.cohesive, 1] > 0):
+                raise ConfigError("contacts: cohesive contacts need U_c = param[:, 1] > 0 J")
+            if np.any(contacts.damage[self.cohesive] != 0):
+                raise ConfigError("contacts: cohesive contacts must start undamaged (damage = 0)")
+            sawtooth.teeth(1.0, 1.0, 1.0, n_teeth)  # validates n_teeth
+        self.n_teeth = int(n_teeth)
         if np.any(contacts.fn != 0) or np.any(contacts.fs != 0):
             raise ConfigError("contacts: fn, fs must be 0 N (a stress-free bonded state) for the sequentially "
                               "linear solver")
@@ -728,16 +763,23 @@ class SequentiallyLinear:
             if self.closure == "none":
                 return u, u_f, dn, ds, fn, fs
             b = self.bonds
-            broken = ~self._intact & ~self._removed[b.i] & ~self._removed[b.j]
+            live = ~self._removed[b.i] & ~self._removed[b.j]
+            broken = ~self._intact & live
             want = broken & (dn < 0.0)
             cur = broken & (self._sn > 0)
             change = np.nonzero(want != cur)[0]
-            if change.size == 0:
+            # damaged cohesive contacts: full kn in compression, (1 - D) kn in tension (dem.laws.cohesive)
+            dmg = self._intact & live & (self._ss < 1.0) & self.cohesive
+            sn_want = np.where(dn < 0.0, 1.0, self._ss)
+            change_d = np.nonzero(dmg & (self._sn != sn_want))[0]
+            if change.size == 0 and change_d.size == 0:
                 return u, u_f, dn, ds, fn, fs
             self.closure_iterations += 1
             shear = 1.0 if self.closure == "stick" else 0.0
             for c in change:
                 self._set_scale(c, 1.0, shear) if want[c] else self._set_scale(c, 0.0, 0.0)
+            for c in change_d:
+                self._set_scale(c, sn_want[c], self._ss[c])
         raise RuntimeError(f"closure of broken contacts: the set of closed contacts still changes after "
                            f"{self.max_closure_iterations} repeats of the solve")
 
@@ -779,10 +821,11 @@ class SequentiallyLinear:
         self._data = self._assemble()
         self._unit = float(np.abs(self._data[self._diag_pos]).mean()) if self._nf else 1.0
         self._lost(-1)
-        max_events = m if max_events is None else int(max_events)
+        self._tooth = np.zeros(m, np.int64)
+        max_events = m * (self.n_teeth if self.cohesive.any() else 1) if max_events is None else int(max_events)
         b = self.bonds
         kn, ks = b.kn, b.ks
-        ev = {k: [] for k in ("lam", "f1b", "f1a", "D", "c", "mode", "fn", "fs", "e", "w1b", "w1a", "wb")}
+        ev = {k: [] for k in ("lam", "f1b", "f1a", "D", "c", "mode", "fn", "fs", "e", "w1b", "w1a", "wb", "dmg")}
         self._ev = ev
         peak = 0.0
         d_env = 0.0
@@ -792,8 +835,12 @@ class SequentiallyLinear:
         f1 = float(measure(sol))
         w1 = self._energy(dn, ds, fn1, fs1)
         wb = self._boundary_work(sol)
+        if self.cohesive.any():
+            self._design_teeth(dn, ds)
         while len(ev["lam"]) < max_events:
-            lam, mode = critical_factors(fn1, fs1, b.fn_max, b.fs_max, self._intact)
+            lam, mode = critical_factors(fn1, fs1, b.fn_max, b.fs_max, self._intact & ~self.cohesive)
+            if self.cohesive.any():
+                self._cohesive_factors(dn, ds, lam, mode)
             c = int(np.argmin(lam))
             lam_c = float(lam[c])
             if not math.isfinite(lam_c):
@@ -807,15 +854,23 @@ class SequentiallyLinear:
             ev["mode"].append(int(mode[c]))
             ev["fn"].append(lam_c * fn1[c])
             ev["fs"].append(lam_c * fs1[c])
-            ev["e"].append(float(bond_law.released_energy(kn[c], ks[c], lam_c * fn1[c], lam_c * fs1[c])))
             ev["w1b"].append(w1)
             ev["wb"].append(wb)
             peak = max(peak, lam_c * f1)
-            # break it; remove what lost its load path; re-solve
+            # break it (a cohesive contact: one tooth down); remove what lost its load path; re-solve
             k = len(ev["lam"]) - 1
-            self._intact[c] = False
-            self._set_scale(c, 0.0, 0.0)
-            self._lost(k)
+            if self.cohesive[c]:
+                d_old, d_new = self._tooth_down(c, dn[c])
+                ev["e"].append(float(cohesive_law.damage_dissipation(kn[c], ks[c], lam_c * dn[c], lam_c * ds[c],
+                                                                     d_old, d_new)))
+                ev["dmg"].append(d_new)
+            else:
+                ev["e"].append(float(bond_law.released_energy(kn[c], ks[c], lam_c * fn1[c], lam_c * fs1[c])))
+                ev["dmg"].append(1.0)
+                self._intact[c] = False
+                self._set_scale(c, 0.0, 0.0)
+            if not self._intact[c]:
+                self._lost(k)
             u, x0, dn, ds, fn1, fs1 = self._solve_closed(x0)
             sol = self._solution(u, dn, ds, fn1, fs1)
             f1 = float(measure(sol))
@@ -827,6 +882,54 @@ class SequentiallyLinear:
                 stopped_by = "stop_fraction"
                 break
         return self._result(ev, stopped_by, time.perf_counter() - t0)
+
+    # ------------------------------------------------------------------ cohesive saw-tooth
+    def _design_teeth(self, dn, ds):
+        """Teeth of every cohesive contact (:func:`dem.laws.sawtooth.teeth`) for the force direction of the
+        first unit solution (eq 4.7-4.10; an unloaded contact: pure tension, as the law's convention). The
+        teeth are kept when the direction turns later: a choice (the bilinear law itself follows the
+        current direction)."""
+        b = self.bonds
+        idx = np.nonzero(self.cohesive)[0]
+        n = self.n_teeth
+        self._t_delta = np.full((b.m, n), np.inf)
+        self._t_scale = np.zeros((b.m, n + 1))
+        self._t_count = np.ones(b.m, np.int64)
+        for c in idx:
+            a_n = b.kn[c] * max(dn[c], 0.0)
+            a_s = b.ks[c] * abs(ds[c])
+            ke, fmax, _ = cohesive_law._mode_values(b.kn[c], b.ks[c], b.fn_max[c], b.fs_max[c], a_n, a_s)
+            t = sawtooth.teeth(ke, fmax, float(b.param[c, 1]), n)
+            k = t.n_teeth
+            self._t_delta[c, :k] = t.delta_peak
+            self._t_scale[c, :k + 1] = t.scale
+            self._t_count[c] = k
+
+    def _cohesive_factors(self, dn, ds, lam, mode):
+        """Load factor at which each intact cohesive contact reaches the peak of its current tooth."""
+        b = self.bonds
+        coh = np.nonzero(self.cohesive & self._intact)[0]
+        if coh.size == 0:
+            return
+        d1 = along_direction(b.kn[coh], b.ks[coh], dn[coh], ds[coh])
+        peak = self._t_delta[coh, self._tooth[coh]]
+        with np.errstate(divide="ignore"):
+            lam[coh] = np.where(d1 > 0.0, peak / np.where(d1 > 0.0, d1, 1.0), np.inf)
+        tens = b.kn[coh] * np.maximum(dn[coh], 0.0) >= b.ks[coh] * np.abs(ds[coh])
+        mode[coh] = np.where(tens, BREAK_TENSION, BREAK_SHEAR)
+
+    def _tooth_down(self, c, dn_c):
+        """Step cohesive contact c to its next tooth; (D before, D after) [-]; the last tooth breaks it."""
+        t = self._tooth[c]
+        d_old = 1.0 - self._t_scale[c, t]
+        self._tooth[c] = t + 1
+        s_new = self._t_scale[c, t + 1]
+        if t + 1 >= self._t_count[c]:
+            self._intact[c] = False
+            self._set_scale(c, 0.0, 0.0)
+            return d_old, 1.0
+        self._set_scale(c, 1.0 if dn_c < 0.0 else s_new, s_new)
+        return d_old, 1.0 - s_new
 
     def _energy(self, dn, ds, fn, fs):
         """W1 = 1/2 sum_c (fn dn + fs ds) over the contacts [J per unit lambda^2]."""
@@ -840,7 +943,8 @@ class SequentiallyLinear:
     def _result(self, ev, stopped_by, wall):
         b = self.bonds
         p = self.p
-        arr = {k: np.asarray(v, dtype=np.int64 if k in ("c", "mode") else np.float64) for k, v in ev.items()}
+        arr = {k: np.asarray(v, dtype=np.int64 if k in ("c", "mode") else np.float64) for k, v in ev.items()
+               if k != "dmg"}
         c = arr["c"]
         lam = arr["lam"]
         force = lam * arr["f1b"]
@@ -859,4 +963,5 @@ class SequentiallyLinear:
             detached_particles=np.asarray(self._detached, np.int64),
             detached_event=np.asarray(self._detached_event, np.int64), n_solves=self.n_solves,
             n_factorisations=self.n_factorisations, cg_iterations=self.cg_iterations,
-            closure_iterations=self.closure_iterations, wall_s=wall, closure=self.closure)
+            closure_iterations=self.closure_iterations, wall_s=wall, closure=self.closure,
+            event_damage=np.asarray(ev["dmg"], np.float64))
