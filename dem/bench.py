@@ -1,4 +1,4 @@
-"""Benchmarks: ``python -m dem bench [--case engine|packing|fatigue4pb|wst_cohesive] [--json]`` (issue 2, section 5).
+"""Benchmarks: ``python -m dem bench [--case NAME] [--json]`` (issue 2, section 5; cases below).
 
 Cases are registered in :data:`CASES` (name -> function(args) -> dict of figures); a later case
 (e.g. ``fatigue4pb``) adds one function and one entry.
@@ -22,6 +22,16 @@ Cases are registered in :data:`CASES` (name -> function(args) -> dict of figures
   servo of eq 4.15 with the active gain at every step, 10 mm/s): ``--wst-steps`` steps (default 20,000:
   the peak and the start of the softening), JIT compilation excluded (200 steps first). Figures:
   steps_per_s, wall_s, F_h,max.
+- ``rupture``: the thesis-scale cracked plate of issue 25 (96 mm x 288 mm, mean radius 0.6 mm, seed 1, about
+  20,600 particles; the cracked-plate campaign's contacts, a = 10.5 mm, clamped bands, to 0.5 Sigma_max
+  after the peak), by the sequentially linear solver (:mod:`dem.experiments.tension_quasi_static`) and by
+  the explicit engine at ``--rupture-velocity`` (default the campaign's 0.01 m/s), side by side, JIT
+  compilation excluded (a small plate is run first). ``--rupture-packing`` reuses a packing file (else it
+  is generated, not timed); ``--rupture-skip-explicit`` times the quasi-static run only. Figures per solver:
+  wall_s, sigma_max; quasi-static: n_events, n_solves, n_factorisations, cg_iterations,
+  closure_iterations, n_detached; explicit: n_steps, n_breaks; and the ratio of the wall times.
+  (The interface WST of issue 25 is not in this case: its frictional plates and servo are not supported by
+  the quasi-static solver.)
 """
 from __future__ import annotations
 
@@ -55,6 +65,12 @@ def add_arguments(parser):
                         help="fatigue4pb: cycle jump of the forward integrator (default 100)")
     parser.add_argument("--wst-steps", type=int, default=20_000,
                         help="wst_cohesive: explicit steps per run (default 20,000)")
+    parser.add_argument("--rupture-packing", default=None,
+                        help="rupture: the thesis-scale plate's packing file (default: generate it, not timed)")
+    parser.add_argument("--rupture-velocity", type=float, default=0.01,
+                        help="rupture: explicit band velocity [m/s] (default 0.01, the campaign's)")
+    parser.add_argument("--rupture-skip-explicit", action="store_true",
+                        help="rupture: time the quasi-static solver only")
     parser.add_argument("--repeat", type=int, default=None,
                         help="timed runs (per size); the best is reported (default: engine 3, packing 1)")
 
@@ -254,9 +270,61 @@ def case_wst_cohesive(args) -> dict:
             "command": f"python -m dem bench --case wst_cohesive --wst-steps {args.wst_steps} --repeat {args.repeat}"}
 
 
+# ---------------------------------------------------------------------------------------------- rupture
+RUPTURE_CASE = {"width": 0.096, "height": 0.288, "r_mean": 0.0006, "seed": 1, "half_crack": 0.0105,
+                "e_cmod": 2.0e10, "k_ratio": 3.5, "fn_max": 7.2e3, "fs_max": 7.2e3}
+
+
+def case_rupture(args) -> dict:
+    from dem.experiments.tension import uniaxial_tension
+    from dem.experiments.tension_quasi_static import uniaxial_tension_quasi_static
+    from dem.packing import generate_packing, load_packing
+
+    rc = RUPTURE_CASE
+    if not args.rupture_velocity > 0:
+        raise ConfigError(f"--rupture-velocity must be > 0 m/s, got {args.rupture_velocity}")
+    contacts = {k: rc[k] for k in ("e_cmod", "k_ratio", "fn_max", "fs_max")}
+    small = generate_packing(0.012, 0.036, 0.0008, seed=1, progress=False)  # JIT warm-up, not timed
+    uniaxial_tension_quasi_static(small.particles, small.width, small.height, half_crack=0.002, **contacts)
+    if not args.rupture_skip_explicit:
+        uniaxial_tension(small.particles, small.width, small.height, half_crack=0.002, velocity=0.05,
+                         progress=False, **contacts)
+    if args.rupture_packing:
+        pk = load_packing(args.rupture_packing)
+    else:
+        pk = generate_packing(rc["width"], rc["height"], rc["r_mean"], seed=rc["seed"], progress=False)
+    out = {"single_threaded": True, "params": dict(rc), "n_particles": int(pk.particles.n),
+           "command": "python -m dem bench --case rupture" + (f" --rupture-packing {args.rupture_packing}"
+                                                               if args.rupture_packing else "")
+           + f" --rupture-velocity {args.rupture_velocity}" + (" --rupture-skip-explicit"
+                                                             if args.rupture_skip_explicit else "")}
+    runs = []
+    for _ in range(args.repeat):
+        t0 = time.perf_counter()
+        qs = uniaxial_tension_quasi_static(pk.particles, pk.width, pk.height, half_crack=rc["half_crack"],
+                                           **contacts)
+        runs.append(time.perf_counter() - t0)
+    r = qs.rupture
+    out["quasi_static"] = {"wall_s": min(runs), "wall_s_all": runs, "sigma_max": qs.sigma_max,
+                           "n_events": r.n_events, "n_solves": r.n_solves, "n_factorisations": r.n_factorisations,
+                           "cg_iterations": r.cg_iterations, "closure_iterations": r.closure_iterations,
+                           "n_detached": int(r.detached_particles.size), "stopped_by": r.stopped_by}
+    if not args.rupture_skip_explicit:
+        t0 = time.perf_counter()
+        ex = uniaxial_tension(pk.particles, pk.width, pk.height, half_crack=rc["half_crack"],
+                              velocity=args.rupture_velocity, progress=False, **contacts)
+        wall = time.perf_counter() - t0
+        out["explicit"] = {"wall_s": wall, "sigma_max": ex.sigma_max, "n_steps": int(ex.n_steps),
+                           "n_breaks": len(ex.breaks["step"]), "velocity": args.rupture_velocity}
+        out["explicit_over_quasi_static_wall"] = wall / out["quasi_static"]["wall_s"]
+        out["sigma_max_difference"] = (qs.sigma_max - ex.sigma_max) / ex.sigma_max
+    out["wall_s"] = out["quasi_static"]["wall_s"]
+    return out
+
+
 #: case name -> function(args) -> dict of figures
 CASES = {"engine": case_engine, "packing": case_packing, "fatigue4pb": case_fatigue4pb,
-         "wst_cohesive": case_wst_cohesive}
+         "wst_cohesive": case_wst_cohesive, "rupture": case_rupture}
 #: timed runs per case when --repeat is not given
 DEFAULT_REPEAT = {"engine": 3, "packing": 1}
 

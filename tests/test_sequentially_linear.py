@@ -322,3 +322,17 @@ def test_two_particle_cohesive_sawtooth_dissipates_u_c(direction):
         d, f = res.envelope()
         work = 1e-6 * float(np.sum(0.5 * (f[1:] + f[:-1]) * np.diff(d)))
         assert work == pytest.approx(u_c, rel=1e-9)
+
+
+def test_bench_rupture_case_on_a_small_plate(capsys, monkeypatch):
+    import json
+
+    from dem import bench, cli
+
+    for k, v in {"width": 0.012, "height": 0.036, "r_mean": 0.0008, "half_crack": 0.002}.items():
+        monkeypatch.setitem(bench.RUPTURE_CASE, k, v)  # a small plate instead of the 96 mm x 288 mm one
+    assert cli.main(["bench", "--case", "rupture", "--rupture-velocity", "0.05", "--json"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    q, e = out["quasi_static"], out["explicit"]
+    assert out["case"] == "rupture" and q["n_events"] >= 1 and q["n_factorisations"] >= 1
+    assert abs(out["sigma_max_difference"]) < 0.1 and e["n_steps"] > 0
