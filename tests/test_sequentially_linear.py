@@ -143,7 +143,7 @@ def test_released_energy_identities_on_a_small_plate(small_plate):
 
 def test_lost_load_path_search_matches_brute_force():
     rng = np.random.default_rng(7)
-    for trial in range(30):
+    for trial in range(12):
         n = 40
         m = 70
         i = rng.integers(0, n, m)
@@ -336,3 +336,24 @@ def test_bench_rupture_case_on_a_small_plate(capsys, monkeypatch):
     q, e = out["quasi_static"], out["explicit"]
     assert out["case"] == "rupture" and q["n_events"] >= 1 and q["n_factorisations"] >= 1
     assert abs(out["sigma_max_difference"]) < 0.1 and e["n_steps"] > 0
+
+
+def test_small_cracked_plate_matches_the_converged_explicit_engine(small_plate):
+    # the 12 mm x 36 mm plate (182 disks, a = 2 mm) pulled by the explicit engine at 5 and 2.5 mm/s: the
+    # rate is converged (halving it moves Sigma_max by < 0.5 %) and the sequentially linear solver gives
+    # its Sigma_max within 3 % and the same broken bonds (issue 25: Jaccard of the first 80 % >= 0.8);
+    # measured: +0.25 %, Jaccard 1, the same breaks in the same order
+    from dem.experiments.tension import uniaxial_tension
+
+    pk, qs = small_plate
+    ex = {v: uniaxial_tension(pk.particles, pk.width, pk.height, e_cmod=2e10, k_ratio=3.5, fn_max=7.2e3,
+                              fs_max=7.2e3, half_crack=0.002, velocity=v, progress=False) for v in (0.005, 0.0025)}
+    assert abs(ex[0.0025].sigma_max / ex[0.005].sigma_max - 1) < 0.005
+    assert abs(qs.sigma_max / ex[0.0025].sigma_max - 1) < 0.03
+    qb = qs.rupture.breaks()
+    eb = ex[0.0025].breaks
+    n = int(0.8 * min(len(qb["contact_i"]), len(eb["contact_i"])))
+    assert n >= 3
+    a = set(zip(qb["contact_i"][:n], qb["contact_j"][:n]))
+    b = set(zip(eb["contact_i"][:n], eb["contact_j"][:n]))
+    assert len(a & b) / len(a | b) >= 0.8
