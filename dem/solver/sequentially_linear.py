@@ -1,7 +1,7 @@
-"""Sequentially linear (event-driven) quasi-static rupture of brittle bonded packings (issue 25).
+"""Sequentially linear (event-driven) quasi-static rupture of bonded and cohesive packings (issue 25).
 
 The quasi-static equilibrium path of a bonded packing under a *proportional* load pattern is traced
-without time, one bond rupture (an *event*) at a time:
+without time, one bond rupture or cohesive tooth (an *event*) at a time:
 
 1. solve the linear quasi-static problem ``K(N) u1 = f`` of the current network N for the unit load
    pattern (the prescribed displacements of the loading groups at load factor lambda = 1;
@@ -15,9 +15,11 @@ without time, one bond rupture (an *event*) at a time:
    of the equilibrium path is recorded with the break (contact, position, mode, forces) and the energy its
    springs hold (:func:`dem.laws.bond.released_energy`, the explicit solver's E_BOND account);
 4. the stiffness of the broken bond is removed and the problem re-solved by conjugate gradients
-   preconditioned with the kept factorisation: removing j bonds is a change of rank <= 2 j, so CG needs
-   at most 2 j + 1 iterations in exact arithmetic; a new factorisation is made when CG needs more than
-   ``refactor_iters`` iterations;
+   preconditioned with the kept factorisation corrected for the changes since it was made: removing j
+   bonds is a change of rank <= 2 j, applied exactly by the Sherman-Morrison-Woodbury identity
+   (:class:`LowRankPreconditioner`: one solve with the factorisation per new column, one per
+   application), so CG needs one or two iterations; a new factorisation is made when the corrections
+   reach ``max_columns`` columns or CG needs more than ``refactor_iters`` iterations;
 5. until the force of the displacement-controlled envelope (below) falls below ``stop_fraction`` x its
    peak, or no bond carries load.
 
@@ -28,13 +30,24 @@ snaps back when lambda_k < lambda_(k-1), and the *envelope* a displacement-contr
 D_k = max(D_(k-1), lambda_k): at a snap-back the bond breaks at the held displacement D_k and the force drops
 from D_k R1(N_(k-1)) to D_k R1(N_k). Both share the peak.
 
+Cohesive contacts (law COHESIVE, :mod:`dem.laws.cohesive`, eq 4.6-4.14) follow the energy-regularised
+saw-tooth of :mod:`dem.laws.sawtooth` (``n_teeth`` teeth conserving U_c): an event steps a contact down
+one tooth (its secant scale 1 - D on kn and ks, kn kept whole in compression as the law does); its last
+tooth breaks it. The teeth are designed per contact for its force direction (eq 4.7-4.10) in the first
+unit solution; the energy released by a tooth is the law's damage dissipation Y dD
+(:func:`dem.laws.cohesive.damage_dissipation`, the explicit solver's account), which sums to U_c over a
+contact's teeth at fixed mode.
+
 Broken contacts (law (a) of :mod:`dem.laws.linear` in the explicit engine) that close act as
 compression-only springs (``closure``): "normal" (default: normal stiffness kn only, frictionless),
 "stick" (kn and ks, a closed contact sticking) or "none" (broken contacts carry nothing). Each solve is
 repeated until no broken contact changes sign (a contact is closed when its normal displacement
 increment is < 0; the packing's initial overlaps, ~1e-9 R, are neglected as the implicit solver neglects
 them for bonds). The frictional slip limit mu |fn| of law (a) is not applied: "normal" and "stick" are its
-two bounds (mu = 0 and mu = infinity), and the validation script measures how far apart they are.
+two bounds (mu = 0 and mu = infinity). Measured on cracked plates in tension (campaign contacts,
+clamped bands): on a 1,289-disk plate (a = 0 and 6 mm) no broken contact closes; on the 20,622-disk plate
+of seed 1 at a = 10.5 mm the closure repeats 5 solves in 52 events and "normal", "stick" and "none" give
+the same Sigma_max to 6 digits (the break lists differ after the peak: 52, 52 and 51 events to the stop).
 
 Energy bookkeeping [J] (tests/test_sequentially_linear.py asserts each identity):
 
