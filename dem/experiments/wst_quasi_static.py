@@ -1,0 +1,65 @@
+"""Brittle wedge-splitting test by the sequentially linear solver (thesis 3.6; issue 25).
+
+The specimen and its boundary are those of :func:`dem.experiments.wst.run_brittle_wst`
+(:func:`dem.specimens.wst.build_wst`: groove, starter crack, loading groups, support), loaded by the
+proportional pattern of the loading groups' horizontal displacements instead of a velocity: they move
+apart by -/+ 1/2 m per unit load factor, so the load factor is the load-line opening delta_h [m], and
+F_h = (F_left,x - F_right,x) / 2 as there. ``loading == "load_line"`` prescribes only their x
+displacement, ``"groove_face"`` also holds their y and rotation; the support holds y.
+:class:`dem.solver.sequentially_linear.SequentiallyLinear` traces the breaks; ``delta_h`` / ``force_h``
+are its displacement-controlled envelope (what the explicit run records), ``path_*`` the equilibrium path.
+Units: SI.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from dem.bonding import make_bonds
+from dem.solver.sequentially_linear import RuptureResult, SequentiallyLinear
+from dem.specimens.wst import WSTGeometry, build_wst
+from dem.state import Particles
+
+
+@dataclass
+class WSTQSResult:
+    """delta_h [m], force_h [N] of the envelope; path_delta_h, path_force_h of the equilibrium path;
+    f_max [N]; delta_at_peak [m]; a, b [m]; rupture: the solver's result."""
+
+    delta_h: np.ndarray
+    force_h: np.ndarray
+    path_delta_h: np.ndarray
+    path_force_h: np.ndarray
+    f_max: float
+    delta_at_peak: float
+    a: float
+    b: float
+    n_bonds: int
+    rupture: RuptureResult
+
+
+def brittle_wst_quasi_static(particles: Particles, geometry: WSTGeometry, a_over_b, *, e_cmod, k_ratio, fn_max,
+                             fs_max, mu=0.5, bond_gap=None, stop_fraction=0.2, max_events=None,
+                             **solver_options) -> WSTQSResult:
+    """F_h(delta_h) of a brittle WST to ``stop_fraction`` x F_h,max after the peak (module docstring)."""
+    bonds = make_bonds(particles, e_cmod, k_ratio, fn_max=fn_max, fs_max=fs_max, bond_gap=bond_gap, mu=mu)
+    spec = build_wst(particles, bonds, geometry, a_over_b)
+    sla = SequentiallyLinear(spec.particles, spec.contacts, **solver_options)
+    sla.add_group("left", spec.left)
+    sla.add_group("right", spec.right)
+    sla.add_group("support", spec.support)
+    rigid = geometry.loading == "groove_face"
+    sla.prescribe("left", ux=-0.5, uy=0.0 if rigid else None, rotation=0.0 if rigid else None)
+    sla.prescribe("right", ux=0.5, uy=0.0 if rigid else None, rotation=0.0 if rigid else None)
+    sla.fix("support", x=False, y=True, rotation=False)
+
+    def measure(sol):
+        """F_h of the unit opening [N per m]."""
+        return 0.5 * (sol.reaction("left")[0] - sol.reaction("right")[0])
+
+    res = sla.run(measure, stop_fraction=stop_fraction, max_events=max_events)
+    d, f = res.envelope()
+    k = res.peak_index
+    return WSTQSResult(d, f, res.load_factor, res.force, res.peak_force, float(res.load_factor[k]), spec.a, spec.b,
+                       bonds.m, res)
