@@ -379,3 +379,38 @@ def test_small_brittle_wst_matches_the_explicit_engine():
     a = set(zip(qb["contact_i"][:n], qb["contact_j"][:n]))
     b = set(zip(ex.breaks["contact_i"][:n], ex.breaks["contact_j"][:n]))
     assert len(a & b) / len(a | b) >= 0.7                 # measured 0.78 (16 bonds compared)
+
+
+def test_cohesive_plate_energy_identities():
+    # the small plate with cohesive contacts (sigma = 4 MPa on the 2 t min R section, G_c = 100 N/m on the
+    # same section, eq 4.11, 4.13 with the "diameter" reading): every tooth releases its own Y dD and at
+    # least that much leaves the structure; the envelope's work = the drops + the energy stored at the end
+    from dem.bonding import make_bonds
+    from dem.experiments.tension_quasi_static import plate_problem
+    from dem.laws import COHESIVE
+    from dem.packing import generate_packing
+
+    pk = generate_packing(0.012, 0.036, 0.0008, seed=1, progress=False)
+    b = make_bonds(pk.particles, 2e10, 3.5, sigma_n=4e6, sigma_s=4e6)
+    r = pk.particles.r
+    param = np.zeros((b.m, 4))
+    param[:, 1] = 100.0 * 2 * pk.particles.thickness * np.minimum(r[b.i], r[b.j])
+    coh = Contacts(b.i, b.j, COHESIVE, b.kn, b.ks, fn_max=b.fn_max, fs_max=b.fs_max, param=param)
+    sla, measure, info = plate_problem(pk.particles, pk.width, pk.height, e_cmod=2e10, k_ratio=3.5, fn_max=1.0,
+                                       fs_max=1.0, half_crack=0.002, n_teeth=8)
+    from dem.specimens import cracks
+    coh, _ = cracks.centre_crack(info["particles"], coh, 0.002, pk.width, pk.height)
+    sla2 = SequentiallyLinear(info["particles"], coh, n_teeth=8)
+    for name in ("bottom", "top"):
+        sla2.add_group(name, sla.groups[name])
+    sla2.prescribe("bottom", ux=0.0, uy=-0.5 * info["l0"], rotation=0.0)
+    sla2.prescribe("top", ux=0.0, uy=0.5 * info["l0"], rotation=0.0)
+    res = sla2.run(measure, stop_fraction=0.5)
+    assert res.n_events > 8 and np.all(res.event_damage > 0)
+    np.testing.assert_allclose(res.energy_unit_before, res.work_unit_before, rtol=1e-8)
+    assert np.all(res.energy_released > 0)
+    assert np.all(res.energy_drop() >= res.energy_released * (1 - 1e-9))
+    d, f = res.envelope()
+    work = info["l0"] * float(np.sum(0.5 * (f[1:] + f[:-1]) * np.diff(d)))
+    stored_end = res.envelope_factor[-1] ** 2 * res.energy_unit_after[-1]
+    assert work == pytest.approx(stored_end + res.energy_drop(envelope=True).sum(), rel=1e-9)
