@@ -299,22 +299,26 @@ def case_rupture(args) -> dict:
            + f" --rupture-velocity {args.rupture_velocity}" + (" --rupture-skip-explicit"
                                                              if args.rupture_skip_explicit else "")}
     runs = []
+    cpus = []
     for _ in range(args.repeat):
         t0 = time.perf_counter()
+        c0 = time.process_time()
         qs = uniaxial_tension_quasi_static(pk.particles, pk.width, pk.height, half_crack=rc["half_crack"],
                                            **contacts)
         runs.append(time.perf_counter() - t0)
+        cpus.append(time.process_time() - c0)
     r = qs.rupture
-    out["quasi_static"] = {"wall_s": min(runs), "wall_s_all": runs, "sigma_max": qs.sigma_max,
+    out["quasi_static"] = {"wall_s": min(runs), "wall_s_all": runs, "cpu_s": min(cpus), "sigma_max": qs.sigma_max,
                            "n_events": r.n_events, "n_solves": r.n_solves, "n_factorisations": r.n_factorisations,
                            "cg_iterations": r.cg_iterations, "closure_iterations": r.closure_iterations,
                            "n_detached": int(r.detached_particles.size), "stopped_by": r.stopped_by}
     if not args.rupture_skip_explicit:
         t0 = time.perf_counter()
+        c0 = time.process_time()
         ex = uniaxial_tension(pk.particles, pk.width, pk.height, half_crack=rc["half_crack"],
                               velocity=args.rupture_velocity, progress=False, **contacts)
         wall = time.perf_counter() - t0
-        out["explicit"] = {"wall_s": wall, "sigma_max": ex.sigma_max, "n_steps": int(ex.n_steps),
+        out["explicit"] = {"wall_s": wall, "cpu_s": time.process_time() - c0, "sigma_max": ex.sigma_max, "n_steps": int(ex.n_steps),
                            "n_breaks": len(ex.breaks["step"]), "velocity": args.rupture_velocity}
         out["explicit_over_quasi_static_wall"] = wall / out["quasi_static"]["wall_s"]
         out["sigma_max_difference"] = (qs.sigma_max - ex.sigma_max) / ex.sigma_max

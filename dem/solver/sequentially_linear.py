@@ -444,7 +444,7 @@ class RuptureResult:
     -1/2 sum_p u1_p . F1_p over the prescribed degrees of freedom of N_(k-1) (Clapeyron: = W1) [J];
     peak_force [N], peak_index; detached: particles removed (lost every load path), with the event they
     went at (-1: before the first); counters: n_solves (linear solves, closure repeats included),
-    n_factorisations, cg_iterations, closure_iterations, wall_s [s]; stopped_by: "stop_fraction" |
+    n_factorisations, cg_iterations, closure_iterations, wall_s, cpu_s (process CPU time) [s]; stopped_by: "stop_fraction" |
     "unloaded" | "max_events".
     """
 
@@ -477,6 +477,7 @@ class RuptureResult:
     cg_iterations: int = 0
     closure_iterations: int = 0
     wall_s: float = 0.0
+    cpu_s: float = 0.0
     closure: str = "normal"
     event_damage: np.ndarray = field(default_factory=lambda: np.zeros(0))
 
@@ -818,6 +819,7 @@ class SequentiallyLinear:
         if not 0 < stop_fraction < 1:
             raise ConfigError(f"stop_fraction = {stop_fraction!r}; allowed: 0 < stop_fraction < 1")
         t0 = time.perf_counter()
+        c0 = time.process_time()
         qs = self.qs
         self._setup()
         m = self.m
@@ -894,7 +896,9 @@ class SequentiallyLinear:
             if len(ev["lam"]) >= min_events and peak > 0 and d_env * f1 < stop_fraction * peak:
                 stopped_by = "stop_fraction"
                 break
-        return self._result(ev, stopped_by, time.perf_counter() - t0)
+        res = self._result(ev, stopped_by, time.perf_counter() - t0)
+        res.cpu_s = time.process_time() - c0
+        return res
 
     # ------------------------------------------------------------------ cohesive saw-tooth
     def _design_teeth(self, dn, ds):
