@@ -414,3 +414,13 @@ def test_cohesive_plate_energy_identities():
     work = info["l0"] * float(np.sum(0.5 * (f[1:] + f[:-1]) * np.diff(d)))
     stored_end = res.envelope_factor[-1] ** 2 * res.energy_unit_after[-1]
     assert work == pytest.approx(stored_end + res.energy_drop(envelope=True).sum(), rel=1e-9)
+
+
+def test_plate_result_converts_to_the_explicit_format(small_plate):
+    from dem.experiments.tension import TensionResult
+
+    _, res = small_plate
+    t = res.as_tension_result()
+    assert isinstance(t, TensionResult) and t.sigma_max == res.sigma_max
+    assert t.stress.max() == pytest.approx(res.sigma_max, rel=1e-12) and t.strain.size == t.stress.size
+    assert len(t.breaks["x"]) == res.rupture.n_events and set(t.breaks) >= {"contact_i", "contact_j", "mode", "step"}

@@ -40,6 +40,18 @@ class TensionQSResult:
     rupture: RuptureResult
     l0: float
     area: float
+    mean_coordination: float = float("nan")
+
+    def as_tension_result(self):
+        """The explicit run's :class:`dem.experiments.tension.TensionResult` with this run's envelope: ``step``
+        is the point index of the envelope (two per event), ``breaks`` the solver's breaks (event numbers for
+        steps); the lateral strain and nu_2d are not computed (nan), dt = 0 and n_steps = the events."""
+        from dem.experiments.tension import TensionResult
+
+        r = self.rupture
+        return TensionResult(np.arange(self.strain.size), self.strain, self.stress, np.full(self.strain.size, np.nan),
+                             self.sigma_max, self.strain_at_peak, self.e_2d, float("nan"), self.n_bonds, self.n_cut,
+                             self.mean_coordination, r.breaks(), 0.0, r.n_events, r.wall_s)
 
 
 def plate_problem(particles: Particles, width, height, *, e_cmod, k_ratio, fn_max, fs_max, half_crack=0.0,
@@ -100,4 +112,5 @@ def uniaxial_tension_quasi_static(particles: Particles, width, height, *, e_cmod
     return TensionQSResult(strain=d, stress=f / area, path_strain=res.load_factor, path_stress=res.force / area,
                            sigma_max=res.peak_force / area, strain_at_peak=float(res.load_factor[k]),
                            e_2d=float(res.force_unit_before[0] / area) if res.n_events else float("nan"),
-                           n_bonds=info["n_bonds"], n_cut=info["n_cut"], rupture=res, l0=info["l0"], area=area)
+                           n_bonds=info["n_bonds"], n_cut=info["n_cut"], rupture=res, l0=info["l0"], area=area,
+                           mean_coordination=2.0 * info["bonds"].m / info["particles"].n)
