@@ -86,7 +86,7 @@ fatigue:                  # the coarse beam, 10 times faster damage (C), coarse 
     zone_length: 0.004
     zone_height: 0.006
   coarse_packing: null
-  ensemble_seeds: [1, 2]
+  ensemble_seeds: [1]      # the coarse beam of seed 2 leaves a 4 mm support group empty
   forward_start: jump
   sweeps:
     dn_cycles: [1000.0, 2000.0]
