@@ -424,3 +424,31 @@ def test_plate_result_converts_to_the_explicit_format(small_plate):
     assert isinstance(t, TensionResult) and t.sigma_max == res.sigma_max
     assert t.stress.max() == pytest.approx(res.sigma_max, rel=1e-12) and t.strain.size == t.stress.size
     assert len(t.breaks["x"]) == res.rupture.n_events and set(t.breaks) >= {"contact_i", "contact_j", "mode", "step"}
+
+
+def test_kernels_match_the_implicit_solver_and_the_cohesive_law(small_plate):
+    from dem.laws import cohesive
+    from dem.solver.implicit import QuasiStaticSolver
+    from dem.solver.sequentially_linear import along_direction, particle_forces, relative_displacements
+
+    pk, _ = small_plate
+    c = make_bonds(pk.particles, 2e10, 3.5, fn_max=7.2e3, fs_max=7.2e3)
+    qs = QuasiStaticSolver(pk.particles, c)
+    qs.add_group("bottom", np.argsort(pk.particles.y)[:8])
+    qs.add_group("top", np.argsort(pk.particles.y)[-8:])
+    qs.fix("bottom")
+    qs.prescribe("top", ux=1e-7, uy=1e-6, rotation=1e-4)
+    sol = qs.solve()
+    dn_ref, ds_ref = qs.relative_displacements(sol)
+    u = sol.u.copy()
+    u[:, 2] *= qs.l_ref
+    dn = np.empty(c.m)
+    ds = np.empty(c.m)
+    relative_displacements(qs._dofs, qs.Bn, qs.Bs, u.ravel(), dn, ds)
+    np.testing.assert_allclose(dn, dn_ref, rtol=1e-12, atol=1e-12 * np.abs(dn_ref).max())
+    np.testing.assert_allclose(ds, ds_ref, rtol=1e-12, atol=1e-12 * np.abs(ds_ref).max())
+    f = particle_forces(c.i, c.j, qs.nx, qs.ny, qs.a_i, qs.a_j, sol.fn, sol.fs, pk.particles.n)
+    np.testing.assert_allclose(f, sol.force, rtol=1e-12, atol=1e-9 * np.abs(sol.force).max())
+    along = along_direction(c.kn, c.ks, dn, ds)
+    ref = np.array([cohesive.direction(c.kn[k], c.ks[k], dn[k], ds[k])[1] for k in range(c.m)])
+    np.testing.assert_allclose(along, ref, rtol=1e-12, atol=1e-15)
