@@ -428,7 +428,10 @@ rows:
     single: >-
       a difference of two runs on one packing: the symmetry is a property of the linear solve on any packing.
     section: "5.5.2, Figure 5.11"
-    why: The thesis's curves coincide to the resolution of its figure, about 1 % of the F_v/F_v0 axis.
+    why: >-
+      The thesis's curves coincide to the resolution of its figure, about 1 % of the F_v/F_v0 axis. One beam
+      there (8,282 particles) and one packing here: the difference of the two signs is no specimen property,
+      so no seed scatter enters the tolerance.
 
   - id: fatigue.Fv0_vs_beam
     quantity: >-
