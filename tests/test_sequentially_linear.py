@@ -258,7 +258,8 @@ def test_sawtooth_conserves_u_c_and_its_envelope_tends_to_the_bilinear_law():
     k_e, f_max = 2e10, 100.0                 # delta_e = 5 nm
     u_c = 0.3 * 2 * 1.0 * 1e-3               # G_c 0.3 N/m on a 2 mm section: 6e-4 J, delta_max = 12 um
     errs = []
-    for n in (4, 8, 16, 32, 64, 128, 256):
+    stretch = []
+    for n in (8, 16, 32, 64, 128, 256):
         t = teeth(k_e, f_max, u_c, n)
         # the area under the saw-tooth path = the energy of its drops = U_c of the bilinear law
         d, f = t.path()
@@ -266,13 +267,17 @@ def test_sawtooth_conserves_u_c_and_its_envelope_tends_to_the_bilinear_law():
         assert area == pytest.approx(u_c, rel=1e-10)
         assert t.drops().sum() == pytest.approx(u_c, rel=1e-10)
         assert t.force_peak[0] == f_max and t.scale[0] == 1.0 and t.scale[-1] == 0.0
-        assert np.all(np.diff(t.scale) < 0)   # each tooth softer than the last
+        assert np.all(np.diff(t.scale) < 0) and np.all(np.diff(t.force_peak) <= 0)
         errs.append(envelope_error(t))
-    # doubling the teeth brings the envelope closer to the law, at first order in 1 / N (measured: 0.52,
-    # 0.34, 0.21, 0.13, 0.074, 0.042, 0.023 of f_max for delta_max / delta_e = 2400)
+        stretch.append(t.delta_u / (2 * u_c / f_max) - 1)
+    # doubling the teeth halves the envelope's distance to the law (the ripple, first order in 1 / N;
+    # measured 0.82, 0.38, 0.17, 0.077, 0.035, 0.016 of f_max for delta_max / delta_e = 2400) and quarters
+    # the stretch of the teeth's end over delta_max (second order: 1.19, 0.30, 0.081, 0.022, 0.006, 0.0016)
     for a, b in zip(errs, errs[1:]):
-        assert b < 0.7 * a
-    assert errs[-1] < 0.03
+        assert b < 0.6 * a
+    for a, b in zip(stretch, stretch[1:]):
+        assert b < 0.35 * a
+    assert errs[-1] < 0.02 and stretch[-1] < 0.002
 
 
 def test_sawtooth_brittle_contact_is_one_tooth():
