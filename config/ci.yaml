@@ -111,6 +111,7 @@ wst_cohesive:
   servo:
     servo_every: 5
   record_every: 50
+  delta_max: 1.0e-4        # m, half the thesis-scale window (cost)
   rate_check:
     v_h: [0.1, 0.05]
   size_check:
@@ -120,6 +121,7 @@ wst_cohesive:
   ac_calibration:
     wst_packing: wst_coh_r1
     v_h: 0.1
+    delta_max: 4.0e-4      # m, half the thesis-scale window (cost)
 
 wst_interface:
   seeds: [1]

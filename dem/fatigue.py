@@ -21,8 +21,8 @@ Two integrators (``integrator``):
   ``forward_start = "jump"`` (default, :data:`DEFAULT_FORWARD_START`) starts the forward steps from
   D(dN_C) of eq 5.7 (exact at constant strain); ``"cycle1"`` is the literal text (eq 5.9 at N = 1, then
   eq 5.11). The thesis reports stable lives for dN_C < 1000 (5.6.1.1), which the literal start cannot give
-  (at dN_C = 500 its first jump breaks every contact above about 0.59 eps_max: a life of about 500
-  cycles); so its own stability claim says its scheme did not start that way (docs/fatigue.md).
+  (at dN_C = 500 its first jump breaks every contact strained above 0.86 eps_max: the 4PB beam's life is
+  about 500 cycles); so its own stability claim says its scheme did not start that way (docs/fatigue.md).
 * ``"adaptive"``: the step that is exact at constant strain, D^(1-alpha) += (1-alpha) C eps_a^(1+beta) dN
   / (1+beta), from N = 0, with dN chosen at every step so that no contact's D grows by more than
   ``tol`` (or past 1: a contact reaching 1 lands on it exactly). Its only error is the change of the

@@ -13,6 +13,11 @@ GEOM = dict(width=0.04, height=0.044, crack_length=0.014, w_i=0.002, groove_widt
             support_width=0.008)
 AC = W.CohesiveMaterial(2e10, 4.5, 4e6, 4e6, 100.0)
 ITF = W.CohesiveMaterial(1e6, 1.0, 1.4e4, 1.4e4, 5.5)
+#: the contact reading that the short windows and rates of the instrument tests below are sized for (U_c on
+#: t min R, plates at the AC's mu); the servo, the stop rules, the accounts and the plane profile do not depend
+#: on it, and the readings themselves are tested by test_cohesive_contact_parameters and
+#: test_plate_friction_is_its_own_key
+SIZED = dict(energy_width="radius", plate_mu=None)
 
 
 @pytest.fixture(scope="module")
@@ -96,7 +101,7 @@ def test_servo_drives_the_wedge_ratio_and_the_crack_follows_the_interface(packin
     for servo in (True, False):
         spec = build_wst_interface(packing.particles, g)
         res = W.run_cohesive(spec, AC, weak, v_h=0.01, servo=servo, record_every=50,
-                             delta_max=1.5e-4 if servo else 5e-5, progress=False)
+                             delta_max=1.5e-4 if servo else 5e-5, progress=False, **SIZED)
         fh, fv = res.force_h, res.force_v
         keep = fh > 0.3 * fh.max()
         err[servo] = float(np.median(np.abs(fv[keep] / fh[keep] - tan7)))
@@ -131,7 +136,7 @@ def test_opening_rule_ends_a_run_on_the_softening_branch(packing):
     weak = W.CohesiveMaterial(1e6, 1.0, 1.4e4, 1.4e4, 1.0)
     spec = build_wst_interface(packing.particles, g)
     res = W.run_cohesive(spec, AC, weak, v_h=0.02, record_every=50, stop_opening_factor=1.5, delta_max=1e-3,
-                         progress=False)
+                         progress=False, **SIZED)
     assert res.stop_reason == "opening" and res.n_ruptured > 0
     d_peak = res.delta_h[int(np.argmax(res.force_h))]
     assert 1.5 * d_peak <= res.delta_h[-1] < 1.5 * d_peak + 2e-6  # one record of 50 steps at 20 mm/s: < 2 um
@@ -142,7 +147,7 @@ def test_opening_rule_ends_a_run_on_the_softening_branch(packing):
     f_w = 0.3
     assert res.force_h[-1] > f_w * res.f_max  # (so that the condition has something to do here)
     longer = W.run_cohesive(spec, AC, weak, v_h=0.02, record_every=50, stop_opening_factor=1.5,
-                            window_force_fraction=f_w, delta_max=1e-3, progress=False)
+                            window_force_fraction=f_w, delta_max=1e-3, progress=False, **SIZED)
     assert longer.stop_reason == "opening"
     assert longer.force_h[-1] <= f_w * longer.f_max < longer.force_h[-2]  # ends at the first record below
     n = res.step.size  # bit-identical up to where the shorter window ended
@@ -438,10 +443,9 @@ def test_ac_contact_of_another_energy_width_is_refused(tmp_path):
                                 "energy_width": "radius"}))
     p = argparse.ArgumentParser()
     add_run_arguments(p)
-    same = p.parse_args(["--packing", "x.h5", "--out", "y.nc", "--ac-contact", str(path)])
+    same = p.parse_args(["--packing", "x.h5", "--out", "y.nc", "--ac-contact", str(path), "--energy-width", "radius"])
     assert _ac_material(same).g_c == 100.0
-    other = p.parse_args(["--packing", "x.h5", "--out", "y.nc", "--ac-contact", str(path),
-                          "--energy-width", "diameter"])
+    other = p.parse_args(["--packing", "x.h5", "--out", "y.nc", "--ac-contact", str(path)])  # the default
     with pytest.raises(ConfigError, match="energy_width = 'radius'.*--energy-width 'diameter'"):
         _ac_material(other)
     # the friction after rupture (--mu) reaches the AC material, --int-mu the band's only; a negative one is
@@ -449,7 +453,7 @@ def test_ac_contact_of_another_energy_width_is_refused(tmp_path):
     from dem.commands.wst_cohesive import _interface_material
 
     args = p.parse_args(["--packing", "x.h5", "--out", "y.nc", "--ac-contact", str(path), "--mu", "0.3",
-                         "--int-mu", "0.0", "--int-E", "8e5", "--int-sigma", "1.4e4", "--int-g-c", "5.5",
+                         "--energy-width", "radius", "--int-mu", "0.0", "--int-E", "8e5", "--int-sigma", "1.4e4", "--int-g-c", "5.5",
                          "--thesis-fit"])
     assert _ac_material(args).mu == 0.3 and _interface_material(args)[0].mu == 0.0
     args.int_mu = None
@@ -518,7 +522,7 @@ def test_plane_force_profile_balances_the_opening_force(packing):
     g = InterfaceGeometry(**{**GEOM, "crack_length": 0.0})
     spec = build_dtt(packing.particles, g, grip="edges")
     res = W.run_cohesive(spec, AC, ITF, test="dtt", v_h=0.002, record_every=50, delta_max=2e-5, profile_bins=4,
-                         progress=False)
+                         progress=False, **SIZED)
     f, fh = res.plane_force, res.force_h
     assert f.shape == (fh.size, 4) and res.plane_count.shape == f.shape and res.plane_edges.size == 5
     assert res.plane_edges[0] == 0.0 and res.plane_edges[-1] == pytest.approx(spec.ligament)
@@ -528,7 +532,7 @@ def test_plane_force_profile_balances_the_opening_force(packing):
     np.testing.assert_allclose(f[late].sum(1), fh[late], rtol=0.02)
     spec = build_wst_interface(packing.particles, InterfaceGeometry(**GEOM))
     res = W.run_cohesive(spec, AC, ITF, v_h=0.002, record_every=50, delta_max=4.5e-5, profile_bins=4,
-                         progress=False)
+                         progress=False, **SIZED)
     f, fh = res.plane_force, res.force_h
     assert f[-1, 0] < 0 < f[-1, -1]
     late = res.delta_h > 3.5e-5  # before, the halves are still being set in motion (plane sum 0.6-0.95 F_h)
@@ -550,7 +554,8 @@ def test_energy_account_of_an_interface_wst(packing):
     for alpha, beta in ((0.0, 0.0), (0.7, 0.0), (0.0, 0.05)):
         spec = build_wst_interface(packing.particles, g)
         res = W.run_cohesive(spec, AC, weak, v_h=0.02, record_every=50, stop_opening_factor=1.5,
-                             window_force_fraction=0.3, delta_max=1e-3, alpha=alpha, beta_visc=beta, progress=False)
+                             window_force_fraction=0.3, delta_max=1e-3, alpha=alpha, beta_visc=beta, progress=False,
+                             **SIZED)
         e = W.energy_budget(res)
         p = spec.particles
         ci, cj = spec.pairs
@@ -615,7 +620,7 @@ def test_compiled_servo_is_the_python_servo(packing, kw):
     ends, the final state."""
     spec = build_wst_interface(packing.particles, InterfaceGeometry(**GEOM))
     weak = W.CohesiveMaterial(1e6, 1.0, 1.4e4, 1.4e4, 1.0)
-    common = dict(v_h=0.02, record_every=50, progress=False, **kw)
+    common = dict(v_h=0.02, record_every=50, progress=False, **SIZED, **kw)
     ref = W.run_cohesive(spec, AC, weak, servo_in_kernel=False, **common)
     fast = W.run_cohesive(spec, AC, weak, **common)
     assert ref.n_steps == fast.n_steps and ref.stop_reason == fast.stop_reason
