@@ -27,6 +27,7 @@ COMMANDS = {
     "wst-brittle-figures": ("dem.commands.wst_brittle", "draw thesis Figure 3.13", "figures"),
     "pack": ("dem.commands.pack", "generate a seeded packing (thesis Section 3.3) into HDF5"),
     "inspect": ("dem.commands.inspect", "print the statistics of a packing file"),
+    "export-vtk": ("dem.commands.export_vtk", "ParaView files (VTU, PVD) of a run's saved states (docs/paraview.md)"),
     "bench": ("dem.bench", "run a benchmark and print its figures"),
     "ctt": ("dem.commands.ctt", "one constrained tensile test: E and nu of a packing (thesis 3.4.1)"),
     "elastic-aggregate": ("dem.commands.elastic", "collect CTT runs into the elastic dataset (seed, e_cmod, "

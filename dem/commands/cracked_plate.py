@@ -16,6 +16,7 @@ import sys
 import numpy as np
 
 from dem.commands import add_damping_arguments, require_positive
+from dem.commands.export_vtk import add_states_argument
 from dem.errors import ConfigError
 
 
@@ -34,6 +35,7 @@ def add_run_arguments(p: argparse.ArgumentParser):
     p.add_argument("--ends", choices=("clamped", "free"), default="clamped",
                    help="loaded bands: clamped (x, rotation held) or free (only y prescribed)")
     p.add_argument("--record-every", type=int, default=200, help="steps between records")
+    add_states_argument(p)
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--out", required=True, help="output netCDF")
 
@@ -45,6 +47,7 @@ def run_main(args) -> int:
     from dem.io import write_netcdf
     from dem.packing import load_packing
     from dem.provenance import provenance
+    from dem.states import variables as state_variables
 
     require_positive(args, "e_cmod", "k_ratio", "fn_max", "fs_max", "velocity")
     pk = load_packing(args.packing)
@@ -52,7 +55,8 @@ def run_main(args) -> int:
                            fn_max=args.fn_max, fs_max=args.fs_max, half_crack=args.half_crack,
                            velocity=args.velocity, alpha=args.alpha, beta_visc=args.beta_visc, mu=args.mu,
                            stop_fraction=args.stop_fraction, record_every=args.record_every,
-                           ends=args.ends, progress=False if args.quiet else None)
+                           ends=args.ends, progress=False if args.quiet else None,
+                           save_states_every=args.save_states_every)
     seed = int(pk.params.get("seed", pk.stats.get("seed", -1)))
     cfg = {k: v for k, v in vars(args).items() if not k.startswith("_")}
     # elastic constants of the uncracked plate by the CTT identification (eq 3.10, implicit solve, 2D
@@ -81,6 +85,7 @@ def run_main(args) -> int:
             "break_step": ("break", np.asarray(br["step"], np.int64), {"long_name": "step of the break"}),
             "break_mode": ("break", mode, {"long_name": "break mode", "flag_values": "1 2",
                                            "flag_meanings": "tension shear"}),
+            **state_variables(res.states),
         },
         coords={"step": ("record", res.step)},
         attrs={"title": "Cracked plate in uniaxial tension (thesis 3.5.3.1)", "half_crack": args.half_crack,

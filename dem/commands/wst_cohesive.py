@@ -29,6 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from dem.commands import add_damping_arguments, require_positive
+from dem.commands.export_vtk import add_states_argument
 
 TAN7 = math.tan(math.radians(7.0))
 #: records with F_h below this fraction of F_h,max are left out of the F_v/F_h band (0/0 at the start and
@@ -106,6 +107,7 @@ def add_run_arguments(p):
     p.add_argument("--profile-bins", type=int, default=0,
                    help="record the horizontal force carried across the crack plane in this many bins of "
                         "height, bottom face to crack tip, at every record (variable F_plane; 0: off)")
+    add_states_argument(p)
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--out", required=True)
 
@@ -202,6 +204,7 @@ def run_main(args) -> int:
     from dem.packing import load_packing
     from dem.provenance import provenance
     from dem.specimens.wst_interface import InterfaceGeometry, build_dtt, build_wst_interface
+    from dem.states import variables as state_variables
 
     require_positive(args, "v_h", "eta", "record_every", "max_steps")
     if args.w_i < 0:
@@ -226,7 +229,8 @@ def run_main(args) -> int:
                        window_force_fraction=args.window_force_fraction, delta_max=args.delta_max,
                        max_steps=args.max_steps,
                        progress=False if args.quiet else None, energy_width=args.energy_width,
-                       profile_bins=args.profile_bins, plate_rotation=args.plate_rotation, plate_mu=args.plate_mu)
+                       profile_bins=args.profile_bins, plate_rotation=args.plate_rotation, plate_mu=args.plate_mu,
+                       save_states_every=args.save_states_every)
     p = res.particles
     t = p.thickness
     energy = released_energy(res.delta_h, res.force_h)
@@ -252,6 +256,7 @@ def run_main(args) -> int:
         "x": ("particle", p.x, {"units": "m"}), "y": ("particle", p.y, {"units": "m"}),
         "r": ("particle", p.r, {"units": "m"}),
         "material": ("particle", p.material, {"flag_meanings": "AC interface plate"}),
+        **state_variables(res.states),
     }
     coords = {"step": ("step", res.step), "contact_material": ("contact_material", np.array(["ac", "interface"]))}
     if res.plane_force is not None:

@@ -47,6 +47,7 @@ class TensionResult:
     dt: float = 0.0
     n_steps: int = 0
     wall_s: float = 0.0
+    states: object = None  #: saved states (dem.states.States): the peak, the end, every N-th record
 
 
 def _check(name, value, cond, allowed):
@@ -57,17 +58,21 @@ def _check(name, value, cond, allowed):
 def uniaxial_tension(particles: Particles, width, height, *, e_cmod, k_ratio, fn_max, fs_max, half_crack=0.0,
                      velocity=0.01, band_thickness=None, alpha=0.7, mu=0.5, beta_visc=0.0, bond_gap=None,
                      record_every=200, stop_fraction=0.5, elastic_fraction=0.4, max_steps=2_000_000,
-                     dt_safety=0.8, ends="clamped", progress=None) -> TensionResult:
+                     dt_safety=0.8, ends="clamped", progress=None, save_states_every=None) -> TensionResult:
     """Pull a bonded plate in y until it breaks; returns its Sigma(eps) curve and the peak.
 
     velocity: relative velocity of the two bands [m/s] (each moves at velocity/2).
     band_thickness: height of the clamped bands [m] (default 2 x the largest diameter).
     elastic_fraction: E_2D and nu_2D are fitted on the part of the curve below this fraction of Sigma_max.
     ends: "clamped" (x and rotation of the bands held) or "free" (only y prescribed).
+    save_states_every: records between saved states (dem.states) besides the peak and the end; None: those two.
     alpha: local damping; beta_visc: critical damping ratio of the contact dashpots (thesis eq 3.1-3.2: 0.003).
     """
     import time
 
+    from dem.states import StateRecorder, check_every
+
+    check_every(save_states_every)
     _check("velocity", velocity, velocity > 0, "the loading velocity must be > 0 m/s")
     _check("stop_fraction", stop_fraction, 0 < stop_fraction < 1, "allowed: 0 < stop_fraction < 1")
     _check("ends", ends, ends in ("clamped", "free"), "allowed: 'clamped', 'free'")
@@ -110,6 +115,7 @@ def uniaxial_tension(particles: Particles, width, height, *, e_cmod, k_ratio, fn
         return np.asarray(h["step"]), strain, stress, np.asarray(lateral_series[:strain.size])
 
     state = {"peak": 0.0}
+    states = StateRecorder(sim, save_states_every)
 
     def stop(s):
         # called right after each record (check_every = record_every): the lateral strain of that record
@@ -118,6 +124,7 @@ def uniaxial_tension(particles: Particles, width, height, *, e_cmod, k_ratio, fn
         if stress.size == 0:
             return False
         state["peak"] = max(state["peak"], float(stress.max()))
+        states.at_record(s, float(stress[-1]))
         return state["peak"] > 0 and stress[-1] < stop_fraction * state["peak"] and len(s.breaks["step"]) > 0
 
     t0 = time.perf_counter()
@@ -136,4 +143,5 @@ def uniaxial_tension(particles: Particles, width, height, *, e_cmod, k_ratio, fn
     else:
         e_2d = nu_2d = float("nan")
     return TensionResult(step, strain, stress, lateral, sigma_max, float(strain[k]), e_2d, nu_2d, n_bonds, n_cut,
-                         coordination, {k_: list(v) for k_, v in sim.breaks.items()}, sim.dt, sim.step, wall)
+                         coordination, {k_: list(v) for k_, v in sim.breaks.items()}, sim.dt, sim.step, wall,
+                         states.finish(sim))

@@ -179,6 +179,8 @@ class CohesiveResult:
     #: (2,) AC, interface: sum of U_c (eq 4.13) over the contacts that ruptured [J], what they would have
     #: dissipated had each followed the envelope of one mode (Figure C.1)
     u_c_ruptured: np.ndarray | None = None
+    #: saved states (dem.states.States): the peak of F_h, the end and every save_states_every-th record
+    states: object = None
 
 
 def _series(sim):
@@ -356,7 +358,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
                  alpha=0.7, beta_visc=0.0, record_every=200, stop_fraction=0.02,
                  stop_opening_factor=None, window_force_fraction=None, delta_max=None, max_steps=20_000_000,
                  progress=None, energy_width=DEFAULT_ENERGY_WIDTH, profile_bins=0, plate_rotation="held",
-                 plate_mu=DEFAULT_PLATE_MU, servo_in_kernel=True) -> CohesiveResult:
+                 plate_mu=DEFAULT_PLATE_MU, servo_in_kernel=True, save_states_every=None) -> CohesiveResult:
     """Open a cohesive WST (servo of eq 4.15) or DTT specimen at v_h [m/s] until rupture, or until delta_h
     reaches ``stop_opening_factor`` (> 1, None: off) x the opening at the largest F_h so far and F_h is at
     most ``window_force_fraction`` (0 < f < 1; None: no force condition) x F_h,max, or ``delta_max`` [m]
@@ -371,7 +373,12 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     whose contact material differs from the AC's only in mu. Ignored by the DTT, whose pins are bonded).
     ``servo_in_kernel``: held plates under the servo run their ramp and eq 4.15 compiled inside each chunk
     of steps (``_servo_chunk_kernel``); False runs them in Python after every step, the reference that the
-    tests compare with (bit-identical and slower: docs/cohesive.md, seventh session)."""
+    tests compare with (bit-identical and slower: docs/cohesive.md, seventh session).
+    ``save_states_every``: records between saved states (:mod:`dem.states`) besides the peak of F_h and
+    the end; None: those two."""
+    from dem.states import StateRecorder, check_every
+
+    check_every(save_states_every)
     if test not in ("wst", "dtt"):
         raise ConfigError(f"test = {test!r}; allowed: wst, dtt")
     if not (v_h > 0 and math.isfinite(v_h)):
@@ -475,6 +482,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     e_start = sim.energy.copy()
     rec_fracture = []
     rec_stored = []  # per record: elastic energy of the contact springs plus kinetic energy [J]
+    states = StateRecorder(sim, save_states_every)
 
     def record_extras(s, n_records):
         """Extend the per-record extras to n_records entries with the current state: y_load and m_support
@@ -577,6 +585,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         if not h["step"]:
             return False
         record_extras(s, len(h["step"]))  # a new record: where F_h acts on the plates, the plane's profile
+        states.at_record(s, 0.5 * (h["left.fx"][-1] - h["right.fx"][-1]))  # F_h: the peak's state
         dh = h["right.ux"][-1] - h["left.ux"][-1]
         if dh >= delta_max:
             state["reason"] = "delta_max"
@@ -636,7 +645,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
                           (ac.mu if plate_mu is None else float(plate_mu)) if test == "wst" else math.nan,
                           *(float(sim.energy[k] - e_start[k]) for k in (kernels.E_WORK, kernels.E_DAMPING,
                                                                         kernels.E_FRICTION, kernels.E_DASHPOT)),
-                          fracture_holding, u_c_ruptured)
+                          fracture_holding, u_c_ruptured, states.finish(sim))
 
 
 def support_moment(sim, group, x_plane) -> float:
