@@ -124,7 +124,7 @@ def aggregate_main(args) -> int:
         data["shear_kt_bar_bound"] = (("shear_seed",), np.array(kt_bar)[order],
                                       {"units": "Pa/m", "long_name": "bound of the double lap's K_t (homogeneous bar)"})
         if fit["setup"] in setups:
-            metrics["interface.Kt_max"] = ensemble(np.array(kt_intact)[order][:, setups.index(fit["setup"])],
+            metrics["interface.Kt_intact"] = ensemble(np.array(kt_intact)[order][:, setups.index(fit["setup"])],
                                                    seeds=sorted(seeds),
                                                    note=f"K_t of the intact beam, {fit['setup']} shear test, Pa/m")
         metrics["interface.Kt_bar_bound"] = ensemble(np.array(kt_bar)[order], seeds=sorted(seeds),
@@ -453,6 +453,15 @@ def figures_main(args) -> int:
             if b != "none":
                 ax.axhline(ds["fv0_sweep_bonded_ratio"].values[:, a].mean(), color=col, ls=":", lw=0.8,
                            label=f"{label.get(b, b)}, bonded")
+        if "shear_kt" in ds and fit["setup"] in json.loads(ds.attrs["shear_setups"]):   # K_t of each point
+            kt_of = dict(zip(ds["shear_kn_int"].values.tolist(), ds["shear_kt"].values[
+                :, json.loads(ds.attrs["shear_setups"]).index(fit["setup"])].mean(axis=0)))
+            for x, y in zip(kn, ratio[:, bars.index("none")].mean(axis=0) if "none" in bars else []):
+                if float(x) in kt_of:
+                    ax.annotate(f"K_t = {kt_of[float(x)] / 1e9:.2f}", (x, y), textcoords="offset points",
+                                xytext=(4, -12), fontsize=7)
+            ax.text(0.02, 0.97, f"K_t [GPa/m]: {fit['setup']} shear test", transform=ax.transAxes, fontsize=7,
+                    va="top")
         ax.axhline(1.0, color="k", lw=0.5)
         ax.axhline(5 / 32, color="0.5", ls="--", lw=0.8, label="I_min/I_max = 5/32")
         ax.set_xscale("log")
