@@ -32,7 +32,7 @@ PROVENANCE_KEYS = ("dem_version", "git_commit", "package_versions", "config", "c
                    "seed")
 
 
-def _mesh(states: States, k: int, kind: str, field: dict):
+def _mesh(states: States, k: int, kind: str):
     import meshio
 
     s = states.states[k]
@@ -42,15 +42,32 @@ def _mesh(states: States, k: int, kind: str, field: dict):
         return meshio.Mesh(points, [("vertex", np.arange(s.x.size, dtype=np.int64).reshape(-1, 1))],
                            point_data={"radius": np.asarray(states.r, np.float64), "displacement": disp,
                                        "rotation": s.theta - states.theta0,
-                                       "material": np.asarray(states.material, np.int16)},
-                           field_data=field)
+                                       "material": np.asarray(states.material, np.int16)})
     c = s.contacts
     cells = np.column_stack([c["i"], c["j"]]).astype(np.int64).reshape(-1, 2)
     data = {"law": c["law"].astype(np.int8), "material": c["material"].astype(np.int16),
             "normal_force": c["fn"].astype(np.float64), "shear_force": c["fs"].astype(np.float64),
             "damage": c["damage"].astype(np.float64), "broken": c["broken"].astype(np.int8)}
-    return meshio.Mesh(points, [("line", cells)], cell_data={k_: [v] for k_, v in data.items()},
-                       field_data=field)
+    return meshio.Mesh(points, [("line", cells)], cell_data={k_: [v] for k_, v in data.items()})
+
+
+_VTK_TYPES = {np.dtype(np.int8): "Int8", np.dtype(np.uint8): "UInt8", np.dtype(np.int64): "Int64",
+              np.dtype(np.float64): "Float64"}
+
+
+def _with_field_data(path: Path, field: dict):
+    """Insert ``field`` as the grid's FieldData (ascii arrays) into the VTU file that meshio wrote at ``path``
+    (meshio 5.3 reads FieldData but does not write it)."""
+    arrays = []
+    for name, v in field.items():
+        v = np.asarray(v).ravel()
+        text = " ".join(repr(float(a)) if v.dtype.kind == "f" else str(int(a)) for a in v)
+        arrays.append(f'<DataArray type="{_VTK_TYPES[v.dtype]}" Name="{name}" NumberOfTuples="{v.size}" '
+                      f'format="ascii">{text}</DataArray>')
+    xml = path.read_text()
+    tag = "<UnstructuredGrid>"
+    assert xml.count(tag) == 1, "unexpected meshio VTU layout"
+    path.write_text(xml.replace(tag, tag + "\n<FieldData>\n" + "\n".join(arrays) + "\n</FieldData>"))
 
 
 def _pvd(entries, comment: str) -> str:
@@ -83,7 +100,8 @@ def export(states: States, run_attrs: dict, outdir, run_name: str = "run", expor
         for kind in entries:
             name = f"{kind}_{k:04d}.vtu"
             with atomic_path(out / name) as tmp:
-                meshio.write(tmp, _mesh(states, k, kind, field), file_format="vtu")
+                meshio.write(tmp, _mesh(states, k, kind), file_format="vtu")
+                _with_field_data(tmp, field)
             entries[kind].append((s.time, name))
             written.append(out / name)
     comment = (f"dem export-vtk of {run_name}: seed {seed}, git commit {prov.get('git_commit', 'unknown')}, "
