@@ -183,7 +183,7 @@ def aggregate_main(args) -> int:
             runs.setdefault(str(d.attrs["case"]), []).append(
                 (int(d.attrs["seed"]), d["n_cycles"].values, d["ratio"].values, float(d.attrs["cycles_to_stop"]),
                  str(d.attrs["stopped_by"]), float(d["force"].values[0]) if d["force"].size else float("nan")))
-    life = {}
+    life, life_seed = {}, {}
     if runs:
         cnames = sorted(runs)
         seeds = sorted({r[0] for v in runs.values() for r in v})
@@ -202,6 +202,7 @@ def aggregate_main(args) -> int:
             # the mean over the seeds this case ran (nan where one of them did not reach the level)
             mean_cycles[a] = np.mean(ncyc[a, present], axis=0)
             life[name] = float(np.mean(lives[a, present]))
+            life_seed[name] = {seeds[b]: float(lives[a, b]) for b in present}
             n_seeds[a] = len(present)
         data["fatigue_cycles"] = (("fatigue_case", "fatigue_seed", "level"), ncyc,
                                   {"units": "cycles", "long_name": "N_C at F_v/F_v0 = level"})
@@ -242,7 +243,16 @@ def aggregate_main(args) -> int:
         metrics[row.replace("Fv0_R", "Fv0_reduction")] = seed_ensemble(1.0 - per_seed(name) / per_seed(nr), name)
     for row in ("coupled.life_ratio_smooth", "fiber.life_ratio_stiff"):
         a, b = ROW_CASES[row]
-        metrics[row] = life.get(a, float("nan")) / life.get(b, float("nan"))
+        both = sorted(set(life_seed.get(a, {})) & set(life_seed.get(b, {})))
+        ratio = life.get(a, float("nan")) / life.get(b, float("nan"))
+        unreachable = [n for n in (a, b) if runs.get(n) and all(r[4] == "unreachable_kt" for r in runs[n])]
+        note = (f"{', '.join(unreachable)}: K_t outside the {fit['setup']} shear test's reach; no beam" if unreachable
+                else f"mean life of {a} / mean life of {b}; std of the per-beam ratios")
+        if both:   # the row's value: the ratio of the mean lives; std and n: the per-beam ratios
+            metrics[row] = ensemble([life_seed[a][s] / life_seed[b][s] for s in both], seeds=both, value=ratio,
+                                    note=note)
+        else:
+            metrics[row] = ratio
     if "grid_150" in life and "NR_150" in life:
         metrics["fiber.life_ratio_bonded"] = life["grid_150"] / life["NR_150"]
     metrics = {k: (v if isinstance(v, dict) or (v is not None and math.isfinite(v)) else None)
@@ -295,6 +305,11 @@ def _fv0_sweep(paths, data, attrs, metrics, ensemble):
     return seeds, bars, kn, ratio, bonded
 
 
+def _std(vals):
+    """The seed standard deviation (ddof = 1) as table text; '-' for one seed."""
+    return f"{np.std(vals, ddof=1):.4f}" if len(vals) > 1 else "-"
+
+
 def _fv0_table(sweep, data, attrs, fit):
     """The Markdown table of the F_v0 sweep: one row per beam and k_n,int, the seeds' ratios, mean and std,
     and K_t of the fitted set-up's shear test at that k_n,int (mean over the shear runs' seeds)."""
@@ -318,13 +333,13 @@ def _fv0_table(sweep, data, attrs, fit):
         if b != "none":
             vals = bonded[:, a]
             lines.append(f"| {label.get(b, b)} | bonded | - | " + " | ".join(f"{v:.4f}" for v in vals)
-                         + f" | {vals.mean():.4f} | {vals.std(ddof=1) if vals.size > 1 else float('nan'):.4f} |")
+                         + f" | {vals.mean():.4f} | {_std(vals)} |")
         for k, x in enumerate(kn):
             vals = ratio[:, a, k]
             k_t = kt.get(float(x))
             lines.append(f"| {label.get(b, b)} | {x:.3g} | {'-' if k_t is None else f'{k_t / 1e9:.3f}'} | "
                          + " | ".join(f"{v:.4f}" for v in vals)
-                         + f" | {vals.mean():.4f} | {vals.std(ddof=1) if vals.size > 1 else float('nan'):.4f} |")
+                         + f" | {vals.mean():.4f} | {_std(vals)} |")
     return head + "\n".join(lines) + "\n"
 
 
