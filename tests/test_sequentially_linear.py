@@ -366,7 +366,7 @@ def test_small_cracked_plate_matches_the_converged_explicit_engine(small_plate):
 
 def test_small_brittle_wst_matches_the_explicit_engine():
     # the reduced campaign's brittle WST (60 mm square, R 1.5 mm, 429 disks, a/b = 0.4) opened by the explicit
-    # engine at 5 mm/s (measured: F_h,max 6,647 / 6,433 / 6,430 N at 20 / 10 / 5 mm/s, converged to 0.06 %)
+    # engine at 10 mm/s (measured: F_h,max 6,647 / 6,433 / 6,430 N at 20 / 10 / 5 mm/s: converged to 0.06 %)
     from dem.experiments.wst import run_brittle_wst
     from dem.experiments.wst_quasi_static import brittle_wst_quasi_static
     from dem.packing import generate_packing
@@ -377,8 +377,8 @@ def test_small_brittle_wst_matches_the_explicit_engine():
                     plate_height=0.006)
     c = dict(e_cmod=2e10, k_ratio=3.5, fn_max=6e3, fs_max=6e3)
     qs = brittle_wst_quasi_static(pk.particles, g, 0.4, stop_fraction=0.35, **c)
-    ex = run_brittle_wst(pk.particles, g, 0.4, v_h=0.005, stop_fraction=0.35, progress=False, **c)
-    assert abs(qs.f_max / ex.f_max - 1) < 0.03            # measured -0.09 %
+    ex = run_brittle_wst(pk.particles, g, 0.4, v_h=0.01, stop_fraction=0.35, progress=False, **c)
+    assert abs(qs.f_max / ex.f_max - 1) < 0.03            # measured -0.15 %
     qb = qs.rupture.breaks()
     n = int(0.8 * min(len(qb["contact_i"]), len(ex.breaks["contact_i"])))
     a = set(zip(qb["contact_i"][:n], qb["contact_j"][:n]))
