@@ -16,7 +16,6 @@ import sys
 import numpy as np
 
 from dem.commands import add_damping_arguments, require_positive
-from dem.commands.export_vtk import add_states_argument
 from dem.errors import ConfigError
 
 
@@ -35,7 +34,9 @@ def add_run_arguments(p: argparse.ArgumentParser):
     p.add_argument("--ends", choices=("clamped", "free"), default="clamped",
                    help="loaded bands: clamped (x, rotation held) or free (only y prescribed)")
     p.add_argument("--record-every", type=int, default=200, help="steps between records")
-    add_states_argument(p)
+    p.add_argument("--save-states-every", type=int, default=None, metavar="N",
+                   help="also save the state (positions, contacts, forces, damage, broken flags) every N records; "
+                        "default: the peak and the end (python -m dem export-vtk, docs/paraview.md)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--out", required=True, help="output netCDF")
 

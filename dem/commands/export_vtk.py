@@ -14,13 +14,6 @@ from pathlib import Path
 from dem.errors import ConfigError
 
 
-def add_states_argument(p):
-    """--save-states-every of the run commands whose states export-vtk writes (dem.states)."""
-    p.add_argument("--save-states-every", type=int, default=None, metavar="N",
-                   help="also save the state (positions, rotations, contacts, forces, damage, broken flags) every N "
-                        "records; default: the peak and the end only (python -m dem export-vtk)")
-
-
 def add_arguments(p):
     p.add_argument("run", help="run netCDF file with saved states (cracked-plate, wst-cohesive)")
     p.add_argument("--out", required=True, help="output directory (created)")

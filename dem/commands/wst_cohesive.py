@@ -29,7 +29,6 @@ from pathlib import Path
 import numpy as np
 
 from dem.commands import add_damping_arguments, require_positive
-from dem.commands.export_vtk import add_states_argument
 
 TAN7 = math.tan(math.radians(7.0))
 #: records with F_h below this fraction of F_h,max are left out of the F_v/F_h band (0/0 at the start and
@@ -107,7 +106,9 @@ def add_run_arguments(p):
     p.add_argument("--profile-bins", type=int, default=0,
                    help="record the horizontal force carried across the crack plane in this many bins of "
                         "height, bottom face to crack tip, at every record (variable F_plane; 0: off)")
-    add_states_argument(p)
+    p.add_argument("--save-states-every", type=int, default=None, metavar="N",
+                   help="also save the state (positions, contacts, forces, damage, broken flags) every N records; "
+                        "default: the peak and the end (python -m dem export-vtk, docs/paraview.md)")
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--out", required=True)
 
