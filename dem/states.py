@@ -96,45 +96,46 @@ class StateRecorder:
         keys = c.keys(self.n)
         order = np.argsort(keys, kind="stable")
         self._keys0, self._material0 = keys[order], c.material[order].copy()
-        self._broken = np.zeros(0, np.int64)  # sorted keys of the broken pairs so far
-        self._n_breaks = 0
         self._last = -1
         self._peak_value = -np.inf
         self._peak = None
         self._saved = []
 
-    def _broken_keys(self, sim):
-        b = sim.breaks
-        if len(b["step"]) > self._n_breaks:
-            ci = np.asarray(b["contact_i"][self._n_breaks:], np.int64)
-            cj = np.asarray(b["contact_j"][self._n_breaks:], np.int64)
-            new = np.minimum(ci, cj) * np.int64(self.n) + np.maximum(ci, cj)
-            self._broken = np.union1d(self._broken, new)
-            self._n_breaks = len(b["step"])
-        return self._broken
+    def _broken_keys(self, breaks, n_breaks):
+        """Sorted keys i n + j of the first ``n_breaks`` broken pairs."""
+        ci = np.asarray(breaks["contact_i"][:n_breaks], np.int64)
+        cj = np.asarray(breaks["contact_j"][:n_breaks], np.int64)
+        return np.unique(np.minimum(ci, cj) * np.int64(self.n) + np.maximum(ci, cj))
 
-    def snapshot(self, sim) -> State:
-        """The current state (record: the latest one)."""
+    def snapshot(self, sim):
+        """The current state as plain copies of the arrays (cheap: the peak so far is taken at every record
+        of the rising branch and most are overtaken); :meth:`_state` makes a State of one."""
         p, c = sim.p, sim.c
-        broken_keys = self._broken_keys(sim)
-        keys = c.keys(self.n)
+        return (int(sim.step), float(sim.time), len(sim.history["step"]) - 1, len(sim.breaks["step"]),
+                p.x.copy(), p.y.copy(), p.theta.copy(),
+                # i, j and material change only by a new contact list (a rebuild makes new arrays): shared
+                {**{k: getattr(c, k) for k in ("i", "j", "material")},
+                 **{k: getattr(c, k).copy() for k in ("law", "fn", "fs", "damage")}})
+
+    def _state(self, raw, breaks) -> State:
+        step, time, record, n_breaks, x, y, theta, c = raw
+        broken_keys = self._broken_keys(breaks, n_breaks)
+        keys = c["i"] * np.int64(self.n) + c["j"]
         broken = np.isin(keys, broken_keys)
-        gap = np.hypot(p.x[c.j] - p.x[c.i], p.y[c.j] - p.y[c.i]) - (p.r[c.i] + p.r[c.j])
-        keep = np.nonzero((c.law != LINEAR) | (gap < 0.0) | broken)[0]
+        gap = np.hypot(x[c["j"]] - x[c["i"]], y[c["j"]] - y[c["i"]]) - (self.r[c["i"]] + self.r[c["j"]])
+        keep = np.nonzero((c["law"] != LINEAR) | (gap < 0.0) | broken)[0]
         parted = np.setdiff1d(broken_keys, keys[keep], assume_unique=True)  # broken, no longer in the list
         pos = np.minimum(np.searchsorted(self._keys0, parted), max(self._keys0.size - 1, 0))
         mat0 = self._material0[pos] if self._keys0.size else np.zeros(parted.size, np.int16)
         zero = np.zeros(parted.size)
-        cols = {"i": (c.i[keep], parted // self.n), "j": (c.j[keep], parted % self.n),
-                "law": (c.law[keep], np.full(parted.size, LINEAR)), "material": (c.material[keep], mat0),
-                "fn": (c.fn[keep], zero), "fs": (c.fs[keep], zero),
-                "damage": (np.where(broken[keep], 1.0, c.damage[keep]), zero + 1.0),
+        cols = {"i": (c["i"][keep], parted // self.n), "j": (c["j"][keep], parted % self.n),
+                "law": (c["law"][keep], np.full(parted.size, LINEAR)), "material": (c["material"][keep], mat0),
+                "fn": (c["fn"][keep], zero), "fs": (c["fs"][keep], zero),
+                "damage": (np.where(broken[keep], 1.0, c["damage"][keep]), zero + 1.0),
                 "broken": (broken[keep], np.ones(parted.size, bool))}
         merged = {k: np.concatenate(v).astype(CONTACT_FIELDS[k][0]) for k, v in cols.items()}
         order = np.lexsort((merged["j"], merged["i"]))
-        contacts = {k: v[order] for k, v in merged.items()}
-        record = len(sim.history["step"]) - 1
-        return State(int(sim.step), float(sim.time), record, p.x.copy(), p.y.copy(), p.theta.copy(), contacts)
+        return State(step, time, record, x, y, theta, {k: v[order] for k, v in merged.items()})
 
     def at_record(self, sim, value):
         """After a record (once per record; later calls before the next one do nothing): keep the state if
@@ -143,22 +144,22 @@ class StateRecorder:
         if k < 0 or k == self._last:
             return
         self._last = k
-        state = None
+        raw = None
         if value > self._peak_value:
             self._peak_value = value
-            state = self._peak = self.snapshot(sim)
+            raw = self._peak = self.snapshot(sim)
         if self.every is not None and k % self.every == 0:
-            self._saved.append(state or self.snapshot(sim))
+            self._saved.append(self._state(raw or self.snapshot(sim), sim.breaks))
 
     def finish(self, sim) -> States:
         """The saved states, by step: the peak, the end (the current state) and the every-th records."""
-        end = self.snapshot(sim)
-        by_step = {s.step: s for s in self._saved}
-        if self._peak is not None:
-            by_step[self._peak.step] = self._peak
+        by_step = {q.step: q for q in self._saved}
+        end = self._state(self.snapshot(sim), sim.breaks)
         by_step[end.step] = end
+        peak_step = end.step if self._peak is None else self._peak[0]
+        if peak_step not in by_step:
+            by_step[peak_step] = self._state(self._peak, sim.breaks)
         steps = sorted(by_step)
-        peak_step = self._peak.step if self._peak is not None else end.step
         return States(self.r, self.material, self.x0, self.y0, self.theta0, [by_step[s] for s in steps],
                       np.array([s == peak_step for s in steps]), np.array([s == end.step for s in steps]))
 
