@@ -66,7 +66,9 @@ def _with_field_data(path: Path, field: dict):
                       f'format="ascii">{text}</DataArray>')
     xml = path.read_text()
     tag = "<UnstructuredGrid>"
-    assert xml.count(tag) == 1, "unexpected meshio VTU layout"
+    if xml.count(tag) != 1:
+        raise RuntimeError(f"{path}: the VTU file has no single {tag} (a meshio other than 5.3?); cannot add "
+                           "the field data")
     path.write_text(xml.replace(tag, tag + "\n<FieldData>\n" + "\n".join(arrays) + "\n</FieldData>"))
 
 
