@@ -6,7 +6,10 @@ converged) and the sequentially linear run (:mod:`dem.experiments.tension_quasi_
 both to 0.5 Sigma_max after the peak. Reported per plate: Sigma_max of each run, the relative differences,
 the Jaccard index |A & B| / |A | B| of the first 80 % broken bonds (80 % of the smaller of the two counts,
 in each run's own order; also between the explicit runs at successive rates, the metric's own spread),
-the break counts, the solver counters and the wall times.
+how many breaks both runs share at the start of their lists in the same order, the distance from each
+quasi-static break to the nearest explicit one (median, 90 %, max), the break counts, the solver counters
+and the wall times. (The Jaccard index by order is low where the crack runs unstably after the peak:
+the quasi-static sequence takes the weaker tip to the end first, the explicit run drives both at once.)
 
   nice python benchmarks/rupture_validation.py --packing P.h5 --half-crack 0 0.006 \
       --velocities 0.01 0.005 0.0025 --json out.json
@@ -39,6 +42,25 @@ def jaccard_first(breaks_a, breaks_b, fraction=0.8):
     return len(a & b) / max(len(a | b), 1), n
 
 
+def leading_identical(breaks_a, breaks_b):
+    """How many breaks the two runs share at the start of their lists, in the same order."""
+    k = 0
+    ia, ja, ib, jb = breaks_a["contact_i"], breaks_a["contact_j"], breaks_b["contact_i"], breaks_b["contact_j"]
+    while k < min(len(ia), len(ib)) and sorted((ia[k], ja[k])) == sorted((ib[k], jb[k])):
+        k += 1
+    return k
+
+
+def path_distance(breaks_a, breaks_b):
+    """Distance [m] from each break of run a to the nearest break of run b: (median, 90 % quantile, max)."""
+    ax, ay = np.asarray(breaks_a["x"]), np.asarray(breaks_a["y"])
+    bx, by = np.asarray(breaks_b["x"]), np.asarray(breaks_b["y"])
+    if ax.size == 0 or bx.size == 0:
+        return float("nan"), float("nan"), float("nan")
+    d = np.sqrt((ax[:, None] - bx[None, :]) ** 2 + (ay[:, None] - by[None, :]) ** 2).min(axis=1)
+    return float(np.median(d)), float(np.quantile(d, 0.9)), float(d.max())
+
+
 def compare_plate(particles, width, height, half_crack, velocities, closure="normal", refactor_iters=40):
     from dem.experiments.tension import uniaxial_tension
     from dem.experiments.tension_quasi_static import uniaxial_tension_quasi_static
@@ -66,7 +88,9 @@ def compare_plate(particles, width, height, half_crack, velocities, closure="nor
         out["explicit"][str(v)] = {"sigma_max": ex.sigma_max, "n_breaks": len(ex.breaks["step"]),
                                    "n_steps": ex.n_steps, "wall_s": wall,
                                    "qs_minus_explicit": (qs.sigma_max - ex.sigma_max) / ex.sigma_max,
-                                   "jaccard_first80": jac, "n_compared": n80}
+                                   "jaccard_first80": jac, "n_compared": n80,
+                                   "leading_identical": leading_identical(qb, ex.breaks),
+                                   "qs_to_explicit_distance_m": path_distance(qb, ex.breaks)}
     vs = sorted(velocities, reverse=True)
     for a, b in zip(vs, vs[1:]):
         sa, sb = out["explicit"][str(a)]["sigma_max"], out["explicit"][str(b)]["sigma_max"]
