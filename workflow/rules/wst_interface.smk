@@ -513,34 +513,28 @@ rule wst_int_mean:
         "python -m dem wst-cohesive-mean --out {output.curve} --metrics {output.metrics} {input} > {log} 2>&1"
 
 
+def wsti_rate_fast_runs(wildcards=None):
+    """The default point's runs at the campaign rate on the servo check's specimens (the rate check)."""
+    tag = _wsti_default_tag()
+    return [f"results/wst_interface/{tag}/seed{s}.nc" for s in WSTI_SERVO["seeds"] if s in _wsti_seeds(tag)]
+
+
 rule wst_int_metrics:
     input:
         points=wsti_point_metrics,
         servo="results/wst_interface/servo_check/point.json",
+        fast=wsti_rate_fast_runs,
+        slow=wsti_servo_runs,
     output:
         "results/wst_interface/metrics.json",
     params:
-        code=code_version("wst-cohesive-mean"),
+        code=code_version("wst-interface-metrics"),
+    log:
+        "results/logs/wst_interface/metrics.log",
     threads: 1
-    run:
-        import json
-        import math
-
-        from dem.io import atomic_path
-
-        tan7 = math.tan(math.radians(7.0))
-        out = {}
-        # the scorecard row: the servo check at the thesis's rate; "_campaign": every sweep point's run
-        for name, paths in (("", [input.servo]), ("_campaign", input.points)):
-            pts = [json.loads(Path(p).read_text()) for p in paths]
-            for suffix in ("", "_after_half_peak"):
-                lo = min(p[f"fv_over_fh_min{suffix}"] for p in pts)
-                hi = max(p[f"fv_over_fh_max{suffix}"] for p in pts)
-                out[f"wst_int.Fv_over_Fh_band{name}{suffix}"] = lo if abs(lo - tan7) > abs(hi - tan7) else hi
-                out[f"wst_int.Fv_over_Fh_min{name}{suffix}"] = lo
-                out[f"wst_int.Fv_over_Fh_max{name}{suffix}"] = hi
-        with atomic_path(output[0]) as tmp:
-            tmp.write_text(json.dumps(out, indent=2, sort_keys=True) + "\n")
+    shell:
+        "python -m dem wst-interface-metrics --servo-point {input.servo} --points {input.points} "
+        "--fast-runs {input.fast} --slow-runs {input.slow} --out {output} > {log} 2>&1"
 
 
 rule dtt_run:

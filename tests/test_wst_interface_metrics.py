@@ -1,0 +1,57 @@
+"""The interface WST campaign's metrics: the F_v/F_h band of eq 4.15 and the default point's rate check."""
+import json
+import math
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from dem.analysis.wst_interface import fv_band_metrics, rate_change
+from dem.errors import ConfigError
+
+TAN7 = math.tan(math.radians(7.0))
+
+
+def _pt(lo, hi, lo2=None, hi2=None):
+    return {"fv_over_fh_min": lo, "fv_over_fh_max": hi, "fv_over_fh_min_after_half_peak": lo2 or lo,
+            "fv_over_fh_max_after_half_peak": hi2 or hi}
+
+
+def test_band_reports_the_end_farther_from_tan7():
+    m = fv_band_metrics({"": [_pt(0.110, 0.130)], "_campaign": [_pt(0.120, 0.125), _pt(0.075, 0.124)]}, TAN7)
+    assert m["wst_int.Fv_over_Fh_band"] == 0.110            # |0.110 - 0.1228| = 0.013 > |0.130 - 0.1228| = 0.007
+    assert m["wst_int.Fv_over_Fh_min_campaign"] == 0.075 and m["wst_int.Fv_over_Fh_max_campaign"] == 0.125
+    assert m["wst_int.Fv_over_Fh_band_campaign"] == 0.075   # the low end is 0.048 off, the high one 0.002
+    with pytest.raises(ConfigError, match="no point metrics"):
+        fv_band_metrics({"": []}, TAN7)
+
+
+def test_rate_change_by_hand_on_the_common_seeds():
+    m = rate_change({1: 1008.0, 2: 950.0, 3: 990.0}, {1: 841.0})
+    assert m["wst_int.rate_change"] == pytest.approx((1008.0 - 841.0) / 841.0, rel=1e-15)   # 0.1986
+    assert set(m) == {"wst_int.rate_change", "wst_int.rate_change_seed1"}
+    m = rate_change({1: 100.0, 2: 97.0}, {1: 101.0, 2: 100.0})
+    assert m["wst_int.rate_change"] == pytest.approx(0.03)   # seed 2 is the worse pair
+    with pytest.raises(ConfigError, match="one seed at both rates"):
+        rate_change({2: 1.0}, {1: 1.0})
+
+
+def test_command_reads_the_runs(tmp_path):
+    from dem.cli import main
+
+    runs = {}
+    for name, seed, f in (("fast1", 1, 880.0), ("fast2", 2, 900.0), ("slow1", 1, 800.0)):
+        p = tmp_path / f"{name}.nc"
+        xr.Dataset({"F_h": ("step", np.array([0.0, f]))}, attrs={"seed": seed, "f_max": f}).to_netcdf(
+            p, engine="h5netcdf")
+        runs[name] = str(p)
+    pts = []
+    for k, (lo, hi) in enumerate(((0.11, 0.13), (0.10, 0.12))):
+        p = tmp_path / f"point{k}.json"
+        p.write_text(json.dumps(_pt(lo, hi)))
+        pts.append(str(p))
+    out = tmp_path / "m.json"
+    assert main(["wst-interface-metrics", "--servo-point", pts[0], "--points", *pts, "--fast-runs", runs["fast1"],
+                 runs["fast2"], "--slow-runs", runs["slow1"], "--out", str(out)]) == 0
+    m = json.loads(out.read_text())
+    assert m["wst_int.rate_change"] == pytest.approx(0.1) and m["wst_int.Fv_over_Fh_band_campaign"] == 0.10
