@@ -570,6 +570,11 @@ rows:
     converged: n.a.
     section: "5.8.2, Figure 5.29"
     why: The whole range must be reachable for the K_t sweep of the thesis.
+    info: >-
+      The range's top (1.48, 1.63 GPa/m) is above what the thesis's own shear test can give: its K_t,max is
+      the intact beam's (5.8.2.1), and an intact 630 x 100 mm beam of E = 11 GPa loaded end to end has
+      K_t = E h / (2 L^2) = 1.39 GPa/m (docs/fiber.md). Read with fiber.shear_test.setup: double_lap, whose
+      sweep reaches 0.27-1.13 GPa/m; rigid_layers reaches the whole range (every K_t a soft interface).
 
   - id: interface.Fv0_loss_Kt0.47
     quantity: initial stiffness loss 1 - F_v0(K_t = 0.47 GPa/m) / F_v0(bonded beam)
@@ -600,6 +605,11 @@ rows:
     converged: n.a.
     section: "5.8.4, Table 5.1"
     why: F_v0 scales with E (2 % calibration tolerance) and the thesis's beams match beam theory to 0.7 %.
+    info: >-
+      K_t = 1.48 GPa/m is above what the thesis's own shear test can give: its K_t,max is the intact beam's
+      (5.8.2.1), and an intact 630 x 100 mm beam of E = 11 GPa loaded end to end has K_t = E h / (2 L^2) =
+      1.39 GPa/m (ours measured: 1.31 at E = 10.4 GPa; docs/fiber.md). Read with fiber.shear_test.setup:
+      double_lap; rigid_layers reaches it, as a soft interface.
 
   - id: coupled.Fv0_R_150_Kt1.38
     quantity: F_v0 of the reinforced beam, 150 um/m, K_t = 1.38 GPa/m (reduction 17 %)
@@ -618,6 +628,11 @@ rows:
     converged: n.a.
     section: "5.8.4, Table 5.1"
     why: As coupled.Fv0_R_150_Kt1.48.
+    info: >-
+      K_t = 1.48 GPa/m is above what the thesis's own shear test can give: its K_t,max is the intact beam's
+      (5.8.2.1), and an intact 630 x 100 mm beam of E = 11 GPa loaded end to end has K_t = E h / (2 L^2) =
+      1.39 GPa/m (ours measured: 1.31 at E = 10.4 GPa; docs/fiber.md). Read with fiber.shear_test.setup:
+      double_lap; rigid_layers reaches it, as a soft interface.
 
   - id: coupled.Fv0_R_135_Kt1.38
     quantity: F_v0 of the reinforced beam, 135 um/m, K_t = 1.38 GPa/m (reduction 16 %)
@@ -645,3 +660,8 @@ rows:
     converged: n.a.
     section: "5.8.3, Figure 5.34 (a modest gain, visible after F_v/F_v0 = 0.7)"
     why: A gain (above 1) that is modest, well short of the smooth interface's doubling.
+    info: >-
+      K_t = 1.63 GPa/m is above what the thesis's own shear test can give: its K_t,max is the intact beam's
+      (5.8.2.1), and an intact 630 x 100 mm beam of E = 11 GPa loaded end to end has K_t = E h / (2 L^2) =
+      1.39 GPa/m (ours measured: 1.31 at E = 10.4 GPa; docs/fiber.md). Read with fiber.shear_test.setup:
+      double_lap; rigid_layers reaches it, as a soft interface.
