@@ -99,10 +99,14 @@ def test_command_groups_packings_by_radius(tmp_path):
     p = argparse.ArgumentParser()
     crack_plane.add_arguments(p)
     out = tmp_path / "cp.json"
-    args = p.parse_args(["--packing", *paths, "--crack-length", "0.014", "--w-i", "0", "--groove-width",
-                         "0.008", "--groove-depth", "0.008", "--out", str(out)])
+    common = ["--packing", *paths, "--crack-length", "0.014", "--w-i", "0", "--groove-width", "0.008",
+              "--groove-depth", "0.008", "--out", str(out)]
+    assert crack_plane.main(p.parse_args(common)) == 0        # the default section of eq 4.13: diameter
+    doubled = [r["GIC_straight_over_Gc"] for r in json.loads(out.read_text())["runs"]]
+    args = p.parse_args([*common, "--energy-width", "radius"])  # eq 4.13 as printed
     assert crack_plane.main(args) == 0
     d = json.loads(out.read_text())
+    assert doubled == pytest.approx([2.0 * r["GIC_straight_over_Gc"] for r in d["runs"]], rel=1e-14)
     runs, groups = d["runs"], d["by_radius"]
     assert len(runs) == 3 and [g["n_packings"] for g in groups] == [2, 1]
     assert groups[0]["mean_radius_m"] < groups[1]["mean_radius_m"]
@@ -118,7 +122,7 @@ def test_command_groups_packings_by_radius(tmp_path):
     # with a band: its contacts include every contact a straight crack below the tip cuts, so the band
     # can dissipate at least G_straight; the band's other contacts add to it
     args = p.parse_args(["--packing", paths[2], "--crack-length", "0.014", "--w-i", "0.002", "--groove-width",
-                         "0.008", "--groove-depth", "0.008", "--out", str(out)])
+                         "0.008", "--groove-depth", "0.008", "--energy-width", "radius", "--out", str(out)])
     assert crack_plane.main(args) == 0
     r = json.loads(out.read_text())["runs"][0]
     assert r["G_band_capacity_over_Gc"] > r["GIC_straight_over_Gc"] > 0.2
