@@ -262,7 +262,7 @@ def _command_module(work: Path, command: str) -> Path:
     ("ctt", {"elastic_ctt": 10, "elastic_aggregate": 1, "elastic_fit": 1, "elastic_figures": 1,
              "elastic_calibration": 1, "scorecard": 1, "all": 1,
              # issue 5: the cohesive campaigns take the AC contact parameters from the elastic calibration
-             "wst_coh_ac_dtt": 1, "wst_coh_ac_wst": 1, "wst_coh_ac_calibrate": 1, "wst_coh_metrics": 1,
+             "wst_coh_ac_dtt": 1, "wst_coh_ac_wst": 1, "wst_coh_ac_calibrate": 1,
              "dtt_run": 2, "wst_int_run": 4, "wst_int_mean": 4, "wst_int_metrics": 1, "wst_cohesive_figures": 1,
              # and the interface-model fits of the interface WST's mean curves (wst_interface.im_fit)
              "wst_int_im_fit": 4, "wst_int_table": 1,

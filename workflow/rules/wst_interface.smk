@@ -320,27 +320,6 @@ rule wst_coh_ac_calibrate:
         "> {log} 2>&1"
 
 
-rule wst_coh_metrics:
-    input:
-        checks="results/wst_cohesive/metrics_checks.json",
-        ac="results/wst_cohesive/metrics_ac.json",
-    output:
-        "results/wst_cohesive/metrics.json",
-    params:
-        code=code_version("wst-cohesive-checks"),
-    threads: 1
-    run:
-        import json
-
-        from dem.io import atomic_path
-
-        merged = {}
-        for path in (input.checks, input.ac):
-            merged.update(json.loads(Path(path).read_text()))
-        with atomic_path(output[0]) as tmp:
-            tmp.write_text(json.dumps(merged, indent=2, sort_keys=True) + "\n")
-
-
 rule wst_int_run:
     input:
         unpack(wsti_fit_input),
@@ -698,9 +677,14 @@ register_campaign(
 
 register_campaign(
     "wst_cohesive",
-    targets=["results/wst_cohesive/checks.json", "results/wst_cohesive/ac_contact.json",
-             "results/wst_cohesive/size_crack_plane.json"],
-    metrics="results/wst_cohesive/metrics.json",
+    targets=["results/wst_cohesive/checks.json", "results/wst_cohesive/size_crack_plane.json"],
+    metrics="results/wst_cohesive/metrics_checks.json",
+)
+
+register_campaign(
+    "wst_cohesive_ac_calibration",
+    targets=["results/wst_cohesive/ac_contact.json"],
+    metrics="results/wst_cohesive/metrics_ac.json",
 )
 
 register_campaign(
