@@ -373,7 +373,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     whose contact material differs from the AC's only in mu. Ignored by the DTT, whose pins are bonded).
     ``servo_in_kernel``: held plates under the servo run their ramp and eq 4.15 compiled inside each chunk
     of steps (``_servo_chunk_kernel``); False runs them in Python after every step, the reference that the
-    tests compare with (bit-identical and slower: docs/cohesive.md, seventh session).
+    tests compare with (bit-identical and slower).
     ``save_states_every``: records between saved states (:mod:`dem.states`) besides the peak of F_h and
     the end; None: those two."""
     from dem.states import StateRecorder, check_every
