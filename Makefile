@@ -18,7 +18,7 @@ reproduce: install
 	$(VENV)/bin/snakemake -j$(JOBS) --configfile config/config.yaml
 
 test: install
-	NUMBA_CACHE_DIR=$${NUMBA_CACHE_DIR:-$(CURDIR)/.numba_cache} $(PY) -m pytest -q -ra tests
+	NUMBA_CACHE_DIR=$${NUMBA_CACHE_DIR:-$(CURDIR)/.numba_cache} $(PY) -m pytest -q -ra -n 2 --dist loadfile tests
 
 bench: install
 	$(PY) -m dem bench --json

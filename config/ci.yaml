@@ -54,9 +54,9 @@ elastic:
 cracked_plate:
   seeds: [1, 2]
   half_crack: [0.0, 0.003, 0.006, 0.009]
-  rate_check:              # one short and one long plate at half the velocity
+  rate_check:              # two crack lengths at half the velocity (a = 9 mm of seed 1 alone takes minutes)
     seeds: [1]
-    half_crack: [0.0, 0.009]
+    half_crack: [0.0, 0.003]
 
 wst_brittle:
   seeds: [1]

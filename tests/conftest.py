@@ -1,6 +1,14 @@
 import numpy as np
 import pytest
 
+#: test files that run the reduced workflow end to end: collected first, so that under `pytest -n 2 --dist
+#: loadfile` (make test) one worker starts them at once while the other runs the rest
+LONG_FILES = ("test_workflow.py",)
+
+
+def pytest_collection_modifyitems(config, items):
+    items.sort(key=lambda item: item.path.name not in LONG_FILES)  # stable: the rest keep their order
+
 from dem.bonding import make_bonds
 from dem.solver.explicit import ContactMaterial, Simulation
 from dem.state import Particles
