@@ -110,6 +110,38 @@ class StaticSolution:
         return float(self.u[idx, 0].mean()), float(self.u[idx, 1].mean())
 
 
+def pcg(matvec, precond, b, x0, tol, maxiter):
+    """Preconditioned conjugate gradients on A x = b (A symmetric positive semi-definite, b in its range):
+    (x or None when |b - A x| > tol after maxiter iterations or the curvature is lost, iterations).
+    Dot products are plain reductions, not BLAS calls (QuasiStaticSolver._pcg says why)."""
+    def dot(a, c):
+        return float(np.add.reduce(a * c))
+
+    x = precond(b) if x0 is None else x0.copy()
+    r = b - matvec(x)
+    if math.sqrt(dot(r, r)) <= tol:
+        return x, 0
+    z = precond(r)
+    d = z.copy()
+    rz = dot(r, z)
+    for it in range(1, maxiter + 1):
+        q = matvec(d)
+        dq = dot(d, q)
+        if not dq > 0:
+            return None, it
+        alpha = rz / dq
+        x += alpha * d
+        r -= alpha * q
+        if math.sqrt(dot(r, r)) <= tol:
+            return x, it
+        z = precond(r)
+        rz_new = dot(r, z)
+        d *= rz_new / rz
+        d += z
+        rz = rz_new
+    return None, maxiter
+
+
 class QuasiStaticSolver:
     """Linear quasi-static solver for a fixed contact network (see the module docstring).
 
@@ -457,29 +489,7 @@ class QuasiStaticSolver:
         maxiter = max(4 * self.refactor_iters, 50)
         if isinstance(lu, BlockLDL):  # the same loop in Numba (dem.solver.block_ldl.pcg_block)
             return lu.pcg(K_ff, rhs, x0, tol, maxiter)
-        x = lu.solve(rhs) if x0 is None else x0
-        r = rhs - K_ff @ x
-        z = lu.solve(r)
-        d = z.copy()
-        rz = dot(r, z)
-        for it in range(1, maxiter + 1):
-            if math.sqrt(dot(r, r)) <= tol:
-                return x, it - 1
-            q = K_ff @ d
-            dq = dot(d, q)
-            if not dq > 0:
-                return None, it
-            alpha = rz / dq
-            x += alpha * d
-            r -= alpha * q
-            z = lu.solve(r)
-            rz_new = dot(r, z)
-            d *= rz_new / rz
-            d += z
-            rz = rz_new
-        if math.sqrt(dot(r, r)) <= tol and np.all(np.isfinite(x)):
-            return x, maxiter
-        return None, maxiter
+        return pcg(K_ff.__matmul__, lu.solve, rhs, x0, tol, maxiter)
 
     def relative_displacements(self, sol: StaticSolution):
         """(delta_n, delta_s) [m] of every contact for the displacement increment of ``sol``, with the

@@ -94,7 +94,7 @@ from dem.laws import sawtooth
 from dem.laws import bond as bond_law
 from dem.solver.assembly import scatter_stiffness
 from dem.solver.block_ldl import BlockLDL
-from dem.solver.implicit import RESIDUAL_TOL, QuasiStaticSolver, SingularSystemError, StaticSolution, _norm1
+from dem.solver.implicit import RESIDUAL_TOL, QuasiStaticSolver, SingularSystemError, StaticSolution, _norm1, pcg
 from dem.state import Contacts, Particles
 
 CLOSURES = ("normal", "stick", "none")
@@ -395,38 +395,6 @@ class LowRankPreconditioner:
         uty = np.add.reduce(ye[self.uidx[:k]] * self.uval[:k], axis=1)
         w = sla.lu_solve(self._s_lu, uty, check_finite=False)
         return y - w @ self.z[:k]
-
-
-def pcg(matvec, precond, b, x0, tol, maxiter):
-    """Preconditioned conjugate gradients on A x = b (A symmetric positive semi-definite, b in its range):
-    (x or None when |b - A x| > tol after maxiter iterations or the curvature is lost, iterations).
-    Dot products are plain reductions (as QuasiStaticSolver._pcg)."""
-    def dot(a, c):
-        return float(np.add.reduce(a * c))
-
-    x = precond(b) if x0 is None else x0.copy()
-    r = b - matvec(x)
-    if math.sqrt(dot(r, r)) <= tol:
-        return x, 0
-    z = precond(r)
-    d = z.copy()
-    rz = dot(r, z)
-    for it in range(1, maxiter + 1):
-        q = matvec(d)
-        dq = dot(d, q)
-        if not dq > 0:
-            return None, it
-        alpha = rz / dq
-        x += alpha * d
-        r -= alpha * q
-        if math.sqrt(dot(r, r)) <= tol:
-            return x, it
-        z = precond(r)
-        rz_new = dot(r, z)
-        d *= rz_new / rz
-        d += z
-        rz = rz_new
-    return None, maxiter
 
 
 # ------------------------------------------------------------------------------------------- result
