@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import contextlib
 import csv
+import json
 import os
 from pathlib import Path
 
@@ -72,3 +73,25 @@ def write_netcdf(ds, out):
     """Write an xarray Dataset with h5netcdf atomically."""
     with atomic_path(out) as tmp:
         ds.to_netcdf(tmp, engine="h5netcdf")
+
+
+def _json_clean(v):
+    """``v`` with numpy scalars as Python numbers and non-finite floats as None (JSON null)."""
+    if isinstance(v, dict):
+        return {str(k): _json_clean(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple, np.ndarray)):
+        return [_json_clean(x) for x in v]
+    if isinstance(v, (bool, np.bool_)):
+        return bool(v)
+    if isinstance(v, (float, np.floating)):
+        return float(v) if np.isfinite(v) else None
+    if isinstance(v, np.integer):
+        return int(v)
+    return v
+
+
+def write_json(out, obj):
+    """Write ``obj`` as JSON to ``out`` atomically: sorted keys, indent 2, NaN and inf as null (valid JSON)."""
+    text = json.dumps(_json_clean(obj), indent=2, sort_keys=True, allow_nan=False) + "\n"
+    with atomic_path(out) as tmp:
+        Path(tmp).write_text(text)

@@ -9,7 +9,6 @@
 """
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 
@@ -303,19 +302,3 @@ def figures(ds, fitd, outdir) -> list:
     return written
 
 
-def write_json(obj, out):
-    """Write a JSON object atomically (sorted keys, NaN as null)."""
-    from dem.io import atomic_path
-
-    def clean(v):
-        if isinstance(v, dict):
-            return {k: clean(x) for k, x in v.items()}
-        if isinstance(v, (list, tuple)):
-            return [clean(x) for x in v]
-        if isinstance(v, (float, np.floating)):
-            return None if not np.isfinite(v) else float(v)
-        if isinstance(v, np.integer):
-            return int(v)
-        return v
-    with atomic_path(out) as tmp:
-        Path(tmp).write_text(json.dumps(clean(obj), indent=2, sort_keys=True, allow_nan=False) + "\n")

@@ -52,15 +52,16 @@ def add_fit_arguments(parser):
 
 
 def fit_main(args) -> int:
-    from dem.analysis.elastic import fit, metrics, write_json
+    from dem.analysis.elastic import fit, metrics
+    from dem.io import write_json
     from dem.provenance import provenance
 
     ds = _open(args.data)
     f = fit(ds, args.e_cmod)
     f["provenance"] = provenance({"data": str(args.data), "e_cmod": args.e_cmod})
-    write_json(f, args.out)
+    write_json(args.out, f)
     if args.metrics:
-        write_json(metrics(ds, f), args.metrics)
+        write_json(args.metrics, metrics(ds, f))
     print(f"wrote {args.out}: nu = {f['nu_a']:.4f} ln k + {f['nu_b']:.4f}, E/E_cmod = {f['e_c']:.4f} ln k + "
           f"{f['e_d']:.4f} ({f['n_seeds']} seeds; thesis 0.1645, 0.0913, -0.1793, 0.807)", file=sys.stderr)
     return 0
