@@ -90,7 +90,8 @@ rule cracked_plate_figures:
         data="results/cracked_plate/cracked_plate.nc",
         fit="results/cracked_plate/fit.json",
     output:
-        directory("results/figures/cracked_plate"),
+        report(directory("results/figures/cracked_plate"), patterns=["{name}.png"],
+               caption="../report/cracked_plate.rst", category="Chapter 3: cracked plates", labels={"figure": "{name}"}),
     params:
         code=code_version("cracked-plate-figures"),
     log:

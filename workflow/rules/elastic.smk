@@ -71,7 +71,8 @@ rule elastic_figures:
         data="results/elastic/elastic.nc",
         fit=ELASTIC_FIT,
     output:
-        directory("results/figures/elastic"),
+        report(directory("results/figures/elastic"), patterns=["{name}.png"],
+               caption="../report/elastic.rst", category="Chapter 3: elastic calibration", labels={"figure": "{name}"}),
     params:
         code=code_version("elastic-figures"),
     log:

@@ -165,7 +165,8 @@ rule fatigue_figures:
         runs=fatigue_run_files,
         data="results/fatigue/fatigue.nc",
     output:
-        directory("results/figures/fatigue"),
+        report(directory("results/figures/fatigue"), patterns=["{name}.png"],
+               caption="../report/fatigue.rst", category="Chapter 5: fatigue", labels={"figure": "{name}"}),
     params:
         code=code_version("fatigue-figures"),
         spec=shlex.quote(FATIGUE_SPEC_JSON),

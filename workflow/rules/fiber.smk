@@ -209,7 +209,8 @@ rule fiber_figures:
     input:
         data="results/fiber/fiber.nc",
     output:
-        directory("results/figures/fiber"),
+        report(directory("results/figures/fiber"), patterns=["{name}.png"],
+               caption="../report/fiber.rst", category="Chapter 5: fiber-glass grid", labels={"figure": "{name}"}),
     params:
         code=code_version("fiber-figures"),
     log:

@@ -47,7 +47,8 @@ rule im_figures:
         convergence=f"{IM_DIR}/convergence.nc",
         experiments=f"{IM_DIR}/experiments.nc",
     output:
-        directory("results/figures/interface_model"),
+        report(directory("results/figures/interface_model"), patterns=["{name}.png"],
+               caption="../report/interface_model.rst", category="Chapter 4: interface model", labels={"figure": "{name}"}),
     params:
         code=code_version("im-figures"),
         args=im_spec_args,

@@ -549,7 +549,8 @@ rule wst_cohesive_figures:
         # the IM fit the DTT is compared with (Figure 4.25's homogeneous IM); defined with the IM rules below
         dtt_reference=lambda wildcards: wsti_dtt_reference() if WSTI["im_fit"] else [],
     output:
-        directory("results/figures/wst_cohesive"),
+        report(directory("results/figures/wst_cohesive"), patterns=["{name}.png"],
+               caption="../report/wst_cohesive.rst", category="Chapter 4: cohesive and interface WST", labels={"figure": "{name}"}),
     params:
         code=code_version("wst-cohesive-figures"),
         sweep=wsti_sweep_figure_args,
