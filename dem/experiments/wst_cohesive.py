@@ -358,7 +358,8 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
                  alpha=0.7, beta_visc=0.0, record_every=200, stop_fraction=0.02,
                  stop_opening_factor=None, window_force_fraction=None, delta_max=None, max_steps=20_000_000,
                  progress=None, energy_width=DEFAULT_ENERGY_WIDTH, profile_bins=0, plate_rotation="held",
-                 plate_mu=DEFAULT_PLATE_MU, servo_in_kernel=True, save_states_every=None) -> CohesiveResult:
+                 plate_mu=DEFAULT_PLATE_MU, servo_in_kernel=True, save_states_every=None,
+                 wedge_half_angle=WEDGE_HALF_ANGLE) -> CohesiveResult:
     """Open a cohesive WST (servo of eq 4.15) or DTT specimen at v_h [m/s] until rupture, or until delta_h
     reaches ``stop_opening_factor`` (> 1, None: off) x the opening at the largest F_h so far and F_h is at
     most ``window_force_fraction`` (0 < f < 1; None: no force condition) x F_h,max, or ``delta_max`` [m]
@@ -375,7 +376,8 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     of steps (``_servo_chunk_kernel``); False runs them in Python after every step, the reference that the
     tests compare with (bit-identical and slower).
     ``save_states_every``: records between saved states (:mod:`dem.states`) besides the peak of F_h and
-    the end; None: those two."""
+    the end; None: those two. ``wedge_half_angle`` [rad]: phi / 2 of eq 4.15, the ratio F_v / F_h =
+    tan(phi / 2) the servo keeps (WST only)."""
     from dem.states import StateRecorder, check_every
 
     check_every(save_states_every)
@@ -462,7 +464,9 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     moment_now = np.zeros(2)
     if delta_max is None:
         delta_max = 0.05 * spec.ligament
-    tan_w = math.tan(WEDGE_HALF_ANGLE)
+    if not 0 < wedge_half_angle < 0.5 * math.pi:
+        raise ConfigError(f"wedge_half_angle = {wedge_half_angle!r} rad; allowed: 0 < phi / 2 < pi / 2")
+    tan_w = math.tan(wedge_half_angle)
     dt_servo = int(servo_every) * sim.dt
     n_coh0 = contacts.m
     # U_c and material of every initial cohesive pair (a ruptured contact turns law (a), and detection drops it
