@@ -9,12 +9,8 @@ engine:                   # shared by every engine command
   density: 2400.0         # kg/m^3, not stated in the thesis; used by explicit dynamic runs only
   solver: implicit        # quasi-static tests (CTT): implicit | explicit
   threads: 1              # threads per job = NUMBA_NUM_THREADS (kernels are single-threaded by default)
-  beta_visc: 0.003        # critical damping ratio of the contact dashpots of every explicit rupture run (cracked
-                          # plates, brittle and cohesive WSTs, DTT): the thesis's 0.3 % (eq 3.1-3.2, Section 3.2),
-                          # beside the local damping alpha = 0.7 (Appendix A.2); 0 switches the dashpots off
-  alpha: 0.7              # local damping of the same runs (PFC's default, thesis Appendix A.2): at 20 mm/s on a
-                          # 40 mm interface WST it dissipates half the plates' work (docs/cohesive.md, sixth
-                          # session); the WST's G_IC and the IM's G_i include what it dissipates
+  beta_visc: 0.003         # damping ratio of the contact dashpots, every explicit rupture run (eq 3.1-3.2); 0: none
+  alpha: 0.7               # local damping of the same runs (thesis Appendix A.2); 0: none
 
 packings:                 # results/packings/{name}/seed{seed}.h5 (thesis Section 3.3)
   elastic:                # Section 3.4.2: L = 320 mm, phi = L/(2 R_mean) = 80, about 6,964 particles
@@ -35,8 +31,8 @@ packings:                 # results/packings/{name}/seed{seed}.h5 (thesis Sectio
     rmean: 0.0015
     ratio: 1.6            # the thesis's 1.85/1.15 = 1.61
     target_overlap: 1.0e-9
-  fatigue4pb:             # Section 5.5: 630 mm x 100 mm beam; R_mean 1.45 mm gives the thesis's ~8,300 particles
-    width: 0.63           # (the printed 2.9 mm would be the mean diameter: docs/fatigue.md)
+  fatigue4pb:              # Section 5.5: 630 x 100 mm; R_mean 1.45 mm gives the thesis's ~8,300 particles (docs/fatigue.md)
+    width: 0.63
     height: 0.1
     rmean: 0.00145
     ratio: 1.6
@@ -83,9 +79,9 @@ packings:                 # results/packings/{name}/seed{seed}.h5 (thesis Sectio
     rmean: 0.001
     ratio: 1.6
     target_overlap: 1.0e-9
-  wst_interface:          # Section 4.4.4: W = 200 mm, H = 220 mm, R_max/R_min 1.6 (also the DTT). The thesis's
-    width: 0.2            # R_mean = 1 mm costs 8 x (4 x the particles, half the time step): about 2.5 h per
-    height: 0.22          # run at 1 mm/s; we run R_mean = 2 mm (docs/cohesive.md)
+  wst_interface:           # Section 4.4.4: W 200 mm, H 220 mm (also the DTT); R_mean 2 mm (the thesis's 1 mm: 8 x the cost)
+    width: 0.2
+    height: 0.22
     rmean: 0.002
     ratio: 1.6
     target_overlap: 1.0e-9
@@ -155,7 +151,7 @@ fatigue:                  # Sections 5.4-5.7: L2R contact damage (docs/fatigue.m
     zone_length: 0.01      # damage-free zone around each support, along x
     zone_height: 0.015     # ... and across y
   seed: 1                  # packing seed of every sweep run
-  ensemble_seeds: [1, 2, 3, 4, 5]   # the default beam (150, 115 um/m) and the coarse beam on each: rows' seed mean and std
+  ensemble_seeds: [1, 2, 3, 4, 5]   # the default beam (150, 115 um/m) and the coarse beam: the rows' seed mean, std
   symmetry: true           # also run -delta_v (Section 5.5.2)
   coarse_packing: fatigue4pb_r2.9   # the default run again on this packing (R_mean 2.9 mm); null: none
   sweeps:                  # Section 5.6; each value replaces the default, the others stay
@@ -174,10 +170,9 @@ fatigue:                  # Sections 5.4-5.7: L2R contact damage (docs/fatigue.m
     seeds: [1, 2, 3]
 cohesive_law:             # Section 4.3.1, used by wst_cohesive, wst_interface and the DTT
   energy_width: diameter   # section of eq 4.13: diameter (2 t min R, eq 4.11's; Tables 4.1-4.4) | radius (as printed)
-  mu: 0.5                  # friction of ruptured cohesive contacts and of new contacts (thesis silent; docs/cohesive.md)
-  plate_mu: 0.0            # friction between the WSTs' loading plates and the specimen: 0, PFC's walls (docs/cohesive.md)
-wst_cohesive:             # Section 4.3.2: preliminary checks of the cohesive law on a homogeneous WST; geometry and
-                          # boundary conditions in docs/cohesive.md (a from the top face; servo of eq 4.15)
+  mu: 0.5                  # friction of ruptured and of new contacts (the thesis is silent; docs/cohesive.md)
+  plate_mu: 0.0            # friction of the WSTs' loading plates on the specimen: 0, PFC's walls (docs/cohesive.md)
+wst_cohesive:              # Section 4.3.2: homogeneous cohesive WST checks and the AC calibration (docs/cohesive.md)
   material:               # contact values of 4.3.2 (E = 5.4 GPa, nu = 0.34 in the thesis)
     e_cmod: 1.0e+10
     k_ratio: 4.5
@@ -188,16 +183,11 @@ wst_cohesive:             # Section 4.3.2: preliminary checks of the cohesive la
     groove_width: 0.03
     groove_depth: 0.028
     support_width: 0.008
-    plate_contact: frictional  # frictional (unbonded plates, law (a) contacts as PFC walls: the halves
-                           # rotate, the interface opens like a hinge as in the IM) | bonded (the rigid
-                           # plates clamp the halves: measured, the interface then opens almost uniformly
-                           # and the IM fits a 3-4 x stiffer, 4-6 x stronger interface; docs/cohesive.md)
+    plate_contact: frictional # frictional (law (a) contacts, as PFC walls: the halves rotate) | bonded (clamps them)
   servo:
     eta: 0.5
     servo_every: 1
-    servo_k: active        # k_n of eq 4.15: the plates' current contact stiffness, as PFC's wall servo (measured
-                           # F_v/F_h 0.075-0.129 over the whole interface WST at 10 mm/s); contact (one contact's
-                           # k_n: oscillates before the peak) | sum (all initial contacts: lags; docs/cohesive.md)
+    servo_k: active        # k_n of eq 4.15: active (the plates' current contact stiffness) | contact | sum
   stop_fraction: 0.02
   delta_max: 2.0e-4        # m: the checks end at 17 x the contact rupture opening 2 G_c/sigma (12 um)
   record_every: 200
@@ -208,12 +198,9 @@ wst_cohesive:             # Section 4.3.2: preliminary checks of the cohesive la
   size_check:             # Figure 4.7: G_IC against R_mean, 3 specimens each, at one rate
     packings: [wst_coh_r1, wst_coh_r2, wst_coh_r3, wst_coh_r4]
     seeds: [1, 2, 3]
-    v_h: 0.001             # m/s: the converged rate of the rate check (1 -> 0.5 mm/s: 1.7 %). At 10 mm/s G_IC
-                           # is 61 % above its converged value on R = 2 mm (1.03 vs 0.64 G_c) and the excess
-                           # depends on R: the size check then measures the rate, not the size (docs/cohesive.md).
-                           # Cost: 10 x the steps of 10 mm/s (R = 1 mm: about 25-45 min of CPU per run)
-  ac_calibration:         # measured Sigma^t / sigma_n (DTT of a block) and G_IC / G_c (WST) of the AC law
-    reference_sigma: 4.0e+6  # Pa, the contact values the ratios are measured at (thesis 4.4.2.1)
+    v_h: 0.001             # m/s: the rate check's converged rate (10 mm/s would measure the rate, not the size)
+  ac_calibration:          # Sigma^t / sigma_n (DTT of a block) and G_IC / G_c (WST) of the AC law, by a calibration run
+    reference_sigma: 4.0e+6 # Pa, the contact values the ratios are read at (thesis 4.4.2.1)
     reference_g_c: 100.0
     Sigma_t: 2.0e+6          # Pa, AC target tensile strength (thesis 4.4.4)
     G_IC: 120.0              # N/m, AC target energy release rate
@@ -225,13 +212,10 @@ wst_cohesive:             # Section 4.3.2: preliminary checks of the cohesive la
 
 wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); campaign design and costs in docs/cohesive.md
   packing: wst_interface
-  seeds: [1, 2, 3]         # sweep points: 3 specimens each, as the thesis (4.4.4; about 20 min more at -j2
-                           # than one specimen, docs/cohesive.md)
+  seeds: [1, 2, 3]         # sweep points: 3 specimens each, as the thesis (4.4.4)
   default_seeds: [1, 2, 3]  # the default point (Figures 4.12-4.14): 3 specimens
-  v_h: 0.01                # m/s, for cost: NOT converged with frictional plates (default point, seed 1:
-                           # F_h,max 1,008 N at 10 mm/s, 841 N at 1 mm/s; IM E_i / Sigma_i / G_i +25 / +11 /
-                           # +29 %); 0.001 (the thesis's rate) adds about 2.5 h at -j2 (docs/cohesive.md)
-  ramp_opening: 4.0e-5     # m: the opening rate ramps up until delta_h = 40 um (inertia M v^2/(2 d), docs)
+  v_h: 0.01                # m/s, for cost: not converged with held plates (row wst_int.rate_change); the thesis: 1 mm/s
+  ramp_opening: 4.0e-5     # m: the opening rate ramps up until delta_h = 40 um (no inertial spike)
   geometry:
     crack_length: 0.056
     groove_width: 0.03
@@ -251,34 +235,20 @@ wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); campa
     G: {key: g_c, values: [1.0, 5.0, 10.0, 15.0, 20.0]}
     w: {key: w_i, values: [0.002, 0.004, 0.006, 0.008], E: 1.0e+6}
   stop_fraction: 0.02
-  stop_opening_factor: 2.0  # a run also ends at delta_h = 2 x the opening at F_h,max: with frictional plates
-                           # the interface opens like a hinge and F_h decays slowly (complete separation
-                           # needs many mm); the window holds the peak and the softening branch that the IM
-                           # fit reads (docs/cohesive.md)
-  window_force_fraction: 0.4  # ... and once F_h <= 0.4 F_h,max: a window that ends higher leaves the IM's G_i
-                           # open (measured on single runs: G_int 20 N/m seed 2 reads G_i 5.7 / 3.8 / 2.5 G_int
-                           # from windows that end at 0.76 / 0.75 / 0.70 F_max, then 2.05 / 2.00 at 0.62 / 0.39;
-                           # docs/cohesive.md, sixth session); null: the opening rule alone
+  stop_opening_factor: 2.0  # a run also ends at 2 x the opening at F_h,max, after a rupture (the IM's window)
+  window_force_fraction: 0.4 # ... and once F_h <= 0.4 F_h,max (a higher end leaves the IM's G_i open); null: off
   record_every: 200
-  im_fit: true             # the IM fits of every mean curve (n springs: interface_model.n_springs) and the
-                           # tables/slopes of Tables 4.1-4.4 and dtt.best_a; false: the DEM runs only
-  plate_rotation: held     # the loading plates of the WST runs (and the servo check): held, rigid plates
-                           # that translate (the thesis's walls) and carry a couple against the rotating
-                           # halves | free: hinged plates, no couple (a diagnostic; use im_load_point: pivot;
-                           # docs/cohesive.md, fifth session)
-  im_load_point: measured  # y_f of those fits: measured (where the DEM plates' F_h acts: the groove bottom,
-                           # 195 mm of H = 220 mm, because the rigid plates translate while the halves
-                           # rotate; the IM then describes the same test as the DEM) | top (y_f = H, eq 4.20 as
-                           # printed; on the same curve it reads E_i 1.4 x, Sigma_i 1.15 x higher; docs/cohesive.md)
-                           # | pivot (y_f, x_f at the hinge of plate_rotation: free)
-  servo_check:             # the default point at the thesis's 1 mm/s (10 x the steps): scorecard row
-    v_h: 0.001             # wst_int.Fv_over_Fh_band; the sweeps' 10 mm/s band is wst_int.Fv_over_Fh_band_campaign
+  im_fit: true             # IM fits of the mean curves, Tables 4.1-4.4 and dtt.best_a; false: the DEM runs only
+  plate_rotation: held     # held (rigid translating plates, the thesis's walls) | free (hinged plates: a diagnostic)
+  im_load_point: measured  # y_f of the IM fits: measured (where the plates' F_h acts) | top (eq 4.20) | pivot
+  servo_check:             # the default point at the thesis's 1 mm/s: rows wst_int.Fv_over_Fh_band, wst_int.rate_change
+    v_h: 0.001             # m/s
     seeds: [1]
     profile_bins: 16       # the forces across the crack plane per 10.25 mm of ligament at every record (F_plane)
-  band_check:              # the IM's assumptions against the DEM one at a time (python -m dem im-band,
-    seeds: [1]             # docs/cohesive.md): a face-grip DTT (a = 0: the band opens uniformly) of the servo
-    v_h: 0.002             # check's specimens (seeds: a subset of servo_check.seeds) gives the band's own law
-    delta_max: 0.0015      # and strength profile; m, past complete separation (G_int/sigma_int = 0.39 mm)
+  band_check:              # a face-grip DTT (a = 0) of the servo check's specimens, read by python -m dem im-band
+    seeds: [1]             # a subset of servo_check.seeds
+    v_h: 0.002             # m/s
+    delta_max: 0.0015      # m, past complete separation (G_int/sigma_int = 0.39 mm)
     profile_bins: 22       # 10 mm bins over H = 220 mm
   dtt:                     # Section 4.5: a = 0, a -> 0 (one diameter: one row of bonds) and 14 mm
     crack_length: [0.0, 0.002, 0.014]
@@ -333,8 +303,7 @@ fiber:                    # Section 5.8: fiber glass grids in 4PB (docs/fiber.md
     tol: 0.05
     stop_ratio: 0.4
     max_cycles: 1.0e+9
-  cases:                  # name -> bars (none | grid: at h/4, 3h/4 | coupled: offset into the middle layer),
-                          # kt: interface K_t [Pa/m] at h/4, 3h/4 (null: none), eps_max (eq 5.15)
+  cases:                   # name -> bars (none | grid | coupled), kt (K_t [Pa/m] at h/4, 3h/4; null: none), eps_max
     NR_150:         {bars: none, kt: null, eps_max: 1.500e-4}
     NR_135:         {bars: none, kt: null, eps_max: 1.350e-4}
     grid_150:       {bars: grid, kt: null, eps_max: 1.500e-4}
