@@ -133,7 +133,7 @@ wst_interface:
     profile_bins: 8
   band_check:
     seeds: [1]
-    v_h: 0.005             # at 0.05 m/s the grips' start (a stress wave in the stiff AC) makes the peak
+    v_h: 0.005             # at 0.05 m/s the grips' start (a stress wave in the stiff AC) sets the peak
     delta_max: 0.0015
     profile_bins: 8
   ramp_opening: 1.0e-5
