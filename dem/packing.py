@@ -8,8 +8,8 @@ Steps, all frictionless (f_s = 0: contact material mu = 0) with Cundall local da
    E[R^2] = r_mean^2 + (R_max - R_min)^2 / 12. (``n_particles`` overrides it.)
    *Choice*: the thesis gives 429 particles in 40 mm x 40 mm at 1 mm (phi = 0.857) and 0.866-0.870 for its
    other specimens, but not the rule; ``solid_fraction`` defaults to 0.86. This phi is the *initial*
-   (overlapping) one: the stress-control loop then shrinks all radii by 1.5-4 % (measured, seeds 1-5 of
-   the 40 mm square), so the final, touching solid fraction is lower (0.82-0.83 measured, reported in
+   (overlapping) one: the stress-control loop then shrinks all radii by 1.5-4 % (seeds 1-5 of the
+   40 mm square), so the final, touching solid fraction is lower (0.82-0.83, reported in
    ``stats['solid_fraction']``) and the achieved mean radius about 2 % below ``r_mean``
    (``stats['r_mean_achieved']``). Frictionless disks jam near 0.82-0.84, so an initial 0.86 is what
    gives the "high-overlap" start of 3.3.1 (h_r ~ 2e-2 here, 1.37e-2 in Figure 3.3a).
@@ -34,7 +34,7 @@ Relaxation: a dedicated Numba kernel (:func:`dem.packing_kernels.relax_chunk`) d
 :class:`~dem.solver.explicit.Simulation` would do with mu = 0 (central differences, walls, Cundall local
 damping ``alpha``) without the rotations, shear springs and bond logic that are all zero here. After
 each scaling it runs until the mean unbalanced force over the mean contact force falls below
-``relax_ratio`` (at least ``relax_min_steps``, at most ``relax_max_steps`` steps). *Choice, measured*:
+``relax_ratio`` (at least ``relax_min_steps``, at most ``relax_max_steps`` steps). *Choice*:
 far from the target ~150-300 steps reach 1e-2, but close to h_r^T the assembly is at the edge of
 jamming and relaxation slows down (thousands of steps, often never reaching 1e-2 for 20,000 disks
 within 20,000 steps);

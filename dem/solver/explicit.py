@@ -412,7 +412,7 @@ class Simulation:
             if bar is not None:
                 bar.update(done)
             # a particle moved beyond skin / 2 in the chunk's last step (the kernel's flag, not done < want:
-            # a servo's one-step chunks are always done whole, and before 2026-12-18 never rebuilt)
+            # a servo's one-step chunks are always done whole)
             if self._rebuild_due:
                 self._check(budget)
                 since_div = 0

@@ -50,7 +50,7 @@ ENERGY_NAMES = ("abs_work", "work", "damping", "cohesive", "cohesive_1", "bond",
 
 
 #: contacts per block of the force loop; the block's buffer (_N_ROWS rows of BLOCK) stays in L1
-#: (a 4x larger block, spilling L1, measured 1.5x slower)
+#: (a 4x larger block spills L1 and runs slower)
 BLOCK = 128
 # rows of the block buffer: gathered inputs (pass 1a), then the geometry (pass 1b, read by pass 2)
 # (unsigned offsets: Numba emits no negative-index wraparound for them and the loops vectorize)

@@ -14,9 +14,9 @@ choice and a keyword:
     motion and rotation stay free, so the two arms can rotate about the crack tip as they do on the
     thesis's circular loading walls (3.6.1) or the rollers of a wedge.
   * ``"groove_face"``: the particles within ``plate_reach`` of a groove face over the whole groove depth,
-    rigid (every degree of freedom prescribed). This was our first realisation; it holds the groove faces
-    parallel, so the arms cannot rotate: it adds a clamping moment, tears bonds off at the lower corner of
-    the rigid group and raised the peak to 1.1-4.9 x the LEFM value (docs/rupture.md). Kept for comparison.
+    rigid (every degree of freedom prescribed). It holds the groove faces parallel, so the arms cannot
+    rotate: it adds a clamping moment, tears bonds off at the lower corner of the rigid group and raises the
+    peak to 1.1-4.9 x the LEFM value (docs/rupture.md). Kept for comparison.
 - **Load line**: the mean height of the loading groups, y_L. Following the compact-tension formulas of
   eq 3.20-3.21 (K_I = F_h / (t sqrt(b)) g(a/b)), **b is the distance from the load line to the bottom
   face** and **the crack length a is measured from the load line**. The starter crack is the segment

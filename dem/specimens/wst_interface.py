@@ -23,10 +23,9 @@ The thesis shows these geometries only in figures; every dimension is a document
   ``"frictional"`` (default): the plate is not bonded to the specimen; it pushes on it through law (a)
   contacts (compression and Coulomb friction, the AC's k_n), like the walls of PFC that the thesis's
   "stiffness between the loading plates and the AC particles" of eq 4.15 implies, so each half can
-  rotate against its plate and the interface opens like a hinge, as in the IM of 4.4.3. ``"bonded"``
-  (every campaign before commit d7debe0): the plate particles keep their cohesive AC bonds; the rigid,
-  non-rotating plate then clamps the top of each half. Measured (docs/cohesive.md,
-  tests/test_wst_cohesive.py): with an interface ~1e4 times softer than the AC, bonded plates keep the
+  rotate against its plate and the interface opens like a hinge, as in the IM of 4.4.3. ``"bonded"``:
+  the plate particles keep their cohesive AC bonds; the rigid, non-rotating plate then clamps the top of
+  each half (docs/cohesive.md, tests/test_wst_cohesive.py): with an interface ~1e4 times softer than the AC, bonded plates keep the
   halves from rotating and the interface opens almost uniformly, like a direct tension test (at thesis
   scale the IM then fits a 3-4 x stiffer, 4-6 x stronger interface than the DEM input).
 - **WST support**: the particles within ``support_width`` / 2 (8 mm wide) of x_c whose surface is
@@ -112,7 +111,7 @@ def _interface_marks(p: Particles, ci, cj, g: InterfaceGeometry, y_tip):
     """(band particles, interface contacts): see the module docstring. Besides the rule, every contact
     whose line of centres crosses the crack plane x = x_c below the tip is an interface contact, so that
     the band always separates the two AC halves (with 2 w_i = 4 mm and R up to 1.25 mm, a contact can
-    bridge the plane from a particle outside the band: measured, such AC bridges carried 10 x the
+    bridge the plane from a particle outside the band, and such AC bridges carry about 10 x the
     interface's force)."""
     xc = 0.5 * g.width
     if g.w_i <= 0:
