@@ -21,7 +21,7 @@ the tooth before). Then delta_u is set so that the work along the monotone saw-t
 which is also the sum of the energies lost at the drops, sum_i 1/2 (k_i - k_(i+1)) delta_i^2, equals U_c
 exactly (the energy regularisation). As N doubles, the envelope of the peaks -> the bilinear law at first
 order (the ripple) and delta_u -> delta_max at second order (tests/test_sequentially_linear.py).
-Measured on a small cohesive plate (182 disks, sigma 4 MPa, G_c 100 N/m, a = 2 mm): the peak force is
+On a small cohesive plate (182 disks, sigma 4 MPa, G_c 100 N/m, a = 2 mm) the peak force is
 25.0, 28.8, 29.7, 30.0, 29.9 kN with 4, 8, 16, 32, 64 teeth (equal spacing without the lift: 18.8, 21.4,
 23.6, 26.1, 27.8 kN); the work to 0.05 F_max still moves 6 % from 32 to 64 teeth.
 
