@@ -51,6 +51,6 @@ def test_cli(tmp_path, capsys):
     assert out["k_ratio"] == pytest.approx(np.exp((0.3 - 0.10) / 0.15))
     assert cli(["calibrate", "--E", "11e9", "--nu", "0.34", "--thesis"]) == 0
     assert "E_cmod" in capsys.readouterr().out
-    assert cli(["calibrate", "--E", "11e9", "--nu", "0.6", "--fit", str(fj)]) == 2
+    assert cli(["calibrate", "--E", "11e9", "--nu", "0.45", "--fit", str(fj)]) == 2
     assert "reach" in capsys.readouterr().err
     assert cli(["calibrate", "--E", "11e9", "--nu", "0.3", "--fit", str(tmp_path / "none.json")]) == 2
