@@ -37,7 +37,7 @@ import time
 import numpy as np
 
 from dem.experiments import fatigue4pb as f4
-from dem.fatigue import FatigueParams, run_fatigue
+from dem.solver.fatigue_cycles import FatigueParams, run_fatigue
 from dem.packing import load_packing
 from dem.laws import l2r
 from dem.specimens.beam import SUPPORT_NAMES, fibre_strain

@@ -196,7 +196,7 @@ FATIGUE_CASE = {"length": 0.63, "height": 0.1, "r_mean": 0.00145, "seed": 1, "e_
 
 def case_fatigue4pb(args) -> dict:
     from dem.experiments.fatigue4pb import setup_4pb
-    from dem.fatigue import INTEGRATORS, FatigueParams, run_fatigue
+    from dem.solver.fatigue_cycles import INTEGRATORS, FatigueParams, run_fatigue
     from dem.packing import generate_packing
 
     names = [s.strip() for s in args.integrators.split(",") if s.strip()]

@@ -6,7 +6,7 @@ import pytest
 
 from dem.errors import ConfigError
 from dem.experiments.fatigue4pb import prune_loose, setup_4pb
-from dem.fatigue import FatigueParams, ImplicitProblem, run_fatigue
+from dem.solver.fatigue_cycles import FatigueParams, ImplicitProblem, run_fatigue
 from dem.packing import generate_packing
 from dem.solver.implicit import QuasiStaticSolver, SingularSystemError
 from dem.specimens.beam import (beam_theory_force, delta_v_from_strain, fibre_strain,
@@ -53,7 +53,7 @@ def test_forward_converges_to_adaptive(beam):
     assert err_f[1] < err_f[0] and err_a[1] < err_a[0]
     assert err_f[1] < 0.015 and err_a[1] < 0.025
     # the thesis's literal start (eq 5.9 at N = 1, then jumps of dN_C): its first jump is worth
-    # (1 + dN_C/3)^3 ~ 42,900 cycles at dN_C = 100 (dem.fatigue), more than this beam's life at C = 1e10
+    # (1 + dN_C/3)^3 ~ 42,900 cycles at dN_C = 100 (dem.solver.fatigue_cycles), more than this beam's life at C = 1e10
     lit, _ = _run(beam, integrator="forward", forward_start="cycle1", dn_cycles=100.0, **common)
     assert lit.cycles_to_stop < 0.8 * n_ref
 

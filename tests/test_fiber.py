@@ -13,7 +13,7 @@ from dem.experiments.fatigue4pb import prune_loose
 from dem.experiments.fiber import (SWEEP_BARS, bar_kt_bound, check_case, fit_kt_curve, fv0_kn_sweep,
                                    interface_kt, kn_for_kt, monotonic_forces, reach_fraction, setup_fiber_4pb,
                                    shear_test)
-from dem.fatigue import FatigueParams, run_fatigue
+from dem.solver.fatigue_cycles import FatigueParams, run_fatigue
 from dem.packing import generate_packing, save_packing
 from dem.solver.implicit import QuasiStaticSolver
 from dem.specimens.beam import beam_theory_force, delta_v_from_strain

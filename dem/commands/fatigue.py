@@ -24,7 +24,7 @@ from pathlib import Path
 import numpy as np
 
 from dem.errors import ConfigError
-from dem.fatigue import DEFAULT_FORWARD_START, FORWARD_STARTS, INTEGRATORS, FatigueParams
+from dem.solver.fatigue_cycles import DEFAULT_FORWARD_START, FORWARD_STARTS, INTEGRATORS, FatigueParams
 
 
 def _law_arguments(p):
@@ -144,7 +144,7 @@ def _dataset(res, info, args, seed, title, command, extra=None):
 
 def run4pb_main(args) -> int:
     from dem.experiments.fatigue4pb import setup_4pb
-    from dem.fatigue import run_fatigue
+    from dem.solver.fatigue_cycles import run_fatigue
     from dem.io import write_netcdf
     from dem.specimens.beam import beam_theory_force, timoshenko_force
 
@@ -174,7 +174,7 @@ def run4pb_main(args) -> int:
 
 def runtc_main(args) -> int:
     from dem.experiments.tension_compression import curvature_phases, setup_tc
-    from dem.fatigue import run_fatigue
+    from dem.solver.fatigue_cycles import run_fatigue
     from dem.io import write_netcdf
 
     params = _params(args)

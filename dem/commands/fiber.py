@@ -359,7 +359,7 @@ def fatigue_main(args) -> int:
     import xarray as xr
 
     from dem.experiments.fiber import setup_case
-    from dem.fatigue import FatigueParams, run_fatigue
+    from dem.solver.fatigue_cycles import FatigueParams, run_fatigue
     from dem.io import write_netcdf
     from dem.provenance import provenance
 

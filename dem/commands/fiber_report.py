@@ -50,7 +50,7 @@ def add_aggregate_arguments(p):
 
 
 def _cycles_at(n, ratio, level):
-    from dem.fatigue import _crossing
+    from dem.solver.fatigue_cycles import _crossing
 
     return _crossing(np.asarray(n), np.asarray(ratio), level)
 

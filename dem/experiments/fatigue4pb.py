@@ -2,12 +2,12 @@
 
 The beam (:mod:`dem.specimens.beam`) is bonded (eq 3.5: kn from E_cmod, ks = kn / k_ratio, unbreakable
 bonds: the only degradation is the L2R damage), the driven supports are moved by the amplitude delta_v
-(eq 5.15, sign ``direction``) and the damage is integrated by :func:`dem.fatigue.run_fatigue` at the
+(eq 5.15, sign ``direction``) and the damage is integrated by :func:`dem.solver.fatigue_cycles.run_fatigue` at the
 imposed amplitude (static-loading hypothesis, Section 5.3.2.3).
 
 Backends:
 
-* ``implicit`` (default): :class:`dem.fatigue.ImplicitProblem`, one sparse linear solve per damage step.
+* ``implicit`` (default): :class:`dem.solver.fatigue_cycles.ImplicitProblem`, one sparse linear solve per damage step.
 * ``explicit`` (cross-check only): the explicit engine with every contact a BOND of stiffness
   (1 - D) kn, (1 - D) ks and infinite strength, brought to equilibrium with
   :meth:`dem.solver.explicit.Simulation.run_until_equilibrium` after every damage step (the thesis's way,
@@ -22,7 +22,7 @@ import numpy as np
 
 from dem.bonding import make_bonds
 from dem.errors import ConfigError
-from dem.fatigue import FatigueParams, ImplicitProblem, run_fatigue
+from dem.solver.fatigue_cycles import FatigueParams, ImplicitProblem, run_fatigue
 from dem.specimens.beam import DRIVEN, SUPPORT_NAMES, delta_v_from_strain, four_point_bending_layout
 
 BACKENDS = ("implicit", "explicit")
@@ -144,7 +144,7 @@ def implicit_4pb_problem(particles, contacts, layout, delta_v, active, method="a
     """The implicit 4PB problem on a built beam (shared by the fatigue and the fiber campaigns): the
     supports of ``layout`` (:func:`dem.specimens.beam.four_point_bending_layout`) held (outer) or moved by
     ``delta_v`` [m] (driven) vertically, the pin held in x, the fatigue campaign's solver settings;
-    ``active``: per-contact damage switch. Returns a :class:`dem.fatigue.ImplicitProblem`."""
+    ``active``: per-contact damage switch. Returns a :class:`dem.solver.fatigue_cycles.ImplicitProblem`."""
     from dem.solver.implicit import QuasiStaticSolver
 
     s = QuasiStaticSolver(particles, contacts, **SOLVER_OPTIONS)

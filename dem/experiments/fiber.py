@@ -7,8 +7,8 @@ supports, per load point), plus the grids of :mod:`dem.specimens.fiber`:
 * ``bars``: BAR contacts along the given lines (eq 5.17), appended after the bonds; never damaged;
 * ``interface``: the bonds crossing the interface lines get k_n,int, k_n,int / k_ratio_int; never damaged.
 
-The damage switch of :class:`dem.fatigue.ImplicitProblem` is the beam's (off in the support zones) and
-also off on the interface contacts and the bars, so that :func:`dem.fatigue.run_fatigue` integrates the
+The damage switch of :class:`dem.solver.fatigue_cycles.ImplicitProblem` is the beam's (off in the support zones) and
+also off on the interface contacts and the bars, so that :func:`dem.solver.fatigue_cycles.run_fatigue` integrates the
 L2R damage of the asphalt contacts only. The implicit solver assembles BAR contacts with kn only (no
 shear stiffness), as :mod:`dem.laws.bar` prescribes.
 

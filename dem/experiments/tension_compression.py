@@ -19,7 +19,7 @@ import numpy as np
 
 from dem.errors import ConfigError
 from dem.experiments.fatigue4pb import SOLVER_OPTIONS, prune_loose
-from dem.fatigue import FatigueParams, ImplicitProblem, run_fatigue
+from dem.solver.fatigue_cycles import FatigueParams, ImplicitProblem, run_fatigue
 from dem.specimens.beam import tension_compression_layout
 
 

@@ -408,7 +408,7 @@ class QuasiStaticSolver:
         (always factorise a changed stiffness), "cg" (refactorise only when CG fails or that set changed).
         warm_start: start conjugate gradients from the previous solution with the same prescribed set
         (instead of the kept factorisation's solution): fewer iterations when the stiffness changes a little
-        between solves (the fatigue integrator, :mod:`dem.fatigue`); "extrapolate": from the linear
+        between solves (the fatigue integrator, :mod:`dem.solver.fatigue_cycles`); "extrapolate": from the linear
         extrapolation 2 u_k - u_(k-1) of the last two such solutions (a sequence of small, similar stiffness
         changes: measured on the 8,050-particle 4PB beam, 300 damage steps, 10 instead of 13
         factorisations, 17 % less CPU); the stopping test is the same.
