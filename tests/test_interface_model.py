@@ -183,11 +183,17 @@ def test_linear_relation_table_4_2():
     exact = imod.linear_relation(x, 2 * x + 3, through_origin=False)
     assert exact["slope"] == pytest.approx(2) and exact["intercept"] == pytest.approx(3)
     assert exact["stderr"] == pytest.approx(0, abs=1e-9)
+    # Table 4.3 (G_int, G_i): 872 / 751 through the origin; a non-finite pair (a failed fit) is left out
+    g_int, g_i = [1, 5, 10, 15, 20, 25], [1.5, 6.0, 11.8, 17.5, 23.0, float("nan")]
+    r = imod.linear_relation(g_int, g_i)
+    assert (r["slope"], r["n"]) == (pytest.approx(872.0 / 751, rel=1e-12), 5)
+    # one point through the origin: its own ratio, no error estimate; none, or a free line of two, is refused
+    one = imod.linear_relation([8e5], [9.2e5])
+    assert one["slope"] == pytest.approx(1.15, rel=1e-15) and np.isnan(one["stderr"])
     with pytest.raises(ValueError):
-        imod.linear_relation([1.0], [1.0])
-    # Table 4.3 as (G_int, G_i) pairs: 872 / 751 through the origin
-    pairs = [(1, 1.5), (5, 6.0), (10, 11.8), (15, 17.5), (20, 23.0)]
-    assert imod.slope_from_pairs(pairs)["slope"] == pytest.approx(872.0 / 751, rel=1e-12)
+        imod.linear_relation([float("nan")], [1.0])
+    with pytest.raises(ValueError):
+        imod.linear_relation([1.0, 2.0], [1.0, 2.0], through_origin=False)
 
 
 def test_bad_parameters_name_the_key():

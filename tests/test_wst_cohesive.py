@@ -318,7 +318,8 @@ def _curve_file(path, d, f, **attrs):
 
 
 def test_mean_curve_and_rate_change(tmp_path):
-    from dem.commands.wst_cohesive import _read_curve, mean_curve, rate_change
+    from dem.analysis.wst_cohesive import mean_curve, rate_change
+    from dem.analysis.wst_cohesive import read_curve as _read_curve
 
     d = np.linspace(1e-5, 1e-3, 50)
     f = 500.0 * np.sin(np.pi * d / 1e-3) + 1.0
@@ -344,7 +345,7 @@ def test_table_slopes_from_im_fits(tmp_path):
     import argparse
     import json
 
-    from dem.commands.wst_cohesive import table_main
+    from dem.commands.wst_interface_metrics import table_main
 
     d = np.linspace(1e-5, 1e-3, 20)
     f = np.ones_like(d)
@@ -378,7 +379,7 @@ def test_table_slopes_from_im_fits(tmp_path):
 def test_size_check_groups_one_nominal_radius_across_seeds():
     """Seeds of one nominal radius shrink by slightly different amounts (4 mm -> 3.92-3.94 mm): they form
     one group of the size check, distinct sizes stay apart."""
-    from dem.commands.wst_cohesive import group_by_radius
+    from dem.analysis.wst_cohesive import group_by_radius
 
     radii = [0.00394, 0.00099, 0.00392, 0.00197, 0.00393, 0.00098, 0.00295]
     groups = group_by_radius(radii, float)

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from dem.commands.wst_cohesive import table_main
+from dem.commands.wst_interface_metrics import table_main
 
 H, T = 0.22, 1.0
 

@@ -46,9 +46,12 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
+from dem.experiments.wst_cohesive import WEDGE_HALF_ANGLE
+
 VERTICAL_FORCE = ("wedge", "opening_angle", "none")
 DEFAULT_X_F = 0.028  #: m, half the 56 mm groove of Section 4.4.1 (a choice: the thesis gives no x_f)
-DEFAULT_WEDGE_ANGLE = math.radians(14.0)  #: the 14 deg wedge of Sections 4.4.1, 4.4.2.2
+#: rad, the full wedge angle of Sections 4.4.1, 4.4.2.2 (14 deg): twice the DEM servo's half-angle of eq 4.15
+DEFAULT_WEDGE_ANGLE = 2.0 * WEDGE_HALF_ANGLE
 
 
 # ------------------------------------------------------------------------------------------- parameters
@@ -621,7 +624,8 @@ def linear_relation(x, y, through_origin=True):
 
     x: DEM inputs (E_int, Sigma_int, G_int), y: the IM outputs fitted to the DEM mean curves; pairs with a
     non-finite member are dropped. through_origin=True fits y = s x (the thesis's E_i = E_int, Sigma_i =
-    1.16 Sigma_int); False fits y = s x + b. Returns dict(slope, stderr, intercept, intercept_stderr, r2, n).
+    1.16 Sigma_int; one pair gives s = y / x with stderr nan); False fits y = s x + b (three pairs or more).
+    Returns dict(slope, stderr, intercept, intercept_stderr, r2, n).
     """
     x = np.asarray(x, float).ravel()
     y = np.asarray(y, float).ravel()
@@ -629,13 +633,13 @@ def linear_relation(x, y, through_origin=True):
         raise ValueError(f"x and y must pair up, got {x.size} and {y.size} values")
     ok = np.isfinite(x) & np.isfinite(y)
     x, y = x[ok], y[ok]
-    need = 2 if through_origin else 3
+    need = 1 if through_origin else 3
     if x.size < need:
         raise ValueError(f"need at least {need} finite (x, y) pairs, got {x.size}")
     if through_origin:
-        s = float(x @ y / (x @ x))
+        s = float(np.dot(x, y) / np.dot(x, x))
         r = y - s * x
-        se = float(np.sqrt((r @ r) / (x.size - 1) / (x @ x)))
+        se = float(np.sqrt((r @ r) / (x.size - 1) / (x @ x))) if x.size > 1 else math.nan
         b, bse = 0.0, 0.0
     else:
         A = np.column_stack([x, np.ones_like(x)])
@@ -647,12 +651,3 @@ def linear_relation(x, y, through_origin=True):
     ss = float(np.sum((y - y.mean()) ** 2))
     r2 = 1.0 - float(r @ r) / ss if ss > 0 else 1.0
     return {"slope": s, "stderr": se, "intercept": b, "intercept_stderr": bse, "r2": r2, "n": int(x.size)}
-
-
-def slope_from_pairs(pairs, through_origin=True):
-    """linear_relation of (DEM input, IM output) pairs, e.g. [(8e5, 8.1e5), (8e6, 7.9e6), ...]."""
-    pairs = [tuple(p) for p in pairs]
-    if any(len(p) != 2 for p in pairs):
-        raise ValueError("pairs must be (DEM input, IM output) tuples")
-    x, y = (np.array([p[k] for p in pairs], float) for k in (0, 1))
-    return linear_relation(x, y, through_origin=through_origin)

@@ -40,7 +40,7 @@ def add_arguments(p):
 
 def main(args) -> int:
     from dem.analysis.crack_plane import crossing_contacts, straight_crack_release_ratio
-    from dem.commands.wst_cohesive import group_by_radius
+    from dem.analysis.wst_cohesive import group_by_radius
     from dem.io import atomic_path
     from dem.laws.cohesive import energy_width_factor
     from dem.packing import load_packing
