@@ -295,7 +295,7 @@ fiber:                    # Section 5.8: fiber glass grids in 4PB (docs/fiber.md
   fv0_sweep:              # F_v0(kn_int) / F_v0(bonded) of the interface and coupled beams, every seed
     kn_int: [2.0e+6, 2.0e+7, 2.0e+8, 2.0e+9]   # N/m, the decades of the thesis's sweep (Figure 5.30)
     eps_max: 1.500e-4
-  fatigue:                # L2R parameters of Section 5.7 and the integrator (dem.fatigue)
+  fatigue:                # L2R parameters of Section 5.7 and the integrator (dem.solver.fatigue_cycles)
     c: 8.7e+8
     alpha: -2.0
     beta: 3.0
