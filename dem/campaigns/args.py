@@ -25,3 +25,12 @@ def cli_args(mapping: dict) -> str:
         else:
             out.append(f"{flag} {shlex.quote(repr(value) if isinstance(value, float) else str(value))}")
     return " ".join(out)
+
+
+def packing_path(config: dict, name: str, seed) -> str:
+    """results/packings/{name}/seed{seed}.h5 of the packing ``name`` (a key of the config section packings)."""
+    from dem.errors import ConfigError
+
+    if name not in config["packings"]:
+        raise ConfigError(f"no packing named {name!r} in config key packings (known: {', '.join(config['packings'])})")
+    return f"results/packings/{name}/seed{seed}.h5"
