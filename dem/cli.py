@@ -36,6 +36,7 @@ COMMANDS = {
     "elastic-figures": ("dem.commands.elastic", "draw thesis Figures 3.5-3.7", "figures"),
     "calibrate": ("dem.commands.calibrate", "map target (E, nu) to (E_cmod, k_ratio) by inverting the fit"),
     "scorecard": ("dem.scorecard", "compare our metrics with the thesis numbers (config/reference.yaml)"),
+    "scorecard-report": ("dem.commands.scorecard_report", "scorecard table (HTML) and figure, run provenance page"),
     "timing": ("dem.commands.timing", "cost of the reproduction per campaign from the jobs' benchmark tables"),
     "im-fit": ("dem.commands.interface_model", "fit the interface model IM to an F_h-delta_h curve (thesis 4.4.3)",
                "fit"),

@@ -459,3 +459,93 @@ def main(args) -> int:
     print(summary_line(results))
     print(converged_line(results))
     return 0
+
+
+# ------------------------------------------------------------------------------------------------ report
+#: the report's colour of each status (table cells and figure markers)
+STATUS_COLOURS = {PASS: "#2e7d32", FAIL: "#c62828", INFO: "#1565c0", MISSING: "#757575"}
+STATUS_BACKGROUNDS = {PASS: "#dcedc8", FAIL: "#ffcdd2", INFO: "#bbdefb", MISSING: "#e0e0e0"}
+
+
+def tolerance_interval(row) -> tuple[float, float]:
+    """(low, high) of the values of ours that PASS by the row's tolerance, in the row's unit (+-inf: open). Pure."""
+    tol, k = row["tolerance"], row["tolerance"]["kind"]
+    if k == "absolute":
+        return row["thesis"] - tol["value"], row["thesis"] + tol["value"]
+    if k == "relative":
+        half = tol["value"] * abs(row["thesis"])
+        return row["thesis"] - half, row["thesis"] + half
+    if k == "min":
+        return float(tol["value"]), math.inf
+    if k == "max":
+        return -math.inf, float(tol["value"])
+    return float(tol["low"]), float(tol["high"])
+
+
+def report_scale(row) -> tuple[float | None, str]:
+    """(the number ours is divided by in the report's figure, its name): the thesis's number when it is one
+    and not zero, else the tolerance's bound (min, max: its value; range: its midpoint; absolute about 0:
+    its value); None when that bound is 0 too. Pure."""
+    thesis, tol = row["thesis"], row["tolerance"]
+    if _is_number(thesis) and thesis != 0:
+        return float(thesis), "thesis"
+    if tol["kind"] == "range":
+        s = 0.5 * (tol["low"] + tol["high"])
+    else:
+        s = tol["value"]
+    return (float(s) if s != 0 else None), "bound"
+
+
+def scaled_point(row, result) -> dict | None:
+    """The figure's point of one row: ours / scale, the seed std / |scale| and the PASS interval / scale (its
+    ends swapped for a negative scale, so that low <= high); None when the row has no scale. Pure."""
+    s, name = report_scale(row)
+    if s is None:
+        return None
+    lo, hi = (v / s for v in tolerance_interval(row))
+    if s < 0:
+        lo, hi = hi, lo
+    ours = result["ours"]
+    ens = result["value"] if isinstance(result["value"], dict) else None
+    std = ens["std"] if ens and ens["std"] is not None and math.isfinite(ens["std"]) else None
+    return {"id": row["id"], "scale": name, "ratio": None if ours is None else ours / s,
+            "ratio_std": None if std is None else std / abs(s), "low": lo, "high": hi, "status": result["status"]}
+
+
+_HTML_COLUMNS = (("id", "id"), ("quantity", "quantity"), ("thesis", "thesis"), ("ours", "ours (mean ± std, n seeds)"),
+                 ("unit", "unit"), ("tolerance", "tolerance"), ("status", "status"), ("converged", "converged"),
+                 ("section", "thesis section"), ("reason", "reason"))
+
+
+def write_html(results, out, *, title="Reproduction scorecard"):
+    """The scorecard as one self-contained HTML page: its summary lines and a table whose status cells carry
+    the status's colour (:data:`STATUS_BACKGROUNDS`)."""
+    from html import escape
+
+    css = ("body{font-family:sans-serif;font-size:13px;margin:1em}table{border-collapse:collapse}"
+           "th,td{border:1px solid #bbb;padding:3px 6px;vertical-align:top;text-align:left}"
+           "th{background:#eee;position:sticky;top:0}td.num{white-space:nowrap}"
+           + "".join(f"td.{s}{{background:{STATUS_BACKGROUNDS[s]};color:{STATUS_COLOURS[s]};font-weight:bold}}"
+                     for s in STATUSES))
+    head = "".join(f"<th>{escape(h)}</th>" for _, h in _HTML_COLUMNS)
+    body = []
+    for r in results:
+        cells = {"id": f"<code>{escape(r['id'])}</code>", "ours": escape(format_value(r["value"]))}
+        for key, _ in _HTML_COLUMNS:
+            if key not in cells:
+                cells[key] = escape(str(r[key]))
+        st = r["status"]
+        cells["status"] = st + (f" (by its tolerance: {r['by_tolerance']})" if st == INFO else "")
+        if r["rate_check"]:
+            cells["converged"] += f" ({escape(r['rate_check'])})"
+        tds = "".join(f'<td class="{st}">{cells[k]}</td>' if k == "status" else
+                      f'<td class="num">{cells[k]}</td>' if k in ("thesis", "ours", "tolerance") else
+                      f"<td>{cells[k]}</td>" for k, _ in _HTML_COLUMNS)
+        body.append(f'<tr class="row-{st}">{tds}</tr>')
+    page = (f'<!DOCTYPE html>\n<html><head><meta charset="utf-8"><title>{escape(title)}</title>'
+            f"<style>{css}</style></head><body><h1>{escape(title)}</h1>"
+            f"<p><b>{escape(summary_line(results))}</b></p><p>{escape(converged_line(results))}</p>"
+            f'<table id="scorecard"><thead><tr>{head}</tr></thead><tbody>\n' + "\n".join(body)
+            + "\n</tbody></table></body></html>\n")
+    with atomic_path(out) as tmp:
+        Path(tmp).write_text(page, encoding="utf-8")

@@ -91,7 +91,7 @@ rule cracked_plate_figures:
         fit="results/cracked_plate/fit.json",
     output:
         report(directory("results/figures/cracked_plate"), patterns=["{name}.png"],
-               caption="../report/cracked_plate.rst", category="Chapter 3: cracked plates", labels={"figure": "{name}"}),
+               caption="../report/cracked_plate.rst", category="Chapter 3 - cracked plates", labels={"figure": "{name}"}),
     params:
         code=code_version("cracked-plate-figures"),
     log:

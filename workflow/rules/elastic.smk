@@ -72,7 +72,7 @@ rule elastic_figures:
         fit=ELASTIC_FIT,
     output:
         report(directory("results/figures/elastic"), patterns=["{name}.png"],
-               caption="../report/elastic.rst", category="Chapter 3: elastic calibration", labels={"figure": "{name}"}),
+               caption="../report/elastic.rst", category="Chapter 3 - elastic calibration", labels={"figure": "{name}"}),
     params:
         code=code_version("elastic-figures"),
     log:

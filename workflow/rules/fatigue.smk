@@ -166,7 +166,7 @@ rule fatigue_figures:
         data="results/fatigue/fatigue.nc",
     output:
         report(directory("results/figures/fatigue"), patterns=["{name}.png"],
-               caption="../report/fatigue.rst", category="Chapter 5: fatigue", labels={"figure": "{name}"}),
+               caption="../report/fatigue.rst", category="Chapter 5 - fatigue", labels={"figure": "{name}"}),
     params:
         code=code_version("fatigue-figures"),
         spec=shlex.quote(FATIGUE_SPEC_JSON),

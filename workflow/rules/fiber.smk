@@ -210,7 +210,7 @@ rule fiber_figures:
         data="results/fiber/fiber.nc",
     output:
         report(directory("results/figures/fiber"), patterns=["{name}.png"],
-               caption="../report/fiber.rst", category="Chapter 5: fiber-glass grid", labels={"figure": "{name}"}),
+               caption="../report/fiber.rst", category="Chapter 5 - fiber-glass grid", labels={"figure": "{name}"}),
     params:
         code=code_version("fiber-figures"),
     log:

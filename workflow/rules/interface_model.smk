@@ -48,7 +48,7 @@ rule im_figures:
         experiments=f"{IM_DIR}/experiments.nc",
     output:
         report(directory("results/figures/interface_model"), patterns=["{name}.png"],
-               caption="../report/interface_model.rst", category="Chapter 4: interface model", labels={"figure": "{name}"}),
+               caption="../report/interface_model.rst", category="Chapter 4 - interface model", labels={"figure": "{name}"}),
     params:
         code=code_version("im-figures"),
         args=im_spec_args,

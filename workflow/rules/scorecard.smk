@@ -2,6 +2,8 @@
 # campaigns (flat JSON, row id -> number). Rows whose campaign has not run yet show MISSING.
 # Included last by the Snakefile, after every campaign has registered its metrics file.
 
+import json
+
 from dem.scorecard import load_reference
 
 # A malformed reference table fails now, not after hours of campaigns.
@@ -11,6 +13,14 @@ except ConfigError as e:
     raise WorkflowError(f"scorecard.reference: {e}") from None
 
 
+# Snakemake's report (`make report`, docs/workflow.md): this page opens it; the figures' captions are beside it.
+report: "../report/workflow.rst"
+
+REPORT_RUN = "At a glance - scorecard, provenance, cost"
+# the run's configuration as canonical JSON, hashed: its provenance page names it
+CONFIG_SHA256 = hashlib.sha256(json.dumps(config, sort_keys=True, default=str).encode()).hexdigest()
+
+
 rule scorecard:
     input:
         reference=config["scorecard"]["reference"],
@@ -18,8 +28,12 @@ rule scorecard:
     output:
         csv="results/scorecard.csv",
         md="results/scorecard.md",
+        html=report("results/report/scorecard.html", caption="../report/scorecard_table.rst", category=REPORT_RUN),
+        figure=report("results/report/scorecard.png", caption="../report/scorecard_figure.rst", category=REPORT_RUN),
+        provenance=report("results/report/provenance.html", caption="../report/provenance.rst", category=REPORT_RUN),
     params:
-        code=code_version("scorecard"),
+        code=f"{code_version('scorecard')} {code_version('scorecard-report')}",
+        config_sha256=CONFIG_SHA256,
     log:
         "results/logs/scorecard.log",
     benchmark:
@@ -27,4 +41,15 @@ rule scorecard:
     threads: 1
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem scorecard --reference {input.reference} "
-        "--out-csv {output.csv} --out-md {output.md} {input.metrics} > {log} 2>&1"
+        "--out-csv {output.csv} --out-md {output.md} {input.metrics} > {log} 2>&1 && "
+        "NUMBA_NUM_THREADS={threads} python -m dem scorecard-report --reference {input.reference} "
+        "--out-html {output.html} --out-png {output.figure} --out-provenance {output.provenance} "
+        "--config-sha256 {params.config_sha256} {input.metrics} >> {log} 2>&1"
+
+
+# results/timing.md is written after each successful invocation (the Snakefile's onsuccess), after every job,
+# so no job can make it: this rule, named only by `make report`, takes it into the report when it is there.
+rule report_timing:
+    input:
+        [report("results/timing.md", caption="../report/timing.rst", category=REPORT_RUN)]
+        if os.path.isfile("results/timing.md") else [],

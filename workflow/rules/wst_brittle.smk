@@ -68,7 +68,7 @@ rule wst_brittle_figures:
         data="results/wst_brittle/wst_brittle.nc",
     output:
         report(directory("results/figures/wst_brittle"), patterns=["{name}.png"],
-               caption="../report/wst_brittle.rst", category="Chapter 3: brittle WST", labels={"figure": "{name}"}),
+               caption="../report/wst_brittle.rst", category="Chapter 3 - brittle WST", labels={"figure": "{name}"}),
     params:
         code=code_version("wst-brittle-figures"),
     log:

@@ -550,7 +550,7 @@ rule wst_cohesive_figures:
         dtt_reference=lambda wildcards: wsti_dtt_reference() if WSTI["im_fit"] else [],
     output:
         report(directory("results/figures/wst_cohesive"), patterns=["{name}.png"],
-               caption="../report/wst_cohesive.rst", category="Chapter 4: cohesive and interface WST", labels={"figure": "{name}"}),
+               caption="../report/wst_cohesive.rst", category="Chapter 4 - cohesive and interface WST", labels={"figure": "{name}"}),
     params:
         code=code_version("wst-cohesive-figures"),
         sweep=wsti_sweep_figure_args,
