@@ -1,0 +1,89 @@
+"""Run matrix of the cohesive WST campaign (thesis 4.3.2): the loading-rate check (one specimen at every rate,
+Figure 4.6), the particle-size check (several mean radii and seeds, Figure 4.7) and the AC calibration runs
+(a DTT and a WST per seed at reference contact values).
+
+A run is a dict: ``packing`` (its packing file), ``inputs`` (the other files it reads, by name), ``args``
+(the text of the rest of its ``python -m dem wst-cohesive`` command line, ``--packing`` and ``--out`` aside)
+and ``priority`` (None, or "calibration": the runs later campaigns wait for). Run ids are the output paths
+under results/ without ``.nc``. Pure functions of the validated config (workflow/schemas).
+"""
+from __future__ import annotations
+
+from dem.campaigns.args import cli_args, number_tag, packing_path
+
+#: the file of the AC contact parameters the calibration writes, read by the interface runs
+AC_CONTACT = "results/wst_cohesive/ac_contact.json"
+
+
+def law_args(config) -> dict:
+    """The cohesive law's and the engine's options of every wst-cohesive run (WST and DTT): the reading of
+    eq 4.13 (cohesive_law.energy_width), the frictions, the contact dashpots and the local damping."""
+    law = config["cohesive_law"]
+    return {"energy_width": law["energy_width"], "mu": law["mu"], "plate_mu": law.get("plate_mu"),
+            "beta_visc": config["engine"]["beta_visc"], "alpha": config["engine"]["alpha"]}
+
+
+def wedge_angle_deg(config) -> float:
+    """The full wedge angle [deg] of every WST: the DEM servo's (eq 4.15) and the IM's (interface_model)."""
+    return float(config["interface_model"]["wedge_angle_deg"])
+
+
+def _run(packing, args, inputs=None, priority=None) -> dict:
+    return {"packing": packing, "inputs": dict(inputs or {}), "args": args, "priority": priority}
+
+
+def _check_args(config, v_h) -> str:
+    """The homogeneous WST of the checks at the opening rate v_h [m/s]: material, geometry, servo, window."""
+    c = config["wst_cohesive"]
+    m = c["material"]
+    return cli_args({**law_args(config), "ac_e_cmod": m["e_cmod"], "ac_k_ratio": m["k_ratio"], "ac_sigma": m["sigma"],
+                     "ac_g_c": m["g_c"], "w_i": 0.0, **c["geometry"], **c["servo"],
+                     "wedge_angle_deg": wedge_angle_deg(config), "v_h": v_h, "stop_fraction": c["stop_fraction"],
+                     "delta_max": c["delta_max"], "record_every": c["record_every"], "quiet": True})
+
+
+def rate_runs(config) -> dict:
+    """wst_cohesive/rate/v{v_h in mm/s}mm_s: the rate check's specimen at every rate of rate_check.v_h."""
+    rc = config["wst_cohesive"]["rate_check"]
+    packing = packing_path(config, rc["packing"], rc["seed"])
+    return {f"wst_cohesive/rate/v{number_tag(v * 1e3)}mm_s": _run(packing, _check_args(config, v)) for v in rc["v_h"]}
+
+
+def size_runs(config) -> dict:
+    """wst_cohesive/size/{packing}_seed{seed}: every packing and seed of size_check at its one rate."""
+    sc = config["wst_cohesive"]["size_check"]
+    args = _check_args(config, sc["v_h"])
+    return {f"wst_cohesive/size/{pk}_seed{seed}": _run(packing_path(config, pk, seed), args)
+            for pk in sc["packings"] for seed in sc["seeds"]}
+
+
+def ac_runs(config, calibration) -> dict:
+    """wst_cohesive/ac/dtt_seed{seed} and wst_seed{seed}: the AC calibration's DTT (edge grips, no crack) and
+    WST (no interface) of every seed, at the reference contact values, with the AC's elastic contact values
+    from ``calibration`` (the elastic campaign's calibration.json)."""
+    c = config["wst_cohesive"]
+    ac = c["ac_calibration"]
+    ref = " ".join([f"--ac-elastic {calibration}", cli_args({**law_args(config), "ac_sigma": ac["reference_sigma"],
+                                                              "ac_g_c": ac["reference_g_c"]})])
+    window = {"stop_fraction": c["stop_fraction"], "record_every": c["record_every"], "quiet": True}
+    dtt = " ".join([ref, cli_args({"test": "dtt", "grip": "edges", "crack_length": 0.0, "w_i": 0.0, "v_h": ac["v_h"],
+                                   **window})])
+    wst = " ".join([ref, cli_args({"w_i": 0.0, **c["geometry"], **c["servo"],
+                                   "wedge_angle_deg": wedge_angle_deg(config), "v_h": ac["v_h"],
+                                   "delta_max": ac["delta_max"], **window})])
+    inputs = {"calibration": calibration}
+    out = {}
+    for kind, args, name in (("dtt", dtt, ac["dtt_packing"]), ("wst", wst, ac["wst_packing"])):
+        for s in ac["seeds"]:
+            out[f"wst_cohesive/ac/{kind}_seed{s}"] = _run(packing_path(config, name, s), args, inputs, "calibration")
+    return out
+
+
+def runs(config, calibration) -> dict:
+    """Every run of the campaign: the rate and size checks and the AC calibration."""
+    return {**rate_runs(config), **size_runs(config), **ac_runs(config, calibration)}
+
+
+def outputs(ids) -> list:
+    """The netCDF files of run ids."""
+    return [f"results/{i}.nc" for i in ids]
