@@ -35,8 +35,15 @@ saw-tooth of :mod:`dem.laws.sawtooth` (``n_teeth`` teeth conserving U_c): an eve
 one tooth (its secant scale 1 - D on kn and ks, kn kept whole in compression as the law does); its last
 tooth breaks it. The teeth are designed per contact for its force direction (eq 4.7-4.10) in the first
 unit solution; the energy released by a tooth is the law's damage dissipation Y dD
-(:func:`dem.laws.cohesive.damage_dissipation`, the explicit solver's account), which sums to U_c over a
-contact's teeth at fixed mode.
+(:func:`dem.laws.cohesive.damage_dissipation`, the explicit solver's account). With the default
+``tooth_criterion = "energy"`` a contact reaches a tooth's peak when Y reaches the designed peak's
+energy, so Y dD is the tooth's designed drop and a broken contact has released exactly U_c whatever its
+direction did (an identity the tests assert); with "displacement" that holds at fixed mode only.
+
+Frictionless compression-only contacts (law LINEAR with mu = 0: a WST's plates on the specimen) are
+normal springs switched on while closed and off while open, as broken contacts under closure "normal".
+A second load pattern (``prescribe(..., pattern=1)``) is combined with the first at every solve with the
+weight ``run(mix=...)`` returns (a load ratio held exactly, instead of a servo).
 
 Broken contacts (law (a) of :mod:`dem.laws.linear` in the explicit engine) that close act as
 compression-only springs (``closure``): "normal" (default: normal stiffness kn only, frictionless),
@@ -88,7 +95,7 @@ from numba import njit
 from scipy.sparse.csgraph import connected_components
 
 from dem.errors import ConfigError
-from dem.laws import BOND, BREAK_SHEAR, BREAK_TENSION, COHESIVE, LAW_NAMES
+from dem.laws import BOND, BREAK_SHEAR, BREAK_TENSION, COHESIVE, LAW_NAMES, LINEAR
 from dem.laws import cohesive as cohesive_law
 from dem.laws import sawtooth
 from dem.laws import bond as bond_law
@@ -98,8 +105,11 @@ from dem.solver.implicit import RESIDUAL_TOL, QuasiStaticSolver, SingularSystemE
 from dem.state import Contacts, Particles
 
 CLOSURES = ("normal", "stick", "none")
+TOOTH_CRITERIA = ("energy", "displacement")
 #: the preconditioner factorises K_ff + REGULARISATION x (mean diagonal) x I (module docstring)
 REGULARISATION = 1e-10
+#: a contact switches (closure) only for |kn delta_n| above this x the largest |fn| of the first unit solution
+SWITCH_TOL = 1e-9
 #: events recorded when the broken bond's other particles lose their load path (not a rupture)
 DETACHED = 3
 
@@ -413,7 +423,9 @@ class RuptureResult:
     peak_force [N], peak_index; detached: particles removed (lost every load path), with the event they
     went at (-1: before the first); counters: n_solves (linear solves, closure repeats included),
     n_factorisations, cg_iterations, closure_iterations, wall_s, cpu_s (process CPU time) [s]; stopped_by: "stop_fraction" |
-    "unloaded" | "max_events".
+    "unloaded" | "max_events"; event_damage: D of the event's contact after it (1: broken); mix_before /
+    mix_after: the weight r of load pattern 1 in the unit solution of N_(k-1), N_k (0 without one);
+    monitor_before / monitor_after: {name: per-event values} of ``run``'s monitor on the same solutions.
     """
 
     load_factor: np.ndarray
@@ -448,6 +460,10 @@ class RuptureResult:
     cpu_s: float = 0.0
     closure: str = "normal"
     event_damage: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    mix_before: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    mix_after: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    monitor_before: dict = field(default_factory=dict)
+    monitor_after: dict = field(default_factory=dict)
 
     @property
     def is_break(self) -> np.ndarray:
@@ -494,23 +510,42 @@ class SequentiallyLinear:
     of one solve beyond which a new factorisation is made; max_columns: stiffness changes (columns of the
     low-rank correction, 2 per broken bond) kept before a new factorisation; cg_rtol: relative residual
     of the solves; l_ref: as :class:`dem.solver.implicit.QuasiStaticSolver`; max_closure_iterations: repeats
-    of a solve while broken contacts change sign (more raises RuntimeError: the contact set cycles).
+    of a solve while broken contacts change sign (more raises RuntimeError: the contact set cycles);
+    n_teeth: saw-tooth teeth of a cohesive contact; tooth_criterion: when a cohesive contact reaches the
+    peak of its tooth i (teeth designed for the direction of the first unit solution, k_e0): "energy"
+    (default) when the energy of its undamaged springs Y = (kn delta_n+^2 + ks delta_s^2) / 2 reaches
+    k_e0 delta_i^2 / 2, so that every drop releases exactly the tooth's designed energy and a broken
+    contact exactly U_c whatever its direction did; "displacement" when its displacement along the
+    current force direction (eq 4.8) reaches delta_i. Both are the saw-tooth of the law at the design
+    direction.
 
     Boundary groups as the implicit solver's: :meth:`add_group`, :meth:`prescribe` (the values are the unit
     load pattern, lambda = 1), :meth:`fix`. Then :meth:`run`.
     """
 
     def __init__(self, particles: Particles, contacts: Contacts, *, closure="normal", refactor_iters=8,
-                 max_columns=160, cg_rtol=1e-10, l_ref=None, max_closure_iterations=50, n_teeth=32):
+                 max_columns=160, cg_rtol=1e-10, l_ref=None, max_closure_iterations=50, n_teeth=32,
+                 tooth_criterion="energy"):
         if closure not in CLOSURES:
             raise ConfigError(f"closure = {closure!r}; allowed: {', '.join(CLOSURES)}")
-        bad = (contacts.law != BOND) & (contacts.law != COHESIVE)
+        if tooth_criterion not in TOOTH_CRITERIA:
+            raise ConfigError(f"tooth_criterion = {tooth_criterion!r}; allowed: {', '.join(TOOTH_CRITERIA)}")
+        self.tooth_criterion = tooth_criterion
+        bad = (contacts.law != BOND) & (contacts.law != COHESIVE) & (contacts.law != LINEAR)
         if bad.any():
             law = int(contacts.law[np.nonzero(bad)[0][0]])
             raise ConfigError(f"contacts: law {LAW_NAMES.get(law, law)!r} on {int(bad.sum())} contact(s); the "
-                              f"sequentially linear solver supports brittle bonds (law 'bond') and the cohesive "
-                              f"law by saw-tooth (law 'cohesive'); the explicit solver (dem.solver.explicit) "
-                              f"supports every law")
+                              f"sequentially linear solver supports brittle bonds (law 'bond'), the cohesive "
+                              f"law by saw-tooth (law 'cohesive') and frictionless compression-only contacts "
+                              f"(law 'linear', mu = 0); the explicit solver (dem.solver.explicit) supports every "
+                              f"law")
+        #: compression-only frictionless contacts (law LINEAR): a normal spring kn while closed
+        self.unilateral = contacts.law == LINEAR
+        if np.any(contacts.mu[self.unilateral] > 0):
+            raise ConfigError(f"contacts: {int(np.count_nonzero(contacts.mu[self.unilateral] > 0))} contact(s) of "
+                              f"law 'linear' with friction mu > 0; the sequentially linear solver supports "
+                              f"frictionless compression-only contacts (mu = 0); the explicit solver "
+                              f"(dem.solver.explicit) supports Coulomb friction")
         self.cohesive = contacts.law == COHESIVE
         if self.cohesive.any():
             if not np.all(contacts.param[self.cohesive, 1] > 0):
@@ -522,7 +557,8 @@ class SequentiallyLinear:
         if np.any(contacts.fn != 0) or np.any(contacts.fs != 0):
             raise ConfigError("contacts: fn, fs must be 0 N (a stress-free bonded state) for the sequentially "
                               "linear solver")
-        if not (np.all(contacts.fn_max > 0) and np.all(contacts.fs_max > 0)):
+        held_by = ~self.unilateral
+        if not (np.all(contacts.fn_max[held_by] > 0) and np.all(contacts.fs_max[held_by] > 0)):
             raise ConfigError("contacts: fn_max and fs_max must be > 0 N")
         if int(refactor_iters) < 1:
             raise ConfigError(f"refactor_iters = {refactor_iters!r}; it must be >= 1")
@@ -540,6 +576,7 @@ class SequentiallyLinear:
         self.max_closure_iterations = int(max_closure_iterations)
         self.groups = self.qs.groups
         n = particles.n
+        self._value1 = None  # (n, 3) the second load pattern's prescribed values (prescribe(..., pattern=1))
         # particle -> bond adjacency (CSR) for the searches of lost load paths
         ci, cj = contacts.i, contacts.j
         ends = np.concatenate([ci, cj])
@@ -554,9 +591,30 @@ class SequentiallyLinear:
     def add_group(self, name, index):
         return self.qs.add_group(name, index)
 
-    def prescribe(self, name, ux=None, uy=None, rotation=None):
-        """Prescribe components of a group at lambda = 1 [m, m, rad] (0 holds them)."""
-        self.qs.prescribe(name, ux, uy, rotation)
+    def prescribe(self, name, ux=None, uy=None, rotation=None, *, pattern=0):
+        """Prescribe components of a group at lambda = 1 [m, m, rad] (0 holds them). ``pattern=1`` gives
+        the values of a second load pattern on components already prescribed (by pattern 0, whose other
+        prescribed components are 0 in pattern 1); :meth:`run`'s ``mix`` then sets its weight at every
+        solve (a load ratio held exactly)."""
+        if pattern == 0:
+            self.qs.prescribe(name, ux, uy, rotation)
+            return
+        if pattern != 1:
+            raise ConfigError(f"pattern = {pattern!r}; allowed: 0, 1")
+        idx = self.qs.groups.get(name)
+        if idx is None:
+            raise ConfigError(f"no boundary group {name!r}; groups: {sorted(self.qs.groups)}")
+        if self._value1 is None:
+            self._value1 = np.zeros((self.p.n, 3))
+        for comp, v in enumerate((ux, uy, rotation)):
+            if v is None:
+                continue
+            if not np.all(self.qs.dof_mode[idx, comp] != 0):
+                raise ConfigError(f"group {name!r}: pattern 1 prescribes a component that pattern 0 leaves free "
+                                  f"(prescribe it in pattern 0 first, e.g. with 0)")
+            if not math.isfinite(v):
+                raise ConfigError(f"group {name!r}: prescribed value {v!r} must be finite")
+            self._value1[idx, comp] = float(v)
 
     def fix(self, name, x=True, y=True, rotation=True):
         self.qs.fix(name, x, y, rotation)
@@ -593,14 +651,20 @@ class SequentiallyLinear:
         dof_of[free] = np.arange(nf)
         self._dof_of = dof_of.reshape(n, 3)
         self._free_dofs = dof_of[qs._dofs]            # (m, 6) free index of each contact dof, -1 prescribed
-        u = np.zeros(3 * n)
-        val = qs.dof_value.copy()
-        val[:, 2] *= qs.l_ref
         pres = np.nonzero(mode != 0)[0]
-        u[pres] = val.ravel()[pres]
-        self._u_pres = u
+
+        def pattern(values):
+            u = np.zeros(3 * n)
+            val = values.copy()
+            val[:, 2] *= qs.l_ref
+            u[pres] = val.ravel()[pres]
+            return u
+
+        self._u_pres = pattern(qs.dof_value)
+        self._u_pres1 = pattern(self._value1) if self._value1 is not None else None
         # contacts that see a non-zero prescribed value: the only ones in the right-hand side
-        self._loaded = np.nonzero(np.any(u[qs._dofs] != 0.0, axis=1))[0]
+        seen = self._u_pres if self._u_pres1 is None else np.abs(self._u_pres) + np.abs(self._u_pres1)
+        self._loaded = np.nonzero(np.any(seen[qs._dofs] != 0.0, axis=1))[0]
 
     # ------------------------------------------------------------------ stiffness
     def _assemble(self):
@@ -680,22 +744,23 @@ class SequentiallyLinear:
         self._k_norm = _norm1(self._matrix(self._data))
         self.n_factorisations += 1
 
-    def _rhs(self):
-        """-(K u_p) over the free unknowns: the unit pattern's load, from the contacts it touches."""
+    def _rhs(self, u_pres):
+        """-(K u_p) over the free unknowns: the load of the prescribed displacements u_pres (3n, rotations
+        scaled), from the contacts they touch."""
         qs = self.qs
         c = self._loaded
-        ue = self._u_pres[qs._dofs[c]]
+        ue = u_pres[qs._dofs[c]]
         gn = self._sn[c] * qs.c.kn[c] * np.einsum("mk,mk->m", qs.Bn[c], ue)
         gs = self._ss[c] * qs.ks_eff[c] * np.einsum("mk,mk->m", qs.Bs[c], ue)
         loc = qs.Bn[c] * gn[:, None] + qs.Bs[c] * gs[:, None]
         f = np.bincount(qs._dofs[c].ravel(), loc.ravel(), minlength=qs.ndof)
         return -f[self._free]
 
-    def _linear_solve(self, x0):
-        """u (3n, rotations scaled) of the unit pattern: CG on K_ff preconditioned by the kept factorisation
-        corrected by the changes since (:class:`LowRankPreconditioner`); a new factorisation when the
-        corrections fill up or CG needs more than refactor_iters iterations."""
-        rhs = self._rhs()
+    def _linear_solve(self, x0, u_pres):
+        """u (3n, rotations scaled) of the prescribed displacements u_pres: CG on K_ff preconditioned by the
+        kept factorisation corrected by the changes since (:class:`LowRankPreconditioner`); a new
+        factorisation when the corrections fill up or CG needs more than refactor_iters iterations."""
+        rhs = self._rhs(u_pres)
         bnorm = math.sqrt(float(np.add.reduce(rhs * rhs)))
         tol = self.cg_rtol * bnorm
         k_ff = self._matrix(self._data)
@@ -724,7 +789,7 @@ class SequentiallyLinear:
             raise SingularSystemError(f"singular or ill-conditioned stiffness after {len(self._ev['lam'])} "
                                       f"break(s): relative residual {res / max(ref, 1e-300):.2e} > "
                                       f"{RESIDUAL_TOL:g}")
-        u = self._u_pres.copy()
+        u = u_pres.copy()
         u[self._free] = u_f
         return u, u_f
 
@@ -737,33 +802,72 @@ class SequentiallyLinear:
         return dn, ds, self._sn * qs.c.kn * dn, self._ss * qs.ks_eff * ds
 
     def _solve_closed(self, x0):
-        """Solve, switching broken contacts on in compression / off in tension until none changes."""
+        """Solve, switching broken and compression-only contacts on in compression / off in tension until
+        none changes. With a second load pattern, the solution is u0 + r u1, r = mix(sol0, sol1) at every
+        solve (the weight of the current network: the state whose contacts are switched). All the contacts
+        that want a change switch at once, unless that state of the switched contacts was met before (a
+        cycle) or the new state gives no finite r (e.g. every plate contact open): then only the largest
+        violation (|kn delta_n|) switches, from the state before."""
+        seen = set()
+        last = None  # [(c, sn, ss) before, ...], [(violation, c, sn, ss) applied, ...] of the last switch
         for it in range(self.max_closure_iterations + 1):
-            u, u_f = self._linear_solve(x0)
+            u, u_f = self._linear_solve(x0, self._u_pres)
             x0 = u_f
+            if self._u_pres1 is not None:
+                u1, _ = self._linear_solve(None, self._u_pres1)
+                r = float(self._mix(self._solution(u, *self._contact_terms(u)),
+                                    self._solution(u1, *self._contact_terms(u1))))
+                if not math.isfinite(r):
+                    if last is None or len(last[1]) <= 1:
+                        raise SingularSystemError(f"mix: the weight of load pattern 1 is {r!r} (the two patterns "
+                                                  f"cannot hold the constraint on this network)")
+                    for c, sn, ss in last[0]:
+                        self._set_scale(c, sn, ss)
+                    worst = last[1][0]
+                    last = ([(worst[1], self._sn[worst[1]], self._ss[worst[1]])], [worst])
+                    self._set_scale(worst[1], worst[2], worst[3])
+                    self.closure_iterations += 1
+                    continue
+                self._r = r
+                u = u + r * u1
             dn, ds, fn, fs = self._contact_terms(u)
-            if self.closure == "none":
-                return u, u_f, dn, ds, fn, fs
-            b = self.bonds
-            live = ~self._removed[b.i] & ~self._removed[b.j]
-            broken = ~self._intact & live
-            want = broken & (dn < 0.0)
-            cur = broken & (self._sn > 0)
-            change = np.nonzero(want != cur)[0]
-            # damaged cohesive contacts: full kn in compression, (1 - D) kn in tension (dem.laws.cohesive)
-            dmg = self._intact & live & (self._ss < 1.0) & self.cohesive
-            sn_want = np.where(dn < 0.0, 1.0, self._ss)
-            change_d = np.nonzero(dmg & (self._sn != sn_want))[0]
-            if change.size == 0 and change_d.size == 0:
+            switches = self._switches(dn)
+            if not switches:
                 return u, u_f, dn, ds, fn, fs
             self.closure_iterations += 1
-            shear = 1.0 if self.closure == "stick" else 0.0
-            for c in change:
-                self._set_scale(c, 1.0, shear) if want[c] else self._set_scale(c, 0.0, 0.0)
-            for c in change_d:
-                self._set_scale(c, sn_want[c], self._ss[c])
+            key = (self._sn > 0).tobytes()
+            if key in seen:
+                switches = switches[:1]
+            seen.add(key)
+            last = ([(c, self._sn[c], self._ss[c]) for _, c, _, _ in switches], switches)
+            for _, c, sn, ss in switches:
+                self._set_scale(c, sn, ss)
         raise RuntimeError(f"closure of broken contacts: the set of closed contacts still changes after "
                            f"{self.max_closure_iterations} repeats of the solve")
+
+    def _switches(self, dn):
+        """[(violation |kn delta_n| [N], contact, sn, ss), ...], largest first: the compression-only,
+        broken (closure) and damaged cohesive contacts whose state disagrees with the sign of delta_n, by more
+        than SWITCH_TOL x the largest contact force of the first solve (a state at rounding level stays)."""
+        b = self.bonds
+        live = ~self._removed[b.i] & ~self._removed[b.j]
+        closed = dn < 0.0
+        uni = np.nonzero(self.unilateral & live & (closed != (self._sn > 0)))[0]
+        out = [(c, 1.0 if closed[c] else 0.0, 0.0) for c in uni]
+        if self.closure != "none":
+            broken = ~self._intact & live & ~self.unilateral
+            shear = 1.0 if self.closure == "stick" else 0.0
+            for c in np.nonzero(broken & (closed != (self._sn > 0)))[0]:
+                out.append((c, 1.0, shear) if closed[c] else (c, 0.0, 0.0))
+        # damaged cohesive contacts: full kn in compression, (1 - D) kn in tension (dem.laws.cohesive)
+        dmg = self._intact & live & (self._ss < 1.0) & self.cohesive
+        sn_want = np.where(closed, 1.0, self._ss)
+        for c in np.nonzero(dmg & (self._sn != sn_want))[0]:
+            out.append((c, sn_want[c], self._ss[c]))
+        kn = b.kn
+        tol = self._switch_tol
+        return sorted(((abs(kn[c] * dn[c]), int(c), sn, ss) for c, sn, ss in out if abs(kn[c] * dn[c]) > tol),
+                      key=lambda t: -t[0])
 
     def _solution(self, u, dn, ds, fn, fs):
         """The unit solution as a :class:`dem.solver.implicit.StaticSolution` (for ``measure``)."""
@@ -775,7 +879,8 @@ class SequentiallyLinear:
         return StaticSolution(uu, fn, fs, fn, fs, force, self._sn.copy(), dict(qs.groups))
 
     # ------------------------------------------------------------------ run
-    def run(self, measure, *, stop_fraction=0.5, max_events=None, min_events=1) -> RuptureResult:
+    def run(self, measure, *, stop_fraction=0.5, max_events=None, min_events=1, mix=None,
+            monitor=None, max_load_factor=None) -> RuptureResult:
         """Trace the rupture path (module docstring).
 
         measure(sol) -> the measured force [N] of a unit solution (a
@@ -783,17 +888,31 @@ class SequentiallyLinear:
         specimen carries the load. stop_fraction: the run ends after the first event at which the
         envelope's force after the break is below this x its peak (0 < stop_fraction < 1); max_events:
         a limit on the breaks (default: every bond).
+        mix(sol0, sol1) -> r [-]: with a second load pattern (``prescribe(..., pattern=1)``), the weight of
+        pattern 1 in the unit solution u0 + r u1 of the current network (e.g. the r that holds a ratio of
+        two reactions; a linear constraint is then exact at every point); recorded per event in
+        ``mix_before`` / ``mix_after``. monitor(sol) -> {name: value per unit lambda}: more quantities of
+        every unit solution, recorded as ``monitor_before`` / ``monitor_after`` (like force_unit_*).
+        max_load_factor: the run also ends (stopped_by "max_load_factor") before an event whose envelope
+        factor D would exceed it (a displacement-controlled test that stops at that opening).
         """
+        if max_load_factor is not None and not max_load_factor > 0:
+            raise ConfigError(f"max_load_factor = {max_load_factor!r}; it must be > 0 (or None)")
         if not 0 < stop_fraction < 1:
             raise ConfigError(f"stop_fraction = {stop_fraction!r}; allowed: 0 < stop_fraction < 1")
+        if (mix is None) != (self._value1 is None):
+            raise ConfigError("mix: a second load pattern (prescribe(..., pattern=1)) needs mix(sol0, sol1), "
+                              "and mix needs that pattern")
+        self._mix = mix
+        self._r = 0.0
         t0 = time.perf_counter()
         c0 = time.process_time()
         qs = self.qs
         self._setup()
         m = self.m
         self._sn = np.ones(m)
-        self._ss = np.ones(m)
-        self._intact = np.ones(m, bool)
+        self._ss = np.where(self.unilateral, 0.0, 1.0)  # compression-only contacts: start closed, no shear
+        self._intact = ~self.unilateral
         self._removed = np.zeros(self.p.n, bool)
         self._detached, self._detached_event = [], []
         self._prec = None
@@ -808,14 +927,19 @@ class SequentiallyLinear:
         max_events = m * (self.n_teeth if self.cohesive.any() else 1) if max_events is None else int(max_events)
         b = self.bonds
         kn, ks = b.kn, b.ks
-        ev = {k: [] for k in ("lam", "f1b", "f1a", "D", "c", "mode", "fn", "fs", "e", "w1b", "w1a", "wb", "dmg")}
+        ev = {k: [] for k in ("lam", "f1b", "f1a", "D", "c", "mode", "fn", "fs", "e", "w1b", "w1a", "wb", "dmg",
+                              "rb", "ra", "mb", "ma")}
+        watch = (lambda sol: {}) if monitor is None else monitor
         self._ev = ev
         peak = 0.0
         d_env = 0.0
         stopped_by = "max_events"
+        self._switch_tol = 0.0
         u, x0, dn, ds, fn1, fs1 = self._solve_closed(None)
+        self._switch_tol = SWITCH_TOL * float(np.max(np.abs(fn1), initial=0.0))
         sol = self._solution(u, dn, ds, fn1, fs1)
         f1 = float(measure(sol))
+        mon = watch(sol)
         w1 = self._energy(dn, ds, fn1, fs1)
         wb = self._boundary_work(sol)
         if self.cohesive.any():
@@ -829,6 +953,9 @@ class SequentiallyLinear:
             if not math.isfinite(lam_c):
                 stopped_by = "unloaded"
                 break
+            if max_load_factor is not None and max(d_env, lam_c) > max_load_factor:
+                stopped_by = "max_load_factor"
+                break
             d_env = max(d_env, lam_c)
             ev["lam"].append(lam_c)
             ev["f1b"].append(f1)
@@ -839,6 +966,8 @@ class SequentiallyLinear:
             ev["fs"].append(lam_c * fs1[c])
             ev["w1b"].append(w1)
             ev["wb"].append(wb)
+            ev["rb"].append(self._r)
+            ev["mb"].append(mon)
             peak = max(peak, lam_c * f1)
             # break it (a cohesive contact: one tooth down); remove what lost its load path; re-solve
             k = len(ev["lam"]) - 1
@@ -857,10 +986,13 @@ class SequentiallyLinear:
             u, x0, dn, ds, fn1, fs1 = self._solve_closed(x0)
             sol = self._solution(u, dn, ds, fn1, fs1)
             f1 = float(measure(sol))
+            mon = watch(sol)
             w1 = self._energy(dn, ds, fn1, fs1)
             wb = self._boundary_work(sol)
             ev["f1a"].append(f1)
             ev["w1a"].append(w1)
+            ev["ra"].append(self._r)
+            ev["ma"].append(mon)
             if len(ev["lam"]) >= min_events and peak > 0 and d_env * f1 < stop_fraction * peak:
                 stopped_by = "stop_fraction"
                 break
@@ -880,6 +1012,7 @@ class SequentiallyLinear:
         self._t_delta = np.full((b.m, n), np.inf)
         self._t_scale = np.zeros((b.m, n + 1))
         self._t_count = np.ones(b.m, np.int64)
+        self._t_ke = np.ones(b.m)
         for c in idx:
             a_n = b.kn[c] * max(dn[c], 0.0)
             a_s = b.ks[c] * abs(ds[c])
@@ -889,15 +1022,22 @@ class SequentiallyLinear:
             self._t_delta[c, :k] = t.delta_peak
             self._t_scale[c, :k + 1] = t.scale
             self._t_count[c] = k
+            self._t_ke[c] = ke
 
     def _cohesive_factors(self, dn, ds, lam, mode):
-        """Load factor at which each intact cohesive contact reaches the peak of its current tooth."""
+        """Load factor at which each intact cohesive contact reaches the peak of its current tooth
+        (``tooth_criterion``, class docstring)."""
         b = self.bonds
         coh = np.nonzero(self.cohesive & self._intact)[0]
         if coh.size == 0:
             return
-        d1 = along_direction(b.kn[coh], b.ks[coh], dn[coh], ds[coh])
         peak = self._t_delta[coh, self._tooth[coh]]
+        if self.tooth_criterion == "energy":
+            # equivalent displacement sqrt(2 Y / k_e0), Y = (kn dn+^2 + ks ds^2) / 2 of the undamaged springs
+            dp = np.maximum(dn[coh], 0.0)
+            d1 = np.sqrt((b.kn[coh] * dp * dp + b.ks[coh] * ds[coh] * ds[coh]) / self._t_ke[coh])
+        else:
+            d1 = along_direction(b.kn[coh], b.ks[coh], dn[coh], ds[coh])
         with np.errstate(divide="ignore"):
             lam[coh] = np.where(d1 > 0.0, peak / np.where(d1 > 0.0, d1, 1.0), np.inf)
         tens = b.kn[coh] * np.maximum(dn[coh], 0.0) >= b.ks[coh] * np.abs(ds[coh])
@@ -929,7 +1069,12 @@ class SequentiallyLinear:
         b = self.bonds
         p = self.p
         arr = {k: np.asarray(v, dtype=np.int64 if k in ("c", "mode") else np.float64) for k, v in ev.items()
-               if k != "dmg"}
+               if k not in ("dmg", "mb", "ma")}
+
+        def monitored(rows):
+            names = sorted({k for r in ev["mb"] for k in r})
+            return {k: np.asarray([r.get(k, np.nan) for r in rows], np.float64) for k in names}
+
         c = arr["c"]
         lam = arr["lam"]
         force = lam * arr["f1b"]
@@ -949,4 +1094,5 @@ class SequentiallyLinear:
             detached_event=np.asarray(self._detached_event, np.int64), n_solves=self.n_solves,
             n_factorisations=self.n_factorisations, cg_iterations=self.cg_iterations,
             closure_iterations=self.closure_iterations, wall_s=wall, closure=self.closure,
-            event_damage=np.asarray(ev["dmg"], np.float64))
+            event_damage=np.asarray(ev["dmg"], np.float64), mix_before=arr["rb"], mix_after=arr["ra"],
+            monitor_before=monitored(ev["mb"]), monitor_after=monitored(ev["ma"]))

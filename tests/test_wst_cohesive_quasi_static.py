@@ -1,0 +1,117 @@
+"""The cohesive WST by the sequentially linear solver (dem.experiments.wst_cohesive_quasi_static) and its
+saw-tooth (dem.laws.sawtooth): load ratio, energy identities, plate contacts, unsupported options."""
+import math
+
+import numpy as np
+import pytest
+
+from dem.errors import ConfigError
+from dem.experiments.wst_cohesive import WEDGE_HALF_ANGLE, CohesiveMaterial
+from dem.experiments.wst_cohesive_quasi_static import run_cohesive_quasi_static
+from dem.laws import COHESIVE
+from dem.solver.sequentially_linear import SequentiallyLinear
+from dem.state import Contacts, Particles
+
+AC = CohesiveMaterial(1e10, 4.5, 5e4, 5e4, 0.3, 0.5)   # the 4.3.2 contact values (config wst_cohesive.material)
+
+
+@pytest.fixture(scope="module")
+def small_wst():
+    """A 40 mm square WST on a triangular lattice of 2 mm disks (a = 14 mm, groove 8 x 8 mm), to rupture."""
+    from dem.specimens.wst_interface import InterfaceGeometry, build_wst_interface
+
+    r = 0.002
+    xs, ys = [], []
+    for row in range(int(0.04 / (math.sqrt(3) * r)) + 1):
+        y = r + row * math.sqrt(3) * r
+        if y > 0.04 - r + 1e-12:
+            break
+        x = r + (row % 2) * r
+        while x <= 0.04 - r + 1e-12:
+            xs.append(x)
+            ys.append(y)
+            x += 2 * r
+    p = Particles(x=xs, y=ys, r=np.full(len(xs), r))
+    g = InterfaceGeometry(width=0.04, height=0.04, crack_length=0.014, w_i=0.0, groove_width=0.008,
+                          groove_depth=0.008)
+    spec = build_wst_interface(p, g)
+    return spec, run_cohesive_quasi_static(spec, AC, None, n_teeth=4, max_events=60)
+
+
+def test_load_ratio_is_exact_at_every_point(small_wst):
+    _, res = small_wst
+    t = math.tan(WEDGE_HALF_ANGLE)
+    assert res.rupture.n_events >= 10 and res.n_plate_contacts > 0 and res.stop_reason == "force"
+    np.testing.assert_allclose(res.path_force_v, t * res.path_force_h, rtol=0, atol=1e-12 * res.f_max)
+    # the envelope's points (the drops included, down to F_h ~ 0 at the end): to 1e-12 of the peak
+    np.testing.assert_allclose(res.force_v, t * res.force_h, rtol=0, atol=1e-12 * res.f_max)
+    # the plates move vertically (the weight of the vertical pattern is not 0): the ratio is held, not found
+    assert np.all(np.abs(res.rupture.mix_before) > 0)
+
+
+def test_released_energy_is_the_u_c_of_the_teeth_passed(small_wst):
+    _, res = small_wst
+    broken = res.event_contact[res.event_damage >= 1.0]
+    assert broken.size >= 1
+    # energy criterion: a ruptured contact has released exactly its U_c, a damaged one less
+    np.testing.assert_allclose(res.contact_dissipation[broken], res.u_c[broken], rtol=1e-9)
+    damaged = np.setdiff1d(res.event_contact, broken)
+    assert damaged.size and np.all(res.contact_dissipation[damaged] < res.u_c[damaged])
+    assert np.all(res.energy_released > 0)
+    assert res.fracture_energy == pytest.approx(res.contact_dissipation.sum(), rel=1e-12)
+    # the work of F_h along the envelope holds the released energy and more (the drops at fixed opening
+    # also release the elastic energy around the contact, and the plates' vertical work is not in it)
+    ru = res.rupture
+    assert np.all(ru.energy_drop(envelope=True) >= ru.energy_released * (1 - 1e-9) * ru.envelope_factor**2
+                  / np.maximum(ru.load_factor, 1e-300)**2)
+
+
+def test_plate_contacts_push_and_never_pull(small_wst):
+    _, res = small_wst
+    assert np.all(res.plate_fn_max <= 0.0)            # no closed plate contact in tension
+    assert np.all(res.plate_fn_min < 0.0)             # and some carry the load in compression
+    # the plates push the halves apart: F_h > 0 until the crack runs
+    assert np.all(res.path_force_h > 0)
+
+
+@pytest.mark.parametrize("plate_mu", [0.3, None])
+def test_plate_friction_is_refused_with_its_key(small_wst, plate_mu):
+    spec, _ = small_wst
+    with pytest.raises(ConfigError, match=r"cohesive_law\.plate_mu.*explicit"):
+        run_cohesive_quasi_static(spec, AC, None, plate_mu=plate_mu)
+
+
+def test_unsupported_explicit_options_are_refused(small_wst):
+    spec, _ = small_wst
+    with pytest.raises(ConfigError, match="free.*explicit"):
+        run_cohesive_quasi_static(spec, AC, None, plate_rotation="free")
+    with pytest.raises(ConfigError, match="DTT"):
+        run_cohesive_quasi_static(spec, AC, None, test="dtt")
+
+
+def test_mixed_mode_pair_follows_the_law_at_its_direction():
+    # one cohesive contact opened at 30 deg from its normal: both tooth criteria trace the law's saw-tooth at
+    # that direction (k_e, f_max of eq 4.9, 4.10) and release U_c
+    from dem.laws import cohesive
+    from dem.laws.sawtooth import teeth
+
+    r, kn, u_c = 1e-3, 2e10, 6e-4
+    ks = kn / 3.5
+    angle = math.radians(30.0)
+    for criterion in ("energy", "displacement"):
+        p = Particles(x=[0.0, 2 * r], y=[0.0, 0.0], r=[r, r])
+        param = np.zeros((1, 4))
+        param[0, 1] = u_c
+        c = Contacts([0], [1], COHESIVE, [kn], [ks], fn_max=[100.0], fs_max=[60.0], param=param)
+        sla = SequentiallyLinear(p, c, n_teeth=8, tooth_criterion=criterion)
+        sla.add_group("i", [0])
+        sla.add_group("j", [1])
+        sla.fix("i")
+        sla.prescribe("j", ux=1e-6 * math.cos(angle), uy=1e-6 * math.sin(angle), rotation=0.0)
+        res = sla.run(lambda sol: -sol.reaction("j")[0], stop_fraction=1e-9)
+        dn, ds = math.cos(angle), math.sin(angle)
+        k_e, f_max, _ = cohesive._mode_values(kn, ks, 100.0, 60.0, kn * dn, ks * ds)
+        t = teeth(k_e, f_max, u_c, 8)
+        assert res.n_events == 8 and res.is_break[-1]
+        assert res.energy_released.sum() == pytest.approx(u_c, rel=1e-9)
+        np.testing.assert_allclose(np.hypot(res.break_fn, res.break_fs), t.force_peak, rtol=1e-9)
