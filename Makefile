@@ -4,7 +4,7 @@ VENV   ?= .venv
 PY      = $(VENV)/bin/python
 JOBS   ?= 2
 
-.PHONY: reproduce test install bench clean-results
+.PHONY: reproduce report test install bench clean-results
 
 $(VENV)/.installed: pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -16,6 +16,11 @@ install: $(VENV)/.installed
 
 reproduce: install
 	$(VENV)/bin/snakemake -j$(JOBS) --configfile config/config.yaml
+
+# Snakemake's report of the finished run (docs/workflow.md); runs no job. Reduced run: REPORT_CONFIG=config/ci.yaml
+REPORT_CONFIG ?= config/config.yaml
+report: install
+	$(VENV)/bin/snakemake all report_timing --report results/report.html --configfile $(REPORT_CONFIG)
 
 test: install
 	NUMBA_CACHE_DIR=$${NUMBA_CACHE_DIR:-$(CURDIR)/.numba_cache} $(PY) -m pytest -q -ra -n 2 --dist loadfile tests

@@ -524,7 +524,8 @@ def write_html(results, out, *, title="Reproduction scorecard"):
 
     css = ("body{font-family:sans-serif;font-size:13px;margin:1em}table{border-collapse:collapse}"
            "th,td{border:1px solid #bbb;padding:3px 6px;vertical-align:top;text-align:left}"
-           "th{background:#eee;position:sticky;top:0}td.num{white-space:nowrap}"
+           "th{background:#eee;position:sticky;top:0}td{max-width:26em}td.num{white-space:nowrap}"
+           "td.small{font-size:11px;max-width:34em}"
            + "".join(f"td.{s}{{background:{STATUS_BACKGROUNDS[s]};color:{STATUS_COLOURS[s]};font-weight:bold}}"
                      for s in STATUSES))
     head = "".join(f"<th>{escape(h)}</th>" for _, h in _HTML_COLUMNS)
@@ -540,6 +541,7 @@ def write_html(results, out, *, title="Reproduction scorecard"):
             cells["converged"] += f" ({escape(r['rate_check'])})"
         tds = "".join(f'<td class="{st}">{cells[k]}</td>' if k == "status" else
                       f'<td class="num">{cells[k]}</td>' if k in ("thesis", "ours", "tolerance") else
+                      f'<td class="small">{cells[k]}</td>' if k in ("quantity", "reason") else
                       f"<td>{cells[k]}</td>" for k, _ in _HTML_COLUMNS)
         body.append(f'<tr class="row-{st}">{tds}</tr>')
     page = (f'<!DOCTYPE html>\n<html><head><meta charset="utf-8"><title>{escape(title)}</title>'
