@@ -151,3 +151,14 @@ def test_contradicting_keys_are_refused_by_name():
     cfg["wst_interface"]["band_check"]["seeds"] = [2]
     with pytest.raises(ConfigError, match="band_check.seeds = \\[2\\] must be a subset"):
         I.runs(cfg, FIT)
+
+
+def test_the_readers_arguments():
+    assert C.calibrate_args({"wst_cohesive": {"ac_calibration": {"Sigma_t": 2e6, "G_IC": 120.0}}}) == \
+        "--target-sigma 2000000.0 --target-gic 120.0"
+    assert C.crack_plane_args(CONFIG) == "--energy-width diameter --crack-length 0.02 --plate-contact frictional --w-i 0.0"
+    assert I.crack_plane_args(CONFIG) == "--energy-width diameter --crack-length 0.056 --interface-rule both --w-i 0.002"
+    assert I.crack_plane_packings(CONFIG) == ["results/packings/itf/seed1.h5", "results/packings/itf/seed2.h5"]
+    cfg = copy.deepcopy(CONFIG)
+    cfg["interface_model"].update({"n_springs": 72, "x_f": 0.028})
+    assert I.band_im_args(cfg) == "--n-springs 72 --x-f 0.028 --wedge-angle-deg 14.0"

@@ -124,11 +124,11 @@ def test_thesis_scale_dry_run(tmp_path):
     # the packings of the calibration chains that gate the interface campaign start first (order only):
     # elastic (5 seeds), the AC calibration's block (1) and WST (wst_coh_r2: 3 seeds), the interface (3)
     assert counts["packing_calibration"] == 5 + 1 + 3 + 3
-    # issue 5: 4 rates, 4 radii x 3 seeds, 16 interface points x 3 specimens, 3 DTT crack lengths x 3 specimens
-    assert counts["wst_coh_rate_run"] == 4 and counts["wst_coh_size_run"] == 12
-    assert counts["wst_int_run"] == 48 and counts["wst_int_mean"] == 16 and counts["dtt_run"] == 9
-    # the band check: one face-grip DTT and its im-band reading with the servo check's WST
-    assert counts["wst_int_band_dtt"] == 1 and counts["wst_int_band_im"] == 1
+    # one wst-cohesive job per run (dem.campaigns): 4 rates, 4 radii x 3 seeds, the AC calibration's DTT and
+    # WST, 16 interface points x 3 specimens, the servo check, the band check's face-grip DTT, 3 DTT crack
+    # lengths x 3 specimens; a mean curve per point and the servo check's; the band check's im-band reading
+    assert counts["wst_cohesive_run"] == 4 + 12 + 2 + 48 + 1 + 1 + 9
+    assert counts["wst_int_mean"] == 16 + 1 and counts["wst_int_band_im"] == 1
     # 5 E_cmod values at k_ratio = 1 and 8 k_ratio values at 10 GPa share one point: 12 points x 5 seeds
     assert counts["elastic_ctt"] == 60
     # 12 crack lengths x 5 seeds (thesis 3.5.3.1); 6 a/b x 5 seeds (thesis 3.6)
@@ -239,7 +239,7 @@ def test_config_change_reruns_what_it_affects(e2e):
         overlay.unlink()
     assert p.returncode == 0, p.output[-3000:]
     assert "Params have changed" in p.output
-    assert job_counts(p.output) == {"wst_int_band_dtt": 1, "wst_int_band_im": 1, "scorecard": 1, "all": 1}, \
+    assert job_counts(p.output) == {"wst_cohesive_run": 1, "wst_int_band_im": 1, "scorecard": 1, "all": 1}, \
         p.output[-3000:]
 
 
@@ -262,14 +262,14 @@ def _command_module(work: Path, command: str) -> Path:
     ("ctt", {"elastic_ctt": 10, "elastic_aggregate": 1, "elastic_fit": 1, "elastic_figures": 1,
              "elastic_calibration": 1, "scorecard": 1, "all": 1,
              # issue 5: the cohesive campaigns take the AC contact parameters from the elastic calibration
-             "wst_coh_ac_dtt": 1, "wst_coh_ac_wst": 1, "wst_coh_ac_calibrate": 1,
-             "dtt_run": 2, "wst_int_run": 4, "wst_int_mean": 4, "wst_int_metrics": 1, "wst_cohesive_figures": 1,
+             # the runs: the AC calibration's DTT and WST, 2 DTTs, 4 interface points, the servo check's WST
+             # and the band check's DTT
+             "wst_cohesive_run": 2 + 2 + 4 + 1 + 1, "wst_coh_ac_calibrate": 1,
+             "wst_int_mean": 4 + 1, "wst_int_metrics": 1, "wst_cohesive_figures": 1,
              # and the interface-model fits of the interface WST's mean curves (wst_interface.im_fit)
              "wst_int_im_fit": 4, "wst_int_table": 1,
-             # and the default point at the servo check's rate (wst_interface.servo_check)
-             "wst_int_servo_run": 1, "wst_int_servo_mean": 1,
-             # and the band check (its face-grip DTT, im-band)
-             "wst_int_band_dtt": 1, "wst_int_band_im": 1}),
+             # and the band check's im-band reading
+             "wst_int_band_im": 1}),
 ])
 def test_code_change_reruns_what_it_affects(e2e, tmp_path, command, expected):
     # An identical copy of the package has the same code versions (they hash contents, not paths or times),

@@ -87,3 +87,15 @@ def runs(config, calibration) -> dict:
 def outputs(ids) -> list:
     """The netCDF files of run ids."""
     return [f"results/{i}.nc" for i in ids]
+
+
+def calibrate_args(config) -> str:
+    """Arguments of ``python -m dem wst-cohesive-calibrate``: the AC's target Sigma^t [Pa] and G_IC [N/m]."""
+    ac = config["wst_cohesive"]["ac_calibration"]
+    return cli_args({"target_sigma": ac["Sigma_t"], "target_gic": ac["G_IC"]})
+
+
+def crack_plane_args(config) -> str:
+    """Arguments of ``python -m dem crack-plane`` on the size check's (homogeneous) packings."""
+    return cli_args({"energy_width": config["cohesive_law"]["energy_width"], **config["wst_cohesive"]["geometry"],
+                     "w_i": 0.0})

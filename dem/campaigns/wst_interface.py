@@ -154,6 +154,25 @@ def runs(config, fit) -> dict:
 
 
 # ---------------------------------------------------------------------------------------- what reads them
+def band_im_args(config) -> str:
+    """Arguments of ``python -m dem im-band``: the IM's resolution, lever and wedge (config interface_model)."""
+    im = config["interface_model"]
+    return cli_args({"n_springs": im["n_springs"], "x_f": float(im["x_f"]), "wedge_angle_deg": wedge_angle_deg(config)})
+
+
+def crack_plane_packings(config) -> list:
+    """The packings of the default point's specimens (python -m dem crack-plane)."""
+    w = config["wst_interface"]
+    return [packing_path(config, w["packing"], s) for s in seeds(config, default_tag(config))]
+
+
+def crack_plane_args(config) -> str:
+    """Arguments of ``python -m dem crack-plane`` on the interface specimens (the default point's band)."""
+    w = config["wst_interface"]
+    return cli_args({"energy_width": config["cohesive_law"]["energy_width"], **w["geometry"],
+                     "w_i": w["default"]["w_i"]})
+
+
 def mean_inputs(config) -> dict:
     """Mean-curve point (a tag, or servo_check) -> its runs' netCDF files."""
     out = {tag: [f"results/wst_interface/{tag}/seed{s}.nc" for s in seeds(config, tag)] for tag in points(config)[0]}

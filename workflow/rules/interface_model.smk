@@ -1,7 +1,7 @@
 # Interface model IM (thesis Section 4.4.3): n springs between two rigid halves. Its convergence in n
 # (Figure 4.18), the experiments it re-reads (Kim's WST, App. D; Gharbi's P6-P8, Section 4.6), the limits of
-# LEFM (Section 4.2, eq 4.1, 4.2) and the homogeneous IM of the direct tension test (Section 4.5); and the
-# fit of the IM to any F_h-delta_h curve of a DEM campaign (rule im_fit, used by the DEM campaigns).
+# LEFM (Section 4.2, eq 4.1, 4.2) and the homogeneous IM of the direct tension test (Section 4.5). The IM's
+# fits of the interface WST's mean curves: rule wst_int_im_fit (wst_interface.smk).
 # No DEM here. Helpers (IM_CFG, IM_DIR, im_*): the interface-model section of common.smk.
 
 
@@ -60,26 +60,6 @@ rule im_figures:
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem im-figures {params.args} --convergence {input.convergence} "
         "--experiments {input.experiments} --outdir {output} > {log} 2>&1"
-
-
-rule im_fit:
-    input:
-        "results/{campaign}/curves/{curve}.nc",
-    output:
-        "results/{campaign}/im_fit/{curve}.json",
-    params:
-        code=code_version("im-fit"),
-        args=im_fit_args,
-    log:
-        "results/logs/{campaign}/im_fit/{curve}.log",
-    benchmark:
-        "results/benchmarks/{campaign}/im_fit/{curve}.tsv",
-    threads: 1
-    wildcard_constraints:
-        campaign=wildcard_regex(IM_CFG["fit_campaigns"]),
-        curve=r"[A-Za-z0-9_.+-]+",
-    shell:
-        "NUMBA_NUM_THREADS={threads} python -m dem im-fit --curve {input} {params.args} --out {output} > {log} 2>&1"
 
 
 register_campaign(
