@@ -264,8 +264,8 @@ def ctt_args(wildcards):
 ELASTIC_FIT = "results/elastic/fit.json"
 # Params functions take wildcards only: Snakemake records (and compares, rerun trigger "params") the params
 # of a job only when they do not depend on its input files; a function of (wildcards, input) is left out
-# of the record, and a change of the config values it formats would rerun nothing (measured with
-# Snakemake 9.27: "before: <nothing exclusive>"). So input paths that a params string names are written
+# of the record, and a change of the config values it formats would rerun nothing (Snakemake 9.27
+# reports "before: <nothing exclusive>"). So input paths that a params string names are written
 # from the same constants as the input functions.
 
 

@@ -27,8 +27,8 @@ rule packing:
 
 # The same rule for the packings of the calibration chains that gate the interface campaign (the elastic
 # CTTs, the AC calibration's DTT and WST, the interface specimens): a rule's priority does not reach the
-# jobs it depends on, so without this their packings start in any order among the 38 (measured: the last
-# elastic packing after 1 h at -j2).
+# jobs it depends on, so without this their packings start in any order among the 38 (at -j2 the last
+# elastic packing can start after 1 h).
 use rule packing as packing_calibration with:
     priority: PRIORITY_CALIBRATION
     wildcard_constraints:
