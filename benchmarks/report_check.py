@@ -33,7 +33,8 @@ STATUSES = ("PASS", "FAIL", "INFO", "MISSING")
 PROBE = """
 <script>
 setTimeout(function () {
-  var out = {menu: document.body.innerText.slice(0, 4000), categories: Object.keys(categories),
+  var root = document.querySelector("#app");
+  var out = {menu: root ? root.innerText : "", categories: Object.keys(categories),
              results: Object.keys(results)};
   var table = results["%(table)s"], figure = results["%(figure)s"];
   out.has_table = !!table; out.has_figure = !!figure;
@@ -87,9 +88,11 @@ def render(browser, report: Path, show: str, screenshot: Path, timeout=120) -> d
     probe = PROBE % {"table": SCORECARD_TABLE, "figure": SCORECARD_FIGURE, "show": show}
     with tempfile.TemporaryDirectory(prefix="report_check_") as tmp:
         copy = Path(tmp) / "report.html"
-        copy.write_text(page.replace("</body>", probe + "</body>"), encoding="utf-8")
+        head, end, tail = page.rpartition("</body>")  # the last one: the inlined libraries' sources hold others
+        copy.write_text(head + probe + end + tail, encoding="utf-8")
         base = [browser, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
-                f"--user-data-dir={tmp}/profile", "--virtual-time-budget=10000", "--window-size=1400,1000"]
+                f"--user-data-dir={tmp}/profile", "--virtual-time-budget=10000",
+                "--window-size=1500,1000" if show == "table" else "--window-size=1500,1900"]
         dom = subprocess.run(base + ["--dump-dom", copy.as_uri()], capture_output=True, text=True,
                              timeout=timeout).stdout
         subprocess.run(base + [f"--screenshot={screenshot}", copy.as_uri()], capture_output=True,
