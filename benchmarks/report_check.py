@@ -81,9 +81,9 @@ def make_report(workdir: Path, configfiles, report="results/report.html", timeou
     return workdir / report
 
 
-def render(browser, report: Path, show: str, screenshot: Path, timeout=120) -> dict:
+def render(browser, report: Path, show: str, screenshot: Path | None = None, timeout=120) -> dict:
     """Load a probed copy of ``report`` in headless Chromium showing ``show`` ('table' or 'figure'); the
-    probe's JSON. A screenshot of the same view goes to ``screenshot``."""
+    probe's JSON. A screenshot of the same view goes to ``screenshot`` (None: none taken)."""
     page = report.read_text(encoding="utf-8")
     probe = PROBE % {"table": SCORECARD_TABLE, "figure": SCORECARD_FIGURE, "show": show}
     with tempfile.TemporaryDirectory(prefix="report_check_") as tmp:
@@ -95,8 +95,9 @@ def render(browser, report: Path, show: str, screenshot: Path, timeout=120) -> d
                 "--window-size=1500,1000" if show == "table" else "--window-size=1500,1900"]
         dom = subprocess.run(base + ["--dump-dom", copy.as_uri()], capture_output=True, text=True,
                              timeout=timeout).stdout
-        subprocess.run(base + [f"--screenshot={screenshot}", copy.as_uri()], capture_output=True,
-                       timeout=timeout)
+        if screenshot is not None:
+            subprocess.run(base + [f"--screenshot={screenshot}", copy.as_uri()], capture_output=True,
+                           timeout=timeout)
     m = re.search(r'<pre id="report-check"[^>]*>(.*?)</pre>', dom, re.S)
     if not m:
         raise RuntimeError(f"the probe wrote nothing: the report's app did not run in Chromium\n{dom[-2000:]}")
@@ -127,6 +128,26 @@ def checks(seen: dict, reference_rows: int | None = None) -> list[str]:
     return bad
 
 
+def check(workdir: Path, configfiles, *, out: Path | None = None, make=True) -> tuple[dict, list[str]]:
+    """Make the report of the finished run in ``workdir`` (unless ``make`` is False), open it in Chromium
+    showing the scorecard table, then the scorecard figure (with screenshots in ``out``, if given):
+    (what the browser saw, the failed checks). RuntimeError without Chromium."""
+    browser = chromium()
+    if browser is None:
+        raise RuntimeError("no Chromium on PATH (Debian: apt-get install chromium)")
+    work = Path(workdir).resolve()
+    report = make_report(work, configfiles) if make else work / "results" / "report.html"
+    if out is not None:
+        Path(out).mkdir(parents=True, exist_ok=True)
+    seen = {"report": str(report), "report_mb": os.path.getsize(report) / 1e6}
+    for show in ("table", "figure"):
+        shot = Path(out).resolve() / f"report_{show}.png" if out is not None else None
+        seen[show] = render(browser, report, show, shot)
+    ref = work / "config" / "reference.yaml"
+    n_ref = len(re.findall(r"^  - id:", ref.read_text(), re.M)) if ref.is_file() else None
+    return seen, checks(seen["table"], n_ref) + checks(seen["figure"], n_ref)
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("workdir", type=Path, help="a finished run of the workflow")
@@ -135,27 +156,16 @@ def main(argv=None) -> int:
     ap.add_argument("--out", type=Path, default=None, help="screenshots go here (WORKDIR/results/report_check)")
     ap.add_argument("--no-make", action="store_true", help="check the existing results/report.html")
     args = ap.parse_args(argv)
-    browser = chromium()
-    if browser is None:
+    if chromium() is None:
         print("no Chromium on PATH (Debian: apt-get install chromium)", file=sys.stderr)
         return 2
-    work = args.workdir.resolve()
-    report = work / "results/report.html" if args.no_make else make_report(work, args.configfile)
-    args.out = args.out or work / "results" / "report_check"
-    args.out.mkdir(parents=True, exist_ok=True)
-    seen = {}
-    for show in ("table", "figure"):
-        seen[show] = render(browser, report, show, args.out.resolve() / f"report_{show}.png")
-    n_ref = None
-    ref = work / "config" / "reference.yaml"
-    if ref.is_file():
-        n_ref = len(re.findall(r"^  - id:", ref.read_text(), re.M))
-    bad = checks(seen["table"], n_ref)
+    out = args.out or args.workdir / "results" / "report_check"
+    seen, bad = check(args.workdir, args.configfile, out=out, make=not args.no_make)
     s = seen["table"]
-    print(f"report {report} ({os.path.getsize(report) / 1e6:.1f} MB): {len(s['results'])} results, "
+    print(f"report {seen['report']} ({seen['report_mb']:.1f} MB): {len(s['results'])} results, "
           f"{s['png_count']} PNG, categories {s['categories']}; scorecard table {s.get('table_rows')} rows "
-          f"{s.get('status_cells')}; figure {s.get('figure_px')} px; screenshots in {args.out}")
-    for b in bad:
+          f"{s.get('status_cells')}; figure {s.get('figure_px')} px; screenshots in {out}")
+    for b in sorted(set(bad)):
         print(f"FAILED: {b}")
     return 1 if bad else 0
 
