@@ -47,6 +47,8 @@ include: "workflow/rules/interface_model.smk"
 include: "workflow/rules/fatigue.smk"
 include: "workflow/rules/wst_interface.smk"
 include: "workflow/rules/fiber.smk"
+if "own_material" in config:  # your own asphalt: config/examples/my_mix.yaml (README)
+    include: "workflow/rules/own_material.smk"
 include: "workflow/rules/scorecard.smk"
 
 

@@ -35,6 +35,9 @@ COMMANDS = {
     "elastic-fit": ("dem.commands.elastic", "fit eq 3.11-3.12 per seed; write fit.json and metrics.json", "fit"),
     "elastic-figures": ("dem.commands.elastic", "draw thesis Figures 3.5-3.7", "figures"),
     "calibrate": ("dem.commands.calibrate", "map target (E, nu) to (E_cmod, k_ratio) by inverting the fit"),
+    "own-material-args": ("dem.commands.own_material", "print the --e-cmod, --k-ratio of a calibration", "args"),
+    "own-material-summary": ("dem.commands.own_material", "one-page 4PB fatigue summary of your own asphalt: "
+                             "no grid, bonded grid, grid on an interface of K_t (5.8)", "summary"),
     "scorecard": ("dem.scorecard", "compare our metrics with the thesis numbers (config/reference.yaml)"),
     "scorecard-report": ("dem.commands.scorecard_report", "scorecard table (HTML) and figure, run provenance page"),
     "timing": ("dem.commands.timing", "cost of the reproduction per campaign from the jobs' benchmark tables"),

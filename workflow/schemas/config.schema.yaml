@@ -726,6 +726,79 @@ properties:
         description: invert this repository's fit (fit) or the thesis's eq 3.11, 3.12 (thesis)
         enum: [fit, thesis]
 
+  own_material:
+    description: your own asphalt in 4PB fatigue, no grid / bonded grid / grid on K_t (dem.campaigns.own_material)
+    type: object
+    additionalProperties: false
+    required: [name, E, nu, tensile_strength, G_IC, grid, interface_kt, eps_max, seeds, elastic_fit, ac_fit]
+    properties:
+      name:
+        description: the folder of the outputs, results/<name>/
+        type: string
+        pattern: "^[A-Za-z0-9_][A-Za-z0-9_.-]*$"
+      E:
+        description: Young's modulus of the material
+        unit: Pa
+        type: number
+        minimum: 1.0e+6
+        maximum: 1.0e+12
+      nu:
+        description: Poisson's ratio of the material
+        type: number
+        exclusiveMinimum: -1
+        exclusiveMaximum: 0.5
+      tensile_strength:
+        description: tensile strength Sigma^t of the material
+        unit: Pa
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1.0e+9
+      G_IC:
+        description: energy release rate G_IC of the material
+        unit: N/m
+        type: number
+        exclusiveMinimum: 0
+        maximum: 1.0e+6
+      grid:
+        description: the fiber glass grid (bars of eq 5.17, one layer at h/4 and at 3h/4)
+        type: object
+        additionalProperties: false
+        required: [e_f, a_f]
+        properties:
+          e_f:
+            description: Young's modulus of the fibers
+            unit: Pa
+            type: number
+            minimum: 1.0e+8
+            maximum: 1.0e+12
+          a_f:
+            description: fiber cross-section of one layer per metre of beam width
+            unit: m^2/m
+            type: number
+            exclusiveMinimum: 0
+            maximum: 0.1
+      interface_kt:
+        description: shear stiffness K_t of the grid's interface (eq 5.21; mapped to k_n,int by the shear test)
+        unit: Pa/m
+        type: number
+        exclusiveMinimum: 1.0e+6
+        maximum: 1.0e+13
+      eps_max:
+        description: strain amplitude of the 4PB fatigue test (eq 5.15)
+        type: number
+        exclusiveMinimum: 0
+        maximum: 0.01
+      seeds:
+        $ref: "#/$defs/seeds"
+      elastic_fit:
+        description: fit.json of the elastic campaign (results/elastic/fit.json), or thesis for eq 3.11, 3.12
+        type: string
+        minLength: 1
+      ac_fit:
+        description: ac_contact.json of the AC calibration (results/wst_cohesive/ac_contact.json); null - not mapped
+        type: [string, "null"]
+        minLength: 1
+
   scorecard:
     type: object
     additionalProperties: false
