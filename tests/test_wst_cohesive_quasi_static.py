@@ -115,3 +115,24 @@ def test_mixed_mode_pair_follows_the_law_at_its_direction():
         assert res.n_events == 8 and res.is_break[-1]
         assert res.energy_released.sum() == pytest.approx(u_c, rel=1e-9)
         np.testing.assert_allclose(np.hypot(res.break_fn, res.break_fs), t.force_peak, rtol=1e-9)
+
+
+def test_line_sawtooth_conserves_u_c_with_its_peaks_on_the_softening_line():
+    from dem.laws.sawtooth import envelope_error, teeth
+
+    k_e, f_max, u_c = 2e10, 100.0, 6e-4          # delta_e = 5 nm, delta_max = 12 um
+    stretch = []
+    for n in (8, 16, 32, 64):
+        t = teeth(k_e, f_max, u_c, n, peaks="line")
+        d, f = t.path()
+        assert float(np.sum(0.5 * (f[1:] + f[:-1]) * np.diff(d))) == pytest.approx(u_c, rel=1e-10)
+        line = f_max * (t.delta_u - t.delta_peak) / (t.delta_u - t.delta_peak[0])
+        np.testing.assert_allclose(t.force_peak, line, rtol=1e-12)
+        stretch.append(t.delta_u / (2 * u_c / f_max) - 1)
+        assert envelope_error(t) <= stretch[-1]      # the peaks' line differs from the law by its end only
+    # the teeth lie under the law, so the line's end stretches past delta_max, at first order in 1 / N
+    # (measured 2.04, 0.68, 0.29, 0.13 of delta_max)
+    assert all(s > 0 for s in stretch)
+    for a, b in zip(stretch, stretch[1:]):
+        assert b < 0.6 * a
+    assert stretch[-1] > 0.4 * stretch[-2]

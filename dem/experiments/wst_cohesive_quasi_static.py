@@ -53,9 +53,11 @@ from dem.solver.sequentially_linear import RuptureResult, SequentiallyLinear
 from dem.specimens.wst_interface import CohesiveSpecimen
 from dem.state import Contacts
 
-#: teeth of the saw-tooth per cohesive contact: the convergence study of docs/quasi_static.md (peak and G_IC
-#: of a small cohesive WST change by <= 1 % when the teeth double from here)
-DEFAULT_N_TEETH = 32
+#: teeth of the saw-tooth per cohesive contact: the convergence study of docs/quasi_static.md (the peak and the
+#: released energy of a small cohesive WST change by <= 1 % when the teeth double from here)
+DEFAULT_N_TEETH = 64
+#: the teeth's peaks on the softening line (dem.laws.sawtooth.PEAKS; the faster of the two in that study)
+DEFAULT_TOOTH_PEAKS = "line"
 #: repeats of a solve while plate and broken contacts change state (the plates' contacts switch one at a time
 #: in a cycle: a few per contact)
 MAX_CLOSURE_ITERATIONS = 400
@@ -162,11 +164,12 @@ def check_supported(*, test="wst", plate_mu=DEFAULT_PLATE_MU, plate_rotation="he
 def run_cohesive_quasi_static(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMaterial | None, *,
                               test="wst", stop_fraction=0.02, delta_max=None, energy_width=DEFAULT_ENERGY_WIDTH,
                               plate_rotation="held", plate_mu=DEFAULT_PLATE_MU,
-                              wedge_half_angle=WEDGE_HALF_ANGLE, n_teeth=DEFAULT_N_TEETH, closure="normal",
-                              max_events=None, **solver_options) -> CohesiveQSResult:
+                              wedge_half_angle=WEDGE_HALF_ANGLE, n_teeth=DEFAULT_N_TEETH,
+                              tooth_peaks=DEFAULT_TOOTH_PEAKS, closure="normal", max_events=None,
+                              **solver_options) -> CohesiveQSResult:
     """The cohesive WST of :func:`dem.experiments.wst_cohesive.run_cohesive` traced quasi-statically (module
     docstring). The arguments shared with it have its meaning and defaults; wedge_half_angle [rad];
-    n_teeth: saw-tooth teeth per contact; closure: broken contacts in compression
+    n_teeth, tooth_peaks: the saw-tooth of every contact (:mod:`dem.laws.sawtooth`); closure: broken contacts in compression
     (:data:`dem.solver.sequentially_linear.CLOSURES`); solver_options: of
     :class:`dem.solver.sequentially_linear.SequentiallyLinear` (refactor_iters, max_columns, cg_rtol)."""
     check_supported(test=test, plate_mu=plate_mu, plate_rotation=plate_rotation)
@@ -187,7 +190,8 @@ def run_cohesive_quasi_static(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf:
     plates = plate_contacts(spec, ac, energy_width)
     contacts = Contacts.concat([coh, plates])
     solver_options.setdefault("max_closure_iterations", MAX_CLOSURE_ITERATIONS)
-    sla = SequentiallyLinear(p, contacts, closure=closure, n_teeth=n_teeth, **solver_options)
+    sla = SequentiallyLinear(p, contacts, closure=closure, n_teeth=n_teeth, tooth_peaks=tooth_peaks,
+                             **solver_options)
     sla.add_group("left", spec.left)
     sla.add_group("right", spec.right)
     sla.add_group("support", spec.support)

@@ -25,6 +25,12 @@ On a small cohesive plate (182 disks, sigma 4 MPa, G_c 100 N/m, a = 2 mm) the pe
 25.0, 28.8, 29.7, 30.0, 29.9 kN with 4, 8, 16, 32, 64 teeth (equal spacing without the lift: 18.8, 21.4,
 23.6, 26.1, 27.8 kN); the work to 0.05 F_max still moves 6 % from 32 to 64 teeth.
 
+``peaks = "line"`` keeps the geometric spacing and puts every peak on the softening line (no lift: the
+teeth lie under the law and delta_u stretches at first order). On the cohesive WST of docs/quasi_static.md
+(241 disks, the 4.3.2 contact values) it converges faster than the band: the peak force changes by 0.16 %
+and 0.06 % from 32 to 64 to 128 teeth (band: 1.3 % and 1.6 %); the WST's quasi-static default
+(:data:`dem.experiments.wst_cohesive_quasi_static.DEFAULT_TOOTH_PEAKS`) is "line".
+
 A contact whose U_c does not exceed the elastic energy f_max delta_e / 2 is brittle (one tooth), as in
 :func:`dem.laws.cohesive.forces`.
 
@@ -38,6 +44,9 @@ import numpy as np
 from scipy.optimize import brentq
 
 from dem.errors import ConfigError
+
+#: where the teeth's peaks lie: "band" (lifted by half the ripple below them) or "line" (on the softening line)
+PEAKS = ("band", "line")
 
 
 @dataclass(frozen=True)
@@ -81,27 +90,31 @@ class Teeth:
         return np.concatenate([[0.0], d]), np.concatenate([[0.0], f])
 
 
-def _peaks(delta_e, delta_u, f_max, n):
+def _peaks(delta_e, delta_u, f_max, n, peaks="band"):
     """Peaks (delta_i, f_i), i = 0 .. n-1 (module docstring): delta_i = delta_e r^i with
-    r = (delta_u / delta_e)^(1/n); f_i the softening line's value at delta_i lifted by half the ripple
-    below it, f_line(delta_(i-1)) - f_line(delta_i) delta_(i-1) / delta_i (f_0 = f_max), and never above
-    the tooth before."""
+    r = (delta_u / delta_e)^(1/n); f_i the softening line's value at delta_i, for ``peaks = "band"``
+    lifted by half the ripple below it, f_line(delta_(i-1)) - f_line(delta_i) delta_(i-1) / delta_i
+    (f_0 = f_max), and never above the tooth before."""
     d = delta_e * (delta_u / delta_e) ** (np.arange(n) / n)
     line = f_max * (delta_u - d) / (delta_u - delta_e)
     f = line.copy()
     f[0] = f_max
-    f[1:] += 0.5 * (line[:-1] - line[1:] * d[:-1] / d[1:])
+    if peaks == "band":
+        f[1:] += 0.5 * (line[:-1] - line[1:] * d[:-1] / d[1:])
     return d, np.minimum.accumulate(f)
 
 
-def _work(delta_e, delta_u, f_max, n):
-    d, f = _peaks(delta_e, delta_u, f_max, n)
+def _work(delta_e, delta_u, f_max, n, peaks="band"):
+    d, f = _peaks(delta_e, delta_u, f_max, n, peaks)
     d_prev = np.concatenate([[0.0], d[:-1]])
     return float(np.sum(0.5 * (f / d) * (d * d - d_prev * d_prev)))
 
 
-def teeth(k_e, f_max, u_c, n_teeth) -> Teeth:
-    """The energy-regularised saw-tooth of a bilinear law k_e [N/m], f_max [N], U_c [J] with n_teeth teeth."""
+def teeth(k_e, f_max, u_c, n_teeth, peaks="band") -> Teeth:
+    """The energy-regularised saw-tooth of a bilinear law k_e [N/m], f_max [N], U_c [J] with n_teeth teeth;
+    peaks: "band" (lifted by half the ripple) or "line" (on the softening line; module docstring)."""
+    if peaks not in PEAKS:
+        raise ConfigError(f"peaks = {peaks!r}; allowed: {', '.join(PEAKS)}")
     if not (k_e > 0 and f_max > 0 and u_c > 0):
         raise ConfigError(f"saw-tooth: k_e = {k_e!r} N/m, f_max = {f_max!r} N, U_c = {u_c!r} J must be > 0")
     n = int(n_teeth)
@@ -114,10 +127,11 @@ def teeth(k_e, f_max, u_c, n_teeth) -> Teeth:
         return Teeth(np.array([delta_e]), np.array([f_max]), np.array([1.0, 0.0]), delta_e, u_c, k_e, f_max)
     lo = delta_max
     hi = 2.0 * delta_max
-    while _work(delta_e, hi, f_max, n) < u_c:
+    while _work(delta_e, hi, f_max, n, peaks) < u_c:
         hi *= 2.0
-    delta_u = brentq(lambda du: _work(delta_e, du, f_max, n) - u_c, lo, hi, xtol=1e-15 * delta_max, rtol=1e-15)
-    d, f = _peaks(delta_e, delta_u, f_max, n)
+    delta_u = brentq(lambda du: _work(delta_e, du, f_max, n, peaks) - u_c, lo, hi, xtol=1e-15 * delta_max,
+                     rtol=1e-15)
+    d, f = _peaks(delta_e, delta_u, f_max, n, peaks)
     d[0] = delta_e
     scale = np.concatenate([(f / d) / k_e, [0.0]])
     scale[0] = 1.0

@@ -224,6 +224,27 @@ class QuasiStaticSolver:
         self._nnz = uniq.size
         self._dofs = dofs
 
+    # ------------------------------------------------------------------ accessors (the sequentially linear solver)
+    @property
+    def contact_dofs(self) -> np.ndarray:
+        """(m, 6) global degrees of freedom of each contact: (x, y, rotation) of i, then of j."""
+        return self._dofs
+
+    def free_pattern(self, mode):
+        """(key, free dofs, kept entries, inverse map, indices, indptr, n_free, pos) of the free-free block
+        for the prescribed set ``mode`` (3n, 0 free): the CSC pattern of K_ff and ``pos`` (m, 6, 6), the place
+        of every contact-block entry in its data array (-1: dropped)."""
+        return self._free_pattern(mode)
+
+    def block_pattern(self, k_ff):
+        """The 3 x 3 particle-block pattern (:class:`dem.solver.block_ldl.BlockPattern`) of K_ff for the
+        current prescribed set."""
+        return self._block_pattern(k_ff)
+
+    def factorise(self, k_ff):
+        """Factorise K_ff as :meth:`solve` does (``lu_solve``), with its singularity checks."""
+        return self._factorise(k_ff)
+
     def stiffness(self, scale=None) -> sp.csc_matrix:
         """Global stiffness (3n x 3n, CSC) with rotations scaled by l_ref: entries [N/m]."""
         s = self._scale(scale)

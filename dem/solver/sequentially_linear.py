@@ -517,7 +517,7 @@ class SequentiallyLinear:
     k_e0 delta_i^2 / 2, so that every drop releases exactly the tooth's designed energy and a broken
     contact exactly U_c whatever its direction did; "displacement" when its displacement along the
     current force direction (eq 4.8) reaches delta_i. Both are the saw-tooth of the law at the design
-    direction.
+    direction; tooth_peaks: where the teeth's peaks lie (:data:`dem.laws.sawtooth.PEAKS`).
 
     Boundary groups as the implicit solver's: :meth:`add_group`, :meth:`prescribe` (the values are the unit
     load pattern, lambda = 1), :meth:`fix`. Then :meth:`run`.
@@ -525,7 +525,7 @@ class SequentiallyLinear:
 
     def __init__(self, particles: Particles, contacts: Contacts, *, closure="normal", refactor_iters=8,
                  max_columns=160, cg_rtol=1e-10, l_ref=None, max_closure_iterations=50, n_teeth=32,
-                 tooth_criterion="energy"):
+                 tooth_criterion="energy", tooth_peaks="band"):
         if closure not in CLOSURES:
             raise ConfigError(f"closure = {closure!r}; allowed: {', '.join(CLOSURES)}")
         if tooth_criterion not in TOOTH_CRITERIA:
@@ -552,7 +552,8 @@ class SequentiallyLinear:
                 raise ConfigError("contacts: cohesive contacts need U_c = param[:, 1] > 0 J")
             if np.any(contacts.damage[self.cohesive] != 0):
                 raise ConfigError("contacts: cohesive contacts must start undamaged (damage = 0)")
-            sawtooth.teeth(1.0, 1.0, 1.0, n_teeth)  # validates n_teeth
+            sawtooth.teeth(1.0, 1.0, 1.0, n_teeth, tooth_peaks)  # validates n_teeth and tooth_peaks
+        self.tooth_peaks = tooth_peaks
         self.n_teeth = int(n_teeth)
         if np.any(contacts.fn != 0) or np.any(contacts.fs != 0):
             raise ConfigError("contacts: fn, fs must be 0 N (a stress-free bonded state) for the sequentially "
@@ -634,7 +635,7 @@ class SequentiallyLinear:
                               "of boundary groups (prescribe / fix)")
         if not np.any(qs.dof_value != 0):
             raise ConfigError("every prescribed value is 0: the unit load pattern moves nothing")
-        _, free, keep, inv, indices, indptr, nf, pos = qs._free_pattern(mode)
+        _, free, keep, inv, indices, indptr, nf, pos = qs.free_pattern(mode)
         col = np.repeat(np.arange(nf), np.diff(indptr))
         self._diag_pos = np.full(nf, -1, np.int64)
         on_diag = np.nonzero(indices == col)[0]
@@ -650,7 +651,7 @@ class SequentiallyLinear:
         dof_of = np.full(3 * n, -1, np.int64)
         dof_of[free] = np.arange(nf)
         self._dof_of = dof_of.reshape(n, 3)
-        self._free_dofs = dof_of[qs._dofs]            # (m, 6) free index of each contact dof, -1 prescribed
+        self._free_dofs = dof_of[qs.contact_dofs]            # (m, 6) free index of each contact dof, -1 prescribed
         pres = np.nonzero(mode != 0)[0]
 
         def pattern(values):
@@ -664,7 +665,7 @@ class SequentiallyLinear:
         self._u_pres1 = pattern(self._value1) if self._value1 is not None else None
         # contacts that see a non-zero prescribed value: the only ones in the right-hand side
         seen = self._u_pres if self._u_pres1 is None else np.abs(self._u_pres) + np.abs(self._u_pres1)
-        self._loaded = np.nonzero(np.any(seen[qs._dofs] != 0.0, axis=1))[0]
+        self._loaded = np.nonzero(np.any(seen[qs.contact_dofs] != 0.0, axis=1))[0]
 
     # ------------------------------------------------------------------ stiffness
     def _assemble(self):
@@ -732,11 +733,11 @@ class SequentiallyLinear:
         reg[self._diag_pos] += REGULARISATION * self._unit
         k_reg = self._matrix(reg)
         try:
-            fact = BlockLDL.factorise(self.qs._block_pattern(k_reg), k_reg)
+            fact = BlockLDL.factorise(self.qs.block_pattern(k_reg), k_reg)
         except RuntimeError as e:  # SuperLU: "Factor is exactly singular"
             raise SingularSystemError(f"singular stiffness: {e}") from None
         if fact is None:  # SuperLU's order split a particle's block: the implicit solver's own path
-            fact = self.qs._factorise(k_reg)
+            fact = self.qs.factorise(k_reg)
         elif not np.all(np.isfinite(fact.pivots) & (fact.pivots > 0)):
             raise SingularSystemError("the regularised stiffness has a non-positive or non-finite pivot")
         self._prec = LowRankPreconditioner(fact, self._nf, self.max_columns)
@@ -749,11 +750,11 @@ class SequentiallyLinear:
         scaled), from the contacts they touch."""
         qs = self.qs
         c = self._loaded
-        ue = u_pres[qs._dofs[c]]
+        ue = u_pres[qs.contact_dofs[c]]
         gn = self._sn[c] * qs.c.kn[c] * np.einsum("mk,mk->m", qs.Bn[c], ue)
         gs = self._ss[c] * qs.ks_eff[c] * np.einsum("mk,mk->m", qs.Bs[c], ue)
         loc = qs.Bn[c] * gn[:, None] + qs.Bs[c] * gs[:, None]
-        f = np.bincount(qs._dofs[c].ravel(), loc.ravel(), minlength=qs.ndof)
+        f = np.bincount(qs.contact_dofs[c].ravel(), loc.ravel(), minlength=qs.ndof)
         return -f[self._free]
 
     def _linear_solve(self, x0, u_pres):
@@ -798,7 +799,7 @@ class SequentiallyLinear:
         qs = self.qs
         dn = np.empty(self.m)
         ds = np.empty(self.m)
-        relative_displacements(qs._dofs, qs.Bn, qs.Bs, u, dn, ds)
+        relative_displacements(qs.contact_dofs, qs.Bn, qs.Bs, u, dn, ds)
         return dn, ds, self._sn * qs.c.kn * dn, self._ss * qs.ks_eff * ds
 
     def _solve_closed(self, x0):
@@ -1017,7 +1018,7 @@ class SequentiallyLinear:
             a_n = b.kn[c] * max(dn[c], 0.0)
             a_s = b.ks[c] * abs(ds[c])
             ke, fmax, _ = cohesive_law._mode_values(b.kn[c], b.ks[c], b.fn_max[c], b.fs_max[c], a_n, a_s)
-            t = sawtooth.teeth(ke, fmax, float(b.param[c, 1]), n)
+            t = sawtooth.teeth(ke, fmax, float(b.param[c, 1]), n, self.tooth_peaks)
             k = t.n_teeth
             self._t_delta[c, :k] = t.delta_peak
             self._t_scale[c, :k + 1] = t.scale
