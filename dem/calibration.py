@@ -24,10 +24,11 @@ Strength part. ``python -m dem wst-cohesive-calibrate`` (``results/wst_cohesive/
 Sigma^t / sigma_n (a DTT) and G_IC / G_c (a WST) at reference contact values (sigma_ref, G_c,ref) with the AC's
 (E_cmod, k_ratio); the target's contact values follow by proportion. Small strains make the ratios functions
 of k_ratio and of the contact brittleness ``E_cmod G_c / sigma^2`` [m] alone (at a fixed packing): a target
-whose brittleness equals the reference's gets exactly the measured ratios. The reach is a brittleness within
-a factor ``ac_reach`` (default 2, a choice) of the reference's; a target outside it is refused with the
-range of Sigma^t that is reachable at the target's E and G_IC. One behaviour for both parts: refused beyond
-the reach, never silently extrapolated.
+whose brittleness equals the reference's gets exactly the measured ratios. The campaign itself applies them
+at its own target (``target_Sigma_t``, ``target_G_IC`` of the same file, the AC of Chapters 4 and 5): the
+reach is the brittleness span from the reference to that target, widened by a factor ``ac_reach`` (default
+2, a choice) at each end; a target outside it is refused with the range of Sigma^t that is reachable at the
+target's E and G_IC. One behaviour for both parts: refused beyond the reach, never silently extrapolated.
 """
 from __future__ import annotations
 
@@ -40,7 +41,7 @@ from dem.analysis.elastic import THESIS, THESIS_K_RATIO_RANGE
 from dem.errors import ConfigError
 
 DEFAULT_MAX_EXTRAPOLATION = 0.05
-#: allowed factor between the target's contact brittleness E_cmod G_c / sigma^2 and the AC calibration's
+#: allowed factor beyond the contact brittleness span E_cmod G_c / sigma^2 of the AC calibration
 DEFAULT_AC_REACH = 2.0
 
 
@@ -187,8 +188,8 @@ def calibrate_strength(cal: Calibration, tensile_strength, G_IC, ac, *, ac_reach
     """Contact strength sigma_n = sigma_s [Pa] and energy G_c [N/m] for a target Sigma^t [Pa] and G_IC [N/m].
 
     cal: the elastic part (:func:`calibrate`) of the same target; ac: the dict of :func:`load_ac` (or the
-    path of ac_contact.json); ac_reach: allowed factor between the target's and the reference's contact
-    brittleness (:func:`brittleness`).
+    path of ac_contact.json); ac_reach: allowed factor beyond the span of contact brittleness
+    (:func:`brittleness`) from the calibration's reference to its own target.
     """
     _check_strength(tensile_strength, G_IC)
     if not (isinstance(ac_reach, (int, float)) and ac_reach >= 1 and math.isfinite(ac_reach)):
@@ -200,19 +201,25 @@ def calibrate_strength(cal: Calibration, tensile_strength, G_IC, ac, *, ac_reach
     r_s, r_g = float(ac["Sigma_t_over_sigma_n"]), float(ac["GIC_over_Gc"])
     sigma, g_c = tensile_strength / r_s, G_IC / r_g
     b_ref = brittleness(float(ac["e_cmod"]), float(ac["reference_G_c"]), float(ac["reference_sigma"]))
+    b_span = [b_ref, b_ref]
+    if all(isinstance(ac.get(k), (int, float)) and ac[k] > 0 for k in ("target_Sigma_t", "target_G_IC")):
+        b_own = brittleness(float(ac["e_cmod"]), float(ac["target_G_IC"]) / r_g, float(ac["target_Sigma_t"]) / r_s)
+        b_span = [min(b_ref, b_own), max(b_ref, b_own)]
+    b_lo, b_hi = b_span[0] / ac_reach, b_span[1] * ac_reach
     b = brittleness(cal.e_cmod, g_c, sigma)
     # b scales as 1 / Sigma^t^2 at fixed E and G_IC: the reachable Sigma^t band
-    s_lo = tensile_strength * math.sqrt(b / (b_ref * ac_reach))
-    s_hi = tensile_strength * math.sqrt(b * ac_reach / b_ref)
-    if not b_ref / ac_reach <= b <= b_ref * ac_reach:
+    s_lo, s_hi = tensile_strength * math.sqrt(b / b_hi), tensile_strength * math.sqrt(b / b_lo)
+    if not b_lo <= b <= b_hi:
         raise ConfigError(
             f"tensile_strength = {tensile_strength!r} Pa is outside the reach of the AC calibration ({source}): "
             f"with E = {cal.E:g} Pa and G_IC = {G_IC:g} N/m it gives the contact brittleness E_cmod G_c/sigma^2 "
-            f"= {b:.4g} m, the ratios were measured at {b_ref:.4g} m (reach: within a factor {ac_reach:g}), i.e. "
+            f"= {b:.4g} m; the ratios were measured at {b_ref:.4g} m and applied over {b_span[0]:.4g} to "
+            f"{b_span[1]:.4g} m, reach {b_lo:.4g} to {b_hi:.4g} m (a factor {ac_reach:g} beyond), i.e. "
             f"{s_lo:.4g} <= tensile_strength <= {s_hi:.4g} Pa at this E and G_IC")
     return {"sigma_n": sigma, "sigma_s": sigma, "g_c": g_c, "tensile_strength": float(tensile_strength),
             "G_IC": float(G_IC), "Sigma_t_over_sigma_n": r_s, "GIC_over_Gc": r_g, "ac_source": source,
-            "brittleness": b, "brittleness_reference": b_ref, "ac_reach": float(ac_reach),
+            "brittleness": b, "brittleness_reference": b_ref, "brittleness_span": b_span,
+            "brittleness_reach": [b_lo, b_hi], "ac_reach": float(ac_reach),
             "tensile_strength_range": [s_lo, s_hi], "ac_k_ratio": float(ac["k_ratio"]),
             "energy_width": str(ac.get("energy_width", "radius"))}
 

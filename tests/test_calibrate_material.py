@@ -51,6 +51,19 @@ def test_strength_reach_is_a_brittleness_factor():
             calibrate_material(11e9, 0.25, s, 120.0, FIT, AC)
 
 
+def test_reach_spans_the_calibrations_own_target():
+    # the campaign applied its ratios at 2 MPa, 120 N/m: contact 4 MPa, 200 N/m at E_cmod 20 GPa, twice the
+    # reference brittleness; the reach is that span widened by 2 at each end: sqrt(2 x 2 x 2) in Sigma^t
+    ac = {**AC, "target_Sigma_t": 2e6, "target_G_IC": 120.0}
+    out = calibrate_material(11e9, 0.25, 2e6, 120.0, FIT, ac)
+    b_ref = brittleness(20e9, 100.0, 4e6)
+    assert out["brittleness_span"] == pytest.approx([b_ref, 2 * b_ref], rel=1e-12)
+    assert out["brittleness_reach"] == pytest.approx([b_ref / 2, 4 * b_ref], rel=1e-12)
+    lo, hi = out["tensile_strength_range"]
+    assert hi / lo == pytest.approx(math.sqrt(8.0), rel=1e-12)
+    assert brittleness(out["e_cmod"], 120.0 / 0.6, lo / 0.5) == pytest.approx(4 * b_ref, rel=1e-12)
+
+
 @pytest.mark.parametrize("argv,key", [
     (["--E=-11e9", "--nu", "0.3"], "E = -11000000000.0"),
     (["--E", "11e9", "--nu", "0.5"], "nu = 0.5"),

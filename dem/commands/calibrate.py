@@ -39,8 +39,8 @@ def add_arguments(parser):
     parser.add_argument("--max-extrapolation", type=float, default=DEFAULT_MAX_EXTRAPOLATION,
                         help="relative extension allowed beyond the fitted k_ratio range (default 0.05)")
     parser.add_argument("--ac-reach", type=float, default=DEFAULT_AC_REACH,
-                        help="allowed factor between the target's contact brittleness E_cmod G_c/sigma^2 and "
-                             "the AC calibration's (default 2)")
+                        help="allowed factor beyond the contact brittleness E_cmod G_c/sigma^2 span of the AC "
+                             "calibration, its reference to its own target (default 2)")
     parser.add_argument("--out", default=None, help="write the contact parameters and provenance (JSON)")
     parser.add_argument("--json", action="store_true", help="print a JSON object")
 
