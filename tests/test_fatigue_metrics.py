@@ -1,10 +1,11 @@
-"""fatigue-aggregate's scorecard metrics: the default beam's rows as seed ensembles over its packings
-(fatigue.Fv0_vs_beam, fatigue.N04_*), on synthetic run datasets whose answers are known by hand."""
+"""The fatigue campaign's scorecard metrics (dem.analysis.fatigue): the default beam's rows as seed ensembles
+over its packings (fatigue.Fv0_vs_beam, fatigue.N04_*), on synthetic run datasets whose answers are known by
+hand."""
 import numpy as np
 import pytest
 import xarray as xr
 
-from dem.commands.fatigue import fatigue_metrics
+from dem.analysis.fatigue import fatigue_metrics
 
 H, A, T, EPS, E = 0.1, 0.2, 1.0, 150e-6, 11e9
 F_EB = 2.0 * E * T * H**3 / 12.0 * EPS / (A * H)    # 13,750 N: the thesis's beam-theory force

@@ -6,7 +6,8 @@
   python -m dem fiber-fv0 --packing P.h5 --fit fit.json --cases JSON [--kn-sweep 2e6 ...] --out F.nc
   python -m dem fiber-fatigue --packing P.h5 --fit fit.json --case NAME --cases JSON --out RUN.nc
 
-Reports (aggregate, figures): :mod:`dem.commands.fiber_report`.
+The runs' datasets: :mod:`dem.analysis.fiber_runs`; the K_t fit: :mod:`dem.analysis.fiber`; reports
+(aggregate, figures): :mod:`dem.commands.fiber_report`.
 
 Cases (``--cases``, the config's ``fiber.cases``): name -> {bars: none|grid|coupled, kt: Pa/m or null,
 eps_max}. Every run of one case and seed is a separate file.
@@ -71,31 +72,14 @@ def _load(args):
     return pk.particles, seed
 
 
-def _fit(path):
-    if path is None:
-        return None
-    from pathlib import Path
-
-    try:
-        return json.loads(Path(path).read_text())
-    except (OSError, json.JSONDecodeError) as e:
-        raise ConfigError(f"--fit {path}: cannot read the K_t fit: {e}") from None
-
-
 def _case_kw(args):
     return dict(e_cmod=args.e_cmod, k_ratio=args.k_ratio, layout=_layout(args), e_f=args.e_f, a_f=args.a_f,
                 coupled_bar_offset=args.coupled_bar_offset, k_ratio_int=args.k_ratio_int)
 
 
-def _config(args):
+def _settings(args):
+    """The run's CLI options (recorded in its provenance)."""
     return {k: v for k, v in vars(args).items() if not k.startswith("_")}
-
-
-def _write_json(path, obj):
-    from dem.io import atomic_path
-
-    with atomic_path(path) as tmp:
-        tmp.write_text(json.dumps(obj, indent=2, sort_keys=True) + "\n")
 
 
 # ---------------------------------------------------------------------------------------------- monotonic
@@ -107,38 +91,19 @@ def add_monotonic_arguments(p):
 
 
 def monotonic_main(args) -> int:
-    import xarray as xr
-
-    from dem.experiments.fiber import monotonic_forces
+    from dem.analysis.fiber_runs import monotonic_run
     from dem.io import write_netcdf
-    from dem.provenance import provenance
-    from dem.specimens.fiber import grid_lines
 
     p, seed = _load(args)
     dv = np.array(args.delta_v, dtype=np.float64)
     if not np.all(np.isfinite(dv) & (dv != 0)):
         raise ConfigError(f"--delta-v = {args.delta_v!r} m; each must be finite and non-zero")
-    lay = _layout(args)
-    height = lay.get("height", 0.1)
-    kw = dict(e_cmod=args.e_cmod, k_ratio=args.k_ratio, layout=lay)
-    f_nr, info0 = monotonic_forces(p, dv, **kw)
-    f_r, info1 = monotonic_forces(p, dv, bars=grid_lines(height), e_f=args.e_f, a_f=args.a_f, **kw)
-    bar = info1["bar"]
-    c, q = info1["contacts"], info1["particles"]
-    ybar = 0.5 * (q.y[c.i[bar]] + q.y[c.j[bar]])
-    ds = xr.Dataset(
-        {"force_nr": ("delta_v", f_nr, {"units": "N", "long_name": "F_v per load point, no reinforcement"}),
-         "force_r": ("delta_v", f_r, {"units": "N", "long_name": "F_v per load point, bars at h/4 and 3h/4"})},
-        coords={"delta_v": ("delta_v", dv, {"units": "m"})},
-        attrs={"title": "4PB monotonic test with and without bars (thesis 5.8.1.1)", "seed": seed,
-               "n_particles": info0["n_particles"], "n_bars": info1["n_bars"], "e_f": args.e_f,
-               "a_f": args.a_f * q.thickness, "thickness": q.thickness, "height": height,
-               "span": lay.get("span", 0.2), "length": lay.get("length", 0.63),
-               "bar_y_rms_offset": float(np.sqrt(np.mean((np.abs(ybar - 0.5 * height) - 0.25 * height) ** 2))),
-               **provenance(_config(args), seed=seed)})
+    ds = monotonic_run(p, seed, dv, e_cmod=args.e_cmod, k_ratio=args.k_ratio, layout=_layout(args), e_f=args.e_f,
+                       a_f=args.a_f, settings=_settings(args))
     write_netcdf(ds, args.out)
     if not args.quiet:
-        print(f"seed {seed}: F_NR = {f_nr} N, F_R = {f_r} N, {info1['n_bars']} bars", file=sys.stderr)
+        print(f"seed {seed}: F_NR = {ds['force_nr'].values} N, F_R = {ds['force_r'].values} N, "
+              f"{ds.attrs['n_bars']} bars", file=sys.stderr)
     return 0
 
 
@@ -160,12 +125,9 @@ def add_shear_arguments(p):
 
 
 def shear_main(args) -> int:
-    import xarray as xr
-
-    from dem.experiments.fiber import bar_kt_bound, shear_test
+    from dem.analysis.fiber_runs import shear_run
     from dem.io import write_netcdf
     from dem.packing import load_packing
-    from dem.provenance import provenance
 
     require_positive(args, "e_cmod", "k_ratio", "delta_s", "k_ratio_int", "length", "height")
     kn = np.array(args.kn_int, dtype=np.float64)
@@ -173,36 +135,17 @@ def shear_main(args) -> int:
         raise ConfigError(f"fiber.shear_test.kn_int = {args.kn_int!r} N/m; each must be > 0")
     pk = load_packing(args.packing)
     seed = int(pk.params.get("seed", pk.stats.get("seed", -1)))
-    kts, fss, kt_intact = [], [], []
-    n_int, kt_int = 0, None
-    for setup in args.setups:
-        kt, info = shear_test(pk.particles, kn, e_cmod=args.e_cmod, k_ratio=args.k_ratio, length=args.length,
-                              height=args.height, delta_s=args.delta_s, setup=setup, band=args.band,
-                              k_ratio_int=args.k_ratio_int)
-        kts.append(kt)
-        fss.append(info["f_s"])
-        kt_intact.append(info["kt_intact"])
-        n_int, kt_int = info["n_interface"], info["kt_interface"]
-    kt_bar = bar_kt_bound(pk.particles, e_cmod=args.e_cmod, k_ratio=args.k_ratio, length=args.length,
-                          delta_s=args.delta_s, band=args.band)
-    ds = xr.Dataset(
-        {"kt": (("setup", "kn_int"), np.array(kts), {"units": "Pa/m", "long_name": "K_t (eq 5.21)"}),
-         "f_s": (("setup", "kn_int"), np.array(fss), {"units": "N", "long_name": "shear force F_s"}),
-         "kt_intact": ("setup", np.array(kt_intact), {"units": "Pa/m", "long_name": "K_t of the intact beam "
-                                                      "(interface contacts = bonds): K_t,max"}),
-         "kt_interface": ("kn_int", kt_int, {"units": "Pa/m", "long_name": "the interfaces' own K_t "
-                                             "(rigid layers; the bound of every set-up)"})},
-        coords={"setup": list(args.setups), "kn_int": ("kn_int", kn, {"units": "N/m"})},
-        attrs={"title": "Shear test of the interface layers (thesis 5.8.2, Figure 5.29b, eq 5.21)",
-               "seed": seed, "n_interface": n_int, "delta_s": args.delta_s, "kt_bar_bound": kt_bar,
-               **provenance(_config(args), seed=seed)})
+    ds = shear_run(pk.particles, seed, kn, args.setups, e_cmod=args.e_cmod, k_ratio=args.k_ratio,
+                   length=args.length, height=args.height, delta_s=args.delta_s, band=args.band,
+                   k_ratio_int=args.k_ratio_int, settings=_settings(args))
     write_netcdf(ds, args.out)
     if not args.quiet:
+        kts, kt_intact = ds["kt"].values, ds["kt_intact"].values
         for s, kt in zip(args.setups, kts):
             print(f"seed {seed} {s}: K_t = {np.round(kt / 1e9, 4)} GPa/m", file=sys.stderr)
-        print(f"seed {seed}: K_t of the intact beam {dict(zip(args.setups, np.round(np.array(kt_intact) / 1e9, 4)))} "
+        print(f"seed {seed}: K_t of the intact beam {dict(zip(args.setups, np.round(kt_intact / 1e9, 4)))} "
               "GPa/m", file=sys.stderr)
-        print(f"seed {seed}: bar bound of the double lap {kt_bar / 1e9:.4f} GPa/m", file=sys.stderr)
+        print(f"seed {seed}: bar bound of the double lap {ds.attrs['kt_bar_bound'] / 1e9:.4f} GPa/m", file=sys.stderr)
     return 0
 
 
@@ -214,44 +157,20 @@ def add_fit_arguments(p):
     p.add_argument("runs", nargs="+")
 
 
-def _fit_setup(setup, kn, kts, degree, kt_range):
-    from dem.experiments.fiber import fit_kt_curve, kn_for_kt, reach_fraction
-
-    kt_mean = np.mean(np.array(kts), axis=0)
-    fit = fit_kt_curve(kn, kt_mean, degree)
-    lo, hi = kt_range
-    fit.update(setup=setup, kn_int=[float(k) for k in kn], kt_mean=[float(k) for k in kt_mean],
-               kt_range_thesis=[lo, hi], reach_fraction=reach_fraction(fit["kt_min"], fit["kt_max"], lo, hi),
-               n_seeds=len(kts))
-    fit["kn_for_kt_thesis"] = {f"{k:g}": kn_for_kt(fit, k) for k in (lo, hi)}
-    return fit
-
-
 def fit_main(args) -> int:
     """Fit the ``--setup`` curve (used by the cases) and, under ``alternatives``, every other set-up that the
     shear runs hold (reported, not used by the fatigue runs)."""
     import xarray as xr
 
-    kts, kn, setups = {}, None, None
+    from dem.analysis.fiber import fit_kt
+    from dem.io import write_json
+
+    runs = {}
     for path in args.runs:
         with xr.open_dataset(path, engine="h5netcdf") as d:
-            here = [str(s) for s in d["setup"].values]
-            if args.setup not in here:
-                raise ConfigError(f"fiber.shear_test.setup = {args.setup!r} is not in {path} (has {here})")
-            if setups is not None and here != setups:
-                raise ConfigError(f"{path}: its set-ups {here} differ from the other runs' {setups}")
-            setups = here
-            for s in here:
-                kts.setdefault(s, []).append(d["kt"].sel(setup=s).values)
-            kn_here = d["kn_int"].values
-        if kn is not None and not np.array_equal(kn, kn_here):
-            raise ConfigError(f"{path}: its kn_int sweep differs from the other runs'")
-        kn = kn_here
-    fit = _fit_setup(args.setup, kn, kts[args.setup], args.degree, args.kt_range)
-    fit["alternatives"] = {s: _fit_setup(s, kn, kts[s], args.degree, args.kt_range) for s in setups
-                           if s != args.setup}
-    fit["runs"] = list(args.runs)
-    _write_json(args.out, fit)
+            runs[path] = d.load()
+    fit = fit_kt(runs, args.setup, args.degree, args.kt_range)
+    write_json(args.out, fit)
     for f in [fit] + list(fit["alternatives"].values()):
         print(f"K_t fit ({f['setup']}): {f['kt_min'] / 1e9:.4g} to {f['kt_max'] / 1e9:.4g} GPa/m, residual "
               f"{f['max_rel_residual']:.2%}, reach {f['reach_fraction']:.3f}", file=sys.stderr)
@@ -270,68 +189,26 @@ def add_fv0_arguments(p):
 
 
 def fv0_main(args) -> int:
-    import xarray as xr
-
-    from dem.experiments.fiber import SWEEP_BARS, fv0_kn_sweep, initial_force, setup_case
+    from dem.analysis.fiber import read_fit
+    from dem.analysis.fiber_runs import fv0_run
     from dem.io import write_netcdf
-    from dem.provenance import provenance
 
     p, seed = _load(args)
     cases = _cases(args.cases)
-    fit = _fit(args.fit)
-    names = list(cases)
-    f0 = np.full(len(names), np.nan)
-    kn = np.full(len(names), np.nan)
-    nbars = np.zeros(len(names), np.int64)
-    nint = np.zeros(len(names), np.int64)
-    for k, name in enumerate(names):
-        problem, info = setup_case(p, cases[name], fit=fit, **_case_kw(args))
-        kn[k] = info["kn_int"]
-        if problem is None:
-            continue
-        f0[k] = initial_force(problem)
-        nbars[k], nint[k] = info["n_bars"], info["n_interface"]
-    # the same cases with the K_t curves of the other shear-test set-ups (reported, not used by fatigue)
-    alts = sorted((fit or {}).get("alternatives", {}))
-    f0_alt = np.full((len(alts), len(names)), np.nan)
-    for a, setup in enumerate(alts):
-        for k, name in enumerate(names):
-            if cases[name].get("kt") is None:
-                continue
-            problem, _ = setup_case(p, cases[name], fit=fit["alternatives"][setup], **_case_kw(args))
-            if problem is not None:
-                f0_alt[a, k] = initial_force(problem)
-    # F_v0(k_n,int) of the interface and coupled beams, and of both bonded (Table 5.1's ratio, whole relation)
+    fit = read_fit(args.fit)
     kn_sweep = np.array(args.kn_sweep, dtype=np.float64)
     if not np.all(np.isfinite(kn_sweep) & (kn_sweep > 0)):
         raise ConfigError(f"fiber.fv0_sweep.kn_int = {args.kn_sweep!r} N/m; each must be > 0")
     if not (np.isfinite(args.sweep_eps_max) and args.sweep_eps_max > 0):
         raise ConfigError(f"fiber.fv0_sweep.eps_max = {args.sweep_eps_max!r}; it must be > 0 (a strain)")
-    sweep = {"bonded": np.zeros(len(SWEEP_BARS)), "interface": np.zeros((len(SWEEP_BARS), 0))}
-    if kn_sweep.size:
-        kw = _case_kw(args)
-        sweep = fv0_kn_sweep(p, kn_sweep, eps_max=args.sweep_eps_max, **kw)
-    ds = xr.Dataset(
-        {"fv0": ("case", f0, {"units": "N", "long_name": "initial force F_v0 per load point (nan: K_t unreachable)"}),
-         "kn_int": ("case", kn, {"units": "N/m"}), "n_bars": ("case", nbars), "n_interface": ("case", nint),
-         "fv0_alt": (("alt_setup", "case"), f0_alt,
-                     {"units": "N", "long_name": "F_v0 with the K_t curve of another shear-test set-up"}),
-         "fv0_sweep": (("sweep_bars", "kn_sweep"), sweep["interface"],
-                       {"units": "N", "long_name": "F_v0 per load point with interface contacts of k_n,int"}),
-         "fv0_sweep_bonded": ("sweep_bars", sweep["bonded"],
-                              {"units": "N", "long_name": "F_v0 per load point, bonded (no interface)"})},
-        coords={"case": names, "alt_setup": alts, "sweep_bars": list(SWEEP_BARS),
-                "kn_sweep": ("kn_sweep", kn_sweep, {"units": "N/m"})},
-        attrs={"title": "Initial 4PB force of every fiber case (thesis 5.8, Table 5.1)", "seed": seed,
-               "cases": json.dumps(cases), "sweep_eps_max": args.sweep_eps_max,
-               **provenance(_config(args), seed=seed)})
+    ds = fv0_run(p, seed, cases, fit, _case_kw(args), kn_sweep, args.sweep_eps_max, _settings(args))
     write_netcdf(ds, args.out)
     if not args.quiet:
-        for name, f in zip(names, f0):
+        for name, f in zip(ds["case"].values, ds["fv0"].values):
             print(f"seed {seed} {name}: F_v0 = {f:.6g} N", file=sys.stderr)
-    for a, bars in enumerate(SWEEP_BARS):
-        if kn_sweep.size:
-            ratio = " ".join(f"{r:.4f}" for r in sweep["interface"][a] / sweep["bonded"][0])
+    if kn_sweep.size:
+        for a, bars in enumerate(ds["sweep_bars"].values):
+            ratio = " ".join(f"{r:.4f}" for r in ds["fv0_sweep"].values[a] / ds["fv0_sweep_bonded"].values[0])
             print(f"seed {seed} bars {bars}: F_v0(k_n,int = {args.kn_sweep}) / F_v0(bonded) = {ratio}",
                   file=sys.stderr)
     return 0
@@ -356,12 +233,10 @@ def add_fatigue_arguments(p):
 
 
 def fatigue_main(args) -> int:
-    import xarray as xr
-
-    from dem.experiments.fiber import setup_case
-    from dem.solver.fatigue_cycles import FatigueParams, run_fatigue
+    from dem.analysis.fiber import read_fit
+    from dem.analysis.fiber_runs import SNAPSHOT_LEVELS, fatigue_run
     from dem.io import write_netcdf
-    from dem.provenance import provenance
+    from dem.solver.fatigue_cycles import FatigueParams
 
     p, seed = _load(args)
     cases = _cases(args.cases)
@@ -369,44 +244,13 @@ def fatigue_main(args) -> int:
         raise ConfigError(f"--case {args.case!r} is not in fiber.cases ({', '.join(cases)})")
     params = FatigueParams(c=args.c, alpha=args.alpha, beta=args.beta, integrator=args.integrator, tol=args.tol,
                            dn_cycles=args.dn_cycles, stop_ratio=args.stop_ratio, max_cycles=args.max_cycles,
-                           max_steps=args.max_steps, snapshot_ratios=(0.7, 0.4)).validate()
-    problem, info = setup_case(p, cases[args.case], fit=_fit(args.fit), **_case_kw(args))
-    attrs = {"title": f"4PB fatigue with fiber grids, case {args.case} (thesis 5.8)", "seed": seed,
-             "case": args.case, "case_json": json.dumps(cases[args.case]), "kn_int": info["kn_int"],
-             "unreachable": int(info["unreachable"]), **provenance(_config(args), seed=seed)}
-    if problem is None:   # K_t outside the fitted reach: an empty run, flagged
-        ds = xr.Dataset({"n_cycles": ("step", np.zeros(0)), "ratio": ("step", np.zeros(0)),
-                         "force": ("step", np.zeros(0))},
-                        attrs=dict(attrs, cycles_to_stop=float("nan"), stopped_by="unreachable_kt"))
-        write_netcdf(ds, args.out)
+                           max_steps=args.max_steps, snapshot_ratios=SNAPSHOT_LEVELS).validate()
+    ds, res = fatigue_run(p, seed, args.case, cases[args.case], read_fit(args.fit), _case_kw(args), params,
+                          _settings(args))
+    write_netcdf(ds, args.out)
+    if res is None:
         print(f"case {args.case}: K_t outside the fitted reach; nothing run", file=sys.stderr)
         return 0
-    res = run_fatigue(problem, params)
-    snaps = {}
-    for r in (0.7, 0.4):
-        n, d = res.snapshots.get(r, (float("nan"), np.full(problem.m, np.nan)))
-        snaps[r] = (n, d)
-    c = info["contacts"]
-    ds = xr.Dataset(
-        {"n_cycles": ("step", res.n_cycles, {"units": "cycles"}),
-         "force": ("step", res.force, {"units": "N", "long_name": "F_v per load point"}),
-         "ratio": ("step", res.ratio, {"units": "1", "long_name": "F_v/F_v0"}),
-         "d_max": ("step", res.d_max), "d_mean": ("step", res.d_mean),
-         "damage_07": ("contact", snaps[0.7][1], {"long_name": "D at F_v/F_v0 = 0.7"}),
-         "damage_04": ("contact", snaps[0.4][1], {"long_name": "D at F_v/F_v0 = 0.4"}),
-         "damage_final": ("contact", res.damage),
-         "contact_x": ("contact", info["contact_x"], {"units": "m"}),
-         "contact_y": ("contact", info["contact_y"], {"units": "m"}),
-         "contact_kind": ("contact", (info["bar"] * 2 + info["interface"] * 1).astype(np.int8),
-                          {"flag_values": "0 1 2", "flag_meanings": "asphalt interface bar"}),
-         "active": ("contact", problem.active.astype(np.int8))},
-        attrs=dict(attrs, cycles_to_stop=res.cycles_to_stop, stopped_by=res.stopped_by,
-                   n_07=float(snaps[0.7][0]), n_04=float(snaps[0.4][0]), n_solves=res.n_solves,
-                   n_factorisations=res.n_factorisations, cg_iterations=res.cg_iterations,
-                   n_particles=info["n_particles"], n_contacts=int(c.m), n_bars=info["n_bars"],
-                   n_interface=info["n_interface"], fv0=float(res.force[0]), height=info["height"],
-                   length=info["length"]))
-    write_netcdf(ds, args.out)
     print(f"case {args.case} seed {seed}: N(0.4) = {res.cycles_to_stop:.4g} cycles ({res.stopped_by}), "
           f"F_v0 = {res.force[0]:.6g} N, {res.n_solves} solves, {res.cpu_s:.1f} s CPU, {res.wall_s:.1f} s wall "
           f"(times only here: outputs stay bit-identical)", file=sys.stderr)

@@ -47,6 +47,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from dem.analysis import beam as curves
 from dem.errors import ConfigError
 from dem.laws import l2r
 
@@ -161,23 +162,11 @@ class FatigueResult:
 
     def cycles_at(self, ratio):
         """Cycles at which F/F0 first falls to ``ratio`` (linear in N between steps; nan if never)."""
-        return _crossing(self.n_cycles, self.ratio, ratio)
+        return curves.cycles_at(self.n_cycles, self.ratio, ratio)
 
     def curve_at(self, n_query):
         """F/F0 at the given cycles (linear interpolation; nan beyond the last step)."""
         return np.interp(n_query, self.n_cycles, self.ratio, right=np.nan)
-
-
-def _crossing(n, ratio, level):
-    below = np.nonzero(ratio <= level)[0]
-    if below.size == 0:
-        return float("nan")
-    k = int(below[0])
-    if k == 0:
-        return float(n[0])
-    r0, r1 = ratio[k - 1], ratio[k]
-    w = (r0 - level) / (r0 - r1) if r0 != r1 else 1.0
-    return float(n[k - 1] + w * (n[k] - n[k - 1]))
 
 
 def run_fatigue(problem, params: FatigueParams, damage=None, progress=None) -> FatigueResult:
@@ -276,7 +265,7 @@ def run_fatigue(problem, params: FatigueParams, damage=None, progress=None) -> F
         n_cycles=n_arr, force=f_arr, ratio=ratio_arr, d_max=np.array(hist["dmax"]),
         d_mean=np.array(hist["dmean"]), n_broken=np.array(hist["nb"], dtype=np.int64),
         broken_force_fraction=np.array(hist["bff"]),
-        cycles_to_stop=_crossing(n_arr, ratio_arr, params.stop_ratio), stopped_by=stopped_by,
+        cycles_to_stop=curves.cycles_at(n_arr, ratio_arr, params.stop_ratio), stopped_by=stopped_by,
         snapshots=snaps, damage=d, eps0=eps0, n_solves=n_solves,
         n_factorisations=getattr(solver, "n_factorisations", 0) - fact0, cg_iterations=cg_its,
         wall_s=time.perf_counter() - t0, cpu_s=time.process_time() - c0, params=params)

@@ -1,82 +1,52 @@
 # Fiber glass grids in 4-point bending (thesis Section 5.8): reinforcement bars (eq 5.17), interface layers
 # (K_t from the shear test, eq 5.21), and their effect on F_v0 and on the L2R fatigue life. Geometry and
-# choices: docs/fiber.md. Helpers of this campaign live here (built from common.smk's), so that the campaign
-# is one file: FIBER, fiber_* below.
+# choices: docs/fiber.md. Which runs exist and their arguments: dem/campaigns/fiber.py (tested without
+# Snakemake).
 
-import json as _json
+from dem.campaigns import fiber as fiber_campaign
 
 FIBER = config["fiber"]
-FIBER_SEEDS = FIBER["seeds"]
-FIBER_CASES = FIBER["cases"]
-FIBER_RUNS = [(r["case"], s) for r in FIBER["fatigue_runs"] for s in r["seeds"]]
-
-for _case, _seed in FIBER_RUNS:
-    if _case not in FIBER_CASES:
-        raise WorkflowError(f"config error: fiber.fatigue_runs names case {_case!r}; known cases: "
-                            f"{', '.join(FIBER_CASES)}")
-    if _seed not in FIBER_SEEDS:
-        raise WorkflowError(f"config error: fiber.fatigue_runs: seed {_seed} of case {_case!r} is not in "
-                            f"fiber.seeds = {FIBER_SEEDS}")
-if FIBER["shear_test"]["setup"] not in FIBER["shear_test"]["setups"]:
-    raise WorkflowError(f"config error: fiber.shear_test.setup = {FIBER['shear_test']['setup']!r} must be one "
-                        f"of fiber.shear_test.setups = {FIBER['shear_test']['setups']}")
-
-
-def _fiber_material():
-    return cli_args({k: FIBER[k] for k in ("e_cmod", "k_ratio", "e_f", "a_f", "coupled_bar_offset",
-                                           "k_ratio_int")}
-                    | {"layout": _json.dumps(FIBER["layout"], sort_keys=True), "quiet": True})
+try:
+    fiber_campaign.check(FIBER)
+    FIBER_FILES = fiber_campaign.outputs(FIBER)
+except ConfigError as e:
+    raise WorkflowError(str(e)) from None
 
 
 def fiber_monotonic_args(wildcards):
-    return f"{_fiber_material()} --delta-v {' '.join(repr(float(v)) for v in FIBER['monotonic']['delta_v'])}"
+    return fiber_campaign.monotonic_args(FIBER)
 
 
 def fiber_shear_args(wildcards):
-    st = FIBER["shear_test"]
-    return (cli_args({"e_cmod": FIBER["e_cmod"], "k_ratio": FIBER["k_ratio"], "delta_s": st["delta_s"],
-                      "k_ratio_int": FIBER["k_ratio_int"], "length": FIBER["layout"]["length"],
-                      "height": FIBER["layout"]["height"], "quiet": True})
-            + f" --kn-int {' '.join(repr(float(k)) for k in st['kn_int'])} --setups {' '.join(st['setups'])}")
+    return fiber_campaign.shear_args(FIBER)
 
 
 def fiber_fit_args(wildcards):
-    st = FIBER["shear_test"]
-    return cli_args({"setup": st["setup"], "degree": st["degree"]})
-
-
-def _fiber_cases_json():
-    return cli_args({"cases": _json.dumps(FIBER_CASES, sort_keys=True)})
+    return fiber_campaign.fit_args(FIBER)
 
 
 def fiber_fv0_args(wildcards):
-    sw = FIBER["fv0_sweep"]
-    return (f"{_fiber_material()} {_fiber_cases_json()} {cli_args({'sweep_eps_max': sw['eps_max']})} "
-            f"--kn-sweep {' '.join(repr(float(k)) for k in sw['kn_int'])}")
+    return fiber_campaign.fv0_args(FIBER)
 
 
 def fiber_fatigue_args(wildcards):
-    fa = FIBER["fatigue"]
-    return (f"{_fiber_material()} {_fiber_cases_json()} "
-            + cli_args({"case": wildcards.case, "c": fa["c"], "alpha": fa["alpha"], "beta": fa["beta"],
-                        "integrator": fa["integrator"], "tol": fa["tol"], "stop_ratio": fa["stop_ratio"],
-                        "max_cycles": fa["max_cycles"]}))
+    return fiber_campaign.fatigue_args(FIBER, wildcards.case)
 
 
 def fiber_monotonic_runs(wildcards=None):
-    return [f"results/fiber/monotonic/seed{s}.nc" for s in FIBER_SEEDS]
+    return FIBER_FILES["monotonic"]
 
 
 def fiber_shear_runs(wildcards=None):
-    return [f"results/fiber/shear/seed{s}.nc" for s in FIBER_SEEDS]
+    return FIBER_FILES["shear"]
 
 
 def fiber_fv0_runs(wildcards=None):
-    return [f"results/fiber/fv0/seed{s}.nc" for s in FIBER_SEEDS]
+    return FIBER_FILES["fv0"]
 
 
 def fiber_fatigue_runs(wildcards=None):
-    return [f"results/fiber/fatigue/{c}_seed{s}.nc" for c, s in FIBER_RUNS]
+    return FIBER_FILES["fatigue"]
 
 
 rule fiber_monotonic:
@@ -172,7 +142,7 @@ rule fiber_fatigue:
         "results/benchmarks/fiber/fatigue/{case}_seed{seed}.tsv",
     threads: THREADS
     wildcard_constraints:
-        case=wildcard_regex(FIBER_CASES),
+        case=wildcard_regex(FIBER["cases"]),
         seed=r"\d+",
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem fiber-fatigue --packing {input.packing} --fit {input.fit} "
