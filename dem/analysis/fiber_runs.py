@@ -9,8 +9,7 @@ import json
 
 import numpy as np
 
-#: F/F0 levels whose damage field a fatigue run keeps
-SNAPSHOT_LEVELS = (0.7, 0.4)
+from dem.analysis.fatigue import SNAPSHOT_LEVELS
 
 
 def monotonic_run(p, seed, delta_v, *, e_cmod, k_ratio, layout, e_f, a_f, settings):

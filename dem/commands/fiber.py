@@ -233,8 +233,9 @@ def add_fatigue_arguments(p):
 
 
 def fatigue_main(args) -> int:
+    from dem.analysis.fatigue import SNAPSHOT_LEVELS
     from dem.analysis.fiber import read_fit
-    from dem.analysis.fiber_runs import SNAPSHOT_LEVELS, fatigue_run
+    from dem.analysis.fiber_runs import fatigue_run
     from dem.io import write_netcdf
     from dem.solver.fatigue_cycles import FatigueParams
 
