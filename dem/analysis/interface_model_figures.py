@@ -10,6 +10,18 @@ from pathlib import Path
 import numpy as np
 
 
+def _finish(fig, ax, path, xlabel, ylabel, title, fontsize=9):
+    """Label, title and legend the axes, then write the figure (dem.plotting.save_figure)."""
+    from dem.plotting import save_figure
+
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=fontsize)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    save_figure(fig, path)
+
+
 def figures(outdir, convergence, experiments, spec):
     """Write the IM's figures (PNG) into ``outdir``: convergence.nc and experiments.nc paths, the merged spec."""
     import matplotlib
@@ -66,12 +78,8 @@ def figures(outdir, convergence, experiments, spec):
         for k, (over, lab) in enumerate(zip(overs, labels)):
             c = im_curve(replace(base, **over), d44)
             ax.plot(d44 * 1e3, c.F_h, color=f"C{k}", lw=1, label=f"{sym} = {lab}")
-        ax.set_xlabel(r"$\delta_h$ [mm]")
-        ax.set_ylabel(r"$F_h$ [N]")
-        ax.set_title(f"IM (n = {base.n_springs}) with the IM parameters of the thesis, {unit}", fontsize=8)
-        ax.legend(fontsize=7)
-        fig.tight_layout()
-        save_figure(fig, outdir / fname)
+        _finish(fig, ax, outdir / fname, r"$\delta_h$ [mm]", r"$F_h$ [N]",
+                f"IM (n = {base.n_springs}) with the IM parameters of the thesis, {unit}", fontsize=8)
 
     with xr.open_dataset(experiments, engine="h5netcdf") as e:
         names = [str(v) for v in e["case"].values]
@@ -86,12 +94,8 @@ def figures(outdir, convergence, experiments, spec):
         ax.plot(dd[i] * 1e3, FF[i] / 1e3, color=f"C{k}", lw=1,
                 label=f"{n}: peak {s['peak_F_h'] / 1e3:.2f} kN, {s['work_F_h']:.1f} J")
     ax.set_xlim(0, 10)
-    ax.set_xlabel(r"$\delta_h$ [mm]")
-    ax.set_ylabel(r"$F_h$ [kN]")
-    ax.set_title("IM with Table 4.6 parameters (Gharbi's WST geometry, Table 4.5)", fontsize=8)
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    save_figure(fig, outdir / "fig4_26_gharbi.png")
+    _finish(fig, ax, outdir / "fig4_26_gharbi.png", r"$\delta_h$ [mm]", r"$F_h$ [kN]",
+            "IM with Table 4.6 parameters (Gharbi's WST geometry, Table 4.5)", fontsize=8)
     # Figure D.1 (and 4.1b): Kim's WST, IM and LEFM with Gamma = 1, 6
     i = names.index("kim")
     fig, ax = plt.subplots(figsize=(5, 4))
@@ -101,10 +105,6 @@ def figures(outdir, convergence, experiments, spec):
         ax.plot(dl[k] * 1e3, fl[k] / 1e3, "--", color=f"C{k}", lw=1, label=f"LEFM, Gamma = {g:g}")
     ax.axhline(2.8, color="0.6", lw=0.6, ls=":", label=r"$F_h^{max}$ = 2.8 kN (Section 4.2)")
     ax.set_xlim(0, 1.0)
-    ax.set_xlabel(r"$\delta_h$ [mm]")
-    ax.set_ylabel(r"$F_h$ [kN]")
-    ax.set_title(f"Kim's WST (App. D); K_IC = {summary['lefm']['K_IC'] / 1e6:.3f} MPa m^0.5, "
-                 f"E = {summary['lefm']['E'] / 1e9:g} GPa", fontsize=8)
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    save_figure(fig, outdir / "figD_1_kim.png")
+    _finish(fig, ax, outdir / "figD_1_kim.png", r"$\delta_h$ [mm]", r"$F_h$ [kN]",
+            f"Kim's WST (App. D); K_IC = {summary['lefm']['K_IC'] / 1e6:.3f} MPa m^0.5, "
+            f"E = {summary['lefm']['E'] / 1e9:g} GPa", fontsize=8)

@@ -12,6 +12,18 @@ from dem.analysis.wst_cohesive import BAND_MIN_FRACTION, group_by_radius, mean_c
 from dem.experiments.wst_cohesive import WEDGE_HALF_ANGLE
 
 
+def _finish(fig, ax, path, xlabel, ylabel, title, fontsize=9):
+    """Label, title and legend the axes, then write the figure (dem.plotting.save_figure)."""
+    from dem.plotting import save_figure
+
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=fontsize)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    save_figure(fig, path)
+
+
 def figures(outdir, rate=(), size=(), default_runs=(), sweep=(), dtt=(), dtt_reference=None,
             wedge_half_angle=WEDGE_HALF_ANGLE):
     """Write the figures (PNG) into ``outdir`` from the runs given: rate-check runs (Figure 4.6), size-check
@@ -34,12 +46,8 @@ def figures(outdir, rate=(), size=(), default_runs=(), sweep=(), dtt=(), dtt_ref
         fig, ax = plt.subplots(figsize=(5, 4))
         for c in sorted((read_curve(r) for r in rate), key=lambda c: -float(c["attrs"]["v_h"])):
             ax.plot(c["delta_h"] * 1e3, c["F_h"] / 1e3, lw=1, label=f"v_h = {float(c['attrs']['v_h']) * 1e3:g} mm/s")
-        ax.set_xlabel(r"$\delta_h$ [mm]")
-        ax.set_ylabel(r"$F_h$ [kN]")
-        ax.set_title("Loading-rate effect (thesis Figure 4.6)", fontsize=9)
-        ax.legend(fontsize=7)
-        fig.tight_layout()
-        save_figure(fig, out / "fig4_6_rate.png")
+        _finish(fig, ax, out / "fig4_6_rate.png", r"$\delta_h$ [mm]", r"$F_h$ [kN]",
+                "Loading-rate effect (thesis Figure 4.6)")
     if size:
         curves = [read_curve(r) for r in size]
         by_r = group_by_radius(curves, lambda c: float(c["attrs"]["r_mean"]))
@@ -47,12 +55,8 @@ def figures(outdir, rate=(), size=(), default_runs=(), sweep=(), dtt=(), dtt_ref
         for r in sorted(by_r):
             grid, fh, _, _ = mean_curve(by_r[r])
             ax.plot(grid * 1e3, fh / 1e3, lw=1, label=f"R = {r * 1e3:.3g} mm (mean of {len(by_r[r])})")
-        ax.set_xlabel(r"$\delta_h$ [mm]")
-        ax.set_ylabel(r"$F_h$ [kN]")
-        ax.set_title("Particle-size effect (thesis Figure 4.7)", fontsize=9)
-        ax.legend(fontsize=7)
-        fig.tight_layout()
-        save_figure(fig, out / "fig4_7_size.png")
+        _finish(fig, ax, out / "fig4_7_size.png", r"$\delta_h$ [mm]", r"$F_h$ [kN]",
+                "Particle-size effect (thesis Figure 4.7)")
     if default_runs:
         curves = [read_curve(r) for r in default_runs]
         fig, ax = plt.subplots(figsize=(5, 4))
@@ -62,23 +66,15 @@ def figures(outdir, rate=(), size=(), default_runs=(), sweep=(), dtt=(), dtt_ref
         ax.axhspan(0.11, 0.13, color="0.9", label="thesis band 0.11-0.13")
         ax.axhline(math.tan(wedge_half_angle), color="k", lw=0.5,
                    label=f"tan {math.degrees(wedge_half_angle):.3g} deg")
-        ax.set_xlabel(r"$\delta_h$ [mm]")
-        ax.set_ylabel(r"$F_v / F_h$")
-        ax.set_title(f"Servo of eq 4.15 (thesis Figure 4.12); F_h >= {BAND_MIN_FRACTION:g} F_max", fontsize=9)
-        ax.legend(fontsize=7)
-        fig.tight_layout()
-        save_figure(fig, out / "fig4_12_fv_over_fh.png")
+        _finish(fig, ax, out / "fig4_12_fv_over_fh.png", r"$\delta_h$ [mm]", r"$F_v / F_h$",
+                f"Servo of eq 4.15 (thesis Figure 4.12); F_h >= {BAND_MIN_FRACTION:g} F_max")
         fig, ax = plt.subplots(figsize=(5, 4))
         grid, fh, _, _ = mean_curve(curves)
         for c in curves:
             ax.plot(c["delta_h"] * 1e3, c["F_h"], color="0.6", lw=0.7)
         ax.plot(grid * 1e3, fh, "k", lw=1.5, label=f"DEM mean of {len(curves)}")
-        ax.set_xlabel(r"$\delta_h$ [mm]")
-        ax.set_ylabel(r"$F_h$ [N]")
-        ax.set_title("Interface WST, default point (thesis Figure 4.13, DEM only)", fontsize=9)
-        ax.legend(fontsize=7)
-        fig.tight_layout()
-        save_figure(fig, out / "fig4_13_interface_default.png")
+        _finish(fig, ax, out / "fig4_13_interface_default.png", r"$\delta_h$ [mm]", r"$F_h$ [N]",
+                "Interface WST, default point (thesis Figure 4.13, DEM only)")
         with xr.open_dataset(default_runs[0], engine="h5netcdf") as r:
             fig, ax = plt.subplots(figsize=(5, 5.5))
             draw_breaks(ax, r["x"].values, r["y"].values, r["r"].values, r["break_x"].values, r["break_y"].values,
@@ -103,12 +99,8 @@ def figures(outdir, rate=(), size=(), default_runs=(), sweep=(), dtt=(), dtt_ref
         for c in sorted(curves, key=lambda c: float(c["attrs"][key])):
             v = float(c["attrs"][key]) * (2.0 if name == "w" else 1.0)
             ax.plot(c["delta_h"] * 1e3, c["F_h"], lw=1, label=fmt.format(v))
-        ax.set_xlabel(r"$\delta_h$ [mm]")
-        ax.set_ylabel(r"$F_h$ [N] (mean of the specimens)")
-        ax.set_title(f"Interface WST sweep (thesis {title}, DEM side)", fontsize=9)
-        ax.legend(fontsize=7)
-        fig.tight_layout()
-        save_figure(fig, out / fname)
+        _finish(fig, ax, out / fname, r"$\delta_h$ [mm]", r"$F_h$ [N] (mean of the specimens)",
+                f"Interface WST sweep (thesis {title}, DEM side)")
     if dtt:
         curves = [read_curve(r) for r in dtt]
         by_a = {}
@@ -128,9 +120,4 @@ def figures(outdir, rate=(), size=(), default_runs=(), sweep=(), dtt=(), dtt_ref
             ax.plot(d_im * 1e3, homogeneous_curve(d_im, 1.0, 1.0, k_i, s_i, g_i), "k--", lw=1,
                     label=f"homogeneous IM of the WST fit ($\\Sigma_i$ = {s_i:.3g} Pa, $G_i$ = {g_i:.3g} N/m)")
             title = "DTT: DEM and the homogeneous IM (thesis Figure 4.25)"
-        ax.set_xlabel(r"$\delta_h$ [mm]")
-        ax.set_ylabel(r"$F_h / (H t)$ [Pa]")
-        ax.set_title(title, fontsize=9)
-        ax.legend(fontsize=7)
-        fig.tight_layout()
-        save_figure(fig, out / "fig4_25_dtt.png")
+        _finish(fig, ax, out / "fig4_25_dtt.png", r"$\delta_h$ [mm]", r"$F_h / (H t)$ [Pa]", title)
