@@ -67,10 +67,10 @@ COMMANDS = {
                     "crack plane, over the contact G_c (thesis 4.3.1, eq 4.12, 4.13)"),
     "wst-interface-metrics": ("dem.commands.wst_interface_metrics", "interface WST metrics: the F_v/F_h band of "
                               "eq 4.15 and the default point's rate check (thesis 4.4.2.2)"),
-    "wst-interface-table": ("dem.commands.wst_cohesive", "Tables 4.1-4.4 and slopes from the IM fits; DTT "
-                            "best crack length (thesis 4.4.4, 4.5)", "table"),
-    "wst-cohesive-figures": ("dem.commands.wst_cohesive", "draw thesis Figures 4.6, 4.7, 4.12-4.14b, 4.19-4.23, "
-                             "4.25 (DEM side)", "figures"),
+    "wst-interface-table": ("dem.commands.wst_interface_metrics", "Tables 4.1-4.4 and slopes from the IM fits; "
+                            "DTT best crack length (thesis 4.4.4, 4.5)", "table"),
+    "wst-cohesive-figures": ("dem.commands.wst_cohesive_figures", "draw thesis Figures 4.6, 4.7, 4.12-4.14b, "
+                             "4.19-4.23, 4.25 (DEM side)", "figures"),
     "fiber-monotonic": ("dem.commands.fiber", "4PB monotonic test with and without bars (thesis 5.8.1.1)",
                         "monotonic"),
     "fiber-shear": ("dem.commands.fiber", "shear test of the interface layers: K_t(k_n,int) (thesis 5.8.2)", "shear"),

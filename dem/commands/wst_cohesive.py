@@ -28,9 +28,6 @@ import sys
 from pathlib import Path
 
 from dem.commands import add_damping_arguments, require_positive
-# wst-interface-table and wst-cohesive-figures, which dem.cli's rows still look up here
-from dem.commands.wst_cohesive_figures import add_figures_arguments, figures_main  # noqa: F401
-from dem.commands.wst_interface_metrics import add_table_arguments, table_main  # noqa: F401
 
 
 # ------------------------------------------------------------------------------------------------ run
