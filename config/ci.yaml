@@ -54,6 +54,7 @@ elastic:
 cracked_plate:
   seeds: [1, 2]
   half_crack: [0.0, 0.003, 0.006, 0.009]
+  solver: quasi_static     # seconds per plate; the rate check below runs the explicit engine
   rate_check:              # two crack lengths at half the velocity (a = 9 mm of seed 1 alone takes minutes)
     seeds: [1]
     half_crack: [0.0, 0.003]
@@ -61,13 +62,14 @@ cracked_plate:
 wst_brittle:
   seeds: [1]
   a_over_b: [0.4, 0.6]
+  solver: quasi_static     # the rate check below runs the explicit engine
   v_h: 0.02
   groove_width: 0.009
   groove_depth: 0.012
   load_line_depth: 0.006
   plate_height: 0.006
   rate_check:
-    a_over_b: 0.4
+    a_over_b: [0.4]
 
 interface_model:          # seconds: a coarse convergence study and shorter forward curves
   n_steps: 600

@@ -103,12 +103,13 @@ cracked_plate:            # Section 3.5.3.1: 12 crack lengths 0 <= 2a <= 77 mm, 
   k_ratio: 3.5
   fn_max: 7.2e+3           # N
   fs_max: 7.2e+3           # N
-  velocity: 0.01           # m/s, relative velocity of the clamped bands (quasi-static: see rate_check)
+  solver: explicit         # explicit | quasi_static (sequentially linear, no rate; docs/rupture.md)
+  velocity: 0.01           # m/s, explicit runs: relative velocity of the clamped bands (rate_check: half)
   ends: clamped            # clamped | free: x and rotation of the loaded bands held or free (docs/rupture.md)
   stop_fraction: 0.5       # a run ends when Sigma < stop_fraction x Sigma_max after the peak
-  rate_check:              # these plates again at half the velocity: Sigma_max must change by < 2 % (the worst)
+  rate_check:              # these plates by the explicit engine at half the velocity: Sigma_max within 2 % (worst)
     seeds: [1]
-    half_crack: [0.0, 0.028, 0.0385]   # m: the strength's a = 0 and two of the long cracks K_IC is fitted on
+    half_crack: [0.0, 0.007, 0.0385]   # m: the strength's a = 0, a near a_t and a long crack K_IC is fitted on
 
 wst_brittle:              # Section 3.6: a/b from 0.3 to 0.8, 5 seeds; geometry in docs/rupture.md
   seeds: [1, 2, 3, 4, 5]
@@ -117,7 +118,8 @@ wst_brittle:              # Section 3.6: a/b from 0.3 to 0.8, 5 seeds; geometry 
   k_ratio: 3.5
   fn_max: 6.0e+3
   fs_max: 6.0e+3
-  v_h: 2.0e-3              # m/s opening rate (the thesis: 1e-4 m/s; ours is checked by rate_check)
+  solver: explicit         # explicit | quasi_static (sequentially linear, no rate; docs/rupture.md)
+  v_h: 2.0e-3              # m/s explicit opening rate (the thesis: 1e-4 m/s; ours is checked by rate_check)
   groove_width: 0.03       # m
   groove_depth: 0.04       # m
   support_width: 0.008     # m
@@ -125,9 +127,9 @@ wst_brittle:              # Section 3.6: a/b from 0.3 to 0.8, 5 seeds; geometry 
   load_line_depth: 0.02    # m below the top face: the middle of the groove faces
   plate_height: 0.009      # m, each loading group: about 3 particle diameters of the groove face
   stop_fraction: 0.35       # ends a run after the unstable drop (a residual ~0.27 F_max follows: docs/rupture.md)
-  rate_check:
+  rate_check:              # these specimens by the explicit engine at half v_h: F_h,max within 2 % (the worst)
     seed: 1
-    a_over_b: 0.5
+    a_over_b: [0.3, 0.7]
 
 fatigue:                  # Sections 5.4-5.7: L2R contact damage (docs/fatigue.md); one run = one netCDF file
   e_cmod: 2.0e+10          # Pa (the thesis's E_cmod for E = 11 GPa, nu = 0.34)

@@ -212,27 +212,33 @@ rows:
     why: Same as elastic.nu_kr3.5 (two decimals, 1 % seed spread).
 
   - id: crack.rate_change
-    quantity: relative change of Sigma_max of one plate when the loading velocity is halved
+    quantity: >-
+      relative change of Sigma_max of one plate from the campaign's run to the explicit run at half the
+      velocity (solver explicit: the rate halved; quasi_static: the quasi-static solver against it)
     thesis: quasi-static
     unit: "1"
     tolerance: {kind: max, value: 0.02}
     converged: n.a.
     single: >-
-      the worst of the rate-check pairs (crack lengths x seeds of cracked_plate.rate_check).
+      the worst of the rate-check pairs (crack lengths x seeds of cracked_plate.rate_check: a = 0, a near
+      a_t and a long crack, the points the strength and the toughness are fitted on).
     section: "3.5.3.1, Appendix A.4 (quasi-static loading)"
     why: >-
       The thesis's plates are loaded quasi-statically (Appendix A.4) without a stated rate; issue 4 asks
-      that halving ours changes the peak by less than 2 %, which is the precision of crack.sigma_t.
+      that halving ours changes the peak by less than 2 %, which is the precision of crack.sigma_t; the
+      quasi-static solver has no rate, so its peak must be as close to the explicit peak at that rate.
     reason: 'quasi-static loading (Appendix A.4): halving the rate moves the peak < 2 %'
 
   - id: wst_brittle.rate_change
-    quantity: relative change of F_h,max of one brittle WST when the opening rate is halved
+    quantity: >-
+      relative change of F_h,max of one brittle WST from the campaign's run to the explicit run at half
+      the opening rate (solver explicit: the rate halved; quasi_static: the quasi-static solver against it)
     thesis: quasi-static
     unit: "1"
     tolerance: {kind: max, value: 0.02}
     converged: n.a.
     single: >-
-      one specimen at two rates (wst_brittle.rate_check).
+      the worst of the specimens of wst_brittle.rate_check (a/b = 0.3 and 0.7, the ends of the LEFM range).
     section: "3.6.1 (v_h = 1e-4 m/s promises a quasi-static system)"
     why: >-
       The thesis's 1e-4 m/s is beyond our time budget; ours must be as quasi-static, i.e. halving it must

@@ -62,5 +62,5 @@ def test_fitted_rows_are_ensembles_of_per_seed_fits_and_the_rate_check_is_the_wo
 
 
 def test_rate_check_needs_pairs(tmp_path):
-    with pytest.raises(ConfigError, match="pairs RUN_V.nc RUN_HALF_V.nc; got 3 files"):
+    with pytest.raises(ConfigError, match="pairs RUN.nc RUN_CHECK.nc; got 3 files"):
         _fit(tmp_path, ["a.nc", "b.nc", "c.nc"])

@@ -133,11 +133,12 @@ def test_thesis_scale_dry_run(tmp_path):
     assert counts["elastic_ctt"] == 60
     # 12 crack lengths x 5 seeds (thesis 3.5.3.1); 6 a/b x 5 seeds (thesis 3.6)
     assert counts["cracked_plate_run"] == 60 and counts["wst_brittle_run"] == 30
-    # the cracked plates' rate check: a = 0, 28 and 38.5 mm (the strength's and the toughness's range), seed 1
-    assert counts["cracked_plate_half_rate"] == 3
+    # the rate checks by the explicit engine: the plates at a = 0, 7 and 38.5 mm (the strength's and the
+    # toughness's range), the brittle WSTs at a/b = 0.3 and 0.7, seed 1
+    assert counts["cracked_plate_half_rate"] == 3 and counts["wst_brittle_half_rate"] == 2
     for rule in ("elastic_aggregate", "elastic_fit", "elastic_figures", "elastic_calibration",
                  "cracked_plate_aggregate", "cracked_plate_fit", "cracked_plate_figures",
-                 "wst_brittle_half_rate", "wst_brittle_aggregate", "wst_brittle_figures", "scorecard", "all"):
+                 "wst_brittle_aggregate", "wst_brittle_figures", "scorecard", "all"):
         assert counts[rule] == 1
 
 

@@ -18,14 +18,15 @@ import numpy as np
 
 from dem.bonding import make_bonds
 from dem.solver.sequentially_linear import RuptureResult, SequentiallyLinear
-from dem.specimens.wst import WSTGeometry, build_wst
+from dem.specimens.wst import WSTGeometry, WSTSpecimen, build_wst
 from dem.state import Particles
 
 
 @dataclass
 class WSTQSResult:
     """delta_h [m], force_h [N] of the envelope; path_delta_h, path_force_h of the equilibrium path;
-    f_max [N]; delta_at_peak [m]; a, b [m]; rupture: the solver's result."""
+    f_max [N]; delta_at_peak [m]; a, b [m]; rupture: the solver's result; specimen: the built specimen
+    (:class:`dem.specimens.wst.WSTSpecimen`, None when not kept)."""
 
     delta_h: np.ndarray
     force_h: np.ndarray
@@ -37,6 +38,21 @@ class WSTQSResult:
     b: float
     n_bonds: int
     rupture: RuptureResult
+    specimen: WSTSpecimen | None = None
+
+    def as_wst_result(self):
+        """The explicit run's :class:`dem.experiments.wst.WSTResult` with this run's envelope: ``step`` is the
+        point index (two per event), ``breaks`` the solver's (event numbers for steps), dt = 0 and n_steps =
+        the events. force_v: 0 N with ``loading = "load_line"`` (the groups' y is free); with
+        ``"groove_face"`` the reaction of their held y is not measured (nan)."""
+        from dem.experiments.wst import WSTResult
+
+        s, r = self.specimen, self.rupture
+        n = self.delta_h.size
+        fv = np.zeros(n) if s.geometry.loading == "load_line" else np.full(n, np.nan)
+        return WSTResult(np.arange(n), self.delta_h, self.force_h, fv, self.f_max, self.delta_at_peak, self.a,
+                         self.b, s.load_line, s.particles.n, self.n_bonds, s.n_cut, s.support.size,
+                         (s.left.size, s.right.size), r.breaks(), 0.0, r.n_events, r.wall_s, s.particles)
 
 
 def brittle_wst_quasi_static(particles: Particles, geometry: WSTGeometry, a_over_b, *, e_cmod, k_ratio, fn_max,
@@ -62,4 +78,4 @@ def brittle_wst_quasi_static(particles: Particles, geometry: WSTGeometry, a_over
     d, f = res.envelope()
     k = res.peak_index
     return WSTQSResult(d, f, res.load_factor, res.force, res.peak_force, float(res.load_factor[k]), spec.a, spec.b,
-                       bonds.m, res)
+                       bonds.m, res, spec)

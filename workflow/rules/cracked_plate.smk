@@ -1,9 +1,25 @@
 # Cracked plates in tension (thesis Section 3.5.3.1): 2b x 3(2b) plates with a central crack 2a, pulled by
 # clamped bands; Sigma_max(seed, a) aggregated to results/cracked_plate/cracked_plate.nc, fitted
 # (strength, toughness, energetic model, alpha, beta: fit.json and the scorecard metrics) and drawn
-# (Figure 3.11 and a broken plate). The plates of rate_check (several crack lengths, short and long, at its
-# seeds) run again at half the loading rate: the quasi-static check over the range the fits use, its metric
-# the worst change. Helpers (CRACK, cracked_plate_*): the cracked-plate section of common.smk.
+# (Figure 3.11 and a broken plate). cracked_plate.solver runs the plates by the quasi-static solver or the
+# explicit engine; the plates of rate_check (a = 0, a near a_t and a long crack, at its seeds) run again by
+# the explicit engine at half the velocity: the quasi-static check over the range the fits use (the rate
+# halved, or the quasi-static solver against it), its metric the worst change. Helpers (CRACK,
+# cracked_plate_*): the cracked-plate section of common.smk and the two below.
+
+
+def cracked_plate_run_args(wildcards):
+    """The campaign's plate: the quasi-static solver (no velocity, no damping) or the explicit engine."""
+    if CRACK["solver"] == "explicit":
+        return "--solver explicit " + cracked_plate_args(wildcards)
+    return "--solver quasi-static " + cli_args({"half_crack": CRACK_A[wildcards.a], **_crack_law(),
+                                                "ends": CRACK["ends"], "stop_fraction": CRACK["stop_fraction"],
+                                                "quiet": True})
+
+
+def cracked_plate_check_args(wildcards):
+    """The rate check's plate: the explicit engine at half the campaign's velocity, whichever the solver."""
+    return "--solver explicit " + cracked_plate_half_rate_args(wildcards)
 
 
 rule cracked_plate_run:
@@ -13,7 +29,7 @@ rule cracked_plate_run:
         "results/cracked_plate/runs/a{a}mm_seed{seed}.nc",
     params:
         code=code_version("cracked-plate"),
-        args=cracked_plate_args,
+        args=cracked_plate_run_args,
     log:
         "results/logs/cracked_plate/runs/a{a}mm_seed{seed}.log",
     benchmark:
@@ -34,7 +50,7 @@ rule cracked_plate_half_rate:
         "results/cracked_plate/rate_check/a{a}mm_seed{seed}.nc",
     params:
         code=code_version("cracked-plate"),
-        args=cracked_plate_half_rate_args,
+        args=cracked_plate_check_args,
     log:
         "results/logs/cracked_plate/rate_check/a{a}mm_seed{seed}.log",
     benchmark:

@@ -261,7 +261,8 @@ properties:
     description: cracked plates in tension (thesis Section 3.5.3.1)
     type: object
     additionalProperties: false
-    required: [seeds, half_crack, e_cmod, k_ratio, fn_max, fs_max, velocity, ends, stop_fraction, rate_check]
+    required: [seeds, half_crack, e_cmod, k_ratio, fn_max, fs_max, solver, velocity, ends, stop_fraction,
+               rate_check]
     properties:
       seeds:
         $ref: "#/$defs/seeds"
@@ -288,8 +289,10 @@ properties:
           the loaded end bands: clamped (x and rotation held, grips) or free (only the axial velocity
           prescribed, closer to the remote uniform stress of Tada's F(a/b)); see docs/rupture.md
         enum: [clamped, free]
+      solver:
+        $ref: "#/$defs/rupture_solver"
       velocity:
-        description: relative velocity of the clamped bands
+        description: relative velocity of the clamped bands (explicit runs and the rate check, at half of it)
         unit: m/s
         type: number
         exclusiveMinimum: 0
@@ -297,7 +300,9 @@ properties:
       stop_fraction:
         $ref: "#/$defs/stop_fraction"
       rate_check:
-        description: plates run again at half the velocity (row crack.rate_change, the worst change)
+        description: >-
+          plates run by the explicit engine at half the velocity (row crack.rate_change, the worst change):
+          the rate halved (solver explicit) or the quasi-static solver against it (solver quasi_static)
         type: object
         additionalProperties: false
         required: [seeds, half_crack]
@@ -319,7 +324,7 @@ properties:
     description: brittle wedge-splitting tests against LEFM (thesis Section 3.6)
     type: object
     additionalProperties: false
-    required: [seeds, a_over_b, e_cmod, k_ratio, fn_max, fs_max, v_h, groove_width, groove_depth,
+    required: [seeds, a_over_b, e_cmod, k_ratio, fn_max, fs_max, solver, v_h, groove_width, groove_depth,
                support_width, loading, load_line_depth, plate_height, stop_fraction, rate_check]
     properties:
       seeds:
@@ -341,8 +346,10 @@ properties:
         $ref: "#/$defs/strength_force"
       fs_max:
         $ref: "#/$defs/strength_force"
+      solver:
+        $ref: "#/$defs/rupture_solver"
       v_h:
-        description: opening rate of the loading groups
+        description: opening rate of the loading groups (explicit runs and the rate check, at half of it)
         unit: m/s
         type: number
         exclusiveMinimum: 0
@@ -376,9 +383,14 @@ properties:
             type: integer
             minimum: 0
           a_over_b:
-            type: number
-            exclusiveMinimum: 0
-            exclusiveMaximum: 1
+            description: a/b of the check, each one of wst_brittle.a_over_b
+            type: array
+            minItems: 1
+            uniqueItems: true
+            items:
+              type: number
+              exclusiveMinimum: 0
+              exclusiveMaximum: 1
 
   fatigue:
     description: L2R fatigue campaigns, tension-compression and 4-point bending (thesis Sections 5.4-5.7)
@@ -1040,6 +1052,12 @@ $defs:
     type: number
     exclusiveMinimum: 0
     exclusiveMaximum: 1
+
+  rupture_solver:
+    description: >-
+      solver of a brittle rupture campaign (docs/rupture.md): explicit (the time-stepping engine, the
+      reference; rates and damping) or quasi_static (the sequentially linear solver: no time, no rate)
+    enum: [quasi_static, explicit]
 
   length:
     unit: m
