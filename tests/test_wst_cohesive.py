@@ -632,3 +632,23 @@ def test_compiled_servo_is_the_python_servo(packing, kw):
     assert fast.breaks == ref.breaks
     for name in ("x", "y", "vx", "vy", "omega"):
         np.testing.assert_array_equal(getattr(fast.particles, name), getattr(ref.particles, name), err_msg=name)
+
+
+def test_the_wedge_angle_option_is_the_servo_constant():
+    """--wedge-angle-deg defaults to twice WEDGE_HALF_ANGLE (14 deg, eq 4.15) and its half is that constant
+    exactly; the IM's default wedge is the same angle; a flat or reflex wedge is refused by name."""
+    import argparse
+    import math
+
+    from dem.analysis.interface_model import DEFAULT_WEDGE_ANGLE
+    from dem.commands.wst_cohesive import add_run_arguments, run_main
+    from dem.errors import ConfigError
+
+    p = argparse.ArgumentParser()
+    add_run_arguments(p)
+    args = p.parse_args(["--packing", "x.h5", "--out", "y.nc"])
+    assert args.wedge_angle_deg == 14.0 and 0.5 * math.radians(args.wedge_angle_deg) == W.WEDGE_HALF_ANGLE
+    assert DEFAULT_WEDGE_ANGLE == 2.0 * W.WEDGE_HALF_ANGLE == math.radians(14.0)
+    for bad in ("0", "180"):
+        with pytest.raises(ConfigError, match=f"--wedge-angle-deg = {float(bad)!r}"):
+            run_main(p.parse_args(["--packing", "x.h5", "--out", "y.nc", "--wedge-angle-deg", bad]))
