@@ -344,11 +344,10 @@ scorecard:
 interface_model:          # Section 4.4.3 interface model (IM), 4.2 LEFM limits, 4.5 DTT, 4.6 and App. D (no DEM)
   n_springs: 72           # IM resolution n of Sections 4.4.4 and 4.6
   vertical_force: wedge   # F_v = F_h tan(wedge/2) (wedge) | F_h tan(theta) (opening_angle, the literal 4.4.3.3) | none
-  wedge_angle_deg: 14.0   # deg, full wedge angle (Sections 4.4.1, 4.4.2.2)
+  wedge_angle_deg: 14.0   # deg, full wedge angle (4.4.1, 4.4.2.2): the IM's and every DEM WST servo's (eq 4.15)
   x_f: 0.028              # m, horizontal lever of F_v: half the 56 mm groove (not stated in the thesis)
   compression_factor: 1.0 # compressive / tensile spring stiffness (compression never damages a spring)
   n_steps: 2000           # imposed openings of each forward curve (uniform to 3 delta_max, then geometric)
-  fit_campaigns: [wst_interface, dtt]   # results/{campaign}/curves/{curve}.nc -> results/{campaign}/im_fit/{curve}.json
   convergence:            # Figure 4.18: H = 200 mm, 2 w_i = 4 mm, a = 56 mm, E_i = 2e6 Pa, 1.4e4 Pa, 15 N/m
     H: 0.2
     a: 0.056

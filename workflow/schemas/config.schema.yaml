@@ -825,7 +825,7 @@ properties:
     description: interface model IM (thesis 4.4.3), LEFM limits (4.2), homogeneous IM (4.5), experiments (4.6, App. D)
     type: object
     additionalProperties: false
-    required: [n_springs, vertical_force, wedge_angle_deg, x_f, compression_factor, n_steps, fit_campaigns,
+    required: [n_springs, vertical_force, wedge_angle_deg, x_f, compression_factor, n_steps,
                convergence, kim, gharbi, lefm, dtt]
     properties:
       n_springs:
@@ -837,10 +837,10 @@ properties:
         description: F_v = F_h tan(wedge/2) (wedge), F_h tan(theta) (opening_angle) or 0 (none)
         enum: [wedge, opening_angle, none]
       wedge_angle_deg:
-        description: full wedge angle (thesis 14 deg)
+        description: full wedge angle of the WST (thesis 14 deg), the IM's and the DEM servo's (eq 4.15)
         unit: deg
         type: number
-        minimum: 0
+        exclusiveMinimum: 0
         exclusiveMaximum: 180
       x_f:
         description: horizontal lever of F_v from the crack plane
@@ -858,13 +858,6 @@ properties:
         type: integer
         minimum: 10
         maximum: 10000000
-      fit_campaigns:
-        description: campaigns whose results/{campaign}/curves/{curve}.nc rule im_fit may fit
-        type: array
-        uniqueItems: true
-        items:
-          type: string
-          pattern: "^[A-Za-z0-9_]+$"
       convergence:
         description: convergence in n with the parameters of Figure 4.18
         type: object
