@@ -90,20 +90,20 @@ def test_unsupported_explicit_options_are_refused(small_wst):
 
 
 def test_mixed_mode_pair_follows_the_law_at_its_direction():
-    # one cohesive contact opened at 30 deg from its normal: both tooth criteria trace the law's saw-tooth at
-    # that direction (k_e, f_max of eq 4.9, 4.10) and release U_c
+    # one cohesive contact opened at 30 deg from its normal: every tooth criterion traces the law's saw-tooth at
+    # that direction (k_e, f_max of eq 4.9, 4.10) and releases U_c
     from dem.laws import cohesive
     from dem.laws.sawtooth import teeth
 
     r, kn, u_c = 1e-3, 2e10, 6e-4
     ks = kn / 3.5
     angle = math.radians(30.0)
-    for criterion in ("energy", "displacement"):
+    for criterion, peaks in (("energy", "band"), ("displacement", "band"), ("law", "line"), ("energy", "line")):
         p = Particles(x=[0.0, 2 * r], y=[0.0, 0.0], r=[r, r])
         param = np.zeros((1, 4))
         param[0, 1] = u_c
         c = Contacts([0], [1], COHESIVE, [kn], [ks], fn_max=[100.0], fs_max=[60.0], param=param)
-        sla = SequentiallyLinear(p, c, n_teeth=8, tooth_criterion=criterion)
+        sla = SequentiallyLinear(p, c, n_teeth=8, tooth_criterion=criterion, tooth_peaks=peaks)
         sla.add_group("i", [0])
         sla.add_group("j", [1])
         sla.fix("i")
@@ -111,7 +111,7 @@ def test_mixed_mode_pair_follows_the_law_at_its_direction():
         res = sla.run(lambda sol: -sol.reaction("j")[0], stop_fraction=1e-9)
         dn, ds = math.cos(angle), math.sin(angle)
         k_e, f_max, _ = cohesive._mode_values(kn, ks, 100.0, 60.0, kn * dn, ks * ds)
-        t = teeth(k_e, f_max, u_c, 8)
+        t = teeth(k_e, f_max, u_c, 8, peaks=peaks)
         assert res.n_events == 8 and res.is_break[-1]
         assert res.energy_released.sum() == pytest.approx(u_c, rel=1e-9)
         np.testing.assert_allclose(np.hypot(res.break_fn, res.break_fs), t.force_peak, rtol=1e-9)

@@ -47,7 +47,7 @@ from dem import detection
 from dem.errors import ConfigError
 from dem.experiments.wst_cohesive import (DEFAULT_PLATE_MU, WEDGE_HALF_ANGLE, CohesiveMaterial, cohesive_contacts,
                                           released_energy)
-from dem.laws import BREAK_TENSION, LINEAR
+from dem.laws import LINEAR
 from dem.laws.cohesive import DEFAULT_ENERGY_WIDTH
 from dem.solver.sequentially_linear import RuptureResult, SequentiallyLinear
 from dem.specimens.wst_interface import CohesiveSpecimen
@@ -261,5 +261,5 @@ def _result(spec, contacts, res: RuptureResult, n_coh, n_plate, n_teeth, wedge_h
         plate_fn_min=res.monitor_before.get("plate_fn_min", np.zeros(0)), rupture=res)
 
 
-__all__ = ["BREAK_TENSION", "CohesiveQSResult", "DEFAULT_N_TEETH", "check_supported", "plate_contacts",
+__all__ = ["CohesiveQSResult", "DEFAULT_N_TEETH", "DEFAULT_TOOTH_PEAKS", "check_supported", "plate_contacts",
            "run_cohesive_quasi_static"]

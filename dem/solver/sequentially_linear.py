@@ -105,7 +105,7 @@ from dem.solver.implicit import RESIDUAL_TOL, QuasiStaticSolver, SingularSystemE
 from dem.state import Contacts, Particles
 
 CLOSURES = ("normal", "stick", "none")
-TOOTH_CRITERIA = ("energy", "displacement")
+TOOTH_CRITERIA = ("energy", "displacement", "law")
 #: the preconditioner factorises K_ff + REGULARISATION x (mean diagonal) x I (module docstring)
 REGULARISATION = 1e-10
 #: a contact switches (closure) only for |kn delta_n| above this x the largest |fn| of the first unit solution
@@ -517,7 +517,12 @@ class SequentiallyLinear:
     k_e0 delta_i^2 / 2, so that every drop releases exactly the tooth's designed energy and a broken
     contact exactly U_c whatever its direction did; "displacement" when its displacement along the
     current force direction (eq 4.8) reaches delta_i. Both are the saw-tooth of the law at the design
-    direction; tooth_peaks: where the teeth's peaks lie (:data:`dem.laws.sawtooth.PEAKS`).
+    direction. "law" (for ``tooth_peaks = "line"``): the teeth are damage levels D_i = 1 - scale_i, and a
+    contact steps from D_i to D_(i+1) when the bilinear law at its *current* direction (eq 4.7-4.14, its
+    delta_max stretched by the teeth's delta_u / delta_max) would damage it beyond D_i: the explicit
+    force loop's loading condition at discrete levels. At the design direction it is the line saw-tooth
+    (a broken contact released U_c); when the direction turns, the peaks follow the law's k_e, f_max
+    there and the released energy, sum Y dD, is the explicit solver's account (not U_c exactly); tooth_peaks: where the teeth's peaks lie (:data:`dem.laws.sawtooth.PEAKS`).
 
     Boundary groups as the implicit solver's: :meth:`add_group`, :meth:`prescribe` (the values are the unit
     load pattern, lambda = 1), :meth:`fix`. Then :meth:`run`.
@@ -1014,6 +1019,7 @@ class SequentiallyLinear:
         self._t_scale = np.zeros((b.m, n + 1))
         self._t_count = np.ones(b.m, np.int64)
         self._t_ke = np.ones(b.m)
+        self._t_stretch = np.ones(b.m)  # delta_u / delta_max of the teeth (the energy regularisation)
         for c in idx:
             a_n = b.kn[c] * max(dn[c], 0.0)
             a_s = b.ks[c] * abs(ds[c])
@@ -1024,6 +1030,7 @@ class SequentiallyLinear:
             self._t_scale[c, :k + 1] = t.scale
             self._t_count[c] = k
             self._t_ke[c] = ke
+            self._t_stretch[c] = t.delta_u * fmax / (2.0 * float(b.param[c, 1])) if k > 1 else 1.0
 
     def _cohesive_factors(self, dn, ds, lam, mode):
         """Load factor at which each intact cohesive contact reaches the peak of its current tooth
@@ -1033,16 +1040,37 @@ class SequentiallyLinear:
         if coh.size == 0:
             return
         peak = self._t_delta[coh, self._tooth[coh]]
-        if self.tooth_criterion == "energy":
+        if self.tooth_criterion == "law":
+            self._law_factors(coh, dn, ds, lam)
+        elif self.tooth_criterion == "energy":
             # equivalent displacement sqrt(2 Y / k_e0), Y = (kn dn+^2 + ks ds^2) / 2 of the undamaged springs
             dp = np.maximum(dn[coh], 0.0)
             d1 = np.sqrt((b.kn[coh] * dp * dp + b.ks[coh] * ds[coh] * ds[coh]) / self._t_ke[coh])
         else:
             d1 = along_direction(b.kn[coh], b.ks[coh], dn[coh], ds[coh])
-        with np.errstate(divide="ignore"):
-            lam[coh] = np.where(d1 > 0.0, peak / np.where(d1 > 0.0, d1, 1.0), np.inf)
+        if self.tooth_criterion != "law":
+            with np.errstate(divide="ignore"):
+                lam[coh] = np.where(d1 > 0.0, peak / np.where(d1 > 0.0, d1, 1.0), np.inf)
         tens = b.kn[coh] * np.maximum(dn[coh], 0.0) >= b.ks[coh] * np.abs(ds[coh])
         mode[coh] = np.where(tens, BREAK_TENSION, BREAK_SHEAR)
+
+    def _law_factors(self, coh, dn, ds, lam):
+        """tooth_criterion "law": the load factor at which the bilinear law at the contact's current force
+        direction (eq 4.7-4.14, its delta_max stretched as the teeth's delta_u) would damage it beyond its
+        current D: its displacement along that direction reaches
+        kappa(D) = delta_u delta_e / (delta_u - D (delta_u - delta_e))."""
+        b = self.bonds
+        d1 = along_direction(b.kn[coh], b.ks[coh], dn[coh], ds[coh])
+        for k, c in enumerate(coh):
+            if not d1[k] > 0.0:
+                lam[c] = np.inf
+                continue
+            ke, fmax, _ = cohesive_law._mode_values(b.kn[c], b.ks[c], b.fn_max[c], b.fs_max[c],
+                                                    b.kn[c] * max(dn[c], 0.0), b.ks[c] * abs(ds[c]))
+            d_e = fmax / ke
+            d_max = max(2.0 * float(b.param[c, 1]) / fmax * self._t_stretch[c], d_e)
+            dmg = 1.0 - self._t_scale[c, self._tooth[c]]
+            lam[c] = d_max * d_e / (d_max - dmg * (d_max - d_e)) / d1[k]
 
     def _tooth_down(self, c, dn_c):
         """Step cohesive contact c to its next tooth; (D before, D after) [-]; the last tooth breaks it."""
