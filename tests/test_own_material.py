@@ -168,7 +168,7 @@ def test_reduced_example_end_to_end(tmp_path):
         shutil.copytree(ROOT / name, tmp_path / name, ignore=shutil.ignore_patterns("__pycache__", ".snakemake"))
     # the strength part too: an AC calibration file (ratios of the form wst-cohesive-calibrate writes)
     ac = {"Sigma_t_over_sigma_n": 0.5, "GIC_over_Gc": 0.6, "reference_sigma": 4e6, "reference_G_c": 100.0,
-          "e_cmod": 2e10, "k_ratio": 4.5, "energy_width": "radius"}
+          "e_cmod": 2e10, "k_ratio": 4.5, "energy_width": "radius", "target_Sigma_t": 2e6, "target_G_IC": 120.0}
     (tmp_path / "ac.json").write_text(json.dumps(ac))
     overlay = tmp_path / "config" / "examples" / "my_mix_ci.yaml"
     overlay.write_text(overlay.read_text().replace("ac_fit: null", "ac_fit: ac.json"))

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import json
 
+from dem.campaigns import fiber as fiber_campaign
 from dem.campaigns.args import cli_args
 from dem.errors import ConfigError
 
@@ -80,10 +81,6 @@ def calibrate_args(own: dict) -> str:
     return cli_args(args)
 
 
-def _layout(fiber: dict) -> str:
-    return json.dumps(fiber["layout"], sort_keys=True)
-
-
 def shear_args(own: dict, fiber: dict) -> str:
     """Arguments of ``python -m dem fiber-shear`` (the fitted set-up only) without --e-cmod, --k-ratio."""
     st = fiber["shear_test"]
@@ -94,20 +91,16 @@ def shear_args(own: dict, fiber: dict) -> str:
 
 
 def fit_args(fiber: dict) -> str:
-    """Arguments of ``python -m dem fiber-fit``: K_t(k_n,int) of the fitted set-up."""
-    st = fiber["shear_test"]
-    return cli_args({"setup": st["setup"], "degree": int(st["degree"])})
+    """Arguments of ``python -m dem fiber-fit``: K_t(k_n,int) of the fitted set-up (the fiber campaign's)."""
+    return fiber_campaign.fit_args(fiber)
 
 
 def fatigue_args(own: dict, fiber: dict, case: str) -> str:
     """Arguments of ``python -m dem fiber-fatigue`` for one case, without --e-cmod, --k-ratio."""
     if case not in CASES:
         raise ConfigError(f"own_material case {case!r}; known: {', '.join(CASES)}")
-    fa, grid = fiber["fatigue"], own["grid"]
-    return cli_args({"e_f": float(grid["e_f"]), "a_f": float(grid["a_f"]),
-                     "coupled_bar_offset": float(fiber["coupled_bar_offset"]),
-                     "k_ratio_int": float(fiber["k_ratio_int"]), "layout": _layout(fiber), "quiet": True,
-                     "cases": json.dumps(cases(own), sort_keys=True), "case": case, "c": float(fa["c"]),
-                     "alpha": float(fa["alpha"]), "beta": float(fa["beta"]), "integrator": fa["integrator"],
-                     "tol": float(fa["tol"]), "stop_ratio": float(fa["stop_ratio"]),
-                     "max_cycles": float(fa["max_cycles"])})
+    beam = {**fiber, **own["grid"]}   # the fiber campaign's beam with this material's grid
+    material = {k: beam[k] for k in fiber_campaign.MATERIAL_KEYS if k not in ("e_cmod", "k_ratio")}
+    return cli_args(material | {"layout": json.dumps(fiber["layout"], sort_keys=True), "quiet": True,
+                                "cases": json.dumps(cases(own), sort_keys=True), "case": case}
+                    | {k: fiber["fatigue"][k] for k in fiber_campaign.FATIGUE_KEYS})
