@@ -2,14 +2,10 @@
 # CLI argument builders from the validated config. No physics here, and no lambdas in rules: a rule names
 # one of these functions (or a function of its own campaign file built from them).
 
-import ast
-import hashlib
-import importlib.util
 import os
 import re
 import shlex
 import sys
-from functools import lru_cache
 from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
@@ -34,120 +30,13 @@ PRIORITY_LONGEST = 40
 
 
 # --- code version ----------------------------------------------------------------------------------------
-# Each rule has `params: code=code_version("<command>")`: a short hash of the source files that the engine
-# command can import (its module and the transitive closure of its `dem.*` imports, found statically with
-# `ast`, plus dem/__init__.py and dem/__main__.py) and of the command's own entry of COMMANDS in dem/cli.py
-# (not the whole of cli.py: registering a new command reruns nothing). Snakemake reruns a job when its
-# params change (rerun trigger "params", on by default), so editing the CTT code reruns the CTT runs and
-# what depends on them but not the packings, and editing dem/scorecard.py reruns only the scorecard.
-# A command not yet registered in COMMANDS hashes the whole package (safe: any change reruns it).
-# Not covered: modules imported under computed names, and versions of numpy, numba, scipy (recorded in
-# every output's provenance instead).
+# Each rule has `params: code=code_version("<command>")`: a hash of the dem sources that the command can run
+# (dem.code_version says which). Snakemake reruns a job when its params change (rerun trigger "params").
 
-_DATA_SUFFIXES = (".py", ".yaml", ".yml", ".json", ".toml", ".csv", ".txt")
-
-
-@lru_cache(maxsize=None)
-def dem_root() -> Path:
-    """The directory of the `dem` package that `python -m dem` imports (found without importing it)."""
-    spec = importlib.util.find_spec("dem")
-    if spec is None or spec.origin is None:
-        raise WorkflowError("the dem package is not importable; install it (make install) or set PYTHONPATH")
-    return Path(spec.origin).resolve().parent
-
-
-def _module_file(name):
-    """dem.a.b -> dem/a/b.py or dem/a/b/__init__.py (None when it is not a module of the package)."""
-    parts = name.split(".")
-    if parts[0] != "dem":
-        return None
-    base = dem_root().joinpath(*parts[1:])
-    for p in (base.with_suffix(".py"), base / "__init__.py"):
-        if p.is_file():
-            return p
-    return None
-
-
-def _imports(path, modname):
-    """Names of the dem modules that one source file imports (absolute, relative, importlib literals)."""
-    tree = ast.parse(path.read_bytes(), filename=str(path))
-    package = modname if path.name == "__init__.py" else modname.rpartition(".")[0]
-    found = set()
-    for node in ast.walk(tree):
-        if isinstance(node, ast.Import):
-            found.update(a.name for a in node.names)
-        elif isinstance(node, ast.ImportFrom):
-            if node.level:
-                anchor = package.split(".")
-                anchor = anchor[: len(anchor) - node.level + 1]
-                base = ".".join(anchor + ([node.module] if node.module else []))
-            else:
-                base = node.module or ""
-            found.add(base)
-            found.update(f"{base}.{a.name}" for a in node.names)  # `from dem import laws` imports a module
-        elif (isinstance(node, ast.Call) and getattr(node.func, "attr", getattr(node.func, "id", None))
-              == "import_module" and node.args and isinstance(node.args[0], ast.Constant)
-              and isinstance(node.args[0].value, str)):
-            found.add(node.args[0].value)
-    out = set()
-    for name in found:
-        parts = name.split(".")
-        for i in range(1, len(parts) + 1):  # importing dem.a.b runs dem/__init__ and dem/a/__init__ too
-            out.add(".".join(parts[:i]))
-    return {n for n in out if _module_file(n) is not None}
-
-
-def _closure(modules):
-    """Every dem module that importing ``modules`` executes (their parent packages included)."""
-    todo, seen = [".".join(m.split(".")[:i]) for m in modules for i in range(1, m.count(".") + 2)], set()
-    while todo:
-        m = todo.pop()
-        if m in seen or _module_file(m) is None:
-            continue
-        seen.add(m)
-        todo.extend(_imports(_module_file(m), m) - seen)
-    return seen
-
-
-@lru_cache(maxsize=None)
-def _cli_commands():
-    """COMMANDS of dem/cli.py (command -> (module, help[, prefix])), read with ast: nothing is imported."""
-    tree = ast.parse((dem_root() / "cli.py").read_bytes())
-    for node in ast.walk(tree):
-        if isinstance(node, (ast.Assign, ast.AnnAssign)):
-            targets = node.targets if isinstance(node, ast.Assign) else [node.target]
-            if any(getattr(t, "id", None) == "COMMANDS" for t in targets):
-                try:
-                    table = ast.literal_eval(node.value)
-                except ValueError:
-                    return {}
-                return table
-    return {}
-
-
-def _hash_files(files, extra=""):
-    root = dem_root()
-    h = hashlib.sha256(extra.encode())
-    for p in sorted(files):
-        for chunk in (b"\0", p.relative_to(root).as_posix().encode(), b"\0", p.read_bytes()):
-            h.update(chunk)
-    return h.hexdigest()[:16]
-
-
-@lru_cache(maxsize=None)
-def code_version(command=None):
-    """Hash of the dem sources that `python -m dem <command>` can execute (whole package if unknown)."""
-    root = dem_root()
-    entry = _cli_commands().get(command) if command else None
-    modname = entry[0] if isinstance(entry, (tuple, list)) else entry
-    if not isinstance(modname, str) or _module_file(modname) is None:
-        files = [p for p in root.rglob("*") if p.is_file() and p.suffix in _DATA_SUFFIXES
-                 and "__pycache__" not in p.parts]
-        return f"package:{_hash_files(files)}"
-    mods = _closure({modname, "dem", "dem.__main__"}) - {"dem.cli"}
-    # the entry names the module and function prefix that run; its help text does not matter
-    dispatch = repr((entry[0], *entry[2:]) if isinstance(entry, (tuple, list)) else entry)
-    return f"{command}:{_hash_files([_module_file(m) for m in mods], dispatch)}"
+try:
+    from dem.code_version import code_version
+except ImportError as err:
+    raise WorkflowError(f"the dem package is not importable ({err}); install it (make install) or set PYTHONPATH")
 
 
 # --- campaign registry ----------------------------------------------------------------------------------

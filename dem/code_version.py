@@ -1,0 +1,121 @@
+"""Code versions of the engine's commands: a short hash of the sources that ``python -m dem <command>`` can run.
+
+The workflow puts ``code_version("<command>")`` in every rule's params, so that Snakemake (rerun trigger
+"params") reruns a job when the code it executes changes, and only then. The hash covers the command's
+module and the transitive closure of its ``dem.*`` imports, found statically with :mod:`ast` (absolute and
+relative imports, ``importlib.import_module("dem....")`` with a literal name; importing ``dem.a.b`` also runs
+``dem/__init__.py`` and ``dem/a/__init__.py``), plus ``dem/__init__.py``, ``dem/__main__.py`` and the
+command's own entry of ``COMMANDS`` in ``dem/cli.py`` (module and function prefix; not its help text and not
+the rest of cli.py, so registering a new command reruns nothing). A command that is not registered hashes
+the whole package (any change reruns it). Not covered: modules imported under computed names, and the
+versions of numpy, numba, scipy (every output's provenance records them). Nothing here imports the package.
+"""
+from __future__ import annotations
+
+import ast
+import hashlib
+import importlib.util
+from functools import lru_cache
+from pathlib import Path
+
+#: file suffixes hashed when a command is unknown (the whole package: sources and data files)
+PACKAGE_SUFFIXES = (".py", ".yaml", ".yml", ".json", ".toml", ".csv", ".txt")
+
+
+def package_root() -> Path:
+    """The directory of the ``dem`` package that ``python -m dem`` imports (found without importing it)."""
+    spec = importlib.util.find_spec("dem")
+    if spec is None or spec.origin is None:
+        raise ModuleNotFoundError("the dem package is not importable; install it (make install) or set PYTHONPATH")
+    return Path(spec.origin).resolve().parent
+
+
+def module_file(root: Path, name: str):
+    """dem.a.b -> root/a/b.py or root/a/b/__init__.py; None when it is not a module of the package."""
+    parts = name.split(".")
+    if parts[0] != "dem":
+        return None
+    base = root.joinpath(*parts[1:])
+    for p in (base.with_suffix(".py"), base / "__init__.py"):
+        if p.is_file():
+            return p
+    return None
+
+
+def imported_modules(root: Path, path: Path, modname: str) -> set:
+    """Names of the dem modules that one source file imports, with the packages that importing them runs."""
+    tree = ast.parse(path.read_bytes(), filename=str(path))
+    package = modname if path.name == "__init__.py" else modname.rpartition(".")[0]
+    found = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            found.update(a.name for a in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            if node.level:
+                anchor = package.split(".")
+                anchor = anchor[: len(anchor) - node.level + 1]
+                base = ".".join(anchor + ([node.module] if node.module else []))
+            else:
+                base = node.module or ""
+            found.add(base)
+            found.update(f"{base}.{a.name}" for a in node.names)  # `from dem import laws` imports a module
+        elif (isinstance(node, ast.Call) and getattr(node.func, "attr", getattr(node.func, "id", None))
+              == "import_module" and node.args and isinstance(node.args[0], ast.Constant)
+              and isinstance(node.args[0].value, str)):
+            found.add(node.args[0].value)
+    out = set()
+    for name in found:
+        parts = name.split(".")
+        out.update(".".join(parts[:i]) for i in range(1, len(parts) + 1))
+    return {n for n in out if module_file(root, n) is not None}
+
+
+def import_closure(root: Path, modules) -> set:
+    """Every dem module that importing ``modules`` executes (their parent packages included)."""
+    todo = [".".join(m.split(".")[:i]) for m in modules for i in range(1, m.count(".") + 2)]
+    seen = set()
+    while todo:
+        m = todo.pop()
+        if m in seen or module_file(root, m) is None:
+            continue
+        seen.add(m)
+        todo.extend(imported_modules(root, module_file(root, m), m) - seen)
+    return seen
+
+
+def cli_commands(root: Path) -> dict:
+    """``COMMANDS`` of root/cli.py (command -> (module, help[, prefix])), read with ast; {} when absent."""
+    tree = ast.parse((root / "cli.py").read_bytes())
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.Assign, ast.AnnAssign)):
+            targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+            if any(getattr(t, "id", None) == "COMMANDS" for t in targets):
+                try:
+                    return ast.literal_eval(node.value)
+                except ValueError:
+                    return {}
+    return {}
+
+
+def hash_files(root: Path, files, extra: str = "") -> str:
+    """16 hex digits of SHA-256 over ``extra`` and each file's package-relative path and bytes (sorted)."""
+    h = hashlib.sha256(extra.encode())
+    for p in sorted(files):
+        for chunk in (b"\0", p.relative_to(root).as_posix().encode(), b"\0", p.read_bytes()):
+            h.update(chunk)
+    return h.hexdigest()[:16]
+
+
+@lru_cache(maxsize=None)
+def code_version(command: str | None = None, root: Path | None = None) -> str:
+    """``"<command>:<hash>"`` of the sources ``python -m dem <command>`` can run; ``"package:<hash>"`` if unknown."""
+    root = Path(root) if root is not None else package_root()
+    entry = cli_commands(root).get(command) if command else None
+    modname = entry[0] if isinstance(entry, (tuple, list)) else entry
+    if not isinstance(modname, str) or module_file(root, modname) is None:
+        files = [p for p in root.rglob("*") if p.is_file() and p.suffix in PACKAGE_SUFFIXES
+                 and "__pycache__" not in p.parts]
+        return f"package:{hash_files(root, files)}"
+    mods = import_closure(root, {modname, "dem", "dem.__main__"}) - {"dem.cli"}
+    dispatch = repr((entry[0], *entry[2:]) if isinstance(entry, (tuple, list)) else entry)
+    return f"{command}:{hash_files(root, [module_file(root, m) for m in mods], dispatch)}"

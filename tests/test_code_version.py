@@ -1,0 +1,71 @@
+"""dem.code_version on a small synthetic package: what a command's hash covers and what it does not."""
+from pathlib import Path
+
+from dem.code_version import code_version, import_closure, package_root
+
+CLI = '''COMMANDS = {
+    "run": ("dem.commands.run", "one run", "run"),
+    "other": ("dem.commands.other", "something else", "other"),
+}
+'''
+
+
+def make_package(root: Path) -> Path:
+    pkg = root / "dem"
+    for sub in ("commands", "laws"):
+        (pkg / sub).mkdir(parents=True)
+        (pkg / sub / "__init__.py").write_text("")
+    (pkg / "__init__.py").write_text('__version__ = "0"\n')
+    (pkg / "__main__.py").write_text("from dem.cli import main\n")
+    (pkg / "cli.py").write_text(CLI)
+    (pkg / "commands" / "run.py").write_text("from ..laws import bond\nimport importlib\n"
+                                             "M = importlib.import_module('dem.laws.dynamic')\n")
+    (pkg / "commands" / "other.py").write_text("from dem.laws.linear import force\n")
+    (pkg / "laws" / "bond.py").write_text("from .geometry import gap\nFN_MAX = 1.0\n")
+    (pkg / "laws" / "geometry.py").write_text("def gap(): return 0.0\n")
+    (pkg / "laws" / "dynamic.py").write_text("X = 1\n")
+    (pkg / "laws" / "linear.py").write_text("def force(k, d): return k * d\n")
+    return pkg
+
+
+def versions(pkg):
+    code_version.cache_clear()
+    return {c: code_version(c, pkg) for c in ("run", "other", "unknown")}
+
+
+def test_closure_follows_relative_absolute_and_literal_imports(tmp_path):
+    pkg = make_package(tmp_path)
+    mods = import_closure(pkg, {"dem.commands.run"})
+    assert mods == {"dem", "dem.commands", "dem.commands.run", "dem.laws", "dem.laws.bond", "dem.laws.geometry",
+                    "dem.laws.dynamic"}
+
+
+def test_a_command_reruns_on_its_own_code_only(tmp_path):
+    pkg = make_package(tmp_path)
+    before = versions(pkg)
+    assert before == versions(pkg)                          # deterministic
+    assert before["run"].startswith("run:") and before["unknown"].startswith("package:")
+    (pkg / "laws" / "geometry.py").write_text("def gap(): return 1e-6\n")   # two imports away from `run`
+    after = versions(pkg)
+    assert after["run"] != before["run"] and after["other"] == before["other"]
+    assert after["unknown"] != before["unknown"]            # an unregistered command hashes everything
+    (pkg / "laws" / "linear.py").write_text("def force(k, d): return -k * d\n")
+    again = versions(pkg)
+    assert again["run"] == after["run"] and again["other"] != after["other"]
+
+
+def test_registering_a_command_or_editing_help_reruns_nothing(tmp_path):
+    pkg = make_package(tmp_path)
+    before = versions(pkg)
+    (pkg / "cli.py").write_text(CLI.replace("one run", "one run, better said").replace(
+        "}\n", '    "new": ("dem.laws.linear", "a new command", "x"),\n}\n'))
+    after = versions(pkg)
+    assert after["run"] == before["run"] and after["other"] == before["other"]
+    (pkg / "cli.py").write_text(CLI.replace('"one run", "run"', '"one run", "run_v2"'))   # its dispatch changed
+    assert versions(pkg)["run"] != before["run"]
+
+
+def test_the_installed_package_is_found_without_importing_it():
+    assert (package_root() / "cli.py").is_file()
+    code_version.cache_clear()
+    assert code_version("pack").startswith("pack:")
