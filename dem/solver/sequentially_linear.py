@@ -348,6 +348,11 @@ def lost_load_paths_reference(particles_n, i, j, intact, held, removed):
 
 
 # ------------------------------------------------------------------------------------------- preconditioner
+class ClosureCycle(RuntimeError):
+    """The compression-only and broken contacts' states cycle: no state without a violation is found by
+    switching them, all at once or one at a time (:meth:`SequentiallyLinear.run` ends the path there)."""
+
+
 class LowRankPreconditioner:
     """P^-1 = (M0 + U D U^T)^-1 by the Sherman-Morrison-Woodbury identity, M0 factorised once.
 
@@ -423,7 +428,8 @@ class RuptureResult:
     peak_force [N], peak_index; detached: particles removed (lost every load path), with the event they
     went at (-1: before the first); counters: n_solves (linear solves, closure repeats included),
     n_factorisations, cg_iterations, closure_iterations, wall_s, cpu_s (process CPU time) [s]; stopped_by: "stop_fraction" |
-    "unloaded" | "max_events"; event_damage: D of the event's contact after it (1: broken); mix_before /
+    "unloaded" | "max_events" | "max_load_factor" | "closure_cycle" (:class:`ClosureCycle`: the path ends
+    before the event whose contact states found no consistent set); event_damage: D of the event's contact after it (1: broken); mix_before /
     mix_after: the weight r of load pattern 1 in the unit solution of N_(k-1), N_k (0 without one);
     monitor_before / monitor_after: {name: per-event values} of ``run``'s monitor on the same solutions.
     """
@@ -725,8 +731,10 @@ class SequentiallyLinear:
         self._detached_event.extend([event] * idx.size)
 
     def _lost(self, event):
-        """Remove the particles that lost their load path (:func:`lost_load_paths`)."""
-        out = lost_load_paths(self._adj_ptr, self._adj_c, self._adj_o, self._intact, self._held, self._removed)
+        """Remove the particles that lost their load path (:func:`lost_load_paths`); a closed
+        compression-only contact (a plate pushing on the specimen) is a load path too."""
+        paths = self._intact | (self.unilateral & (self._sn > 0))
+        out = lost_load_paths(self._adj_ptr, self._adj_c, self._adj_o, paths, self._held, self._removed)
         if out.any():
             self._remove_particles(np.nonzero(out)[0], event)
 
@@ -815,6 +823,7 @@ class SequentiallyLinear:
         cycle) or the new state gives no finite r (e.g. every plate contact open): then only the largest
         violation (|kn delta_n|) switches, from the state before."""
         seen = set()
+        single = set()  # states met again while switching one contact at a time
         last = None  # [(c, sn, ss) before, ...], [(violation, c, sn, ss) applied, ...] of the last switch
         for it in range(self.max_closure_iterations + 1):
             u, u_f = self._linear_solve(x0, self._u_pres)
@@ -843,6 +852,10 @@ class SequentiallyLinear:
             self.closure_iterations += 1
             key = (self._sn > 0).tobytes()
             if key in seen:
+                if key in single:
+                    raise ClosureCycle(f"closure: the switched contacts cycle (one at a time too) after "
+                                       f"{len(self._ev['lam'])} event(s)")
+                single.add(key)
                 switches = switches[:1]
             seen.add(key)
             last = ([(c, self._sn[c], self._ss[c]) for _, c, _, _ in switches], switches)
@@ -989,7 +1002,14 @@ class SequentiallyLinear:
                 self._set_scale(c, 0.0, 0.0)
             if not self._intact[c]:
                 self._lost(k)
-            u, x0, dn, ds, fn1, fs1 = self._solve_closed(x0)
+            try:
+                u, x0, dn, ds, fn1, fs1 = self._solve_closed(x0)
+            except ClosureCycle:
+                for v in ev.values():  # the event has no state after it: the path ends before it
+                    if len(v) > k:
+                        v.pop()
+                stopped_by = "closure_cycle"
+                break
             sol = self._solution(u, dn, ds, fn1, fs1)
             f1 = float(measure(sol))
             mon = watch(sol)
