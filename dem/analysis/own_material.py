@@ -97,7 +97,9 @@ def markdown(s: dict) -> str:
                         for v, why in zip(case["lives"], case["stopped_by"]))
         lines.append(f"| {case['label']} | {_num(case['fv0'], '.4g')} | {_num(case['life'], '.4g')} | {per} | "
                      f"{_num(case['life_ratio'], '.3f')} |")
-    lines += ["", "Figure: `summary.png` (F/F_0 against N for the three cases).", ""]
+    lines += ["", "The three beams are driven at the same strain amplitude (eq 5.15): a beam with a lower F_v0 "
+              "carries a lower force, so the lives compare equal deflections, not equal loads.", "",
+              "Figure: `summary.png` (F/F_0 against N for the three cases).", ""]
     return "\n".join(lines)
 
 
