@@ -100,7 +100,7 @@ def test_cli_chain(tmp_path, plate):
         out = tmp_path / f"r{a}.nc"
         subprocess.run([sys.executable, "-m", "dem", "cracked-plate", "--packing", str(pk), "--half-crack", str(a),
                         "--e-cmod", "20e9", "--k-ratio", "3.5", "--fn-max", "7.2e3", "--fs-max", "7.2e3",
-                        "--quiet", "--out", str(out)], check=True, capture_output=True)
+                        "--solver", "quasi-static", "--quiet", "--out", str(out)], check=True, capture_output=True)
         runs.append(str(out))
     agg = tmp_path / "cp.nc"
     subprocess.run([sys.executable, "-m", "dem", "cracked-plate-aggregate", "--out", str(agg), *runs], check=True)
