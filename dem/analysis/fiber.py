@@ -1,7 +1,7 @@
 """Fiber campaign analysis (thesis Section 5.8): the K_t(k_n,int) fit of the shear tests, and the campaign's
 aggregate dataset with its scorecard metrics (config/reference.yaml ids ``fiber.*``, ``interface.*``,
-``coupled.*``) and the table of the F_v0(k_n,int) sweep. Inputs are the run datasets of
-:mod:`dem.analysis.fiber_runs`.
+``coupled.*``); the F_v0(k_n,int) sweep and its table: :mod:`dem.analysis.fiber_fv0_sweep`. Inputs are the
+run datasets of :mod:`dem.analysis.fiber_runs`.
 """
 from __future__ import annotations
 
@@ -26,7 +26,6 @@ ROW_CASES = {
 #: F_v/F_v0 levels at which the cycles of the seeds are averaged (thesis 5.7: "N_C averaged for equal
 #: levels of F_v/F_v0")
 LEVELS = np.round(np.arange(1.0, 0.3999, -0.02), 4)
-_BEAM_LABEL = {"none": "interface", "coupled": "coupled (bars + interface)"}
 
 
 def read_fit(path):
@@ -143,8 +142,8 @@ def _shear(runs, fit, data, attrs, metrics):
 
 def _fv0(runs, data, attrs, metrics):
     """F_v0 of every case per seed, the F_v0(k_n,int) sweep and the alternative set-ups' F_v0. Returns
-    (case -> mean F_v0 [N], case -> per-seed F_v0 [N], seeds)."""
-    from dem.ensemble import ensemble
+    (case -> per-seed F_v0 [N], seeds)."""
+    from dem.analysis.fiber_fv0_sweep import fv0_sweep
 
     runs = _by_seed(runs)
     seeds = [int(d.attrs["seed"]) for d in runs]
@@ -157,7 +156,7 @@ def _fv0(runs, data, attrs, metrics):
     fv0_case = {n: float(np.mean(fv0[:, k])) for k, n in enumerate(names)}
     fv0_seed = {n: fv0[:, k] for k, n in enumerate(names)}
     if all("fv0_sweep" in d and d.sizes.get("kn_sweep", 0) > 0 for d in runs):
-        _fv0_sweep(runs, data, attrs, metrics, ensemble)
+        fv0_sweep(runs, data, attrs, metrics)
     alts = [str(a) for a in runs[0]["alt_setup"].values]
     if alts:
         alt_mean = np.mean(np.array([d["fv0_alt"].values for d in runs]), axis=0)   # (alt_setup, case)
@@ -170,35 +169,7 @@ def _fv0(runs, data, attrs, metrics):
             for n in ("kt1.48_R_150", "kt1.38_R_150", "kt1.48_R_135", "kt1.38_R_135"):
                 if n in fa:
                     metrics[f"coupled.Fv0_{n}.{setup}"] = float(fa[n])
-    return fv0_case, fv0_seed, seeds
-
-
-def _fv0_sweep(runs, data, attrs, metrics, ensemble):
-    """F_v0(k_n,int) / F_v0(bonded, no bars) per seed of the fiber-fv0 --kn-sweep runs (sorted by seed), into
-    the dataset and the (extra, unscored) metrics ``interface.Fv0_ratio_kn{k}`` and ``coupled.Fv0_ratio_kn{k}``."""
-    seeds = [int(d.attrs["seed"]) for d in runs]
-    bars, kn = [str(b) for b in runs[0]["sweep_bars"].values], runs[0]["kn_sweep"].values
-    for s, d in zip(seeds[1:], runs[1:]):
-        b, k = [str(x) for x in d["sweep_bars"].values], d["kn_sweep"].values
-        if b != bars or not np.array_equal(k, kn):
-            raise ConfigError(f"fiber-fv0 seed {s}: its F_v0 sweep (bars {b}, k_n,int {list(k)}) differs "
-                              f"from seed {seeds[0]}'s (bars {bars}, k_n,int {list(kn)})")
-    nr = bars.index("none")
-    ratio = np.array([d["fv0_sweep"].values / d["fv0_sweep_bonded"].values[nr] for d in runs])
-    bonded = np.array([d["fv0_sweep_bonded"].values / d["fv0_sweep_bonded"].values[nr] for d in runs])
-    data["fv0_sweep_ratio"] = (("fv0_seed", "sweep_bars", "kn_sweep"), ratio,
-                               {"units": "1", "long_name": "F_v0(k_n,int) / F_v0(bonded, no bars)"})
-    data["fv0_sweep_bonded_ratio"] = (("fv0_seed", "sweep_bars"), bonded,
-                                      {"units": "1", "long_name": "F_v0(bonded) / F_v0(bonded, no bars)"})
-    data["fv0_sweep_kn"] = (("kn_sweep",), kn, {"units": "N/m"})
-    attrs["fv0_sweep_bars"] = json.dumps(bars)
-    attrs["fv0_sweep_seeds"] = json.dumps(seeds)
-    attrs["fv0_sweep_eps_max"] = float(runs[0].attrs["sweep_eps_max"])
-    prefix = {"none": "interface", "coupled": "coupled"}
-    for a, b in enumerate(bars):
-        for k, x in enumerate(kn):
-            metrics[f"{prefix.get(b, b)}.Fv0_ratio_kn{x:.0e}"] = ensemble(
-                ratio[:, a, k], seeds=seeds, note="F_v0(k_n,int) / F_v0(bonded, no bars), one beam per seed")
+    return fv0_seed, seeds
 
 
 def _fatigue(runs, data, attrs):
@@ -307,7 +278,7 @@ def aggregate(fit, monotonic=(), shear=(), fv0=(), fatigue=(), eq520_reading="co
         metrics[f"interface.Kt_max.{setup}"] = float(af["kt_max"])
     fv0_seed, fv0_seeds = {}, []
     if fv0:
-        _, fv0_seed, fv0_seeds = _fv0(fv0, data, attrs, metrics)
+        fv0_seed, fv0_seeds = _fv0(fv0, data, attrs, metrics)
     stops, life, life_seed = _fatigue(fatigue, data, attrs)
     _row_metrics(fit, fv0_seed, fv0_seeds, stops, life, life_seed, metrics)
     metrics = {k: (v if isinstance(v, dict) or (v is not None and math.isfinite(v)) else None)
@@ -316,41 +287,3 @@ def aggregate(fit, monotonic=(), shear=(), fv0=(), fatigue=(), eq520_reading="co
                     attrs={"title": "Fiber glass grids in 4PB (thesis 5.8)", "metrics": json.dumps(metrics),
                            **attrs})
     return ds, metrics
-
-
-def _std(vals):
-    """The seed standard deviation (ddof = 1) as table text; '-' for one seed."""
-    return f"{np.std(vals, ddof=1):.4f}" if len(vals) > 1 else "-"
-
-
-def fv0_table(ds, fit):
-    """The Markdown table of the F_v0 sweep of an aggregate dataset: one row per beam and k_n,int, the seeds'
-    ratios, mean and std, and K_t of the fitted set-up's shear test at that k_n,int (mean over the seeds)."""
-    if "fv0_sweep_ratio" not in ds:
-        return "No F_v0(k_n,int) sweep (fiber.fv0_sweep.kn_int is empty).\n"
-    seeds, bars = json.loads(ds.attrs["fv0_sweep_seeds"]), json.loads(ds.attrs["fv0_sweep_bars"])
-    kn, ratio, bonded = (ds[k].values for k in ("fv0_sweep_kn", "fv0_sweep_ratio", "fv0_sweep_bonded_ratio"))
-    kt = {}
-    if "shear_kt" in ds:
-        setups = json.loads(ds.attrs["shear_setups"])
-        if fit["setup"] in setups:
-            kts = ds["shear_kt"].values[:, setups.index(fit["setup"]), :].mean(axis=0)
-            kt = {float(x): float(v) for x, v in zip(ds["shear_kn_int"].values, kts)}
-    head = (f"# F_v0(k_n,int) / F_v0(bonded beam, no bars), eps_max = {ds.attrs['fv0_sweep_eps_max']:.4g} "
-            f"(thesis 5.8.2.1, Table 5.1)\n\n"
-            f"K_t: the `{fit['setup']}` shear test at that k_n,int (eq 5.21, mean of the shear runs' seeds).\n\n"
-            "| beam | k_n,int [N/m] | K_t [GPa/m] | " + " | ".join(f"seed {s}" for s in seeds)
-            + " | mean | std |\n|---|---|---|" + "---|" * (len(seeds) + 2) + "\n")
-    lines = []
-    for a, b in enumerate(bars):
-        if b != "none":
-            vals = bonded[:, a]
-            lines.append(f"| {_BEAM_LABEL.get(b, b)} | bonded | - | " + " | ".join(f"{v:.4f}" for v in vals)
-                         + f" | {vals.mean():.4f} | {_std(vals)} |")
-        for k, x in enumerate(kn):
-            vals = ratio[:, a, k]
-            k_t = kt.get(float(x))
-            lines.append(f"| {_BEAM_LABEL.get(b, b)} | {x:.3g} | {'-' if k_t is None else f'{k_t / 1e9:.3f}'} | "
-                         + " | ".join(f"{v:.4f}" for v in vals)
-                         + f" | {vals.mean():.4f} | {_std(vals)} |")
-    return head + "\n".join(lines) + "\n"

@@ -44,7 +44,8 @@ def _settings(args):
 
 
 def aggregate_main(args) -> int:
-    from dem.analysis.fiber import aggregate, fv0_table, read_fit
+    from dem.analysis.fiber import aggregate, read_fit
+    from dem.analysis.fiber_fv0_sweep import fv0_table
     from dem.io import atomic_path, write_json, write_netcdf
     from dem.provenance import provenance
 
