@@ -109,14 +109,17 @@ def _breaks_arrays(br):
             "mode": np.array([1 if m == "tension" else 2 for m in br["mode"]], np.int8)}
 
 
-def explicit_run(kind, pk, spec, rate, cache):
+def _explicit_name(kind, pk, spec, rate):
+    return (f"{Path(pk['path']).stem}_{kind}_{spec:g}_v{rate:g}_alpha{DAMPING['alpha']:g}"
+            f"_beta{DAMPING['beta_visc']:g}.npz")
+
+
+def explicit_run(kind, pk, spec, rate):
     """The explicit run of one specimen at one rate, from ``cache`` when there: dict of arrays and numbers."""
     from dem.experiments.tension import uniaxial_tension
     from dem.experiments.wst import run_brittle_wst
 
-    name = (f"{Path(pk['path']).stem}_{kind}_{spec:g}_v{rate:g}_alpha{DAMPING['alpha']:g}"
-            f"_beta{DAMPING['beta_visc']:g}.npz")
-    path = Path(cache) / name if cache else None
+    path = _cache_path(pk, _explicit_name(kind, pk, spec, rate))
     if path is not None and path.exists():
         with np.load(path) as z:
             return {k: z[k] for k in z.files}
@@ -133,10 +136,7 @@ def explicit_run(kind, pk, spec, rate, cache):
                n_particles=p.particles.n)
     out = {k: np.asarray(v) for k, v in out.items()}
     if path is not None:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(path.stem + ".tmp.npz")
-        np.savez(tmp, **out)
-        tmp.replace(path)
+        _save(path, out)
     return out
 
 
@@ -146,7 +146,31 @@ def _wst_geometry(p):
     return WSTGeometry(width=p.width, height=p.height, **WST_GEOMETRY)
 
 
+def _cache_path(pk, name):
+    return Path(pk["cache"]) / name if pk["cache"] else None
+
+
+def _save(path, out):
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.stem + ".tmp.npz")
+    np.savez(tmp, **out)
+    tmp.replace(path)
+
+
 def quasi_static_run(kind, pk, spec):
+    """The quasi-static run of one specimen (from ``cache`` when there): (dict of arrays, counters)."""
+    path = _cache_path(pk, f"{Path(pk['path']).stem}_{kind}_{spec:g}_quasi_static.npz")
+    if path is not None and path.exists():
+        with np.load(path) as z:
+            d = {k: z[k] for k in z.files}
+        return d, json.loads(str(d.pop("counters")))
+    out, counters = _quasi_static_run(kind, pk, spec)
+    if path is not None:
+        _save(path, {**{k: np.asarray(v) for k, v in out.items()}, "counters": np.asarray(json.dumps(counters))})
+    return out, counters
+
+
+def _quasi_static_run(kind, pk, spec):
     from dem.experiments.tension_quasi_static import uniaxial_tension_quasi_static
     from dem.experiments.wst_quasi_static import brittle_wst_quasi_static
 
@@ -172,7 +196,7 @@ def compare(kind, pk, spec, rates):
     p = pk["packing"]
     x_split = 0.5 * p.width if kind == "plate" else None
     qs, counters = quasi_static_run(kind, pk, spec)
-    ex = {v: explicit_run(kind, pk, spec, v, pk["cache"]) for v in rates}
+    ex = {v: explicit_run(kind, pk, spec, v) for v in rates}
     row = {"test": kind, "packing": str(pk["path"]), "seed": pk["seed"], "n_particles": int(p.particles.n),
            ("half_crack" if kind == "plate" else "a_over_b"): spec,
            "quasi_static": {"peak": float(qs["peak"]), "n_breaks": int(qs["contact_i"].size),
@@ -303,6 +327,9 @@ def main(argv=None) -> int:
     ap.add_argument("--cache", default=None, help="folder of the explicit runs (reused when present)")
     ap.add_argument("--out", default=None, help="folder of the table, the JSON and the figure")
     ap.add_argument("--explicit-only", action="store_true", help="only make the explicit runs (into --cache)")
+    ap.add_argument("--quasi-static-only", action="store_true", help="only make the quasi-static runs (into --cache)")
+    ap.add_argument("--cached-only", action="store_true",
+                    help="only the specimens whose explicit runs are all in --cache (a table of what is done)")
     args = ap.parse_args(argv)
     from dem.packing import load_packing
 
@@ -313,9 +340,16 @@ def main(argv=None) -> int:
         pk = {"path": path, "packing": p, "cache": args.cache,
               "seed": int(p.params.get("seed", p.stats.get("seed", -1)))}
         for spec in specs:
+            if args.quasi_static_only:
+                q, c = quasi_static_run(args.test, pk, spec)
+                print(f"{path} {spec:g} quasi-static: peak {float(q['peak']):.6g}, {c}", flush=True)
+                continue
+            if args.cached_only and not all(_cache_path(pk, _explicit_name(args.test, pk, spec, v)).exists()
+                                            for v in rates):
+                continue
             if args.explicit_only:
                 for v in rates:
-                    e = explicit_run(args.test, pk, spec, v, args.cache)
+                    e = explicit_run(args.test, pk, spec, v)
                     print(f"{path} {spec:g} v = {v:g} m/s: peak {float(e['peak']):.6g}, {int(e['n_steps'])} steps, "
                           f"{float(e['wall_s']):.0f} s", flush=True)
                 continue
