@@ -103,7 +103,7 @@ def main(argv=None) -> int:
     ap.add_argument("--v-h", type=float, nargs="+", default=[0.001, 0.0005], help="explicit opening rates [m/s]")
     ap.add_argument("--teeth", type=int, nargs="+", default=[32, 64, 128])
     ap.add_argument("--closure", default="normal")
-    ap.add_argument("--tooth-criterion", default="energy", help="dem.solver.sequentially_linear.TOOTH_CRITERIA")
+    ap.add_argument("--tooth-criterion", default="law", help="dem.solver.sequentially_linear.TOOTH_CRITERIA")
     ap.add_argument("--stop-fraction", type=float, default=0.02)
     ap.add_argument("--delta-max", type=float, default=2e-4)
     ap.add_argument("--cache", default=None)

@@ -21,7 +21,9 @@ The specimen, materials and contacts are those of :func:`dem.experiments.wst_coh
   ``"bonded"`` plates keep their cohesive bonds (no compression-only contact).
 - **Cohesive contacts** step down one tooth of the energy-regularised saw-tooth per event
   (:mod:`dem.laws.sawtooth`, ``n_teeth``, default :data:`DEFAULT_N_TEETH` from the convergence study of
-  docs/quasi_static.md); broken contacts that close act as frictionless compression-only springs
+  docs/quasi_static.md), where the bilinear law at the contact's current force direction would damage it
+  (``tooth_criterion = "law"``, :data:`DEFAULT_TOOTH_CRITERION`; "energy" makes the released energy of a
+  ruptured contact exactly its U_c); broken contacts that close act as frictionless compression-only springs
   (``closure``, :mod:`dem.solver.sequentially_linear`).
 - **Outputs** with the explicit run's meaning: ``delta_h``, ``force_h``, ``force_v`` of the envelope a
   displacement-controlled test records (at each event the contact steps down at the held opening, the
@@ -32,7 +34,9 @@ The specimen, materials and contacts are those of :func:`dem.experiments.wst_coh
   summed per contact in ``contact_dissipation``; ``G_IC`` as the explicit analysis computes it: the area
   under F_h(delta_h) of the envelope over (H - a) t (:func:`dem.experiments.wst_cohesive.released_energy`).
 - **Stops** as the explicit run: after the first event at which F_h has fallen below ``stop_fraction`` x
-  F_h,max, or before the opening exceeds ``delta_max`` (default 5 % of the ligament, as there).
+  F_h,max, or before the opening exceeds ``delta_max`` (default 5 % of the ligament, as there); or before
+  an event after which the plate and broken contacts find no consistent set of states (a cycle:
+  ``"closure_cycle"``, late in the tail of the softening, where the halves rotate on few plate contacts).
 
 Units: SI (m, N, J).
 """
@@ -58,6 +62,9 @@ from dem.state import Contacts
 DEFAULT_N_TEETH = 64
 #: the teeth's peaks on the softening line (dem.laws.sawtooth.PEAKS; the faster of the two in that study)
 DEFAULT_TOOTH_PEAKS = "line"
+#: when a contact steps down (dem.solver.sequentially_linear.TOOTH_CRITERIA): "law", the bilinear law at the
+#: contact's current direction, the criterion that meets the explicit engine's peak (docs/quasi_static.md)
+DEFAULT_TOOTH_CRITERION = "law"
 #: repeats of a solve while plate and broken contacts change state (the plates' contacts switch one at a time
 #: in a cycle: a few per contact)
 MAX_CLOSURE_ITERATIONS = 400
@@ -77,7 +84,9 @@ class CohesiveQSResult:
     is_cohesive: bool per contact. breaks: the broken contacts in the explicit solver's format.
     plate_fn_max, plate_fn_min: per event, the largest and smallest normal force of a plate contact in the
     unit solution before it [N per m of opening] (tension > 0; 0 where none is closed).
-    stop_reason: "force" | "delta_max" | "unloaded" | "max_events". rupture: the solver's result."""
+    stop_reason: "force" | "delta_max" | "unloaded" | "max_events" | "closure_cycle" (the contact states
+    found no consistent set: the path ends before that event, :class:`dem.solver.sequentially_linear.
+    ClosureCycle`). rupture: the solver's result."""
 
     delta_h: np.ndarray
     force_h: np.ndarray
@@ -165,11 +174,12 @@ def run_cohesive_quasi_static(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf:
                               test="wst", stop_fraction=0.02, delta_max=None, energy_width=DEFAULT_ENERGY_WIDTH,
                               plate_rotation="held", plate_mu=DEFAULT_PLATE_MU,
                               wedge_half_angle=WEDGE_HALF_ANGLE, n_teeth=DEFAULT_N_TEETH,
-                              tooth_peaks=DEFAULT_TOOTH_PEAKS, closure="normal", max_events=None,
-                              **solver_options) -> CohesiveQSResult:
+                              tooth_peaks=DEFAULT_TOOTH_PEAKS, tooth_criterion=DEFAULT_TOOTH_CRITERION,
+                              closure="normal", max_events=None, **solver_options) -> CohesiveQSResult:
     """The cohesive WST of :func:`dem.experiments.wst_cohesive.run_cohesive` traced quasi-statically (module
     docstring). The arguments shared with it have its meaning and defaults; wedge_half_angle [rad];
-    n_teeth, tooth_peaks: the saw-tooth of every contact (:mod:`dem.laws.sawtooth`); closure: broken contacts in compression
+    n_teeth, tooth_peaks, tooth_criterion: the saw-tooth of every contact (:mod:`dem.laws.sawtooth`) and when
+    it steps down (:class:`dem.solver.sequentially_linear.SequentiallyLinear`); closure: broken contacts in compression
     (:data:`dem.solver.sequentially_linear.CLOSURES`); solver_options: of
     :class:`dem.solver.sequentially_linear.SequentiallyLinear` (refactor_iters, max_columns, cg_rtol)."""
     check_supported(test=test, plate_mu=plate_mu, plate_rotation=plate_rotation)
@@ -191,7 +201,7 @@ def run_cohesive_quasi_static(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf:
     contacts = Contacts.concat([coh, plates])
     solver_options.setdefault("max_closure_iterations", MAX_CLOSURE_ITERATIONS)
     sla = SequentiallyLinear(p, contacts, closure=closure, n_teeth=n_teeth, tooth_peaks=tooth_peaks,
-                             **solver_options)
+                             tooth_criterion=tooth_criterion, **solver_options)
     sla.add_group("left", spec.left)
     sla.add_group("right", spec.right)
     sla.add_group("support", spec.support)
@@ -261,5 +271,6 @@ def _result(spec, contacts, res: RuptureResult, n_coh, n_plate, n_teeth, wedge_h
         plate_fn_min=res.monitor_before.get("plate_fn_min", np.zeros(0)), rupture=res)
 
 
-__all__ = ["CohesiveQSResult", "DEFAULT_N_TEETH", "DEFAULT_TOOTH_PEAKS", "check_supported", "plate_contacts",
+__all__ = ["CohesiveQSResult", "DEFAULT_N_TEETH", "DEFAULT_TOOTH_CRITERION", "DEFAULT_TOOTH_PEAKS", "check_supported",
+           "plate_contacts",
            "run_cohesive_quasi_static"]

@@ -1080,17 +1080,20 @@ class SequentiallyLinear:
         current D: its displacement along that direction reaches
         kappa(D) = delta_u delta_e / (delta_u - D (delta_u - delta_e))."""
         b = self.bonds
-        d1 = along_direction(b.kn[coh], b.ks[coh], dn[coh], ds[coh])
-        for k, c in enumerate(coh):
-            if not d1[k] > 0.0:
-                lam[c] = np.inf
-                continue
-            ke, fmax, _ = cohesive_law._mode_values(b.kn[c], b.ks[c], b.fn_max[c], b.fs_max[c],
-                                                    b.kn[c] * max(dn[c], 0.0), b.ks[c] * abs(ds[c]))
+        kn, ks, fn_max, fs_max = b.kn[coh], b.ks[coh], b.fn_max[coh], b.fs_max[coh]
+        d1 = along_direction(kn, ks, dn[coh], ds[coh])
+        # eq 4.9, 4.10 through the force components (dem.laws.cohesive._mode_values, vectorised)
+        n2 = (kn * np.maximum(dn[coh], 0.0)) ** 2
+        s2 = (ks * np.abs(ds[coh])) ** 2
+        h2 = n2 + s2
+        on = (d1 > 0.0) & (h2 > 0.0)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ke = np.where(on, kn * ks * h2 / (kn * s2 + ks * n2), kn)
+            fmax = np.where(on, fn_max * fs_max * h2 / (fn_max * s2 + fs_max * n2), fn_max)
             d_e = fmax / ke
-            d_max = max(2.0 * float(b.param[c, 1]) / fmax * self._t_stretch[c], d_e)
-            dmg = 1.0 - self._t_scale[c, self._tooth[c]]
-            lam[c] = d_max * d_e / (d_max - dmg * (d_max - d_e)) / d1[k]
+            d_max = np.maximum(2.0 * b.param[coh, 1] / fmax * self._t_stretch[coh], d_e)
+            dmg = 1.0 - self._t_scale[coh, self._tooth[coh]]
+            lam[coh] = np.where(on, d_max * d_e / (d_max - dmg * (d_max - d_e)) / np.where(on, d1, 1.0), np.inf)
 
     def _tooth_down(self, c, dn_c):
         """Step cohesive contact c to its next tooth; (D before, D after) [-]; the last tooth breaks it."""
