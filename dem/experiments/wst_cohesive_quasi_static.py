@@ -15,9 +15,9 @@ The specimen, materials and contacts are those of :func:`dem.experiments.wst_coh
 - **Plates** (``plate_contact = "frictional"``): the plates touch the specimen through compression-only,
   frictionless normal springs (law LINEAR with mu = 0: the explicit engine's law (a) contacts, k_n of
   eq 3.5 with the AC's E_cmod), one per pair of a plate particle and a specimen particle that touch
-  (to rounding, :data:`TOUCH_GAP`) at the start; each solve is repeated until no such contact changes state (closed when its
-  normal displacement is < 0). A plate friction ``plate_mu`` > 0 (or None: the AC's mu) ends with a
-  :class:`dem.errors.ConfigError` naming ``cohesive_law.plate_mu``: only the explicit solver has it.
+  (to rounding, :data:`TOUCH_GAP`) at the start; each solve is repeated until no such contact changes
+  state (closed when its normal displacement is < 0). A plate friction ``plate_mu`` > 0 (or None: the
+  AC's mu) ends with a :class:`dem.errors.ConfigError` naming ``cohesive_law.plate_mu``: only the explicit solver has it.
   ``"bonded"`` plates keep their cohesive bonds (no compression-only contact).
 - **Cohesive contacts** step down one tooth of the energy-regularised saw-tooth per event
   (:mod:`dem.laws.sawtooth`, ``n_teeth``, default :data:`DEFAULT_N_TEETH` from the convergence study of

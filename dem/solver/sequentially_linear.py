@@ -427,9 +427,10 @@ class RuptureResult:
     -1/2 sum_p u1_p . F1_p over the prescribed degrees of freedom of N_(k-1) (Clapeyron: = W1) [J];
     peak_force [N], peak_index; detached: particles removed (lost every load path), with the event they
     went at (-1: before the first); counters: n_solves (linear solves, closure repeats included),
-    n_factorisations, cg_iterations, closure_iterations, wall_s, cpu_s (process CPU time) [s]; stopped_by: "stop_fraction" |
-    "unloaded" | "max_events" | "max_load_factor" | "closure_cycle" (:class:`ClosureCycle`: the path ends
-    before the event whose contact states found no consistent set); event_damage: D of the event's contact after it (1: broken); mix_before /
+    n_factorisations, cg_iterations, closure_iterations, wall_s, cpu_s (process CPU time) [s];
+    stopped_by: "stop_fraction" | "unloaded" | "max_events" | "max_load_factor" | "closure_cycle"
+    (:class:`ClosureCycle`: the path ends before the event whose contact states found no consistent set);
+    event_damage: D of the event's contact after it (1: broken); mix_before /
     mix_after: the weight r of load pattern 1 in the unit solution of N_(k-1), N_k (0 without one);
     monitor_before / monitor_after: {name: per-event values} of ``run``'s monitor on the same solutions.
     """
@@ -528,7 +529,8 @@ class SequentiallyLinear:
     delta_max stretched by the teeth's delta_u / delta_max) would damage it beyond D_i: the explicit
     force loop's loading condition at discrete levels. At the design direction it is the line saw-tooth
     (a broken contact released U_c); when the direction turns, the peaks follow the law's k_e, f_max
-    there and the released energy, sum Y dD, is the explicit solver's account (not U_c exactly); tooth_peaks: where the teeth's peaks lie (:data:`dem.laws.sawtooth.PEAKS`).
+    there and the released energy, sum Y dD, is the explicit solver's account (not U_c exactly);
+    tooth_peaks: where the teeth's peaks lie (:data:`dem.laws.sawtooth.PEAKS`).
 
     Boundary groups as the implicit solver's: :meth:`add_group`, :meth:`prescribe` (the values are the unit
     load pattern, lambda = 1), :meth:`fix`. Then :meth:`run`.
