@@ -19,7 +19,7 @@ from dem.analysis.own_material import markdown, read_run, summarize
 from dem.campaigns import own_material as om
 from dem.cli import build_parser
 from dem.cli import main as cli
-from dem.config import load_config
+from dem.config import check_config, load_config
 from dem.errors import ConfigError
 from dem.io import write_netcdf
 
@@ -48,13 +48,7 @@ def test_examples_are_valid_and_a_bad_value_is_named(thesis_cfg, ci_cfg):
     bad = copy.deepcopy(thesis_cfg)
     bad["own_material"]["nu"] = 0.6
     with pytest.raises(ConfigError, match=r"own_material\.nu = 0\.6"):
-        load_config_from(bad)
-
-
-def load_config_from(cfg):
-    from dem.config import check_config
-
-    return check_config(cfg, ROOT / "workflow" / "schemas" / "config.schema.yaml")
+        check_config(bad, ROOT / "workflow" / "schemas" / "config.schema.yaml")
 
 
 def test_run_matrix(thesis_cfg):
