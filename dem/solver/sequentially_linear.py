@@ -955,7 +955,9 @@ class SequentiallyLinear:
         peak = 0.0
         d_env = 0.0
         stopped_by = "max_events"
-        self._switch_tol = 0.0
+        # the switch tolerance's force scale from the network as it starts (no contact switched yet)
+        u_start, _ = self._linear_solve(None, self._u_pres)
+        self._switch_tol = SWITCH_TOL * float(np.max(np.abs(self._contact_terms(u_start)[2]), initial=0.0))
         u, x0, dn, ds, fn1, fs1 = self._solve_closed(None)
         self._switch_tol = SWITCH_TOL * float(np.max(np.abs(fn1), initial=0.0))
         sol = self._solution(u, dn, ds, fn1, fs1)
