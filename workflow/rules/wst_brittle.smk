@@ -98,7 +98,7 @@ rule wst_brittle_aggregate:
     threads: 1
     shell:
         "NUMBA_NUM_THREADS={threads} python -m dem wst-brittle-aggregate --crack-fit {input.crack_fit} "
-        "--out {output.data} --metrics {output.metrics} --rate-check {input.rate} {input.runs} > {log} 2>&1"
+        "--out {output.data} --metrics {output.metrics} {input.runs} --rate-check {input.rate} > {log} 2>&1"
 
 
 rule wst_brittle_figures:
