@@ -47,6 +47,12 @@ rule scorecard:
         "--config-sha256 {params.config_sha256} {input.metrics} >> {log} 2>&1"
 
 
+# The report items are targets of `rule all` too: Snakemake checks only the requested outputs of a job that is
+# no target, so a run made before they existed would not make them.
+register_campaign("report", targets=["results/report/scorecard.html", "results/report/scorecard.png",
+                                     "results/report/provenance.html"])
+
+
 # results/timing.md is written after each successful invocation (the Snakefile's onsuccess), after every job,
 # so no job can make it: this rule, named only by `make report`, takes it into the report when it is there.
 rule report_timing:
