@@ -73,7 +73,8 @@ def draw(rows, results, path, *, dpi=130):
             ax.barh(y, w, left=lo, height=0.7, color=STATUS_BACKGROUNDS[p["status"]], edgecolor=colour, lw=0.4)
         r = p["ratio"]
         if p["status"] == MISSING or r is None:
-            ax.text(1.0, y, " MISSING", va="center", ha="left", fontsize=7, color=colour)
+            ax.text(1.0, y, " MISSING" if p["status"] == MISSING else " no value", va="center", ha="left",
+                    fontsize=7, color=colour)
         elif not math.isfinite(r) or r <= 0 or r < xmin or r > xmax:
             edge = xmax if (math.isfinite(r) and r > xmax) or r == math.inf else xmin
             ax.plot(edge, y, ">" if edge == xmax else "<", color=colour, ms=6, clip_on=False)
