@@ -284,3 +284,15 @@ def test_code_change_reruns_what_it_affects(e2e, tmp_path, command, expected):
     assert p.returncode == 0, p.output[-3000:]
     assert job_counts(p.output) == expected, p.output[-3000:]
     assert "Params have changed" in p.output
+
+
+@pytest.mark.skipif(shutil.which("chromium") is None and shutil.which("chromium-browser") is None,
+                    reason="no Chromium on PATH (Debian: apt-get install chromium)")
+def test_e2e_report_opens_in_chromium_with_the_scorecard_and_figures(e2e):
+    """Snakemake's report of the reduced run, rendered by headless Chromium: the scorecard table (one status
+    cell per reference row) and the figures are in the page (benchmarks/report_check.py)."""
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    import report_check
+
+    seen, bad = report_check.check(e2e.dir, ["config/ci.yaml"])
+    assert not bad, (bad, seen)
