@@ -74,7 +74,11 @@ onsuccess:
         start = getattr(workflow, "start_time", None)  # Snakemake >= 8
         wall = f"--invocation-wall-s {(datetime.now() - start).total_seconds():.1f} " if start else ""
         try:
+            jobs = f"--jobs {int(workflow.cores)} "
+        except Exception:  # a cluster executor (workflow/profiles/slurm) has no local core count
+            jobs = ""
+        try:
             shell("python -m dem timing --benchmarks results/benchmarks --out-csv results/timing.csv "
-                  "--out-md results/timing.md {wall}--jobs {workflow.cores} > results/logs/timing.log 2>&1")
+                  "--out-md results/timing.md {wall}{jobs}> results/logs/timing.log 2>&1")
         except Exception as e:  # the results are made; only their cost record is missing
             print(f"warning: results/timing.md not written ({e}); see results/logs/timing.log")

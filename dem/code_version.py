@@ -44,8 +44,15 @@ def module_file(root: Path, name: str):
 
 def imported_modules(root: Path, path: Path, modname: str) -> set:
     """Names of the dem modules that one source file imports, with the packages that importing them runs."""
-    tree = ast.parse(path.read_bytes(), filename=str(path))
-    package = modname if path.name == "__init__.py" else modname.rpartition(".")[0]
+    names = _imported_names(path.read_bytes(), modname, path.name == "__init__.py")
+    return {n for n in names if module_file(root, n) is not None}
+
+
+@lru_cache(maxsize=None)
+def _imported_names(source: bytes, modname: str, is_package: bool) -> frozenset:
+    """Every module name a source imports (and its parents), parsed once per distinct source text."""
+    tree = ast.parse(source)
+    package = modname if is_package else modname.rpartition(".")[0]
     found = set()
     for node in ast.walk(tree):
         if isinstance(node, ast.Import):
@@ -67,7 +74,7 @@ def imported_modules(root: Path, path: Path, modname: str) -> set:
     for name in found:
         parts = name.split(".")
         out.update(".".join(parts[:i]) for i in range(1, len(parts) + 1))
-    return {n for n in out if module_file(root, n) is not None}
+    return frozenset(out)
 
 
 def import_closure(root: Path, modules) -> set:
