@@ -25,7 +25,8 @@ CONFIG = {
         "rate_check": {"packing": "r2", "seed": 1, "v_h": [0.01, 0.001, 0.0005]},
         "size_check": {"packings": ["r1", "r2"], "seeds": [1, 2], "v_h": 0.001},
         "ac_calibration": {"reference_sigma": 4e6, "reference_g_c": 100.0, "dtt_packing": "block",
-                           "wst_packing": "r1", "seeds": [1, 2], "v_h": 0.001, "delta_max": 8e-4},
+                           "wst_packing": "r1", "seeds": [1, 2], "v_h": 0.001, "delta_max": 8e-4,
+                           "solver": "quasi_static"},
     },
     "wst_interface": {
         "packing": "itf", "seeds": [1], "default_seeds": [1, 2], "v_h": 0.01, "ramp_opening": 4e-5,
@@ -78,6 +79,7 @@ def test_wst_cohesive_runs_one_per_rate_size_point_and_calibration_seed():
     d, w = options(dtt["args"]), options(wst["args"])
     assert (d["--ac-elastic"], d["--test"], d["--grip"], d["--ac-sigma"]) == (CAL, "dtt", "edges", "4000000.0")
     assert "--wedge-angle-deg" not in d and "--test" not in w and w["--delta-max"] == "0.0008"  # a DTT has no servo
+    assert w["--solver"] == "quasi-static" and "--solver" not in d  # the DTT runs explicitly
     assert all(r["inputs"] == {} for k, r in runs.items() if "/ac/" not in k)
 
 

@@ -70,7 +70,8 @@ def ac_runs(config, calibration) -> dict:
                                    **window})])
     wst = " ".join([ref, cli_args({"w_i": 0.0, **c["geometry"], **c["servo"],
                                    "wedge_angle_deg": wedge_angle_deg(config), "v_h": ac["v_h"],
-                                   "delta_max": ac["delta_max"], **window})])
+                                   "delta_max": ac["delta_max"], "solver": ac["solver"].replace("_", "-"),
+                                   **window})])
     inputs = {"calibration": calibration}
     out = {}
     for kind, args, name in (("dtt", dtt, ac["dtt_packing"]), ("wst", wst, ac["wst_packing"])):

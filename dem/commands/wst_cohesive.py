@@ -106,6 +106,9 @@ def add_run_arguments(p):
     p.add_argument("--save-states-every", type=int, default=None, metavar="N",
                    help="also save the state (positions, contacts, forces, damage, broken flags) every N records; "
                         "default: the peak and the end (python -m dem export-vtk, docs/paraview.md)")
+    p.add_argument("--solver", choices=("explicit", "quasi-static"), default="explicit",
+                   help="explicit (the reference) or quasi-static (no time; the homogeneous WST; docs/quasi_static.md)")
+    p.add_argument("--n-teeth", type=int, default=None, help="quasi-static: saw teeth per contact (default 64)")
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--out", required=True)
 
@@ -173,13 +176,22 @@ def _interface_material(args):
                             mu), ratio
 
 
+def _finish(args, pk, ds):
+    """Provenance (the run's arguments, the packing's seed) and the atomic write of the run's dataset."""
+    from dem.io import write_netcdf
+    from dem.provenance import provenance
+
+    seed = int(pk.params.get("seed", pk.stats.get("seed", -1)))
+    cfg = {k: v for k, v in vars(args).items() if not k.startswith("_")}
+    ds.attrs.update(provenance(cfg, seed=seed))
+    write_netcdf(ds, args.out)
+
+
 def run_main(args) -> int:
-    from dem.analysis.wst_cohesive_run import run_dataset
+    from dem.analysis.wst_cohesive_run import quasi_static_run, run_dataset
     from dem.errors import ConfigError
     from dem.experiments.wst_cohesive import run_cohesive
-    from dem.io import write_netcdf
     from dem.packing import load_packing
-    from dem.provenance import provenance
     from dem.specimens.wst_interface import InterfaceGeometry, build_dtt, build_wst_interface
 
     require_positive(args, "v_h", "eta", "record_every", "max_steps")
@@ -195,31 +207,32 @@ def run_main(args) -> int:
                           groove_depth=args.groove_depth, support_width=args.support_width,
                           interface_rule=args.interface_rule, pin_height=args.pin_height,
                           plate_contact=args.plate_contact)
-    if args.test == "wst":
-        spec = build_wst_interface(pk.particles, g)
-    else:
-        spec = build_dtt(pk.particles, g, grip=args.grip)
+    spec = build_wst_interface(pk.particles, g) if args.test == "wst" else build_dtt(pk.particles, g, grip=args.grip)
+    half = 0.5 * math.radians(args.wedge_angle_deg)
+    if args.solver == "quasi-static":
+        ds, s = quasi_static_run(spec, g, ac, itf, test=args.test, stop_fraction=args.stop_fraction,
+                                 delta_max=args.delta_max, energy_width=args.energy_width, wedge_half_angle=half,
+                                 plate_rotation=args.plate_rotation, plate_mu=args.plate_mu, n_teeth=args.n_teeth)
+        _finish(args, pk, ds)
+        print(f"wst (quasi-static): F_max = {s['f_max']:.4g} N  G_IC = {s['G_IC']:.4g} N/m  events = "
+              f"{ds.attrs['n_events']}", file=sys.stderr)
+        return 0
     res = run_cohesive(spec, ac, itf, test=args.test, v_h=args.v_h, eta=args.eta, servo_every=args.servo_every,
-                       servo_k=args.servo_k, ramp_steps=args.ramp_steps,
-                       ramp_opening=args.ramp_opening, alpha=args.alpha, beta_visc=args.beta_visc,
-                       record_every=args.record_every,
+                       servo_k=args.servo_k, ramp_steps=args.ramp_steps, ramp_opening=args.ramp_opening,
+                       alpha=args.alpha, beta_visc=args.beta_visc, record_every=args.record_every,
                        stop_fraction=args.stop_fraction, stop_opening_factor=args.stop_opening_factor,
                        window_force_fraction=args.window_force_fraction, delta_max=args.delta_max,
-                       max_steps=args.max_steps,
-                       progress=False if args.quiet else None, energy_width=args.energy_width,
-                       profile_bins=args.profile_bins, plate_rotation=args.plate_rotation, plate_mu=args.plate_mu,
-                       save_states_every=args.save_states_every,
-                       wedge_half_angle=0.5 * math.radians(args.wedge_angle_deg))
+                       max_steps=args.max_steps, progress=False if args.quiet else None,
+                       energy_width=args.energy_width, profile_bins=args.profile_bins,
+                       plate_rotation=args.plate_rotation, plate_mu=args.plate_mu,
+                       save_states_every=args.save_states_every, wedge_half_angle=half)
     ds, s = run_dataset(res, spec, g, ac, itf, ratio, test=args.test, grip=args.grip, v_h=args.v_h,
                         servo_k=args.servo_k, plate_rotation=args.plate_rotation, energy_width=args.energy_width,
                         int_E=args.int_E)
-    seed = int(pk.params.get("seed", pk.stats.get("seed", -1)))
-    cfg = {k: v for k, v in vars(args).items() if not k.startswith("_")}
-    ds.attrs.update(provenance(cfg, seed=seed))
-    write_netcdf(ds, args.out)
+    ds.attrs["solver"] = "explicit"
+    _finish(args, pk, ds)
     print(f"{args.test}: F_max = {s['f_max']:.4g} N  G_IC = {s['G_IC']:.4g} N/m  Fv/Fh in [{s['fv_over_fh_min']:.4f}, "
-          f"{s['fv_over_fh_max']:.4f}]  steps = {res.n_steps}  wall = {res.wall_s:.1f} s "
-          f"({res.n_steps / max(res.wall_s, 1e-9):.0f} steps/s)", file=sys.stderr)
+          f"{s['fv_over_fh_max']:.4f}]  steps = {res.n_steps}  wall = {res.wall_s:.1f} s", file=sys.stderr)
     return 0
 
 
@@ -273,15 +286,14 @@ def add_calibrate_arguments(p):
 
 
 def calibrate_main(args) -> int:
-    """The AC contact strength and energy from measured Sigma^t / sigma_n and G_IC / G_c
-    (dem.analysis.wst_cohesive.ac_calibration)."""
+    """AC contact strength and energy from measured Sigma^t/sigma_n, G_IC/G_c (analysis.wst_cohesive.ac_calibration)."""
     from dem.analysis.wst_cohesive import ac_calibration, read_curve
     from dem.io import write_json
 
     require_positive(args, "target_sigma", "target_gic")
     calibration = json.loads(Path(args.calibration).read_text())
-    out, metrics = ac_calibration([read_curve(r)["attrs"] for r in args.dtt], [read_curve(r)["attrs"] for r in args.wst],
-                                  calibration, args.target_sigma, args.target_gic)
+    dtt, wst = ([read_curve(r)["attrs"] for r in runs] for runs in (args.dtt, args.wst))
+    out, metrics = ac_calibration(dtt, wst, calibration, args.target_sigma, args.target_gic)
     write_json(args.out, out)
     write_json(args.metrics, metrics)
     return 0

@@ -598,9 +598,13 @@ properties:
       ac_calibration:
         type: object
         additionalProperties: false
-        required: [reference_sigma, reference_g_c, Sigma_t, G_IC, dtt_packing, wst_packing, seeds, v_h, delta_max]
+        required: [reference_sigma, reference_g_c, Sigma_t, G_IC, dtt_packing, wst_packing, seeds, v_h, delta_max,
+                   solver]
         properties:
           delta_max: {$ref: "#/$defs/length"}
+          solver:
+            description: solver of the AC calibration's WST (the DTT runs explicitly)
+            $ref: "#/$defs/rupture_solver"
           reference_sigma: {$ref: "#/$defs/cohesive_strength"}
           reference_g_c: {$ref: "#/$defs/cohesive_energy"}
           Sigma_t: {$ref: "#/$defs/cohesive_strength"}

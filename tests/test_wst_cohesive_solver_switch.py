@@ -1,0 +1,61 @@
+"""`wst-cohesive --solver quasi-static`: the explicit run's curve contract on a small AC WST, what the AC
+calibration reads, F_v/F_h = tan(phi/2) exact, and a clear error for what the quasi-static solver does not cover."""
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from dem.analysis.wst_cohesive import ac_calibration, read_curve
+from dem.packing import generate_packing, save_packing
+
+AC = ["--ac-e-cmod", "2e10", "--ac-k-ratio", "4.3", "--ac-sigma", "4e6", "--ac-g-c", "100", "--w-i", "0",
+      "--crack-length", "0.012", "--groove-width", "0.008", "--groove-depth", "0.008", "--support-width", "0.006",
+      "--delta-max", "2e-4", "--quiet"]
+
+
+@pytest.fixture(scope="module")
+def packing(tmp_path_factory):
+    path = tmp_path_factory.mktemp("qs") / "p.h5"
+    save_packing(generate_packing(0.04, 0.04, 0.002, 3, progress=False), path)
+    return path
+
+
+def wst(packing, out, *extra):
+    return subprocess.run([sys.executable, "-m", "dem", "wst-cohesive", "--packing", str(packing), *AC, *extra,
+                           "--out", str(out)], capture_output=True, text=True)
+
+
+def test_quasi_static_run_writes_the_curve_contract(packing, tmp_path):
+    out = tmp_path / "qs.nc"
+    p = wst(packing, out, "--solver", "quasi-static", "--n-teeth", "8")
+    assert p.returncode == 0, p.stderr
+    c = read_curve(out)
+    assert c["F_h"].size == c["delta_h"].size == c["F_v"].size > 3
+    assert np.all(np.diff(c["delta_h"]) >= 0) and c["attrs"]["solver"] == "quasi_static"
+    peak = c["F_h"] > 0.05 * c["F_h"].max()
+    assert np.allclose(c["F_v"][peak] / c["F_h"][peak], math.tan(math.radians(7.0)), rtol=1e-10)
+    # G_IC is the work of the envelope over the ligament area, as the explicit analysis computes it
+    work = np.trapezoid(np.concatenate([[0.0], c["F_h"]]), np.concatenate([[0.0], c["delta_h"]]))
+    a = c["attrs"]
+    assert a["G_IC"] == pytest.approx(work / (a["ligament"] * a["t"]), rel=1e-9) and a["n_events"] > 0
+    with xr.open_dataset(out, engine="h5netcdf") as d:
+        assert {"break_x", "break_y", "break_mode", "x", "y", "r", "uy_plates", "path_F_h"} <= set(d.variables)
+        assert "git_commit" in d.attrs and d["F_h"].attrs["units"] == "N"
+    # the AC calibration reads a quasi-static WST as it reads an explicit one
+    dtt = {"f_max": 4e3, "H": 0.04, "t": 1.0, "ac_sigma": 4e6, "energy_width": a["energy_width"], "seed": 3}
+    contact, metrics = ac_calibration([dtt], [{**a, "seed": 3}], {"e_cmod": 2e10, "k_ratio": 4.3}, 2e6, 120.0)
+    assert contact["GIC_over_Gc"] == pytest.approx(a["G_IC"] / 100.0)
+
+
+@pytest.mark.parametrize("extra, key", [(["--w-i", "0.002", "--int-E", "8e5", "--int-sigma", "1.4e4",
+                                          "--int-g-c", "5.5", "--thesis-fit"], "w-i"),
+                                        (["--plate-mu", "0.3"], "plate_mu"),
+                                        (["--test", "dtt", "--grip", "edges"], "test")])
+def test_what_the_quasi_static_solver_does_not_cover_is_a_config_error(packing, tmp_path, extra, key):
+    out = tmp_path / "bad.nc"
+    p = wst(packing, out, "--solver", "quasi-static", *extra)
+    assert p.returncode == 2 and key in p.stderr and "explicit" in p.stderr, p.stderr
+    assert not out.exists()
