@@ -34,6 +34,7 @@ PRIORITY_LONGEST = 40
 # (dem.code_version says which). Snakemake reruns a job when its params change (rerun trigger "params").
 
 try:
+    from dem.campaigns.args import cli_args, number_tag, packing_path as _packing_path
     from dem.code_version import code_version
 except ImportError as err:
     raise WorkflowError(f"the dem package is not importable ({err}); install it (make install) or set PYTHONPATH")
@@ -65,10 +66,10 @@ def metrics_files(wildcards=None):
 
 def packing_path(name, seed="{seed}"):
     """results/packings/{name}/seed{seed}.h5; `name` must be a key of config['packings']."""
-    if name not in config["packings"]:
-        raise WorkflowError(f"no packing named {name!r} in config key packings "
-                            f"(known: {', '.join(config['packings'])})")
-    return f"results/packings/{name}/seed{seed}.h5"
+    try:
+        return _packing_path(config, name, seed)
+    except ConfigError as e:
+        raise WorkflowError(str(e)) from None
 
 
 def wildcard_regex(values):
@@ -76,29 +77,7 @@ def wildcard_regex(values):
     return "|".join(re.escape(str(v)) for v in sorted(values)) or "(?!)"
 
 
-def number_tag(x):
-    """Stable, readable text of a number for file names: 1.0e10 -> '1e+10', 2.5 -> '2.5'."""
-    return f"{float(x):g}"
-
-
 # --- CLI argument builders -------------------------------------------------------------------------------
-
-def cli_args(mapping):
-    """{'e_cmod': 1e10, 'k_ratio': 1.5, 'quiet': True} -> '--e-cmod 10000000000.0 --k-ratio 1.5 --quiet'.
-
-    Floats are written with repr (round-trip exact), True gives a bare flag, False and None are omitted.
-    """
-    out = []
-    for key, value in mapping.items():
-        flag = "--" + key.replace("_", "-")
-        if value is None or value is False:
-            continue
-        if value is True:
-            out.append(flag)
-        else:
-            out.append(f"{flag} {shlex.quote(repr(value) if isinstance(value, float) else str(value))}")
-    return " ".join(out)
-
 
 def engine_args(*keys):
     """CLI flags of the shared engine section, e.g. engine_args('thickness', 'solver')."""
@@ -243,16 +222,6 @@ def _wst_brittle_common(v_h):
 
 def wst_brittle_args(wildcards):
     return f"--a-over-b {WSTB_AB[wildcards.ab]!r} {_wst_brittle_common(WSTB['v_h'])}"
-
-
-def wst_brittle_half_rate_args(wildcards):
-    return f"--a-over-b {WSTB['rate_check']['a_over_b']!r} {_wst_brittle_common(0.5 * WSTB['v_h'])}"
-
-
-def wst_brittle_rate_pair(wildcards=None):
-    rc = WSTB["rate_check"]
-    return [f"results/wst_brittle/runs/ab{number_tag(rc['a_over_b'])}_seed{rc['seed']}.nc",
-            "results/wst_brittle/rate_check/half_rate.nc"]
 
 
 # --- interface model (interface_model.smk), thesis 4.4.3, 4.2, 4.5, 4.6, App. D ------------------------------
