@@ -71,7 +71,7 @@ def main(args) -> int:
             "n_interface_contacts": int(s.interface_contact.sum()), "mean_radius_m": float(np.mean(p.r)),
             "GIC_straight_over_Gc": width_factor * straight_crack_release_ratio(p.r, ci, cj, cross, s.ligament),
             # the most the band can dissipate: every interface contact ruptured (its U_c), per ligament area,
-            # in units of G_c; an IM G_i above it is not the band's fracture (docs/cohesive.md, sixth session)
+            # in units of G_c; an IM G_i above it is not the band's fracture (docs/cohesive.md)
             "G_band_capacity_over_Gc": width_factor * straight_crack_release_ratio(p.r, ci, cj, s.interface_contact,
                                                                                   s.ligament)})
     mean = float(np.mean([r["GIC_straight_over_Gc"] for r in rows]))

@@ -49,8 +49,7 @@ reaches ``stop_opening_factor`` x the opening at the largest F_h so far, after s
 ruptured and, if ``window_force_fraction`` is given, once F_h has fallen to that fraction of F_h,max
 (``"opening"``: a window of the softening branch), or when delta_h reaches ``delta_max``
 (``"delta_max"``). The force condition makes every window hold the softening branch down to that
-fraction of the peak: a window that ends higher leaves the IM's G_i undetermined (measured, docs/cohesive.md,
-"sixth session"). The opening rule is for WSTs whose halves rotate (frictional plates): the
+fraction of the peak: a window that ends higher leaves the IM's G_i undetermined (docs/cohesive.md). The opening rule is for WSTs whose halves rotate (frictional plates): the
 interface then opens like a hinge and its last contacts, near the pivot, open about theta x their
 distance to it, so complete separation of a ductile interface needs openings of many mm (4.4.4 interface, G_c / sigma = 0.39 mm per contact: delta_h of
 order 0.39 mm x H / R); F_h decays slowly instead of dropping below a few percent.
