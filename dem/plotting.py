@@ -38,3 +38,13 @@ def save_figure(fig, path, dpi=130):
     with atomic_path(path) as tmp:
         fig.savefig(tmp, dpi=dpi, format="png")
     plt.close(fig)
+
+
+def finish_figure(fig, ax, path, xlabel, ylabel, title, fontsize=9):
+    """Label, title and legend ``ax`` (legend font 7), lay ``fig`` out and write it (:func:`save_figure`)."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.set_title(title, fontsize=fontsize)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    save_figure(fig, path)

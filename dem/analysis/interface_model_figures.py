@@ -11,15 +11,10 @@ import numpy as np
 
 
 def _finish(fig, ax, path, xlabel, ylabel, title, fontsize=9):
-    """Label, title and legend the axes, then write the figure (dem.plotting.save_figure)."""
-    from dem.plotting import save_figure
+    """Label, title and legend the axes, then write the figure."""
+    from dem.plotting import finish_figure
 
-    ax.set_xlabel(xlabel)
-    ax.set_ylabel(ylabel)
-    ax.set_title(title, fontsize=fontsize)
-    ax.legend(fontsize=7)
-    fig.tight_layout()
-    save_figure(fig, path)
+    finish_figure(fig, ax, path, xlabel, ylabel, title, fontsize)
 
 
 def figures(outdir, convergence, experiments, spec):

@@ -13,6 +13,23 @@ import numpy as np
 from dem.analysis.wst_cohesive import BAND_MIN_FRACTION, fv_band
 
 
+def _curves_breaks_particles(res, p, force_name):
+    """The variables both solvers' runs share: F_h [N], delta_h [m], uy_plates [m] along ``step``, the breaks
+    (x, y [m], mode 1 tension / 2 shear) and the particles (x, y, r [m], material)."""
+    mode = np.array([1 if m == "tension" else 2 for m in res.breaks["mode"]], dtype=np.int8)
+    return {
+        "F_h": ("step", res.force_h, {"units": "N", "long_name": force_name}),
+        "delta_h": ("step", res.delta_h, {"units": "m", "long_name": "opening of the loading groups delta_h"}),
+        "uy_plates": ("step", res.uy_plates, {"units": "m", "long_name": "mean vertical displacement of the plates"}),
+        "break_x": ("break", np.asarray(res.breaks["x"], float), {"units": "m"}),
+        "break_y": ("break", np.asarray(res.breaks["y"], float), {"units": "m"}),
+        "break_mode": ("break", mode, {"flag_values": "1 2", "flag_meanings": "tension shear"}),
+        "x": ("particle", p.x, {"units": "m"}), "y": ("particle", p.y, {"units": "m"}),
+        "r": ("particle", p.r, {"units": "m"}),
+        "material": ("particle", p.material, {"flag_meanings": "AC interface plate"}),
+    }
+
+
 def run_dataset(res, spec, g, ac, itf=None, ratio=None, *, test="wst", grip="mid", v_h, servo_k, plate_rotation,
                 energy_width, int_E=None):
     """(xarray.Dataset without provenance, summary: f_max [N], G_IC [N/m], fv_over_fh_min/max) of one run.
@@ -32,23 +49,13 @@ def run_dataset(res, spec, g, ac, itf=None, ratio=None, *, test="wst", grip="mid
     g_ic = energy / (spec.ligament * t)
     lo, hi = fv_band(res.force_h, res.force_v) if test == "wst" else (math.nan, math.nan)
     lo2, hi2 = fv_band(res.force_h, res.force_v, after_fraction=0.5) if test == "wst" else (math.nan, math.nan)
-    br = res.breaks
-    mode = np.array([1 if m == "tension" else 2 for m in br["mode"]], dtype=np.int8)
     data = {
         "fracture_energy": (("step", "contact_material"), res.fracture_energy,
                             {"units": "J", "long_name": "energy dissipated by damage in the cohesive contacts, "
                              "AC and interface (the solver's account, summed step by step)"}),
         "stored_energy": ("step", res.stored_energy, {"units": "J", "long_name": "elastic energy of the contact "
                           "springs plus kinetic energy"}),
-        "F_h": ("step", res.force_h, {"units": "N", "long_name": "horizontal splitting force F_h"}),
-        "delta_h": ("step", res.delta_h, {"units": "m", "long_name": "opening of the loading groups delta_h"}),
-        "uy_plates": ("step", res.uy_plates, {"units": "m", "long_name": "mean vertical displacement of the plates"}),
-        "break_x": ("break", np.asarray(br["x"], float), {"units": "m"}),
-        "break_y": ("break", np.asarray(br["y"], float), {"units": "m"}),
-        "break_mode": ("break", mode, {"flag_values": "1 2", "flag_meanings": "tension shear"}),
-        "x": ("particle", p.x, {"units": "m"}), "y": ("particle", p.y, {"units": "m"}),
-        "r": ("particle", p.r, {"units": "m"}),
-        "material": ("particle", p.material, {"flag_meanings": "AC interface plate"}),
+        **_curves_breaks_particles(res, p, "horizontal splitting force F_h"),
         **state_variables(res.states),
     }
     coords = {"step": ("step", res.step), "contact_material": ("contact_material", np.array(["ac", "interface"]))}
@@ -137,26 +144,16 @@ def run_dataset_quasi_static(res, spec, g, ac, *, energy_width, plate_rotation):
     t = res.thickness
     lo, hi = fv_band(res.force_h, res.force_v)
     lo2, hi2 = fv_band(res.force_h, res.force_v, after_fraction=0.5)
-    br = res.breaks
-    mode = np.array([1 if m == "tension" else 2 for m in br["mode"]], dtype=np.int8)
     ru = res.rupture
     data = {
-        "F_h": ("step", res.force_h, {"units": "N", "long_name": "horizontal splitting force F_h (the envelope a "
-                                      "displacement-controlled test records)"}),
-        "delta_h": ("step", res.delta_h, {"units": "m", "long_name": "opening of the loading groups delta_h"}),
+        **_curves_breaks_particles(res, p, "horizontal splitting force F_h (the envelope a displacement-controlled "
+                                   "test records)"),
         "F_v": ("step", res.force_v, {"units": "N", "long_name": "vertical force on the plates F_v"}),
-        "uy_plates": ("step", res.uy_plates, {"units": "m", "long_name": "mean vertical displacement of the plates"}),
         "path_F_h": ("event", res.path_force_h, {"units": "N", "long_name": "F_h of the equilibrium path just "
                                                  "before each event (snap-back traced)"}),
         "path_delta_h": ("event", res.path_delta_h, {"units": "m", "long_name": "delta_h of the equilibrium path"}),
         "energy_released": ("event", res.energy_released, {"units": "J", "long_name": "energy the stepped-down "
                                                            "contact's springs lose at the event (Y dD)"}),
-        "break_x": ("break", np.asarray(br["x"], float), {"units": "m"}),
-        "break_y": ("break", np.asarray(br["y"], float), {"units": "m"}),
-        "break_mode": ("break", mode, {"flag_values": "1 2", "flag_meanings": "tension shear"}),
-        "x": ("particle", p.x, {"units": "m"}), "y": ("particle", p.y, {"units": "m"}),
-        "r": ("particle", p.r, {"units": "m"}),
-        "material": ("particle", p.material, {"flag_meanings": "AC interface plate"}),
     }
     coords = {"step": ("step", np.arange(res.force_h.size)), "event": ("event", np.arange(res.path_force_h.size))}
     k_peak = int(np.argmax(res.force_h)) if res.force_h.size else 0
