@@ -32,7 +32,6 @@ target's E and G_IC. One behaviour for both parts: refused beyond the reach, nev
 """
 from __future__ import annotations
 
-import json
 import math
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -71,17 +70,9 @@ class Calibration:
 
 def load_fit(path) -> dict:
     """The coefficients of a fit.json written by ``python -m dem elastic-fit``."""
-    p = Path(path)
-    if not p.is_file():
-        raise ConfigError(f"fit file {str(path)!r}: no such file (run python -m dem elastic-fit)")
-    try:
-        d = json.loads(p.read_text())
-    except json.JSONDecodeError as e:
-        raise ConfigError(f"fit file {str(path)!r} is not JSON: {e}") from None
-    for k in ("nu_a", "nu_b", "e_c", "e_d"):
-        if not isinstance(d.get(k), (int, float)):
-            raise ConfigError(f"fit file {str(path)!r}: key {k!r} missing or not a number")
-    return d
+    from dem.io import read_json
+
+    return read_json(path, "fit file (python -m dem elastic-fit)", ("nu_a", "nu_b", "e_c", "e_d"))
 
 
 def calibrate(E, nu, fit=None, *, thesis=False, max_extrapolation=DEFAULT_MAX_EXTRAPOLATION) -> Calibration:
@@ -158,18 +149,10 @@ _AC_KEYS = ("Sigma_t_over_sigma_n", "GIC_over_Gc", "reference_sigma", "reference
 
 def load_ac(path) -> dict:
     """The measured ratios of an ac_contact.json written by ``python -m dem wst-cohesive-calibrate``."""
-    p = Path(path)
-    if not p.is_file():
-        raise ConfigError(f"AC calibration file {str(path)!r}: no such file (run python -m dem "
-                          "wst-cohesive-calibrate, or snakemake results/wst_cohesive/ac_contact.json)")
-    try:
-        d = json.loads(p.read_text())
-    except json.JSONDecodeError as e:
-        raise ConfigError(f"AC calibration file {str(path)!r} is not JSON: {e}") from None
-    for k in _AC_KEYS:
-        if not (isinstance(d.get(k), (int, float)) and d[k] > 0):
-            raise ConfigError(f"AC calibration file {str(path)!r}: key {k!r} missing or not a positive number")
-    return d
+    from dem.io import read_json
+
+    return read_json(path, "AC calibration file (python -m dem wst-cohesive-calibrate, or snakemake "
+                     "results/wst_cohesive/ac_contact.json)", _AC_KEYS, positive=True)
 
 
 def brittleness(e_cmod, g_c, sigma) -> float:

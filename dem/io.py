@@ -95,3 +95,23 @@ def write_json(out, obj):
     text = json.dumps(_json_clean(obj), indent=2, sort_keys=True, allow_nan=False) + "\n"
     with atomic_path(out) as tmp:
         Path(tmp).write_text(text)
+
+
+def read_json(path, what: str, numbers=(), positive=False) -> dict:
+    """The JSON object in ``path``; ConfigError naming ``what`` (the option or file the user gave) when the file
+    is missing, is not JSON, or lacks one of the keys ``numbers`` as a number (> 0 where ``positive``)."""
+    from dem.errors import ConfigError
+
+    p = Path(path)
+    if not p.is_file():
+        raise ConfigError(f"{what} {str(path)!r}: no such file")
+    try:
+        d = json.loads(p.read_text())
+    except json.JSONDecodeError as e:
+        raise ConfigError(f"{what} {str(path)!r} is not JSON: {e}") from None
+    for k in numbers:
+        v = d.get(k) if isinstance(d, dict) else None
+        if not (isinstance(v, (int, float)) and not isinstance(v, bool) and (v > 0 or not positive)):
+            raise ConfigError(f"{what} {str(path)!r}: key {k!r} missing or not a {'positive ' if positive else ''}"
+                              f"number")
+    return d

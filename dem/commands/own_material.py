@@ -14,17 +14,10 @@ from dem.errors import ConfigError
 
 
 def _read_calibration(path) -> dict:
-    p = Path(path)
-    if not p.is_file():
-        raise ConfigError(f"--calibration {str(path)!r}: no such file (python -m dem calibrate --out)")
-    try:
-        d = json.loads(p.read_text())
-    except json.JSONDecodeError as e:
-        raise ConfigError(f"--calibration {str(path)!r} is not JSON: {e}") from None
-    for k in ("e_cmod", "k_ratio"):
-        if not (isinstance(d.get(k), (int, float)) and d[k] > 0):
-            raise ConfigError(f"--calibration {str(path)!r}: key {k!r} missing or not a positive number")
-    return d
+    """The calibrate --out JSON (e_cmod [Pa], k_ratio [-] > 0); ConfigError naming --calibration otherwise."""
+    from dem.io import read_json
+
+    return read_json(path, "--calibration (python -m dem calibrate --out)", ("e_cmod", "k_ratio"), positive=True)
 
 
 def add_args_arguments(p):
