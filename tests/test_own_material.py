@@ -1,14 +1,10 @@
 """Your own asphalt: the run matrix and its argument strings against the commands' parsers, the example configs,
-the summary's lives and ratios on hand-made runs, and (opt-in, DEM_OWN_MATERIAL_E2E=1) the reduced example
-end to end through Snakemake."""
+the summary's lives and ratios on hand-made runs (the reduced example end to end through Snakemake:
+tests/test_workflow.py, on the reduced run's results)."""
 import copy
 import json
 import math
-import os
 import shlex
-import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -149,33 +145,3 @@ def test_args_command(tmp_path, capsys):
     assert cli(["own-material-args", "--calibration", str(cal)]) == 0
     assert capsys.readouterr().out.split() == ["--e-cmod", "20500000000.0", "--k-ratio", "4.5"]
     assert cli(["own-material-args", "--calibration", str(tmp_path / "none.json")]) == 2
-
-
-@pytest.mark.slow
-@pytest.mark.skipif(os.environ.get("DEM_OWN_MATERIAL_E2E") != "1",
-                    reason="about 60 s of CPU (Snakemake's parse of the workflow about 20 s of it); "
-                           "set DEM_OWN_MATERIAL_E2E=1")
-def test_reduced_example_end_to_end(tmp_path):
-    for name in ("Snakefile",):
-        shutil.copy(ROOT / name, tmp_path / name)
-    for name in ("workflow", "config", "profiles"):
-        shutil.copytree(ROOT / name, tmp_path / name, ignore=shutil.ignore_patterns("__pycache__", ".snakemake"))
-    # the strength part too: an AC calibration file (ratios of the form wst-cohesive-calibrate writes)
-    ac = {"Sigma_t_over_sigma_n": 0.5, "GIC_over_Gc": 0.6, "reference_sigma": 4e6, "reference_G_c": 100.0,
-          "e_cmod": 2e10, "k_ratio": 4.5, "energy_width": "radius", "target_Sigma_t": 2e6, "target_G_IC": 120.0}
-    (tmp_path / "ac.json").write_text(json.dumps(ac))
-    overlay = tmp_path / "config" / "examples" / "my_mix_ci.yaml"
-    overlay.write_text(overlay.read_text().replace("ac_fit: null", "ac_fit: ac.json"))
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")]))
-    env.setdefault("NUMBA_CACHE_DIR", str(ROOT / ".numba_cache"))
-    p = subprocess.run([sys.executable, "-m", "snakemake", "-j2", "own_material", "--configfile",
-                        "config/ci.yaml", "config/examples/my_mix_ci.yaml"], cwd=tmp_path, env=env,
-                       capture_output=True, text=True, timeout=900)
-    assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]
-    md = (tmp_path / "results" / "my_mix_ci" / "summary.md").read_text()
-    d = json.loads((tmp_path / "results" / "my_mix_ci" / "summary.json").read_text())
-    lives = [d["cases"][c]["life"] for c in om.CASES]
-    assert all(v is not None and v > 0 for v in lives)
-    for v in lives:
-        assert f"{v:.4g}" in md
-    assert d["contact"]["g_c"] == pytest.approx(120.0 / 0.6)

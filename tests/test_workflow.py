@@ -296,3 +296,24 @@ def test_e2e_report_opens_in_chromium_with_the_scorecard_and_figures(e2e):
 
     seen, bad = report_check.check(e2e.dir, ["config/ci.yaml"])
     assert not bad, (bad, seen)
+
+
+def test_e2e_own_material_path_runs_on_the_reduced_results(e2e):
+    """README's "Your own asphalt" in its reduced form (config/examples/my_mix_ci.yaml) on the reduced run:
+    calibrate with the run's elastic fit and AC calibration, then the 4PB fatigue of the material without
+    grid, with a bonded grid and with the grid on an interface of K_t; summary.md holds the three lives."""
+    overlay = e2e.dir / "config" / "examples" / "my_mix_ci_e2e.yaml"
+    text = (e2e.dir / "config" / "examples" / "my_mix_ci.yaml").read_text()
+    overlay.write_text(text.replace("elastic_fit: thesis", "elastic_fit: results/elastic/fit.json")
+                       .replace("ac_fit: null", "ac_fit: results/wst_cohesive/ac_contact.json"))
+    p = snakemake(e2e.dir, "-j2", "own_material", "--configfile", "config/ci.yaml", str(overlay.relative_to(e2e.dir)),
+                  package_root=e2e.package, timeout=600)
+    assert p.returncode == 0, f"{p.output[-4000:]}\n{logs_of(e2e.dir)}"
+    out = e2e.dir / "results" / "my_mix_ci"
+    summary = json.loads((out / "summary.json").read_text())
+    lives = [case["life"] for case in summary["cases"].values()]
+    assert len(lives) == 3 and all(v is not None and v > 0 for v in lives), summary["cases"]
+    md = (out / "summary.md").read_text()
+    assert all(f"{v:.4g}" in md for v in lives)
+    ac = json.loads((e2e.dir / "results" / "wst_cohesive" / "ac_contact.json").read_text())
+    assert summary["contact"]["g_c"] == pytest.approx(120.0 / ac["GIC_over_Gc"])   # the run's own AC ratio
