@@ -20,6 +20,9 @@ from dem.config import check_config, deep_merge, load_config, read_yaml
 from dem.errors import ConfigError
 
 ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "benchmarks"))
+import report_check  # noqa: E402  (benchmarks/report_check.py: the Chromium helpers)
+
 SNAKEMAKE = [sys.executable, "-m", "snakemake"]
 IGNORE = shutil.ignore_patterns("__pycache__", "*.pyc", "*.nbi", "*.nbc", ".snakemake")
 
@@ -286,14 +289,10 @@ def test_code_change_reruns_what_it_affects(e2e, tmp_path, command, expected):
     assert "Params have changed" in p.output
 
 
-@pytest.mark.skipif(shutil.which("chromium") is None and shutil.which("chromium-browser") is None,
-                    reason="no Chromium on PATH (Debian: apt-get install chromium)")
+@pytest.mark.skipif(report_check.chromium() is None, reason="no Chromium on PATH (Debian: apt-get install chromium)")
 def test_e2e_report_opens_in_chromium_with_the_scorecard_and_figures(e2e):
     """Snakemake's report of the reduced run, rendered by headless Chromium: the scorecard table (one status
     cell per reference row) and the figures are in the page (benchmarks/report_check.py)."""
-    sys.path.insert(0, str(ROOT / "benchmarks"))
-    import report_check
-
     seen, bad = report_check.check(e2e.dir, ["config/ci.yaml"])
     assert not bad, (bad, seen)
 
