@@ -1,5 +1,5 @@
 """`wst-cohesive --solver quasi-static`: the explicit run's curve contract on a small AC WST, what the AC
-calibration reads, F_v/F_h = tan(phi/2) exact, and a clear error for what the quasi-static solver does not cover."""
+calibration reads, F_v/F_h = tan(phi/2) exact, the interface band's accounts, and a clear error for what the quasi-static solver does not cover."""
 import math
 import subprocess
 import sys
@@ -50,9 +50,27 @@ def test_quasi_static_run_writes_the_curve_contract(packing, tmp_path):
     assert contact["GIC_over_Gc"] == pytest.approx(a["G_IC"] / 100.0)
 
 
-@pytest.mark.parametrize("extra, key", [(["--w-i", "0.002", "--int-E", "8e5", "--int-sigma", "1.4e4",
-                                          "--int-g-c", "5.5", "--thesis-fit"], "w-i"),
-                                        (["--plate-mu", "0.3"], "plate_mu"),
+def test_quasi_static_interface_wst_accounts_for_the_band(packing, tmp_path):
+    """With an interface band the run carries the interface's inputs as the explicit run does, the load
+    ratio stays exact, and the two fracture accounts (AC, interface) add up to what the events released."""
+    out = tmp_path / "itf.nc"
+    p = wst(packing, out, "--solver", "quasi-static", "--n-teeth", "8", "--w-i", "0.004", "--int-E", "8e5",
+            "--int-sigma", "1.4e4", "--int-g-c", "5.5", "--thesis-fit")
+    assert p.returncode == 0, p.stderr
+    c = read_curve(out)
+    a = c["attrs"]
+    assert a["int_sigma"] == 1.4e4 and a["int_g_c"] == 5.5 and a["int_E"] == 8e5 and a["n_interface_contacts"] > 0
+    assert a["int_e_cmod"] == pytest.approx(8e5 / a["int_E_over_Ecmod"], rel=1e-12)
+    peak = c["F_h"] > 0.05 * c["F_h"].max()
+    assert np.allclose(c["F_v"][peak] / c["F_h"][peak], math.tan(math.radians(7.0)), rtol=1e-10)
+    with xr.open_dataset(out, engine="h5netcdf") as d:
+        released = float(d["energy_released"].sum())
+    area = a["ligament"] * a["t"]
+    assert a["G_fracture_interface"] > 0
+    assert (a["G_fracture_ac"] + a["G_fracture_interface"]) * area == pytest.approx(released, rel=1e-9)
+
+
+@pytest.mark.parametrize("extra, key", [(["--plate-mu", "0.3"], "plate_mu"),
                                         (["--test", "dtt", "--grip", "edges"], "test")])
 def test_what_the_quasi_static_solver_does_not_cover_is_a_config_error(packing, tmp_path, extra, key):
     out = tmp_path / "bad.nc"

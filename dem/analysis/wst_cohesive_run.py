@@ -130,8 +130,9 @@ def run_dataset(res, spec, g, ac, itf=None, ratio=None, *, test="wst", grip="mid
     return ds, {"f_max": res.f_max, "G_IC": g_ic, "fv_over_fh_min": lo, "fv_over_fh_max": hi}
 
 
-def run_dataset_quasi_static(res, spec, g, ac, *, energy_width, plate_rotation):
-    """(xarray.Dataset without provenance, summary) of one homogeneous cohesive WST traced by the quasi-static
+def run_dataset_quasi_static(res, spec, g, ac, itf=None, ratio=None, *, energy_width, plate_rotation, int_E=None):
+    """(xarray.Dataset without provenance, summary) of one cohesive WST (homogeneous, or with the interface
+    band ``itf``: ratio and int_E as :func:`run_dataset`) traced by the quasi-static
     solver (a :class:`dem.experiments.wst_cohesive_quasi_static.CohesiveQSResult`): the explicit run's curve
     contract (F_h [N], delta_h [m], F_v [N], uy_plates [m] along ``step``: the displacement-controlled
     envelope; the breaks; the particles) and its attributes (G_IC [N/m] as the explicit analysis computes it,
@@ -145,6 +146,9 @@ def run_dataset_quasi_static(res, spec, g, ac, *, energy_width, plate_rotation):
     lo, hi = fv_band(res.force_h, res.force_v)
     lo2, hi2 = fv_band(res.force_h, res.force_v, after_fraction=0.5)
     ru = res.rupture
+    # the energy the cohesive contacts released, split by material (the explicit run's fracture accounts)
+    dissipated = res.contact_dissipation[:res.n_contacts]
+    on_interface = np.asarray(spec.interface_contact, bool)[:res.n_contacts]
     data = {
         **_curves_breaks_particles(res, p, "horizontal splitting force F_h (the envelope a displacement-controlled "
                                    "test records)"),
@@ -167,7 +171,8 @@ def run_dataset_quasi_static(res, spec, g, ac, *, energy_width, plate_rotation):
         "delta_at_peak": float(res.delta_h[k_peak]) if res.force_h.size else math.nan,
         "n_particles": res.n_particles, "n_contacts": res.n_contacts, "n_plate_contacts": res.n_plate_contacts,
         "n_interface_contacts": res.n_interface_contacts, "n_ruptured": res.n_ruptured, "stop_reason": res.stop_reason,
-        "G_fracture_ac": res.fracture_energy / (spec.ligament * t),
+        "G_fracture_ac": float(dissipated[~on_interface].sum()) / (spec.ligament * t),
+        "G_fracture_interface": float(dissipated[on_interface].sum()) / (spec.ligament * t),
         "F_end_over_F_max": float(res.force_h[-1] / res.f_max) if res.f_max > 0 else math.nan,
         "plate_contact": g.plate_contact, "plate_rotation": plate_rotation, "plate_mu": 0.0,
         "ac_e_cmod": ac.e_cmod, "ac_k_ratio": ac.k_ratio, "ac_sigma": ac.sigma_n, "ac_g_c": ac.g_c, "ac_mu": ac.mu,
@@ -175,17 +180,22 @@ def run_dataset_quasi_static(res, spec, g, ac, *, energy_width, plate_rotation):
         "n_events": int(ru.n_events), "n_solves": int(ru.n_solves), "n_factorisations": int(ru.n_factorisations),
         "cg_iterations": int(ru.cg_iterations), "closure_iterations": int(ru.closure_iterations),
     }
+    if itf is not None:
+        attrs.update({"title": "Cohesive wedge-splitting test with an interface (thesis 4.4), quasi-static solver",
+                      "int_E": int_E, "int_e_cmod": itf.e_cmod, "int_k_ratio": itf.k_ratio,
+                      "int_sigma": itf.sigma_n, "int_g_c": itf.g_c, "int_mu": itf.mu, "int_E_over_Ecmod": ratio})
     ds = xr.Dataset(data, coords=coords, attrs=attrs)
     return ds, {"f_max": res.f_max, "G_IC": res.g_ic, "fv_over_fh_min": lo, "fv_over_fh_max": hi}
 
 
-def quasi_static_run(spec, g, ac, itf=None, *, energy_width, plate_rotation, n_teeth=None, **options):
-    """Run the homogeneous cohesive WST by the sequentially linear solver
-    (:func:`dem.experiments.wst_cohesive_quasi_static.run_homogeneous_quasi_static`, ConfigError for what it
-    does not cover; ``n_teeth`` None: its default) and return :func:`run_dataset_quasi_static`'s (dataset,
-    summary)."""
-    from dem.experiments.wst_cohesive_quasi_static import DEFAULT_N_TEETH, run_homogeneous_quasi_static
+def quasi_static_run(spec, g, ac, itf=None, ratio=None, *, energy_width, plate_rotation, n_teeth=None, int_E=None,
+                     **options):
+    """Run the cohesive WST (homogeneous, or with the interface band ``itf``) by the sequentially linear solver
+    (:func:`dem.experiments.wst_cohesive_quasi_static.run_wst_quasi_static`, ConfigError for what it does not
+    cover; ``n_teeth`` None: its default) and return :func:`run_dataset_quasi_static`'s (dataset, summary)."""
+    from dem.experiments.wst_cohesive_quasi_static import DEFAULT_N_TEETH, run_wst_quasi_static
 
-    res = run_homogeneous_quasi_static(spec, ac, itf, energy_width=energy_width, plate_rotation=plate_rotation,
-                                       n_teeth=DEFAULT_N_TEETH if n_teeth is None else n_teeth, **options)
-    return run_dataset_quasi_static(res, spec, g, ac, energy_width=energy_width, plate_rotation=plate_rotation)
+    res = run_wst_quasi_static(spec, ac, itf, energy_width=energy_width, plate_rotation=plate_rotation,
+                               n_teeth=DEFAULT_N_TEETH if n_teeth is None else n_teeth, **options)
+    return run_dataset_quasi_static(res, spec, g, ac, itf, ratio, energy_width=energy_width,
+                                    plate_rotation=plate_rotation, int_E=int_E)

@@ -107,7 +107,8 @@ def add_run_arguments(p):
                    help="also save the state (positions, contacts, forces, damage, broken flags) every N records; "
                         "default: the peak and the end (python -m dem export-vtk, docs/paraview.md)")
     p.add_argument("--solver", choices=("explicit", "quasi-static"), default="explicit",
-                   help="explicit (the reference) or quasi-static (no time; the homogeneous WST; docs/quasi_static.md)")
+                   help="explicit (the reference) or quasi-static (no time; the WST with frictionless held "
+                        "plates; docs/quasi_static.md)")
     p.add_argument("--n-teeth", type=int, default=None, help="quasi-static: saw teeth per contact (default 64)")
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--out", required=True)
@@ -210,9 +211,10 @@ def run_main(args) -> int:
     spec = build_wst_interface(pk.particles, g) if args.test == "wst" else build_dtt(pk.particles, g, grip=args.grip)
     half = 0.5 * math.radians(args.wedge_angle_deg)
     if args.solver == "quasi-static":
-        ds, s = quasi_static_run(spec, g, ac, itf, test=args.test, stop_fraction=args.stop_fraction,
+        ds, s = quasi_static_run(spec, g, ac, itf, ratio, test=args.test, stop_fraction=args.stop_fraction,
                                  delta_max=args.delta_max, energy_width=args.energy_width, wedge_half_angle=half,
-                                 plate_rotation=args.plate_rotation, plate_mu=args.plate_mu, n_teeth=args.n_teeth)
+                                 plate_rotation=args.plate_rotation, plate_mu=args.plate_mu, n_teeth=args.n_teeth,
+                                 int_E=args.int_E)
         _finish(args, pk, ds)
         print(f"wst (quasi-static): F_max = {s['f_max']:.4g} N  G_IC = {s['G_IC']:.4g} N/m  events = "
               f"{ds.attrs['n_events']}", file=sys.stderr)

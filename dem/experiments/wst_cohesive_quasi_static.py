@@ -170,20 +170,17 @@ def check_supported(*, test="wst", plate_mu=DEFAULT_PLATE_MU, plate_rotation="he
                           f"the hinged plates ('free') need the explicit solver")
 
 
-def run_homogeneous_quasi_static(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMaterial | None, *,
-                                 test="wst", plate_mu=DEFAULT_PLATE_MU, plate_rotation="held", n_teeth=DEFAULT_N_TEETH,
-                                 **options) -> CohesiveQSResult:
-    """:func:`run_cohesive_quasi_static` where it is validated against the explicit engine: the homogeneous AC
-    WST (no interface: ``itf`` None), frictionless held plates; anything else ends with a ConfigError that names
-    the option and the solver that supports it (the ``wst-cohesive --solver quasi-static`` path)."""
+def run_wst_quasi_static(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMaterial | None, *,
+                         test="wst", plate_mu=DEFAULT_PLATE_MU, plate_rotation="held", n_teeth=DEFAULT_N_TEETH,
+                         **options) -> CohesiveQSResult:
+    """:func:`run_cohesive_quasi_static` for what it is validated on against the explicit engine
+    (docs/quasi_static.md): the WST, homogeneous (``itf`` None) or with an interface band, with frictionless
+    held plates; anything else ends with a ConfigError that names the option and the solver that supports it
+    (the ``wst-cohesive --solver quasi-static`` path)."""
     check_supported(test=test, plate_mu=plate_mu, plate_rotation=plate_rotation)
-    if itf is not None:
-        raise ConfigError("--w-i > 0 (an interface) with --solver quasi-static: the quasi-static solver covers the "
-                          "homogeneous WST (w-i = 0), the one validated against the explicit engine; the interface "
-                          "WST runs with --solver explicit")
     if not (isinstance(n_teeth, (int, np.integer)) and n_teeth >= 1):
         raise ConfigError(f"--n-teeth = {n_teeth!r}; allowed: an integer >= 1")
-    return run_cohesive_quasi_static(spec, ac, None, test=test, plate_mu=plate_mu, plate_rotation=plate_rotation,
+    return run_cohesive_quasi_static(spec, ac, itf, test=test, plate_mu=plate_mu, plate_rotation=plate_rotation,
                                      n_teeth=int(n_teeth), **options)
 
 
@@ -288,6 +285,6 @@ def _result(spec, contacts, res: RuptureResult, n_coh, n_plate, n_teeth, wedge_h
         plate_fn_min=res.monitor_before.get("plate_fn_min", np.zeros(0)), rupture=res)
 
 
-__all__ = ["CohesiveQSResult", "run_homogeneous_quasi_static", "DEFAULT_N_TEETH", "DEFAULT_TOOTH_CRITERION", "DEFAULT_TOOTH_PEAKS", "check_supported",
+__all__ = ["CohesiveQSResult", "run_wst_quasi_static", "DEFAULT_N_TEETH", "DEFAULT_TOOTH_CRITERION", "DEFAULT_TOOTH_PEAKS", "check_supported",
            "plate_contacts",
            "run_cohesive_quasi_static"]
