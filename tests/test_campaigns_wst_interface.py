@@ -29,7 +29,8 @@ CONFIG = {
                            "solver": "quasi_static"},
     },
     "wst_interface": {
-        "packing": "itf", "seeds": [1], "default_seeds": [1, 2], "v_h": 0.01, "ramp_opening": 4e-5,
+        "packing": "itf", "seeds": [1], "default_seeds": [1, 2], "solver": "explicit", "v_h": 0.01,
+        "ramp_opening": 4e-5,
         "geometry": {"crack_length": 0.056, "interface_rule": "both"},
         "default": {"E": 8e5, "k_ratio": 1.0, "sigma": 1.4e4, "g_c": 5.5, "w_i": 0.002},
         "sweeps": {"E": {"key": "E", "values": [8e5, 8e6]}, "Sigma": {"key": "sigma", "values": [6e3, 1.4e4]},
@@ -117,6 +118,15 @@ def test_interface_runs_ids_counts_and_arguments():
     dtt = options(runs["dtt/a14mm_seed2"]["args"])
     assert (dtt["--grip"], dtt["--crack-length"], dtt["--int-E"], dtt["--int-g-c"]) == ("mid", "0.014", "1000000.0", "5.0")
     assert "--wedge-angle-deg" not in dtt and "--wedge-angle-deg" not in band
+    # the quasi-static sweeps: no rate, no servo, no window; the servo check and the DTTs stay explicit
+    qs = copy.deepcopy(CONFIG)
+    qs["wst_interface"]["solver"] = "quasi_static"
+    q_runs = I.runs(qs, FIT)
+    q = options(q_runs["wst_interface/E800000_S14000_G5.5_w2mm/seed2"]["args"])
+    assert q["--solver"] == "quasi-static" and q["--int-E"] == "800000.0" and q["--stop-fraction"] == "0.02"
+    assert not {"--v-h", "--servo-every", "--ramp-opening", "--window-force-fraction"} & set(q)
+    assert q_runs["wst_interface/servo_check/seed1"] == servo and q_runs["dtt/a14mm_seed2"] == runs["dtt/a14mm_seed2"]
+    assert {k: v for k, v in q.items() if k != "--solver"} == {k: v for k, v in o.items() if k in q}
     # the thesis's eq 3.12 instead of the fit: no fit file read
     thesis = copy.deepcopy(CONFIG)
     thesis["calibration"]["source"] = "thesis"

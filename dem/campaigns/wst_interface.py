@@ -3,9 +3,11 @@
 Runs (dicts as in dem.campaigns.wst_cohesive; ids are the output paths under results/ without ``.nc``):
 
 * ``wst_interface/{point}/seed{seed}``: every point of the sweeps (their union: a point common to several
-  sweeps runs once), the default point on ``default_seeds``, the others on ``seeds``;
-* ``wst_interface/servo_check/seed{seed}``: the default point at the servo check's rate, with the crack
-  plane's force profile (the F_v/F_h band of eq 4.15, the band check's WST);
+  sweeps runs once), the default point on ``default_seeds``, the others on ``seeds``, by ``solver``
+  (quasi_static: the sequentially linear solver; explicit: the time-stepping engine at ``v_h``);
+* ``wst_interface/servo_check/seed{seed}``: the default point by the explicit engine at the servo check's rate,
+  with the crack plane's force profile (the F_v/F_h band of eq 4.15, the band check's WST, the reference the
+  sweeps' default point is checked against);
 * ``wst_interface/band_check/dtt_seed{seed}``: a face-grip DTT (a = 0) of the band (``python -m dem im-band``);
 * ``dtt/a{a in mm}mm_seed{seed}``: the DTTs of Section 4.5.
 
@@ -75,17 +77,22 @@ def _elastic(config, fit) -> tuple:
     return "--thesis-fit", {}
 
 
-def _interface_run(config, p, v_h, fit) -> tuple:
-    """(args, inputs) of an interface WST at point p and opening rate v_h [m/s]."""
+def _interface_run(config, p, v_h, fit, solver="explicit") -> tuple:
+    """(args, inputs) of an interface WST at point p: by the explicit engine at the opening rate v_h [m/s]
+    (servo of eq 4.15, the IM's window), or by the quasi-static solver (``solver`` "quasi_static": no rate, the
+    path to complete separation)."""
     w = config["wst_interface"]
     opt, inputs = _elastic(config, fit)
+    if solver == "quasi_static":
+        run = {"solver": "quasi-static"}
+    else:
+        run = {**config["wst_cohesive"]["servo"], "v_h": v_h, "ramp_opening": w["ramp_opening"],
+               "stop_opening_factor": w["stop_opening_factor"],
+               "window_force_fraction": w.get("window_force_fraction"), "record_every": w["record_every"]}
     args = cli_args({**law_args(config), "int_E": p["E"], "int_k_ratio": p["k_ratio"], "int_sigma": p["sigma"],
-                     "int_g_c": p["g_c"], "w_i": p["w_i"], **w["geometry"], **config["wst_cohesive"]["servo"],
+                     "int_g_c": p["g_c"], "w_i": p["w_i"], **w["geometry"],
                      "wedge_angle_deg": wedge_angle_deg(config), "plate_rotation": w.get("plate_rotation", "held"),
-                     "v_h": v_h, "ramp_opening": w["ramp_opening"], "stop_fraction": w["stop_fraction"],
-                     "stop_opening_factor": w["stop_opening_factor"],
-                     "window_force_fraction": w.get("window_force_fraction"), "record_every": w["record_every"],
-                     "quiet": True})
+                     "stop_fraction": w["stop_fraction"], **run, "quiet": True})
     return f"--ac-contact {AC_CONTACT} {args} {opt}", {**inputs, "ac": AC_CONTACT}
 
 
@@ -107,7 +114,7 @@ def point_runs(config, fit) -> dict:
     w = config["wst_interface"]
     out = {}
     for tag, p in points(config)[0].items():
-        args, inputs = _interface_run(config, p, w["v_h"], fit)
+        args, inputs = _interface_run(config, p, w["v_h"], fit, w.get("solver", "explicit"))
         for s in seeds(config, tag):
             out[f"wst_interface/{tag}/seed{s}"] = {"packing": packing_path(config, w["packing"], s), "inputs": inputs,
                                                    "args": args, "priority": None}
@@ -182,7 +189,8 @@ def mean_inputs(config) -> dict:
 
 
 def rate_fast_runs(config) -> list:
-    """The default point's runs at the campaign rate on the servo check's specimens (the rate check)."""
+    """The default point's sweep runs (the campaign's solver, or its rate) on the servo check's specimens: what
+    the servo check's explicit run at the thesis's rate checks (wst_int.rate_change)."""
     tag = default_tag(config)
     return [f"results/wst_interface/{tag}/seed{s}.nc" for s in config["wst_interface"]["servo_check"]["seeds"]
             if s in seeds(config, tag)]

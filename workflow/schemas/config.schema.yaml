@@ -618,13 +618,18 @@ properties:
     description: interface WST sweeps (thesis 4.4.4, Tables 4.1-4.4) and direct tension tests (4.5)
     type: object
     additionalProperties: false
-    required: [packing, seeds, default_seeds, v_h, ramp_opening, geometry, default, sweeps, stop_fraction,
+    required: [packing, seeds, default_seeds, solver, v_h, ramp_opening, geometry, default, sweeps, stop_fraction,
                stop_opening_factor, record_every, im_fit, im_load_point,
                dtt, servo_check, band_check]
     properties:
       packing: {type: string}
       seeds: {$ref: "#/$defs/seeds"}
       default_seeds: {$ref: "#/$defs/seeds"}
+      solver:
+        $ref: "#/$defs/rupture_solver"
+        description: >-
+          solver of the sweep points' WSTs: quasi_static (no rate, to complete separation) or explicit (at
+          v_h, with the IM's window); the servo check and the DTTs run explicitly
       ramp_opening:
         description: the opening rate ramps up from 0 until delta_h reaches this (no inertial spike)
         unit: m
@@ -1052,8 +1057,8 @@ $defs:
 
   rupture_solver:
     description: >-
-      solver of a brittle rupture campaign (docs/rupture.md): explicit (the time-stepping engine, the
-      reference; rates and damping) or quasi_static (the sequentially linear solver: no time, no rate)
+      solver of a rupture campaign (docs/rupture.md, docs/quasi_static.md): explicit (the time-stepping engine,
+      the reference; rates and damping) or quasi_static (the sequentially linear solver: no time, no rate)
     enum: [quasi_static, explicit]
 
   length:
