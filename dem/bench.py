@@ -29,9 +29,13 @@ Cases are registered in :data:`CASES` (name -> function(args) -> dict of figures
   compilation excluded (a small plate is run first). ``--rupture-packing`` reuses a packing file (else it
   is generated, not timed); ``--rupture-skip-explicit`` times the quasi-static run only. Figures per solver:
   wall_s, sigma_max; quasi-static: n_events, n_solves, n_factorisations, cg_iterations,
-  closure_iterations, n_detached; explicit: n_steps, n_breaks; and the ratio of the wall times.
-  (The interface WST of issue 25 is not in this case: its frictional plates and servo are not supported by
-  the quasi-static solver.)
+  closure_iterations, n_detached; explicit: n_steps, n_breaks; and the ratio of the wall times. Then, under
+  ``wst_interface``, the interface WST default point of thesis 4.4.4 (200 mm x 220 mm, mean radius 2 mm,
+  seed 1, about 2,900 particles; :data:`RUPTURE_WST_CASE`: the AC at fixed contact values, the interface
+  E_int 0.8 MPa through the thesis's eq 3.12, sigma 14 kPa, G_c 5.5 N/m, w_i 2 mm; frictionless held plates)
+  by the quasi-static solver (to complete separation) and by the explicit engine at ``--rupture-wst-v-h``
+  (default the sweeps' 0.01 m/s; to 2 x the peak's opening and F_h <= 0.4 F_h,max, the campaign's window):
+  wall_s, f_max; quasi-static: n_events, n_solves, n_factorisations, cg_iterations; explicit: n_steps.
 """
 from __future__ import annotations
 
@@ -71,6 +75,8 @@ def add_arguments(parser):
                         help="rupture: explicit band velocity [m/s] (default 0.01, the campaign's)")
     parser.add_argument("--rupture-skip-explicit", action="store_true",
                         help="rupture: time the quasi-static solver only")
+    parser.add_argument("--rupture-wst-v-h", type=float, default=0.01,
+                        help="rupture: explicit opening rate of the interface WST [m/s] (default 0.01, the sweeps')")
     parser.add_argument("--repeat", type=int, default=None,
                         help="timed runs (per size); the best is reported (default: engine 3, packing 1)")
 
@@ -296,8 +302,8 @@ def case_rupture(args) -> dict:
     out = {"single_threaded": True, "params": dict(rc), "n_particles": int(pk.particles.n),
            "command": "python -m dem bench --case rupture" + (f" --rupture-packing {args.rupture_packing}"
                                                                if args.rupture_packing else "")
-           + f" --rupture-velocity {args.rupture_velocity}" + (" --rupture-skip-explicit"
-                                                             if args.rupture_skip_explicit else "")}
+           + f" --rupture-velocity {args.rupture_velocity} --rupture-wst-v-h {args.rupture_wst_v_h}"
+           + (" --rupture-skip-explicit" if args.rupture_skip_explicit else "")}
     runs = []
     cpus = []
     for _ in range(args.repeat):
@@ -322,7 +328,56 @@ def case_rupture(args) -> dict:
                            "n_breaks": len(ex.breaks["step"]), "velocity": args.rupture_velocity}
         out["explicit_over_quasi_static_wall"] = wall / out["quasi_static"]["wall_s"]
         out["sigma_max_difference"] = (qs.sigma_max - ex.sigma_max) / ex.sigma_max
+    out["wst_interface"] = _rupture_wst_interface(args)
     out["wall_s"] = out["quasi_static"]["wall_s"]
+    return out
+
+
+#: the interface WST of the rupture case: the default point of thesis 4.4.4 with fixed AC contact values
+RUPTURE_WST_CASE = {"width": 0.2, "height": 0.22, "r_mean": 0.002, "seed": 1, "crack_length": 0.056,
+                    "groove_width": 0.03, "groove_depth": 0.028, "support_width": 0.008, "w_i": 0.002,
+                    "ac_e_cmod": 2.0e10, "ac_k_ratio": 4.3, "ac_sigma": 4.0e6, "ac_g_c": 100.0, "mu": 0.5,
+                    "int_E": 8.0e5, "int_k_ratio": 1.0, "int_sigma": 1.4e4, "int_g_c": 5.5, "stop_fraction": 0.02}
+
+
+def _rupture_wst_interface(args) -> dict:
+    """The interface WST of the rupture case, quasi-static and explicit (module docstring)."""
+    from dem.analysis.elastic import THESIS
+    from dem.analysis.wst_cohesive import e_over_ecmod
+    from dem.experiments.wst_cohesive import CohesiveMaterial, run_cohesive
+    from dem.experiments.wst_cohesive_quasi_static import run_wst_quasi_static
+    from dem.packing import generate_packing
+    from dem.specimens.wst_interface import InterfaceGeometry, build_wst_interface
+
+    wc = RUPTURE_WST_CASE
+    if not args.rupture_wst_v_h > 0:
+        raise ConfigError(f"--rupture-wst-v-h must be > 0 m/s, got {args.rupture_wst_v_h}")
+    ac = CohesiveMaterial(wc["ac_e_cmod"], wc["ac_k_ratio"], wc["ac_sigma"], wc["ac_sigma"], wc["ac_g_c"], wc["mu"])
+    ratio = e_over_ecmod(wc["int_k_ratio"], THESIS)
+    itf = CohesiveMaterial(wc["int_E"] / ratio, wc["int_k_ratio"], wc["int_sigma"], wc["int_sigma"], wc["int_g_c"],
+                           wc["mu"])
+    pk = generate_packing(wc["width"], wc["height"], wc["r_mean"], seed=wc["seed"], progress=False)
+    geom = InterfaceGeometry(width=wc["width"], height=wc["height"], crack_length=wc["crack_length"], w_i=wc["w_i"],
+                             groove_width=wc["groove_width"], groove_depth=wc["groove_depth"],
+                             support_width=wc["support_width"])
+    spec = build_wst_interface(pk.particles, geom)
+    out = {"params": {**wc, "int_E_over_Ecmod": ratio}, "n_particles": int(pk.particles.n),
+           "n_interface_contacts": int(np.count_nonzero(spec.interface_contact))}
+    t0 = time.perf_counter()
+    qs = run_wst_quasi_static(spec, ac, itf, stop_fraction=wc["stop_fraction"])
+    r = qs.rupture
+    out["quasi_static"] = {"wall_s": time.perf_counter() - t0, "f_max": qs.f_max, "n_events": r.n_events,
+                           "n_solves": r.n_solves, "n_factorisations": r.n_factorisations,
+                           "cg_iterations": r.cg_iterations, "stop_reason": qs.stop_reason}
+    if not args.rupture_skip_explicit:
+        t0 = time.perf_counter()
+        ex = run_cohesive(build_wst_interface(pk.particles, geom), ac, itf, v_h=args.rupture_wst_v_h,
+                          stop_fraction=wc["stop_fraction"], stop_opening_factor=2.0, window_force_fraction=0.4,
+                          ramp_opening=4.0e-5, progress=False)
+        wall = time.perf_counter() - t0
+        out["explicit"] = {"wall_s": wall, "f_max": ex.f_max, "n_steps": int(ex.n_steps), "v_h": args.rupture_wst_v_h}
+        out["explicit_over_quasi_static_wall"] = wall / out["quasi_static"]["wall_s"]
+        out["f_max_difference"] = (qs.f_max - ex.f_max) / ex.f_max
     return out
 
 

@@ -127,6 +127,13 @@ def test_interface_runs_ids_counts_and_arguments():
     assert not {"--v-h", "--servo-every", "--ramp-opening", "--window-force-fraction"} & set(q)
     assert q_runs["wst_interface/servo_check/seed1"] == servo and q_runs["dtt/a14mm_seed2"] == runs["dtt/a14mm_seed2"]
     assert {k: v for k, v in q.items() if k != "--solver"} == {k: v for k, v in o.items() if k in q}
+    # what the quasi-static solver does not have is a config error at the run matrix, naming both keys
+    for key, value, named in (("plate_rotation", "free", "wst_interface.plate_rotation"),
+                              ("plate_mu", 0.5, "cohesive_law.plate_mu")):
+        bad = copy.deepcopy(qs)
+        (bad["cohesive_law"] if key == "plate_mu" else bad["wst_interface"])[key] = value
+        with pytest.raises(ConfigError, match=f"{named}.*wst_interface.solver"):
+            I.runs(bad, FIT)
     # the thesis's eq 3.12 instead of the fit: no fit file read
     thesis = copy.deepcopy(CONFIG)
     thesis["calibration"]["source"] = "thesis"

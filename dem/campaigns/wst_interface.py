@@ -65,6 +65,15 @@ def check(config) -> None:
         raise ConfigError(f"config wst_interface.im_load_point = 'pivot' needs wst_interface.plate_rotation = 'free' "
                           f"(got {rotation!r}): a held plate carries a couple besides its force, so its pivot is not "
                           "a load point")
+    if w.get("solver", "explicit") == "quasi_static" and rotation != "held":
+        raise ConfigError(f"config wst_interface.plate_rotation = {rotation!r} with wst_interface.solver = "
+                          "'quasi_static': the quasi-static solver has held plates only; hinged plates need "
+                          "wst_interface.solver: explicit")
+    plate_mu = config["cohesive_law"].get("plate_mu")
+    if w.get("solver", "explicit") == "quasi_static" and not plate_mu == 0:
+        raise ConfigError(f"config cohesive_law.plate_mu = {plate_mu!r} with wst_interface.solver = 'quasi_static': "
+                          "the quasi-static solver has frictionless plates only (plate_mu: 0); plate friction "
+                          "needs wst_interface.solver: explicit")
     if not set(w["band_check"]["seeds"]) <= set(w["servo_check"]["seeds"]):
         raise ConfigError(f"config wst_interface.band_check.seeds = {w['band_check']['seeds']} must be a subset of "
                           f"wst_interface.servo_check.seeds = {w['servo_check']['seeds']} (im-band reads both runs)")
