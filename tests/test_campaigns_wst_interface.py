@@ -181,3 +181,23 @@ def test_the_readers_arguments():
     cfg = copy.deepcopy(CONFIG)
     cfg["interface_model"].update({"n_springs": 72, "x_f": 0.028})
     assert I.band_im_args(cfg) == "--n-springs 72 --x-f 0.028 --wedge-angle-deg 14.0"
+
+
+def test_the_thesis_scale_config_has_the_thesis_design():
+    """config/config.yaml's Chapter 4 matrix (the dry run of tests/test_workflow.py counts one job per run):
+    4 rates, 4 radii x 3 seeds, the AC calibration's DTT and WST, 16 interface points x 3 specimens, the servo
+    check, the band check's DTT, 3 DTT crack lengths x 3 specimens."""
+    from pathlib import Path
+
+    from dem.config import load_config
+
+    cfg = load_config(Path(__file__).resolve().parents[1] / "config" / "config.yaml")
+    wc, wi = C.runs(cfg, CAL), I.runs(cfg, FIT)
+    kind = {}
+    for rid in {**wc, **wi}:
+        head = rid.split("/")
+        kind.setdefault(head[1] if head[0] in ("wst_cohesive", "wst_interface") else head[0], []).append(rid)
+    points = [k for k in kind if k not in ("rate", "size", "ac", "servo_check", "band_check", "dtt")]
+    assert (len(kind["rate"]), len(kind["size"]), len(kind["ac"])) == (4, 12, 2)
+    assert len(points) == 16 and sum(len(kind[p]) for p in points) == 48
+    assert (len(kind["servo_check"]), len(kind["band_check"]), len(kind["dtt"])) == (1, 1, 9)

@@ -16,6 +16,8 @@ from pathlib import Path
 
 import pytest
 
+from dem.campaigns import wst_cohesive as wstc_campaign
+from dem.campaigns import wst_interface as wsti_campaign
 from dem.config import check_config, deep_merge, load_config, read_yaml
 from dem.errors import ConfigError
 
@@ -127,11 +129,12 @@ def test_thesis_scale_dry_run(tmp_path):
     # the packings of the calibration chains that gate the interface campaign start first (order only):
     # elastic (5 seeds), the AC calibration's block (1) and WST (wst_coh_r2: 3 seeds), the interface (3)
     assert counts["packing_calibration"] == 5 + 1 + 3 + 3
-    # one wst-cohesive job per run (dem.campaigns): 4 rates, 4 radii x 3 seeds, the AC calibration's DTT and
-    # WST, 16 interface points x 3 specimens, the servo check, the band check's face-grip DTT, 3 DTT crack
-    # lengths x 3 specimens; a mean curve per point and the servo check's; the band check's im-band reading
-    assert counts["wst_cohesive_run"] == 4 + 12 + 2 + 48 + 1 + 1 + 9
-    assert counts["wst_int_mean"] == 16 + 1 and counts["wst_int_band_im"] == 1
+    # one wst-cohesive job per run of the Chapter 4 run matrices (their design: tests/test_campaigns_wst_interface.py),
+    # a mean curve per point and the servo check's, the band check's im-band reading
+    cfg = load_config(ROOT / "config" / "config.yaml")
+    matrix = {**wstc_campaign.runs(cfg, "calibration.json"), **wsti_campaign.runs(cfg, "fit.json")}
+    assert counts["wst_cohesive_run"] == len(matrix)
+    assert counts["wst_int_mean"] == len(wsti_campaign.mean_inputs(cfg)) and counts["wst_int_band_im"] == 1
     # 5 E_cmod values at k_ratio = 1 and 8 k_ratio values at 10 GPa share one point: 12 points x 5 seeds
     assert counts["elastic_ctt"] == 60
     # 12 crack lengths x 5 seeds (thesis 3.5.3.1); 6 a/b x 5 seeds (thesis 3.6)
