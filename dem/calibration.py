@@ -36,7 +36,7 @@ import math
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
-from dem.analysis.elastic import THESIS, THESIS_K_RATIO_RANGE
+from dem.analysis.elastic import THESIS, THESIS_K_RATIO_RANGE, evaluate
 from dem.errors import ConfigError
 
 DEFAULT_MAX_EXTRAPOLATION = 0.05
@@ -106,18 +106,18 @@ def calibrate(E, nu, fit=None, *, thesis=False, max_extrapolation=DEFAULT_MAX_EX
         source = str(fit) if isinstance(fit, (str, Path)) else "fit dict"
         plane = str(d.get("plane", "stress"))
         per_seed = d.get("per_seed") or {}
-    a, b, c, dd = co["nu_a"], co["nu_b"], co["e_c"], co["e_d"]
+    a, b = co["nu_a"], co["nu_b"]
     if not a > 0:
         raise ConfigError(f"fit coefficient nu_a = {a!r} <= 0: nu does not grow with k_ratio, cannot invert")
     lo, hi = kmin / (1.0 + max_extrapolation), kmax * (1.0 + max_extrapolation)
-    nu_lo, nu_hi = a * math.log(lo) + b, a * math.log(hi) + b
-    k_ratio = math.exp((nu - b) / a)
+    nu_lo, nu_hi = (float(evaluate(co, k)[0]) for k in (lo, hi))
+    k_ratio = math.exp((nu - b) / a)  # eq 3.11 inverted
     if not lo <= k_ratio <= hi:
         raise ConfigError(
             f"nu = {nu!r} is outside the reach of the fit ({source}): it needs k_ratio = {k_ratio:.4g}, but the "
             f"fit covers k_ratio {kmin:g} to {kmax:g} (+/- {100 * max_extrapolation:g} %), i.e. "
             f"{nu_lo:.4f} <= nu <= {nu_hi:.4f}")
-    ratio = c * math.log(k_ratio) + dd
+    ratio = float(evaluate(co, k_ratio)[1])
     if not ratio > 0:
         raise ConfigError(f"the fit gives E / E_cmod = {ratio!r} <= 0 at k_ratio = {k_ratio:.4g}")
     e_cmod = E / ratio
@@ -132,9 +132,9 @@ def _seed_spread(per_seed, k_ratio, e_cmod):
     """Std (ddof = 1) over the fit's seeds of the nu [-] and E [Pa] each seed's fit gives at (e_cmod, k_ratio)."""
     if len(per_seed) < 2:
         return None, None
-    x = math.log(k_ratio)
-    nus = [float(p["nu_a"]) * x + float(p["nu_b"]) for p in per_seed.values()]
-    es = [(float(p["e_c"]) * x + float(p["e_d"])) * e_cmod for p in per_seed.values()]
+    fits = [evaluate({k: float(p[k]) for k in ("nu_a", "nu_b", "e_c", "e_d")}, k_ratio) for p in per_seed.values()]
+    nus = [float(nu) for nu, _ in fits]
+    es = [float(ratio) * e_cmod for _, ratio in fits]
 
     def std(v):
         m = sum(v) / len(v)
