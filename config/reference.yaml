@@ -376,8 +376,8 @@ rows:
         convergence is first reached above 20 springs and no later than 25 (21 <= n <= 25): "more than 20"
         says where convergence starts, and 25 is the last n the thesis shows as the same.
       other: >-
-        n <= 20 (converging with fewer springs than the thesis also passes), the earlier form of this row:
-        it does not test the thesis's "more than 20".
+        n <= 20 (converging with fewer springs than the thesis also passes): it does not test the thesis's
+        "more than 20".
     reason: '"more than 20" and "the same for n equal to 10 to 25": 21 to 25'
 
   - id: dtt.best_a
@@ -407,8 +407,7 @@ rows:
         IM's Sigma_i) is itself said to overestimate "the tensile strength", so that strength cannot be the
         homogeneous curve's peak.
       other: >-
-        the homogeneous IM's peak, the Sigma_i the IM identifies on the WST of the same interface (the earlier
-        form of this row)
+        the homogeneous IM's peak, the Sigma_i the IM identifies on the WST of the same interface
       other_metric: dtt.best_a_vs_Sigma_i
 
   - id: kim.K_IC
