@@ -393,8 +393,11 @@ def main(args) -> int:
         args.repeat = DEFAULT_REPEAT.get(args.case, 1)
     if args.repeat < 1:
         raise ConfigError(f"--repeat must be >= 1, got {args.repeat}")
+    from dem.provenance import provenance
+
     result = {"case": args.case, "machine": machine_info()}
     result.update(CASES[args.case](args))
+    result["provenance"] = provenance({k: v for k, v in vars(args).items() if not k.startswith("_")})
     if args.json:
         print(json.dumps(result, indent=2))
     else:

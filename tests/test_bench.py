@@ -15,6 +15,9 @@ def test_engine_case_runs_on_a_tiny_lattice_and_reports_positive_figures(capsys)
     out = json.loads(capsys.readouterr().out)
     assert out["case"] == "engine"
     assert set(out["sizes"]) == {"36", "40"}
+    # the result carries its provenance (commit, package versions, the arguments)
+    assert {"git_commit", "package_versions"} <= set(out["provenance"])
+    assert json.loads(out["provenance"]["config"])["steps"] == 30
     for size, fig in out["sizes"].items():
         assert fig["n_particles"] == int(size)
         assert fig["n_contacts"] > fig["n_particles"]  # a bonded triangular lattice: about 3 per particle
