@@ -124,7 +124,8 @@ def test_interface_runs_ids_counts_and_arguments():
     q_runs = I.runs(qs, FIT)
     q = options(q_runs["wst_interface/E800000_S14000_G5.5_w2mm/seed2"]["args"])
     assert q["--solver"] == "quasi-static" and q["--int-E"] == "800000.0" and q["--stop-fraction"] == "0.02"
-    assert not {"--v-h", "--servo-every", "--ramp-opening", "--window-force-fraction"} & set(q)
+    assert not {"--v-h", "--servo-every", "--ramp-opening", "--record-every"} & set(q)
+    assert (q["--stop-opening-factor"], q["--window-force-fraction"]) == ("2.0", "0.4")  # the IM's window
     assert q_runs["wst_interface/servo_check/seed1"] == servo and q_runs["dtt/a14mm_seed2"] == runs["dtt/a14mm_seed2"]
     assert {k: v for k, v in q.items() if k != "--solver"} == {k: v for k, v in o.items() if k in q}
     # what the quasi-static solver does not have is a config error at the run matrix, naming both keys

@@ -15,23 +15,27 @@ from dem.state import Contacts, Particles
 AC = CohesiveMaterial(1e10, 4.5, 5e4, 5e4, 0.3, 0.5)   # the 4.3.2 contact values (config wst_cohesive.material)
 
 
+def _lattice(width, height, r):
+    """Particles of a triangular lattice of equal disks of radius r [m] filling width x height [m]."""
+    xs, ys = [], []
+    for row in range(int(height / (math.sqrt(3) * r)) + 1):
+        y = r + row * math.sqrt(3) * r
+        if y > height - r + 1e-12:
+            break
+        x = r + (row % 2) * r
+        while x <= width - r + 1e-12:
+            xs.append(x)
+            ys.append(y)
+            x += 2 * r
+    return Particles(x=xs, y=ys, r=np.full(len(xs), r))
+
+
 @pytest.fixture(scope="module")
 def small_wst():
     """A 40 mm square WST on a triangular lattice of 2 mm disks (a = 14 mm, groove 8 x 8 mm), to rupture."""
     from dem.specimens.wst_interface import InterfaceGeometry, build_wst_interface
 
-    r = 0.002
-    xs, ys = [], []
-    for row in range(int(0.04 / (math.sqrt(3) * r)) + 1):
-        y = r + row * math.sqrt(3) * r
-        if y > 0.04 - r + 1e-12:
-            break
-        x = r + (row % 2) * r
-        while x <= 0.04 - r + 1e-12:
-            xs.append(x)
-            ys.append(y)
-            x += 2 * r
-    p = Particles(x=xs, y=ys, r=np.full(len(xs), r))
+    p = _lattice(0.04, 0.04, 0.002)
     g = InterfaceGeometry(width=0.04, height=0.04, crack_length=0.014, w_i=0.0, groove_width=0.008,
                           groove_depth=0.008)
     spec = build_wst_interface(p, g)
@@ -139,3 +143,36 @@ def test_line_sawtooth_conserves_u_c_with_its_peaks_on_the_softening_line():
     for a, b in zip(stretch, stretch[1:]):
         assert b < 0.6 * a
     assert stretch[-1] > 0.4 * stretch[-2]
+
+
+def test_the_window_is_a_prefix_of_the_path_that_meets_the_explicit_rule():
+    """stop_opening_factor / window_force_fraction end the traced path where the explicit run's window would:
+    the windowed path is the full path's first events, bit for bit, and its last event is the first one after
+    the peak (and a rupture) with the opening >= factor x the peak's and the force after the drop <= the
+    fraction of the peak."""
+    from dem.experiments.wst_cohesive_quasi_static import window
+
+    lattice = _lattice(0.04, 0.04, 0.002)
+    from dem.specimens.wst_interface import InterfaceGeometry, build_wst_interface
+
+    g = InterfaceGeometry(width=0.04, height=0.04, crack_length=0.014, w_i=0.0, groove_width=0.008,
+                          groove_depth=0.008)
+    full = run_cohesive_quasi_static(build_wst_interface(lattice, g), AC, None, n_teeth=4, max_events=400)
+    ru = full.rupture
+    factor, fraction = 1.5, 0.5
+    cut = window(ru, factor, fraction)
+    n = cut.n_events
+    assert cut.stopped_by == "opening" and 0 < n < ru.n_events
+    for name in ("load_factor", "envelope_factor", "envelope_force_after", "break_contact", "energy_released"):
+        assert np.array_equal(getattr(cut, name), getattr(ru, name)[:n])
+    d, f, k = ru.envelope_factor, ru.envelope_force_after, ru.peak_index
+    meets = (np.arange(ru.n_events) > k) & (d >= factor * d[k]) & (f <= fraction * ru.peak_force)
+    meets &= np.cumsum(ru.is_break) > 0
+    assert meets[n - 1] and not meets[:n - 1].any()
+    # through the experiment: the same prefix, the stop named as the explicit run names it
+    res = run_cohesive_quasi_static(build_wst_interface(lattice, g), AC, None, n_teeth=4, max_events=400,
+                                    stop_opening_factor=factor, window_force_fraction=fraction)
+    assert res.stop_reason == "opening" and res.rupture.n_events == n
+    assert np.array_equal(res.delta_h[:2 * n + 1], np.concatenate([[0.0], np.repeat(d[:n], 2)]))
+    with pytest.raises(ConfigError, match="window_force_fraction"):
+        run_cohesive_quasi_static(build_wst_interface(lattice, g), AC, None, window_force_fraction=0.5)

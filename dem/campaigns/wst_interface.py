@@ -88,16 +88,16 @@ def _elastic(config, fit) -> tuple:
 
 def _interface_run(config, p, v_h, fit, solver="explicit") -> tuple:
     """(args, inputs) of an interface WST at point p: by the explicit engine at the opening rate v_h [m/s]
-    (servo of eq 4.15, the IM's window), or by the quasi-static solver (``solver`` "quasi_static": no rate, the
-    path to complete separation)."""
+    (servo of eq 4.15), or by the quasi-static solver (``solver`` "quasi_static": no rate, no servo); either
+    ends at the IM's window (stop_opening_factor, window_force_fraction)."""
     w = config["wst_interface"]
     opt, inputs = _elastic(config, fit)
+    window = {"stop_opening_factor": w["stop_opening_factor"], "window_force_fraction": w.get("window_force_fraction")}
     if solver == "quasi_static":
-        run = {"solver": "quasi-static"}
+        run = {"solver": "quasi-static", **window}
     else:
-        run = {**config["wst_cohesive"]["servo"], "v_h": v_h, "ramp_opening": w["ramp_opening"],
-               "stop_opening_factor": w["stop_opening_factor"],
-               "window_force_fraction": w.get("window_force_fraction"), "record_every": w["record_every"]}
+        run = {**config["wst_cohesive"]["servo"], "v_h": v_h, "ramp_opening": w["ramp_opening"], **window,
+               "record_every": w["record_every"]}
     args = cli_args({**law_args(config), "int_E": p["E"], "int_k_ratio": p["k_ratio"], "int_sigma": p["sigma"],
                      "int_g_c": p["g_c"], "w_i": p["w_i"], **w["geometry"],
                      "wedge_angle_deg": wedge_angle_deg(config), "plate_rotation": w.get("plate_rotation", "held"),

@@ -214,7 +214,8 @@ def run_main(args) -> int:
         ds, s = quasi_static_run(spec, g, ac, itf, ratio, test=args.test, stop_fraction=args.stop_fraction,
                                  delta_max=args.delta_max, energy_width=args.energy_width, wedge_half_angle=half,
                                  plate_rotation=args.plate_rotation, plate_mu=args.plate_mu, n_teeth=args.n_teeth,
-                                 int_E=args.int_E)
+                                 int_E=args.int_E, stop_opening_factor=args.stop_opening_factor,
+                                 window_force_fraction=args.window_force_fraction)
         _finish(args, pk, ds)
         print(f"wst (quasi-static): F_max = {s['f_max']:.4g} N  G_IC = {s['G_IC']:.4g} N/m  events = "
               f"{ds.attrs['n_events']}", file=sys.stderr)

@@ -352,6 +352,22 @@ def plate_moment(sim, idx, px, py) -> float:
     return float(np.sum((sim.p.x[idx] - px) * f[:, 1] - (sim.p.y[idx] - py) * f[:, 0]) + np.sum(f[:, 2]))
 
 
+def check_window(stop_fraction, stop_opening_factor, window_force_fraction) -> None:
+    """ConfigError where the window of the softening branch (module docstring: the ``"opening"`` stop) is not
+    well posed: stop_opening_factor > 1 or None; window_force_fraction in (stop_fraction, 1), with an opening
+    factor, or None."""
+    if stop_opening_factor is not None and not (stop_opening_factor > 1 and math.isfinite(stop_opening_factor)):
+        raise ConfigError(f"stop_opening_factor = {stop_opening_factor!r}; allowed: a number > 1 (or none)")
+    if window_force_fraction is not None:
+        if not 0 < window_force_fraction < 1:
+            raise ConfigError(f"window_force_fraction = {window_force_fraction!r}; allowed: 0 < f < 1 (or none)")
+        if stop_opening_factor is None:
+            raise ConfigError("window_force_fraction is a condition of the opening rule; give stop_opening_factor too")
+        if not window_force_fraction > stop_fraction:
+            raise ConfigError(f"window_force_fraction = {window_force_fraction!r} must be > stop_fraction = "
+                              f"{stop_fraction!r} (the force rule would end the run first)")
+
+
 def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMaterial | None, *, test="wst",
                  v_h=1e-3, eta=0.5, servo=True, servo_every=1, servo_k="active", ramp_steps=2000, ramp_opening=None,
                  alpha=0.7, beta_visc=0.0, record_every=200, stop_fraction=0.02,
@@ -390,16 +406,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         raise ConfigError(f"eta = {eta!r}; the servo factor of eq 4.15 must be > 0")
     if int(ramp_steps) < 0:
         raise ConfigError(f"ramp_steps = {ramp_steps!r}; it must be an integer >= 0")
-    if stop_opening_factor is not None and not (stop_opening_factor > 1 and math.isfinite(stop_opening_factor)):
-        raise ConfigError(f"stop_opening_factor = {stop_opening_factor!r}; allowed: a number > 1 (or none)")
-    if window_force_fraction is not None:
-        if not 0 < window_force_fraction < 1:
-            raise ConfigError(f"window_force_fraction = {window_force_fraction!r}; allowed: 0 < f < 1 (or none)")
-        if stop_opening_factor is None:
-            raise ConfigError("window_force_fraction is a condition of the opening rule; give stop_opening_factor too")
-        if not window_force_fraction > stop_fraction:
-            raise ConfigError(f"window_force_fraction = {window_force_fraction!r} must be > stop_fraction = "
-                              f"{stop_fraction!r} (the force rule would end the run first)")
+    check_window(stop_fraction, stop_opening_factor, window_force_fraction)
     if plate_mu is not None and not (plate_mu >= 0 and math.isfinite(plate_mu)):
         raise ConfigError(f"plate_mu = {plate_mu!r}; the plates' friction coefficient must be a number >= 0")
     if plate_rotation not in PLATE_ROTATIONS:

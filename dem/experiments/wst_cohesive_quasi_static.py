@@ -37,20 +37,23 @@ The specimen, materials and contacts are those of :func:`dem.experiments.wst_coh
   F_h,max, or before the opening exceeds ``delta_max`` (default 5 % of the ligament, as there); or before
   an event after which the plate and broken contacts find no consistent set of states (a cycle:
   ``"closure_cycle"``, late in the tail of the softening, where the halves rotate on few plate contacts).
+- **Window**: with ``stop_opening_factor`` (and ``window_force_fraction``) the path ends where the explicit
+  run's window would end it (``"opening"``, :func:`window`): the interface sweeps' IM fits read the same
+  part of the softening branch from either solver.
 
 Units: SI (m, N, J).
 """
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields, replace
 
 import numpy as np
 
 from dem import detection
 from dem.errors import ConfigError
-from dem.experiments.wst_cohesive import (DEFAULT_PLATE_MU, WEDGE_HALF_ANGLE, CohesiveMaterial, cohesive_contacts,
-                                          released_energy)
+from dem.experiments.wst_cohesive import (DEFAULT_PLATE_MU, WEDGE_HALF_ANGLE, CohesiveMaterial, check_window,
+                                          cohesive_contacts, released_energy)
 from dem.laws import LINEAR
 from dem.laws.cohesive import DEFAULT_ENERGY_WIDTH
 from dem.solver.sequentially_linear import RuptureResult, SequentiallyLinear
@@ -189,16 +192,20 @@ def run_cohesive_quasi_static(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf:
                               plate_rotation="held", plate_mu=DEFAULT_PLATE_MU,
                               wedge_half_angle=WEDGE_HALF_ANGLE, n_teeth=DEFAULT_N_TEETH,
                               tooth_peaks=DEFAULT_TOOTH_PEAKS, tooth_criterion=DEFAULT_TOOTH_CRITERION,
-                              closure="normal", max_events=None, **solver_options) -> CohesiveQSResult:
+                              closure="normal", max_events=None, stop_opening_factor=None,
+                              window_force_fraction=None, **solver_options) -> CohesiveQSResult:
     """The cohesive WST of :func:`dem.experiments.wst_cohesive.run_cohesive` traced quasi-statically (module
     docstring). The arguments shared with it have its meaning and defaults; wedge_half_angle [rad];
     n_teeth, tooth_peaks, tooth_criterion: the saw-tooth of every contact (:mod:`dem.laws.sawtooth`) and when
     it steps down (:class:`dem.solver.sequentially_linear.SequentiallyLinear`); closure: broken contacts in compression
-    (:data:`dem.solver.sequentially_linear.CLOSURES`); solver_options: of
+    (:data:`dem.solver.sequentially_linear.CLOSURES`); stop_opening_factor, window_force_fraction: the explicit
+    run's window of the softening branch (:func:`dem.experiments.wst_cohesive.run_cohesive`), applied to the
+    traced path (:func:`window`); solver_options: of
     :class:`dem.solver.sequentially_linear.SequentiallyLinear` (refactor_iters, max_columns, cg_rtol)."""
     check_supported(test=test, plate_mu=plate_mu, plate_rotation=plate_rotation)
     if not 0 < stop_fraction < 1:
         raise ConfigError(f"stop_fraction = {stop_fraction!r}; allowed: 0 < stop_fraction < 1")
+    check_window(stop_fraction, stop_opening_factor, window_force_fraction)
     if not (0 <= wedge_half_angle < 0.5 * math.pi):
         raise ConfigError(f"wedge_half_angle = {wedge_half_angle!r} rad; allowed: 0 <= angle < pi / 2")
     ac.validate("ac")
@@ -246,7 +253,41 @@ def run_cohesive_quasi_static(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf:
 
     res = sla.run(force_h, stop_fraction=stop_fraction, max_events=max_events, mix=mix, monitor=monitor,
                   max_load_factor=delta_max)
+    res = window(res, stop_opening_factor, window_force_fraction)
     return _result(spec, contacts, res, coh.m, plates.m, n_teeth, wedge_half_angle, delta_max)
+
+
+def window(res: RuptureResult, stop_opening_factor=None, window_force_fraction=None) -> RuptureResult:
+    """The traced path up to where the explicit run's window would end it (``"opening"``): the first event
+    after a rupture at which the envelope's opening has reached stop_opening_factor x its opening at
+    F_h,max and (window_force_fraction given) its force after the drop is at most that fraction of F_h,max.
+    The events after it are dropped (the path before an event does not depend on the events after it);
+    stopped_by becomes "opening". Unchanged where the path ends first, or stop_opening_factor is None."""
+    if stop_opening_factor is None or res.n_events == 0 or res.peak_index < 0:
+        return res
+    d = res.envelope_factor
+    ok = (np.arange(res.n_events) > res.peak_index) & (d >= stop_opening_factor * d[res.peak_index])
+    ok &= np.cumsum(res.is_break) > 0
+    if window_force_fraction is not None:
+        ok &= res.envelope_force_after <= window_force_fraction * res.peak_force
+    if not ok.any():
+        return res
+    n = int(np.argmax(ok)) + 1
+    if n == res.n_events and res.stopped_by != "closure_cycle":
+        return replace(res, stopped_by="opening")
+
+    def cut(v):
+        if isinstance(v, np.ndarray) and v.ndim >= 1 and v.shape[0] == res.n_events:
+            return v[:n]
+        if isinstance(v, dict):
+            return {k: cut(x) for k, x in v.items()}
+        return v
+
+    kept = res.detached_event < n
+    return replace(res, **{c.name: cut(getattr(res, c.name)) for c in fields(res)
+                           if c.name not in ("detached_particles", "detached_event", "stopped_by")},
+                   detached_particles=res.detached_particles[kept], detached_event=res.detached_event[kept],
+                   stopped_by="opening")
 
 
 def _result(spec, contacts, res: RuptureResult, n_coh, n_plate, n_teeth, wedge_half_angle, delta_max):
@@ -286,5 +327,4 @@ def _result(spec, contacts, res: RuptureResult, n_coh, n_plate, n_teeth, wedge_h
 
 
 __all__ = ["CohesiveQSResult", "run_wst_quasi_static", "DEFAULT_N_TEETH", "DEFAULT_TOOTH_CRITERION", "DEFAULT_TOOTH_PEAKS", "check_supported",
-           "plate_contacts",
-           "run_cohesive_quasi_static"]
+           "plate_contacts", "run_cohesive_quasi_static", "window"]
