@@ -1,7 +1,6 @@
 """Commands of the cohesive wedge-splitting and direct tension tests (thesis Chapter 4, Sections 4.3.2, 4.4, 4.5).
 
-  python -m dem wst-cohesive --packing P.h5 [--test wst|dtt] [--grip mid|point|edges] [geometry] [materials]
-                             [--v-h V] --out RUN.nc
+  python -m dem wst-cohesive --packing P.h5 [--test wst|dtt] [geometry] [materials] [--v-h V | --solver S] --out RUN.nc
   python -m dem wst-cohesive-mean --out mean_curve.nc --metrics point.json RUN.nc ...
   python -m dem wst-cohesive-checks --rate RUN.nc ... --size RUN.nc ... --out checks.nc --metrics m.json
   python -m dem wst-cohesive-calibrate --dtt RUN.nc ... --wst RUN.nc ... --target-sigma S --target-gic G
@@ -106,9 +105,8 @@ def add_run_arguments(p):
     p.add_argument("--save-states-every", type=int, default=None, metavar="N",
                    help="also save the state (positions, contacts, forces, damage, broken flags) every N records; "
                         "default: the peak and the end (python -m dem export-vtk, docs/paraview.md)")
-    p.add_argument("--solver", choices=("explicit", "quasi-static"), default="explicit",
-                   help="explicit (the reference) or quasi-static (no time; the WST with frictionless held "
-                        "plates; docs/quasi_static.md)")
+    p.add_argument("--solver", choices=("explicit", "quasi-static"), default="explicit", help="explicit (the "
+                   "reference) or quasi-static (no time; the WST, frictionless held plates; docs/quasi_static.md)")
     p.add_argument("--n-teeth", type=int, default=None, help="quasi-static: saw teeth per contact (default 64)")
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--out", required=True)

@@ -326,5 +326,5 @@ def _result(spec, contacts, res: RuptureResult, n_coh, n_plate, n_teeth, wedge_h
         plate_fn_min=res.monitor_before.get("plate_fn_min", np.zeros(0)), rupture=res)
 
 
-__all__ = ["CohesiveQSResult", "run_wst_quasi_static", "DEFAULT_N_TEETH", "DEFAULT_TOOTH_CRITERION", "DEFAULT_TOOTH_PEAKS", "check_supported",
-           "plate_contacts", "run_cohesive_quasi_static", "window"]
+__all__ = ["CohesiveQSResult", "DEFAULT_N_TEETH", "DEFAULT_TOOTH_CRITERION", "DEFAULT_TOOTH_PEAKS", "check_supported",
+           "plate_contacts", "run_cohesive_quasi_static", "run_wst_quasi_static", "window"]
