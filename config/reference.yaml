@@ -387,7 +387,10 @@ rows:
     thesis: 0.014
     unit: m
     tolerance: {kind: absolute, value: 0.001}
-    converged: {metric: wst_int.rate_change, max: 2.0e-2}
+    converged:
+      metric: dtt.rate_change
+      max: 2.0e-2
+      note: the DTTs run by the explicit engine at wst_interface.v_h, with no rate check of their own
     single: >-
       a choice among three crack lengths, read on the mean curves; each crack length's peak stress and its
       seed std are the ensembles dtt.peak_stress_a*mm.
