@@ -457,3 +457,62 @@ def test_kernels_match_the_implicit_solver_and_the_cohesive_law(small_plate):
     along = along_direction(c.kn, c.ks, dn, ds)
     ref = np.array([cohesive.direction(c.kn[k], c.ks[k], dn[k], ds[k])[1] for k in range(c.m)])
     np.testing.assert_allclose(along, ref, rtol=1e-12, atol=1e-15)
+
+
+@pytest.fixture(scope="module")
+def rotating_wst():
+    """A 50 mm square cohesive WST on a triangular lattice of 2 mm disks (162 disks, a = 17.5 mm, groove
+    10 x 10 mm, 4 teeth) opened to delta_max = 0.2 mm. In its tail the halves rotate on few plate contacts;
+    switching every contact that disagrees with its sign at once cycled there (after 98 events, F_h at
+    9.6 % of the peak)."""
+    import math
+
+    from dem.experiments.wst_cohesive import CohesiveMaterial
+    from dem.experiments.wst_cohesive_quasi_static import run_cohesive_quasi_static
+    from dem.specimens.wst_interface import InterfaceGeometry, build_wst_interface
+
+    r, width = 0.002, 0.05
+    xs, ys = [], []
+    for row in range(int(width / (math.sqrt(3) * r)) + 1):
+        y = r + row * math.sqrt(3) * r
+        x = r + (row % 2) * r
+        while y <= width - r + 1e-12 and x <= width - r + 1e-12:
+            xs.append(x)
+            ys.append(y)
+            x += 2 * r
+    p = Particles(x=xs, y=ys, r=np.full(len(xs), r))
+    g = InterfaceGeometry(width=width, height=width, crack_length=0.35 * width, w_i=0.0, groove_width=0.2 * width,
+                          groove_depth=0.2 * width)
+    spec = build_wst_interface(p, g)
+    ac = CohesiveMaterial(1e10, 4.5, 5e4, 5e4, 0.3, 0.5)  # the 4.3.2 contact values
+    return spec, run_cohesive_quasi_static(spec, ac, None, n_teeth=4, delta_max=2e-4)
+
+
+def test_closure_of_rotating_halves_reaches_the_stop(rotating_wst):
+    import math
+
+    from dem.experiments.wst_cohesive import WEDGE_HALF_ANGLE
+
+    spec, res = rotating_wst
+    ru = res.rupture
+    assert spec.particles.n == 162 and res.n_plate_contacts > 0
+    # the energy descent finds the consistent contact states at every event, to the end of the window
+    assert res.stop_reason == "delta_max" and ru.n_events > 98 and ru.stop_message == ""
+    assert res.delta_h[-1] == pytest.approx(2e-4, rel=1e-12) and res.force_h[-1] < 0.05 * res.f_max
+    assert ru.closure_iterations > 0
+    # the load ratio F_v = F_h tan(phi / 2) holds exactly at every point of the path and the envelope
+    t = math.tan(WEDGE_HALF_ANGLE)
+    np.testing.assert_allclose(res.path_force_v, t * res.path_force_h, rtol=0, atol=1e-12 * res.f_max)
+    np.testing.assert_allclose(res.force_v, t * res.force_h, rtol=0, atol=1e-12 * res.f_max)
+    # closed plate contacts push, never pull (beyond the rounding SWITCH_TOL leaves)
+    assert np.all(res.plate_fn_max <= 1e-9 * np.abs(res.plate_fn_min).max())
+
+
+def test_closure_of_rotating_halves_keeps_the_energy_identities(rotating_wst):
+    _, res = rotating_wst
+    ru = res.rupture
+    # Clapeyron at every event: the contacts' energy = the work of the plates and the support
+    np.testing.assert_allclose(ru.energy_unit_before, ru.work_unit_before, rtol=1e-8)
+    # each tooth releases its Y dD > 0, and the account sums per contact to what the events released
+    assert np.all(ru.energy_released > 0) and np.count_nonzero(res.event_damage >= 1.0) > 0
+    assert res.fracture_energy == pytest.approx(res.contact_dissipation.sum(), rel=1e-12)

@@ -47,14 +47,33 @@ weight ``run(mix=...)`` returns (a load ratio held exactly, instead of a servo).
 
 Broken contacts (law (a) of :mod:`dem.laws.linear` in the explicit engine) that close act as
 compression-only springs (``closure``): "normal" (default: normal stiffness kn only, frictionless),
-"stick" (kn and ks, a closed contact sticking) or "none" (broken contacts carry nothing). Each solve is
-repeated until no broken contact changes sign (a contact is closed when its normal displacement
-increment is < 0; the packing's initial overlaps, ~1e-9 R, are neglected as the implicit solver neglects
-them for bonds). The frictional slip limit mu |fn| of law (a) is not applied: "normal" and "stick" are its
-two bounds (mu = 0 and mu = infinity). Measured on cracked plates in tension (campaign contacts,
-clamped bands): on a 1,289-disk plate (a = 0 and 6 mm) no broken contact closes; on the 20,622-disk plate
-of seed 1 at a = 10.5 mm the closure repeats 5 solves in 52 events and "normal", "stick" and "none" give
-the same Sigma_max to 6 digits (the break lists differ after the peak: 52, 52 and 51 events to the stop).
+"stick" (kn and ks, a closed contact sticking) or "none" (broken contacts carry nothing). A contact is
+closed when its normal displacement increment is < 0 (the packing's initial overlaps, ~1e-9 R, are
+neglected as the implicit solver neglects them for bonds). The frictional slip limit mu |fn| of law (a) is
+not applied: "normal" and "stick" are its two bounds (mu = 0 and mu = infinity).
+
+Closure. Every solve looks for the state of each compression-only, broken and damaged cohesive contact
+(kn whole in compression, (1 - D) kn in tension) that agrees with the sign of its delta_n. Under "normal"
+and "none" these contacts' energies are convex and continuously differentiable in delta_n, so the unit
+solution is the minimiser of a convex piecewise quadratic energy over the displacements that meet the
+load, and :meth:`SequentiallyLinear._solve_closed` finds it by a semismooth Newton iteration whose energy
+decreases at every step (states from the signs at the iterate, the linear solution of those states as
+the Newton point, a full step when it lowers the energy by Armijo's rule, else the exact minimiser on the
+line): it cannot come back to a state, so it cannot cycle; where the signs agree at once it is one solve,
+as before. With a second load pattern the load is a fixed displacement along the direction n of the
+generalised reactions (the two patterns' work conjugates) that the ratio of ``mix`` holds, the weights
+free across it: the energy is stationary across n exactly where the reactions keep that ratio (F_v =
+F_h tan(phi / 2) for a WST: a frictionless wedge), so the weight is an unknown of the same minimisation;
+the accepted solution is rescaled to a unit load factor by mix's r. A contact's state switches only
+beyond SWITCH_TOL (a state at rounding level stays). "stick" is not convex (a closed contact's shear
+spring switches with its normal state): it switches every disagreeing contact at once, one at a time when a
+state comes back. The path ends ("closure_cycle", with ``stop_message``) if the descent stalls or needs
+more than ``max_closure_iterations`` steps, or "stick" cycles one at a time too; and
+("closure_no_opening") where the minimum-energy state opens pattern 0 by <= 0.
+Measured on cracked plates in tension (campaign contacts, clamped bands): on a 1,289-disk plate (a = 0 and
+6 mm) no broken contact closes; on the 20,622-disk plate of seed 1 at a = 10.5 mm the closure repeats 5
+solves in 52 events and "normal", "stick" and "none" give the same Sigma_max to 6 digits (the break lists
+differ after the peak: 52, 52 and 51 events to the stop).
 
 Energy bookkeeping [J] (tests/test_sequentially_linear.py asserts each identity):
 
@@ -349,8 +368,15 @@ def lost_load_paths_reference(particles_n, i, j, intact, held, removed):
 
 # ------------------------------------------------------------------------------------------- preconditioner
 class ClosureCycle(RuntimeError):
-    """The compression-only and broken contacts' states cycle: no state without a violation is found by
-    switching them, all at once or one at a time (:meth:`SequentiallyLinear.run` ends the path there)."""
+    """No consistent set of contact states found: the energy descent of :meth:`SequentiallyLinear._solve_closed`
+    stalls or runs out of ``max_closure_iterations`` steps (closure "stick": the switching cycles, all at
+    once and one at a time); :meth:`SequentiallyLinear.run` ends the path there ("closure_cycle")."""
+
+
+class ClosureNoOpening(RuntimeError):
+    """With two load patterns, the consistent contact states of the load's minimum energy open the first
+    pattern by <= 0 (no state at a unit positive load factor holds the ratio): the path ends there
+    ("closure_no_opening")."""
 
 
 class LowRankPreconditioner:
@@ -428,8 +454,9 @@ class RuptureResult:
     peak_force [N], peak_index; detached: particles removed (lost every load path), with the event they
     went at (-1: before the first); counters: n_solves (linear solves, closure repeats included),
     n_factorisations, cg_iterations, closure_iterations, wall_s, cpu_s (process CPU time) [s];
-    stopped_by: "stop_fraction" | "unloaded" | "max_events" | "max_load_factor" | "closure_cycle"
-    (:class:`ClosureCycle`: the path ends before the event whose contact states found no consistent set);
+    stopped_by: "stop_fraction" | "unloaded" | "max_events" | "max_load_factor" | "closure_cycle" |
+    "closure_no_opening" (:class:`ClosureCycle`, :class:`ClosureNoOpening`: the path ends before the event
+    whose contact states found no consistent set; why in stop_message, "" otherwise);
     event_damage: D of the event's contact after it (1: broken); mix_before /
     mix_after: the weight r of load pattern 1 in the unit solution of N_(k-1), N_k (0 without one);
     monitor_before / monitor_after: {name: per-event values} of ``run``'s monitor on the same solutions.
@@ -471,6 +498,7 @@ class RuptureResult:
     mix_after: np.ndarray = field(default_factory=lambda: np.zeros(0))
     monitor_before: dict = field(default_factory=dict)
     monitor_after: dict = field(default_factory=dict)
+    stop_message: str = ""
 
     @property
     def is_break(self) -> np.ndarray:
@@ -517,7 +545,8 @@ class SequentiallyLinear:
     of one solve beyond which a new factorisation is made; max_columns: stiffness changes (columns of the
     low-rank correction, 2 per broken bond) kept before a new factorisation; cg_rtol: relative residual
     of the solves; l_ref: as :class:`dem.solver.implicit.QuasiStaticSolver`; max_closure_iterations: repeats
-    of a solve while broken contacts change sign (more raises RuntimeError: the contact set cycles);
+    of a solve (Newton steps of the closure) while contacts change state (more ends the path,
+    "closure_cycle");
     n_teeth: saw-tooth teeth of a cohesive contact; tooth_criterion: when a cohesive contact reaches the
     peak of its tooth i (teeth designed for the direction of the first unit solution, k_e0): "energy"
     (default) when the energy of its undamaged springs Y = (kn delta_n+^2 + ks delta_s^2) / 2 reaches
@@ -818,12 +847,166 @@ class SequentiallyLinear:
         return dn, ds, self._sn * qs.c.kn * dn, self._ss * qs.ks_eff * ds
 
     def _solve_closed(self, x0):
-        """Solve, switching broken and compression-only contacts on in compression / off in tension until
-        none changes. With a second load pattern, the solution is u0 + r u1, r = mix(sol0, sol1) at every
-        solve (the weight of the current network: the state whose contacts are switched). All the contacts
-        that want a change switch at once, unless that state of the switched contacts was met before (a
-        cycle) or the new state gives no finite r (e.g. every plate contact open): then only the largest
-        violation (|kn delta_n|) switches, from the state before."""
+        """The unit solution of the current network with every compression-only, broken (closure) and damaged
+        cohesive contact in the state the sign of its delta_n asks for: (u, u_f, dn, ds, fn, fs).
+
+        The minimiser of the network's convex, piecewise quadratic energy over the displacements that meet the
+        load (module docstring, "Closure"), by a semismooth Newton iteration with a monotone energy decrease:
+        the states are those of the signs at the current iterate u_a; the Newton point u_b is the solution of
+        the linear problem of those states (two solves with a second load pattern, then the 2 x 2 problem of
+        the weights on the line of fixed normal load); u_b is accepted when no contact state disagrees with it
+        (beyond SWITCH_TOL); else u_a moves to u_b when that lowers the energy by Armijo's 1e-4 x the slope,
+        or to the exact minimiser of the energy on the segment's line (a convex piecewise quadratic in the
+        step, its kinks where a contact's delta_n changes sign). With a second load pattern, the accepted
+        solution is u0 + r u1 with r = mix(sol0, sol1) of the final states (the ratio exact to rounding).
+        closure "stick" keeps the switching of :meth:`_solve_switching`."""
+        if self.closure == "stick":
+            return self._solve_switching(x0)
+        ua = dna = dsa = None
+        if self._normal is not None:  # the last accepted weights, on the line of fixed normal load
+            x = np.array([1.0, self._r])
+            w = float(self._normal @ x)
+            self._xa = x * (self._w0 / w) if w != 0.0 else self._w0 * self._normal
+        for it in range(self.max_closure_iterations + 1):
+            ub, xb, u0f, sol = self._state_solve()
+            if sol is not None:
+                return sol
+            dnb, dsb, _, _ = self._contact_terms(ub)
+            if not self._switches(dnb / abs(xb[0]) if xb[0] != 0.0 else dnb):
+                # consistent states whose mix solution was not (r not finite, or rounding at SWITCH_TOL)
+                if not xb[0] > 0.0:  # the unit opening has none (delta_h <= 0 at a positive load)
+                    raise ClosureNoOpening(f"closure: the minimum-energy state of the load has no opening "
+                                           f"(weight of pattern 0: {xb[0]!r}) after {len(self._ev['lam'])} "
+                                           f"event(s)")
+                u = ub / xb[0]
+                self._r = float(xb[1] / xb[0])
+                return (u, u[self._free]) + self._contact_terms(u)
+            self.closure_iterations += 1
+            if ua is None:
+                ua, xa, dna, dsa = ub, xb, dnb, dsb
+            else:
+                t = self._step(dna, dsa, dnb, dsb)
+                ua = ua + t * (ub - ua)
+                xa = xa + t * (xb - xa)
+                dna = dna + t * (dnb - dna)
+                dsa = dsa + t * (dsb - dsa)
+            self._xa = xa
+            for _, c, sn, ss in self._switches(dna, tol=0.0):
+                self._set_scale(c, sn, ss)
+        raise ClosureCycle(f"closure: the contact states still change after {self.max_closure_iterations} "
+                           f"Newton steps of decreasing energy ({len(self._ev['lam'])} event(s))")
+
+    def _state_solve(self):
+        """The Newton point of the current contact states: (u_b [3n], x_b (weights of the patterns), u_f, sol)
+        where sol is the accepted (u, u_f, dn, ds, fn, fs) when the states are consistent with it, else None.
+        One pattern: u_b = u0 (x_b = (1,)). Two: u_b = x0 u0 + x1 u1 minimises the energy
+        1/2 x . G x (G_ij = sum_c f_c(u_i) . delta_c(u_j), the Schur complement on the patterns) on the line
+        n . x = w0 fixed at the first solve of the run (n: the direction of the generalised reactions G x of
+        its mix solution x = (1, r), w0 = n . (1, r)): along that line the energy is stationary exactly where
+        the reactions are parallel to n, the load ratio that mix holds."""
+        u0, u0f = self._linear_solve(None, self._u_pres)
+        if self._u_pres1 is None:
+            dn, ds, fn, fs = self._contact_terms(u0)
+            sol = None if self._switches(dn) else (u0, u0f, dn, ds, fn, fs)
+            return u0, np.ones(1), u0f, sol
+        u1, _ = self._linear_solve(None, self._u_pres1)
+        t0 = self._contact_terms(u0)
+        t1 = self._contact_terms(u1)
+        r = float(self._mix(self._solution(u0, *t0), self._solution(u1, *t1)))
+        g01 = float(np.add.reduce(t0[2] * t1[0] + t0[3] * t1[1]))
+        g = np.array([[float(np.add.reduce(t0[2] * t0[0] + t0[3] * t0[1])), g01],
+                      [g01, float(np.add.reduce(t1[2] * t1[0] + t1[3] * t1[1]))]])
+        if self._normal is None:
+            if not math.isfinite(r):
+                raise SingularSystemError(f"mix: the weight of load pattern 1 is {r!r} (the two patterns "
+                                          f"cannot hold the constraint on this network)")
+            p = g @ np.array([1.0, r])
+            self._normal = p / np.linalg.norm(p)
+            self._w0 = float(self._normal @ np.array([1.0, r]))
+            self._xa = np.array([1.0, r])
+        sol = None
+        if math.isfinite(r):
+            u = u0 + r * u1
+            dn, ds, fn, fs = self._contact_terms(u)
+            if not self._switches(dn):
+                self._r = r
+                sol = (u, u[self._free], dn, ds, fn, fs)
+        n = self._normal
+        tau = np.array([-n[1], n[0]])
+        gtt = float(tau @ g @ tau)
+        s = -self._w0 * float(tau @ g @ n) / gtt if gtt > 1e-14 * max(float(np.trace(g)), 1e-300) else \
+            float(tau @ self._xa)  # a free tangential motion of these states: stay where the iterate is
+        x = self._w0 * n + s * tau
+        return x[0] * u0 + x[1] * u1, x, u0f, sol
+
+    def _step(self, dna, dsa, dnb, dsb):
+        """Step t along u_a + t (u_b - u_a) (contact displacements at both ends): 1 when it lowers the energy by
+        1e-4 x the slope at t = 0 (Armijo), else the exact minimiser of the energy on the line.
+
+        u_b minimises the quadratic energy Q of the states at u_a, whose gradient there is the energy's, so
+        the slope at t = 0 is -(u_b - u_a) . H (u_b - u_a) (H: Q's Hessian): a sum of positive terms, exact
+        where the difference of the contacts' large forces at u_a would round; the slope is then continuous,
+        piecewise linear and non-decreasing in t, with kinks where a contact's delta_n changes sign."""
+        qs = self.qs
+        kn = qs.c.kn
+        sw, k_closed, k_open = self._switching()
+        fixed = np.ones(self.m, bool)
+        fixed[sw] = False
+        ddn = dnb - dna
+        dds = dsb - dsa
+        kfix = np.where(fixed, self._sn * kn, 0.0)
+        kss = self._ss * qs.ks_eff
+        b = float(np.add.reduce(kfix * ddn * ddn + kss * dds * dds))
+        d0, dd = dna[sw], ddn[sw]
+        a = -(b + float(np.add.reduce(np.where(d0 < 0.0, k_closed, k_open) * dd * dd)))
+        closed = (d0 < 0.0) | ((d0 == 0.0) & (dd < 0.0))  # the states just after t = 0
+        k0 = np.where(closed, k_closed, k_open)
+        b += float(np.add.reduce(k0 * dd * dd))
+        if not a < 0.0:
+            raise ClosureCycle(f"closure: the Newton point of the contact states is the current iterate, yet "
+                               f"inconsistent, after {len(self._ev['lam'])} event(s)")
+        cross = d0 * dd < 0.0
+        tk = -d0[cross] / dd[cross]
+        order = np.argsort(tk, kind="stable")
+        tk = tk[order]
+        dk = (np.where(closed, k_open, k_closed) - k0)[cross][order]
+        a_j = np.concatenate([[a], a + np.cumsum(dk * (d0[cross] * dd[cross])[order])])  # slope a_j + b_j t
+        b_j = np.concatenate([[b], b + np.cumsum(dk * (dd[cross] * dd[cross])[order])])  # on [t_j, t_(j+1)]
+        t_lo = np.concatenate([[0.0], tk])
+        t_hi = np.minimum(np.concatenate([tk, [np.inf]]), 1.0)
+        on = t_lo < 1.0
+        drop = float(np.add.reduce((a_j * (t_hi - t_lo) + 0.5 * b_j * (t_hi * t_hi - t_lo * t_lo))[on]))
+        if drop <= 1e-4 * a:
+            return 1.0
+        right = a_j[:-1] + b_j[:-1] * tk  # the slope at each kink, from the interval before it
+        k = int(np.argmax(right >= 0.0)) if np.any(right >= 0.0) else tk.size
+        if not b_j[k] > 0.0:
+            raise ClosureCycle(f"closure: the energy is unbounded along the Newton direction after "
+                               f"{len(self._ev['lam'])} event(s)")
+        return -a_j[k] / b_j[k]
+
+    def _switching(self):
+        """The contacts whose normal stiffness follows the sign of delta_n, with that stiffness closed and open
+        [N/m]: compression-only contacts (kn, 0), broken ones under closure "normal" (kn, 0) and damaged
+        cohesive ones (kn, (1 - D) kn); contacts of removed particles carry nothing."""
+        b = self.bonds
+        live = ~self._removed[b.i] & ~self._removed[b.j]
+        kn = self.qs.c.kn
+        uni = self.unilateral & live
+        if self.closure == "normal":
+            uni = uni | (~self._intact & live)
+        dmg = self._intact & live & (self._ss < 1.0) & self.cohesive
+        sw = np.nonzero(uni | dmg)[0]
+        return sw, kn[sw], np.where(dmg[sw], self._ss[sw] * kn[sw], 0.0)
+
+    def _solve_switching(self, x0):
+        """closure "stick": solve, switching broken and compression-only contacts on in compression / off in
+        tension until none changes (a closed contact's shear spring switches with its normal state: no convex
+        energy to descend, module docstring). With a second load pattern, the solution is u0 + r u1,
+        r = mix(sol0, sol1) at every solve (the weight of the current network: the state whose contacts are
+        switched). All the contacts that want a change switch at once, unless that state of the switched
+        contacts was met before (a cycle) or the new state gives no finite r (e.g. every plate contact open):
+        then only the largest violation (|kn delta_n|) switches, from the state before."""
         seen = set()
         single = set()  # states met again while switching one contact at a time
         last = None  # [(c, sn, ss) before, ...], [(violation, c, sn, ss) applied, ...] of the last switch
@@ -863,13 +1046,14 @@ class SequentiallyLinear:
             last = ([(c, self._sn[c], self._ss[c]) for _, c, _, _ in switches], switches)
             for _, c, sn, ss in switches:
                 self._set_scale(c, sn, ss)
-        raise RuntimeError(f"closure of broken contacts: the set of closed contacts still changes after "
+        raise ClosureCycle(f"closure of broken contacts: the set of closed contacts still changes after "
                            f"{self.max_closure_iterations} repeats of the solve")
 
-    def _switches(self, dn):
+    def _switches(self, dn, tol=None):
         """[(violation |kn delta_n| [N], contact, sn, ss), ...], largest first: the compression-only,
         broken (closure) and damaged cohesive contacts whose state disagrees with the sign of delta_n, by more
-        than SWITCH_TOL x the largest contact force of the first solve (a state at rounding level stays)."""
+        than tol (default SWITCH_TOL x the largest contact force of the first solve: a state at rounding level
+        stays)."""
         b = self.bonds
         live = ~self._removed[b.i] & ~self._removed[b.j]
         closed = dn < 0.0
@@ -886,7 +1070,7 @@ class SequentiallyLinear:
         for c in np.nonzero(dmg & (self._sn != sn_want))[0]:
             out.append((c, sn_want[c], self._ss[c]))
         kn = b.kn
-        tol = self._switch_tol
+        tol = self._switch_tol if tol is None else tol
         return sorted(((abs(kn[c] * dn[c]), int(c), sn, ss) for c, sn, ss in out if abs(kn[c] * dn[c]) > tol),
                       key=lambda t: -t[0])
 
@@ -926,6 +1110,7 @@ class SequentiallyLinear:
                               "and mix needs that pattern")
         self._mix = mix
         self._r = 0.0
+        self._normal = None  # the direction of the generalised reactions of the two patterns (_state_solve)
         t0 = time.perf_counter()
         c0 = time.process_time()
         qs = self.qs
@@ -955,6 +1140,7 @@ class SequentiallyLinear:
         peak = 0.0
         d_env = 0.0
         stopped_by = "max_events"
+        stop_message = ""
         # the switch tolerance's force scale from the network as it starts (no contact switched yet)
         u_start, _ = self._linear_solve(None, self._u_pres)
         self._switch_tol = SWITCH_TOL * float(np.max(np.abs(self._contact_terms(u_start)[2]), initial=0.0))
@@ -1008,11 +1194,12 @@ class SequentiallyLinear:
                 self._lost(k)
             try:
                 u, x0, dn, ds, fn1, fs1 = self._solve_closed(x0)
-            except ClosureCycle:
+            except (ClosureCycle, ClosureNoOpening) as e:
                 for v in ev.values():  # the event has no state after it: the path ends before it
                     if len(v) > k:
                         v.pop()
-                stopped_by = "closure_cycle"
+                stopped_by = "closure_no_opening" if isinstance(e, ClosureNoOpening) else "closure_cycle"
+                stop_message = str(e)
                 break
             sol = self._solution(u, dn, ds, fn1, fs1)
             f1 = float(measure(sol))
@@ -1028,6 +1215,7 @@ class SequentiallyLinear:
                 break
         res = self._result(ev, stopped_by, time.perf_counter() - t0)
         res.cpu_s = time.process_time() - c0
+        res.stop_message = stop_message
         return res
 
     # ------------------------------------------------------------------ cohesive saw-tooth
