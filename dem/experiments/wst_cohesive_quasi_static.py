@@ -34,9 +34,12 @@ The specimen, materials and contacts are those of :func:`dem.experiments.wst_coh
   summed per contact in ``contact_dissipation``; ``G_IC`` as the explicit analysis computes it: the area
   under F_h(delta_h) of the envelope over (H - a) t (:func:`dem.experiments.wst_cohesive.released_energy`).
 - **Stops** as the explicit run: after the first event at which F_h has fallen below ``stop_fraction`` x
-  F_h,max, or before the opening exceeds ``delta_max`` (default 5 % of the ligament, as there); or before
-  an event after which the plate and broken contacts find no consistent set of states (a cycle:
-  ``"closure_cycle"``, late in the tail of the softening, where the halves rotate on few plate contacts).
+  F_h,max, or before the opening exceeds ``delta_max`` (default 5 % of the ligament, as there). The plate,
+  broken and damaged contacts' states are found by a descent of the convex energy that cannot cycle
+  (:mod:`dem.solver.sequentially_linear`, "Closure"); the path still ends before an event whose states that
+  descent does not settle within ``max_closure_iterations`` steps (``"closure_cycle"``) or whose
+  minimum-energy state under the wedge's load does not open the plates (``"closure_no_opening"``); the
+  rupture result's ``stop_message`` says why.
 - **Window**: with ``stop_opening_factor`` (and ``window_force_fraction``) the path ends where the explicit
   run's window would end it (``"opening"``, :func:`window`): the interface sweeps' IM fits read the same
   part of the softening branch from either solver.
