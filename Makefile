@@ -4,7 +4,7 @@ VENV   ?= .venv
 PY      = $(VENV)/bin/python
 JOBS   ?= 2
 
-.PHONY: reproduce report test install bench clean-results
+.PHONY: reproduce report readme test install bench clean-results
 
 $(VENV)/.installed: pyproject.toml
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -21,6 +21,10 @@ reproduce: install
 REPORT_CONFIG ?= config/config.yaml
 report: install
 	$(VENV)/bin/snakemake all report_timing --report results/report.html --configfile $(REPORT_CONFIG)
+
+# README.md's scorecard summary from the finished run's results/scorecard.csv
+readme: install
+	$(PY) -m dem scorecard-readme --csv results/scorecard.csv --readme README.md
 
 test: install
 	NUMBA_CACHE_DIR=$${NUMBA_CACHE_DIR:-$(CURDIR)/.numba_cache} $(PY) -m pytest -q -ra -n 2 --dist loadfile tests

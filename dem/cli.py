@@ -52,6 +52,8 @@ COMMANDS = {
                   "scorecard.csv, scorecard.md"),
     "scorecard-report": ("dem.commands.scorecard_report", "scorecard table and figure, run provenance page "
                          "(config/reference.yaml) -> HTML, PNG, provenance page"),
+    "scorecard-readme": ("dem.commands.scorecard_readme", "the scorecard summary of the README (make readme, "
+                         "config/reference.yaml) from scorecard.csv -> README.md's marked block"),
     "timing": ("dem.commands.timing", "cost of the reproduction per campaign from the jobs' benchmark tables "
                "(docs/workflow.md) -> timing.csv, timing.md"),
     "im-fit": ("dem.commands.interface_model", "fit the interface model IM to an F_h-delta_h curve (4.4.3) -> JSON "
@@ -115,7 +117,7 @@ GROUPS = {
     "Fiber glass grids (5.8)": ["fiber-monotonic", "fiber-shear", "fiber-fit", "fiber-fv0", "fiber-fatigue",
                                 "fiber-aggregate", "fiber-figures"],
     "Your own asphalt (README)": ["calibrate", "own-material-args", "own-material-summary"],
-    "Reports and tools": ["scorecard", "scorecard-report", "timing", "export-vtk", "bench"],
+    "Reports and tools": ["scorecard", "scorecard-report", "scorecard-readme", "timing", "export-vtk", "bench"],
 }
 
 #: the single runs: one start and one end line on stderr

@@ -551,3 +551,60 @@ def write_html(results, out, *, title="Reproduction scorecard"):
             + "\n</tbody></table></body></html>\n")
     with atomic_path(out) as tmp:
         Path(tmp).write_text(page, encoding="utf-8")
+
+
+# ------------------------------------------------------------------------------------------------ README
+#: the markers of the generated scorecard summary in README.md
+README_MARKERS = ("<!-- scorecard-summary -->", "<!-- /scorecard-summary -->")
+#: the thesis's chapters by the first number of a row's section
+CHAPTERS = {"3": "Chapter 3: packings, elastic, brittle rupture", "4": "Chapter 4: cohesive law, interface WST, DTT",
+            "5": "Chapter 5: fatigue, fiber glass grids"}
+
+
+def read_csv(path) -> list[dict]:
+    """The rows of a scorecard CSV (:func:`write_csv`) as dicts of text; ConfigError when it is not one."""
+    import csv
+
+    path = Path(path)
+    if not path.is_file():
+        raise ConfigError(f"scorecard CSV {str(path)!r}: no such file (python -m dem scorecard writes it)")
+    with path.open(newline="") as fh:
+        rows = list(csv.DictReader(fh))
+    missing = [c for c in ("id", "status", "converged", "section") if rows and c not in rows[0]]
+    if not rows or missing:
+        raise ConfigError(f"scorecard CSV {str(path)!r}: no rows or no column {missing[0] if missing else 'id'!r}")
+    return rows
+
+
+def chapter(section) -> str:
+    """The chapter a section ("4.4.4, Table 4.1", "App. D") belongs to: a key of :data:`CHAPTERS` or "other"."""
+    head = str(section).strip()[:1]
+    return head if head in CHAPTERS else "other"
+
+
+def readme_block(results, full="results/scorecard.md") -> str:
+    """The README's scorecard summary: the summary and converged lines and a table of the statuses per
+    chapter, with a link to the full scorecard ``full``. ``results``: rows with status, converged, section."""
+    by = {}
+    for r in results:
+        by.setdefault(chapter(r["section"]), []).append(r)
+    lines = [f"**{summary_line(results)}**", "", converged_line(results), "",
+             "| chapter | rows | " + " | ".join(STATUSES) + " | not converged |", "|---|" + "---|" * (len(STATUSES) + 2)]
+    for key in [*CHAPTERS, "other"]:
+        rows = by.get(key, [])
+        if rows:
+            counts = [sum(r["status"] == s for r in rows) for s in STATUSES]
+            lines.append(f"| {CHAPTERS.get(key, 'other')} | {len(rows)} | " + " | ".join(map(str, counts))
+                         + f" | {sum(r['converged'] == NO for r in rows)} |")
+    lines += ["", f"Every row, with its thesis value, ours (mean ± std over seeds), tolerance and reason: [{full}]({full})."]
+    return "\n".join(lines)
+
+
+def replace_block(text, block, markers=README_MARKERS) -> str:
+    """text with what lies between the two markers replaced by block; ConfigError when they are not there once
+    each, in order."""
+    start, end = markers
+    i, j = text.find(start), text.find(end)
+    if text.count(start) != 1 or text.count(end) != 1 or j < i:
+        raise ConfigError(f"the README needs the markers {start!r} and {end!r}, once each and in that order")
+    return text[:i + len(start)] + "\n" + block.rstrip("\n") + "\n" + text[j:]
