@@ -61,6 +61,8 @@ def test_quasi_static_interface_wst_accounts_for_the_band(packing, tmp_path):
     a = c["attrs"]
     assert a["int_sigma"] == 1.4e4 and a["int_g_c"] == 5.5 and a["int_E"] == 8e5 and a["n_interface_contacts"] > 0
     assert a["int_e_cmod"] == pytest.approx(8e5 / a["int_E_over_Ecmod"], rel=1e-12)
+    # the IM's load point (--load-point measured): where the plates' F_h acts, within the groove's faces
+    assert a["H"] - 0.008 - 0.004 <= a["y_load_at_peak"] <= a["H"]
     peak = c["F_h"] > 0.05 * c["F_h"].max()
     assert np.allclose(c["F_v"][peak] / c["F_h"][peak], math.tan(math.radians(7.0)), rtol=1e-10)
     with xr.open_dataset(out, engine="h5netcdf") as d:

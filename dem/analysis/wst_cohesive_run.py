@@ -161,6 +161,8 @@ def run_dataset_quasi_static(res, spec, g, ac, itf=None, ratio=None, *, energy_w
     }
     coords = {"step": ("step", np.arange(res.force_h.size)), "event": ("event", np.arange(res.path_force_h.size))}
     k_peak = int(np.argmax(res.force_h)) if res.force_h.size else 0
+    data["y_load"] = ("step", res.y_load, {"units": "m", "long_name": "height of the plates' F_h resultant above "
+                                            "the bottom face"})
     attrs = {
         "title": "Cohesive wedge-splitting test (thesis Chapter 4), quasi-static solver",
         "test": "wst", "grip": "plates", "solver": "quasi_static",
@@ -169,6 +171,7 @@ def run_dataset_quasi_static(res, spec, g, ac, itf=None, ratio=None, *, energy_w
         "G_IC": res.g_ic, "fv_over_fh_min": lo, "fv_over_fh_max": hi, "band_min_fraction": BAND_MIN_FRACTION,
         "fv_over_fh_min_after_half_peak": lo2, "fv_over_fh_max_after_half_peak": hi2,
         "delta_at_peak": float(res.delta_h[k_peak]) if res.force_h.size else math.nan,
+        "y_load_at_peak": float(res.y_load[k_peak]) if res.force_h.size else math.nan,
         "n_particles": res.n_particles, "n_contacts": res.n_contacts, "n_plate_contacts": res.n_plate_contacts,
         "n_interface_contacts": res.n_interface_contacts, "n_ruptured": res.n_ruptured, "stop_reason": res.stop_reason,
         "G_fracture_ac": float(dissipated[~on_interface].sum()) / (spec.ligament * t),

@@ -679,11 +679,17 @@ def load_height(sim, groups, y_bottom) -> float:
     the particle centres, the groups' contacts among themselves carry nothing: they move rigidly) [m];
     NaN when no horizontal force acts. The IM refers F_h and delta_h to one load point at height y_f
     (eq 4.20-4.22); this is the DEM's."""
+    idx = [sim.groups[name].index for name in groups]
+    return resultant_height([sim.force[i, 0] for i in idx], [sim.p.y[i] for i in idx], y_bottom)
+
+
+def resultant_height(force_x, y, y_bottom) -> float:
+    """Height above y_bottom [m] of the resultant of horizontal forces: sum_i y_i |f_x,i| / sum_i |f_x,i| over
+    the groups of arrays force_x [N] at heights y [m] (summed group by group); NaN when no force acts."""
     num = den = 0.0
-    for name in groups:
-        idx = sim.groups[name].index
-        fx = np.abs(sim.force[idx, 0])
-        num += float(np.dot(sim.p.y[idx], fx))
+    for fx, yy in zip(force_x, y):
+        fx = np.abs(fx)
+        num += float(np.dot(yy, fx))
         den += float(fx.sum())
     return num / den - y_bottom if den > 0 else math.nan
 

@@ -56,7 +56,7 @@ import numpy as np
 from dem import detection
 from dem.errors import ConfigError
 from dem.experiments.wst_cohesive import (DEFAULT_PLATE_MU, WEDGE_HALF_ANGLE, CohesiveMaterial, check_window,
-                                          cohesive_contacts, released_energy)
+                                          cohesive_contacts, released_energy, resultant_height)
 from dem.laws import LINEAR
 from dem.laws.cohesive import DEFAULT_ENERGY_WIDTH
 from dem.solver.sequentially_linear import RuptureResult, SequentiallyLinear
@@ -82,7 +82,8 @@ TOUCH_GAP = 1e-9
 class CohesiveQSResult:
     """One quasi-static cohesive WST (module docstring). Envelope arrays (points of the displacement-controlled
     record, from the origin): delta_h [m], force_h [N], force_v [N], uy_plates [m] (mean vertical
-    displacement of the plates). Path arrays (one per event, just before it): path_delta_h, path_force_h,
+    displacement of the plates), y_load [m] (the height of the plates' F_h resultant above the bottom face, as
+    the explicit run's; at the origin that of the first solve). Path arrays (one per event, just before it): path_delta_h, path_force_h,
     path_force_v. f_max [N] (the envelope's and the path's peak), delta_at_peak [m], g_ic [N/m], work [J] (the
     area under the envelope's F_h(delta_h)). Events, in order: event_contact, event_i, event_j, event_x,
     event_y [m], event_mode (BREAK_TENSION / BREAK_SHEAR), event_damage [-], energy_released [J];
@@ -98,6 +99,7 @@ class CohesiveQSResult:
     force_h: np.ndarray
     force_v: np.ndarray
     uy_plates: np.ndarray
+    y_load: np.ndarray
     path_delta_h: np.ndarray
     path_force_h: np.ndarray
     path_force_v: np.ndarray
@@ -248,10 +250,15 @@ def run_cohesive_quasi_static(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf:
         return (tan_w * force_h(sol0) - force_v(sol0)) / den if den != 0.0 else math.nan
 
     on_plate = np.arange(coh.m, contacts.m)
+    y_bottom = float(np.min(p.y - p.r))
+    plate_y = [p.y[spec.left], p.y[spec.right]]
 
     def monitor(sol):
-        """F_v, and the largest normal force of a plate contact (tension > 0; 0 when none is closed)."""
-        return {"force_v": force_v(sol), "plate_fn_max": float(np.max(sol.fn[on_plate], initial=0.0)),
+        """F_v, the height of the plates' F_h resultant (as the explicit run's y_load) and the largest normal
+        force of a plate contact (tension > 0; 0 when none is closed)."""
+        y_load = resultant_height([sol.force[spec.left, 0], sol.force[spec.right, 0]], plate_y, y_bottom)
+        return {"force_v": force_v(sol), "y_load": y_load,
+                "plate_fn_max": float(np.max(sol.fn[on_plate], initial=0.0)),
                 "plate_fn_min": float(np.min(sol.fn[on_plate], initial=0.0))}
 
     res = sla.run(force_h, stop_fraction=stop_fraction, max_events=max_events, mix=mix, monitor=monitor,
@@ -300,6 +307,9 @@ def _result(spec, contacts, res: RuptureResult, n_coh, n_plate, n_teeth, wedge_h
     fv = np.concatenate([[0.0], np.column_stack([res.envelope_factor * fv_b, res.envelope_factor * fv_a]).ravel()])
     uy = np.concatenate([[0.0], np.column_stack([-res.envelope_factor * res.mix_before,
                                                  -res.envelope_factor * res.mix_after]).ravel()])
+    yl_a = res.monitor_after.get("y_load", np.full(res.n_events, np.nan))
+    y_load = np.concatenate([[res.monitor_before["y_load"][0] if res.n_events else np.nan], np.column_stack(
+        [res.monitor_before.get("y_load", np.full(res.n_events, np.nan)), yl_a]).ravel()])
     stop = {"stop_fraction": "force", "max_load_factor": "delta_max"}.get(res.stopped_by, res.stopped_by)
     if stop == "delta_max" and res.n_events:  # the held network opens elastically on to delta_max
         k = res.n_events - 1
@@ -307,6 +317,7 @@ def _result(spec, contacts, res: RuptureResult, n_coh, n_plate, n_teeth, wedge_h
         f = np.append(f, delta_max * res.force_unit_after[k])
         fv = np.append(fv, delta_max * fv_a[k])
         uy = np.append(uy, -delta_max * res.mix_after[k])
+        y_load = np.append(y_load, yl_a[k])
     p = spec.particles
     work = released_energy(d[1:], f[1:])
     m = contacts.m
@@ -315,7 +326,8 @@ def _result(spec, contacts, res: RuptureResult, n_coh, n_plate, n_teeth, wedge_h
     is_coh[:n_coh] = True
     k = res.peak_index
     return CohesiveQSResult(
-        delta_h=d, force_h=f, force_v=fv, uy_plates=uy, path_delta_h=res.load_factor, path_force_h=res.force,
+        delta_h=d, force_h=f, force_v=fv, uy_plates=uy, y_load=y_load, path_delta_h=res.load_factor,
+        path_force_h=res.force,
         path_force_v=res.load_factor * fv_b, f_max=res.peak_force,
         delta_at_peak=float(res.load_factor[k]) if k >= 0 else math.nan,
         g_ic=work / (spec.ligament * p.thickness), work=work, event_contact=res.break_contact,
