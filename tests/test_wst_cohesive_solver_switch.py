@@ -42,7 +42,9 @@ def test_quasi_static_run_writes_the_curve_contract(packing, tmp_path):
     a = c["attrs"]
     assert a["G_IC"] == pytest.approx(work / (a["ligament"] * a["t"]), rel=1e-9) and a["n_events"] > 0
     with xr.open_dataset(out, engine="h5netcdf") as d:
-        assert {"break_x", "break_y", "break_mode", "x", "y", "r", "uy_plates", "path_F_h"} <= set(d.variables)
+        assert {"break_i", "break_j", "break_x", "break_y", "break_mode", "x", "y", "r", "uy_plates",
+                "path_F_h"} <= set(d.variables)
+        assert d["break_i"].size == d["break_x"].size == a["n_ruptured"]
         assert "git_commit" in d.attrs and d["F_h"].attrs["units"] == "N"
     # the AC calibration reads a quasi-static WST as it reads an explicit one
     dtt = {"f_max": 4e3, "H": 0.04, "t": 1.0, "ac_sigma": 4e6, "energy_width": a["energy_width"], "seed": 3}

@@ -15,12 +15,15 @@ from dem.analysis.wst_cohesive import BAND_MIN_FRACTION, fv_band
 
 def _curves_breaks_particles(res, p, force_name):
     """The variables both solvers' runs share: F_h [N], delta_h [m], uy_plates [m] along ``step``, the breaks
-    (x, y [m], mode 1 tension / 2 shear) and the particles (x, y, r [m], material)."""
+    (their particles i, j; x, y [m]; mode 1 tension / 2 shear, in rupture order) and the particles (x, y, r [m],
+    material)."""
     mode = np.array([1 if m == "tension" else 2 for m in res.breaks["mode"]], dtype=np.int8)
     return {
         "F_h": ("step", res.force_h, {"units": "N", "long_name": force_name}),
         "delta_h": ("step", res.delta_h, {"units": "m", "long_name": "opening of the loading groups delta_h"}),
         "uy_plates": ("step", res.uy_plates, {"units": "m", "long_name": "mean vertical displacement of the plates"}),
+        "break_i": ("break", np.asarray(res.breaks["contact_i"], np.int64), {"long_name": "its particle i"}),
+        "break_j": ("break", np.asarray(res.breaks["contact_j"], np.int64), {"long_name": "its particle j"}),
         "break_x": ("break", np.asarray(res.breaks["x"], float), {"units": "m"}),
         "break_y": ("break", np.asarray(res.breaks["y"], float), {"units": "m"}),
         "break_mode": ("break", mode, {"flag_values": "1 2", "flag_meanings": "tension shear"}),
