@@ -421,15 +421,33 @@ class LowRankPreconditioner:
         self.k = k + 1
         self._s_lu = None
 
+    def regular(self):
+        """Factorise the capacitance S; False when it is singular to rounding (finite pivots above 1e-14 x the
+        largest: else the corrected stiffness is singular, e.g. a mechanism's last contact opened, and the
+        caller makes a new factorisation)."""
+        k = self.k
+        if k == 0 or self._s_lu is not None:
+            return True
+        import warnings
+
+        import scipy.linalg as sla
+
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", sla.LinAlgWarning)
+            lu = sla.lu_factor(self.s[:k, :k], check_finite=False)
+        piv = np.abs(np.diag(lu[0]))
+        if not (np.all(np.isfinite(lu[0])) and piv.min() > 1e-14 * piv.max()):
+            return False
+        self._s_lu = lu
+        return True
+
     def solve(self, r):
         y = self.fact.solve(r)
         k = self.k
         if k == 0:
             return y
-        if self._s_lu is None:
-            import scipy.linalg as sla
-
-            self._s_lu = sla.lu_factor(self.s[:k, :k], check_finite=False)
+        if self._s_lu is None and not self.regular():
+            raise SingularSystemError("the low-rank correction's capacitance is singular")
         import scipy.linalg as sla
 
         ye = np.append(y, 0.0)
@@ -816,8 +834,9 @@ class SequentiallyLinear:
             for idx, val, d in self._pending:
                 self._prec.add(idx, val, d)
             self._pending = []
-            u_f, it = pcg(k_ff.dot, self._prec.solve, rhs, None, tol, self.refactor_iters)
-            self.cg_iterations += it
+            if self._prec.regular():  # else a new factorisation
+                u_f, it = pcg(k_ff.dot, self._prec.solve, rhs, None, tol, self.refactor_iters)
+                self.cg_iterations += it
         if u_f is None:
             self._factorise()
             maxiter = max(4 * self.refactor_iters, 50)
