@@ -70,7 +70,7 @@ def test_quasi_static_interface_wst_accounts_for_the_band(packing, tmp_path):
     with xr.open_dataset(out, engine="h5netcdf") as d:
         released = float(d["energy_released"].sum())
     area = a["ligament"] * a["t"]
-    assert a["G_fracture_interface"] > 0
+    assert a["G_fracture_interface"] > 0 and "stop_message" in a  # why a path ended early ("" when it did not)
     assert (a["G_fracture_ac"] + a["G_fracture_interface"]) * area == pytest.approx(released, rel=1e-9)
 
 

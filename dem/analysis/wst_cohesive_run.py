@@ -177,6 +177,7 @@ def run_dataset_quasi_static(res, spec, g, ac, itf=None, ratio=None, *, energy_w
         "y_load_at_peak": float(res.y_load[k_peak]) if res.force_h.size else math.nan,
         "n_particles": res.n_particles, "n_contacts": res.n_contacts, "n_plate_contacts": res.n_plate_contacts,
         "n_interface_contacts": res.n_interface_contacts, "n_ruptured": res.n_ruptured, "stop_reason": res.stop_reason,
+        "stop_message": getattr(ru, "stop_message", ""),
         "G_fracture_ac": float(dissipated[~on_interface].sum()) / (spec.ligament * t),
         "G_fracture_interface": float(dissipated[on_interface].sum()) / (spec.ligament * t),
         "F_end_over_F_max": float(res.force_h[-1] / res.f_max) if res.f_max > 0 else math.nan,
