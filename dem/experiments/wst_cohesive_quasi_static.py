@@ -71,8 +71,8 @@ DEFAULT_TOOTH_PEAKS = "line"
 #: when a contact steps down (dem.solver.sequentially_linear.TOOTH_CRITERIA): "law", the bilinear law at the
 #: contact's current direction, the criterion that meets the explicit engine's peak (docs/quasi_static.md)
 DEFAULT_TOOTH_CRITERION = "law"
-#: repeats of a solve while plate and broken contacts change state (the plates' contacts switch one at a time
-#: in a cycle: a few per contact)
+#: steps of the closure's energy descent per solve (dem.solver.sequentially_linear): the path ends
+#: ("closure_cycle") when the contact states still change after these
 MAX_CLOSURE_ITERATIONS = 400
 #: a plate particle and a specimen particle touch when their gap is <= this x the mean radius (rounding)
 TOUCH_GAP = 1e-9
@@ -91,9 +91,9 @@ class CohesiveQSResult:
     is_cohesive: bool per contact. breaks: the broken contacts in the explicit solver's format.
     plate_fn_max, plate_fn_min: per event, the largest and smallest normal force of a plate contact in the
     unit solution before it [N per m of opening] (tension > 0; 0 where none is closed).
-    stop_reason: "force" | "delta_max" | "unloaded" | "max_events" | "closure_cycle" (the contact states
-    found no consistent set: the path ends before that event, :class:`dem.solver.sequentially_linear.
-    ClosureCycle`). rupture: the solver's result."""
+    stop_reason: "force" | "opening" | "delta_max" | "unloaded" | "max_events" | "closure_cycle" (the
+    closure's descent did not settle: the path ends before that event) | "closure_no_opening" (its minimum
+    does not open the specimen); the reason in ``rupture.stop_message``. rupture: the solver's result."""
 
     delta_h: np.ndarray
     force_h: np.ndarray
