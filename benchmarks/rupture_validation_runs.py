@@ -84,7 +84,8 @@ def compare(runs) -> tuple:
             "f_max_vs_reference": f_max / float(np.max(ref["F_h"])) - 1,
             "delta_at_peak": float(r["delta_h"][int(np.argmax(r["F_h"]))]),
             "G_window": work_to(r, end) / area, "G_window_vs_reference": work_to(r, end) / work_to(ref, end) - 1,
-            "curve_difference": float(np.max(np.abs(np.interp(grid, r["delta_h"], r["F_h"]) - f_ref)) / np.max(ref["F_h"])),
+            "curve_difference": float(np.max(np.abs(np.interp(grid, r["delta_h"], r["F_h"]) - f_ref))
+                                      / np.max(ref["F_h"])),
             "n_ruptured": int(len(r["break_i"])), "jaccard_vs_reference": jaccard(r, ref),
             "stop_reason": str(a.get("stop_reason", "")), "end_delta_h": float(r["delta_h"][-1]),
             "n_steps": int(a.get("n_steps", 0)), "n_events": int(a.get("n_events", 0)),
@@ -110,10 +111,11 @@ def main(argv=None) -> int:
                                             "provenance": provenance(command=" ".join(sys.argv))})
     lines = [f"Window of the work: delta_h <= {1e3 * end:.3f} mm; reference: {ref['label']}.", "",
              "| run | F_h,max [N] | vs reference | delta_h at peak [mm] | G over the window [N/m] | vs reference | "
-             "max curve difference | ruptured | Jaccard (first 80 %) | stop |", "|---|---|---|---|---|---|---|---|---|---|"]
+             "max curve difference | ruptured | Jaccard (first 80 %) | stop |", "|---" * 10 + "|"]
     for r in rows:
         lines.append(f"| {r['run']} | {r['f_max']:.4g} | {100 * r['f_max_vs_reference']:+.2f} % | "
-                     f"{1e3 * r['delta_at_peak']:.3f} | {r['G_window']:.4g} | {100 * r['G_window_vs_reference']:+.2f} % | "
+                     f"{1e3 * r['delta_at_peak']:.3f} | {r['G_window']:.4g} | "
+                     f"{100 * r['G_window_vs_reference']:+.2f} % | "
                      f"{100 * r['curve_difference']:.1f} % | {r['n_ruptured']} | {r['jaccard_vs_reference']:.2f} | "
                      f"{r['stop_reason']} |")
     (out / f"{args.name}.md").write_text("\n".join(lines) + "\n")

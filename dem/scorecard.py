@@ -589,14 +589,16 @@ def readme_block(results, full="results/scorecard.md") -> str:
     for r in results:
         by.setdefault(chapter(r["section"]), []).append(r)
     lines = [f"**{summary_line(results)}**", "", converged_line(results), "",
-             "| chapter | rows | " + " | ".join(STATUSES) + " | not converged |", "|---|" + "---|" * (len(STATUSES) + 2)]
+             "| chapter | rows | " + " | ".join(STATUSES) + " | not converged |",
+             "|---|" + "---|" * (len(STATUSES) + 2)]
     for key in [*CHAPTERS, "other"]:
         rows = by.get(key, [])
         if rows:
             counts = [sum(r["status"] == s for r in rows) for s in STATUSES]
             lines.append(f"| {CHAPTERS.get(key, 'other')} | {len(rows)} | " + " | ".join(map(str, counts))
                          + f" | {sum(r['converged'] == NO for r in rows)} |")
-    lines += ["", f"Every row, with its thesis value, ours (mean ± std over seeds), tolerance and reason: [{full}]({full})."]
+    lines += ["", "Every row, with its thesis value, ours (mean ± std over seeds), tolerance and reason: "
+              f"[{full}]({full})."]
     return "\n".join(lines)
 
 

@@ -83,7 +83,8 @@ class CohesiveQSResult:
     """One quasi-static cohesive WST (module docstring). Envelope arrays (points of the displacement-controlled
     record, from the origin): delta_h [m], force_h [N], force_v [N], uy_plates [m] (mean vertical
     displacement of the plates), y_load [m] (the height of the plates' F_h resultant above the bottom face, as
-    the explicit run's; at the origin that of the first solve). Path arrays (one per event, just before it): path_delta_h, path_force_h,
+    the explicit run's; at the origin that of the first solve). Path arrays (one per event, just before it):
+    path_delta_h, path_force_h,
     path_force_v. f_max [N] (the envelope's and the path's peak), delta_at_peak [m], g_ic [N/m], work [J] (the
     area under the envelope's F_h(delta_h)). Events, in order: event_contact, event_i, event_j, event_x,
     event_y [m], event_mode (BREAK_TENSION / BREAK_SHEAR), event_damage [-], energy_released [J];
