@@ -308,9 +308,9 @@ def _result(spec, contacts, res: RuptureResult, n_coh, n_plate, n_teeth, wedge_h
     fv = np.concatenate([[0.0], np.column_stack([res.envelope_factor * fv_b, res.envelope_factor * fv_a]).ravel()])
     uy = np.concatenate([[0.0], np.column_stack([-res.envelope_factor * res.mix_before,
                                                  -res.envelope_factor * res.mix_after]).ravel()])
+    yl_b = res.monitor_before.get("y_load", np.full(res.n_events, np.nan))
     yl_a = res.monitor_after.get("y_load", np.full(res.n_events, np.nan))
-    y_load = np.concatenate([[res.monitor_before["y_load"][0] if res.n_events else np.nan], np.column_stack(
-        [res.monitor_before.get("y_load", np.full(res.n_events, np.nan)), yl_a]).ravel()])
+    y_load = np.concatenate([yl_b[:1] if res.n_events else [np.nan], np.column_stack([yl_b, yl_a]).ravel()])
     stop = {"stop_fraction": "force", "max_load_factor": "delta_max"}.get(res.stopped_by, res.stopped_by)
     if stop == "delta_max" and res.n_events:  # the held network opens elastically on to delta_max
         k = res.n_events - 1
