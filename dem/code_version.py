@@ -6,8 +6,10 @@ module and the transitive closure of its ``dem.*`` imports, found statically wit
 relative imports, ``importlib.import_module("dem....")`` with a literal name; importing ``dem.a.b`` also runs
 ``dem/__init__.py`` and ``dem/a/__init__.py``), plus ``dem/__init__.py``, ``dem/__main__.py`` and the
 command's own entry of ``COMMANDS`` in ``dem/cli.py`` (module and function prefix; not its help text and not
-the rest of cli.py, so registering a new command reruns nothing). A command that is not registered hashes
-the whole package (any change reruns it). Not covered: modules imported under computed names, and the
+the rest of cli.py, so registering a new command reruns nothing). ``without`` names modules that a
+command's path does not run (the quasi-static solver of an explicit run, ``dem.campaigns.SOLVER_MODULES``):
+they and the modules only they import leave the hash. A command that is not registered hashes the whole
+package (any change reruns it). Not covered: modules imported under computed names, and the
 versions of numpy, numba, scipy (every output's provenance records them). Nothing here imports the package.
 """
 from __future__ import annotations
@@ -77,13 +79,14 @@ def _imported_names(source: bytes, modname: str, is_package: bool) -> frozenset:
     return frozenset(out)
 
 
-def import_closure(root: Path, modules) -> set:
-    """Every dem module that importing ``modules`` executes (their parent packages included)."""
+def import_closure(root: Path, modules, without=()) -> set:
+    """Every dem module that importing ``modules`` executes (their parent packages included), not entering
+    the modules of ``without``."""
     todo = [".".join(m.split(".")[:i]) for m in modules for i in range(1, m.count(".") + 2)]
     seen = set()
     while todo:
         m = todo.pop()
-        if m in seen or module_file(root, m) is None:
+        if m in seen or m in without or module_file(root, m) is None:
             continue
         seen.add(m)
         todo.extend(imported_modules(root, module_file(root, m), m) - seen)
@@ -114,8 +117,12 @@ def hash_files(root: Path, files, extra: str = "") -> str:
 
 
 @lru_cache(maxsize=None)
-def code_version(command: str | None = None, root: Path | None = None) -> str:
-    """``"<command>:<hash>"`` of the sources ``python -m dem <command>`` can run; ``"package:<hash>"`` if unknown."""
+def code_version(command: str | None = None, root: Path | None = None, without: tuple = ()) -> str:
+    """``"<command>:<hash>"`` of the sources ``python -m dem <command>`` can run; ``"package:<hash>"`` if unknown.
+
+    ``without``: modules the command's path does not import (names of the package); they and what only they
+    import are not hashed.
+    """
     root = Path(root) if root is not None else package_root()
     entry = cli_commands(root).get(command) if command else None
     modname = entry[0] if isinstance(entry, (tuple, list)) else entry
@@ -123,6 +130,6 @@ def code_version(command: str | None = None, root: Path | None = None) -> str:
         files = [p for p in root.rglob("*") if p.is_file() and p.suffix in PACKAGE_SUFFIXES
                  and "__pycache__" not in p.parts]
         return f"package:{hash_files(root, files)}"
-    mods = import_closure(root, {modname, "dem", "dem.__main__"}) - {"dem.cli"}
+    mods = import_closure(root, {modname, "dem", "dem.__main__"}, frozenset(without)) - {"dem.cli"}
     dispatch = repr((entry[0], *entry[2:]) if isinstance(entry, (tuple, list)) else entry)
     return f"{command}:{hash_files(root, [module_file(root, m) for m in mods], dispatch)}"

@@ -69,3 +69,20 @@ def test_the_installed_package_is_found_without_importing_it():
     assert (package_root() / "cli.py").is_file()
     code_version.cache_clear()
     assert code_version("pack").startswith("pack:")
+
+
+def test_without_drops_a_module_and_what_only_it_imports(tmp_path):
+    pkg = make_package(tmp_path)
+    (pkg / "laws" / "slow.py").write_text("from dem.laws import geometry, dynamic\n")  # only run.py reaches it
+    (pkg / "commands" / "run.py").write_text("from ..laws import bond\nfrom dem.laws import slow\n")
+    code_version.cache_clear()
+    full = import_closure(pkg, {"dem.commands.run"})
+    cut = import_closure(pkg, {"dem.commands.run"}, frozenset({"dem.laws.slow"}))
+    assert full - cut == {"dem.laws.slow", "dem.laws.dynamic"}    # geometry stays: bond imports it too
+    before = code_version("run", pkg, ("dem.laws.slow",))
+    (pkg / "laws" / "dynamic.py").write_text("X = 2\n")
+    code_version.cache_clear()
+    assert code_version("run", pkg, ("dem.laws.slow",)) == before and code_version("run", pkg) != before
+    (pkg / "laws" / "geometry.py").write_text("def gap(): return 1e-6\n")
+    code_version.cache_clear()
+    assert code_version("run", pkg, ("dem.laws.slow",)) != before

@@ -1,1 +1,22 @@
 """Run matrices: pure functions that turn a validated config section into the runs a campaign needs."""
+from __future__ import annotations
+
+from dem.code_version import code_version
+
+#: per rupture command, the modules of its quasi-static path, which an explicit run never imports
+QUASI_STATIC_MODULES = {
+    "cracked-plate": ("dem.experiments.tension_quasi_static",),
+    "wst-brittle": ("dem.experiments.wst_quasi_static", "dem.experiments.tension_quasi_static"),
+    "wst-cohesive": ("dem.experiments.wst_cohesive_quasi_static",),
+}
+
+#: the solvers of the rupture campaigns (config keys ``<campaign>.solver``)
+SOLVERS = ("explicit", "quasi_static")
+
+
+def run_code_version(command: str, solver: str) -> str:
+    """The code version (``dem.code_version.code_version``) of a run of a rupture command by ``solver``: an
+    explicit run does not hash the quasi-static path's modules, so editing that solver reruns only its runs."""
+    if solver not in SOLVERS:
+        raise ValueError(f"solver {solver!r}: allowed {', '.join(SOLVERS)}")
+    return code_version(command, without=QUASI_STATIC_MODULES[command] if solver == "explicit" else ())

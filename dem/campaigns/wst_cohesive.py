@@ -3,8 +3,9 @@ Figure 4.6), the particle-size check (several mean radii and seeds, Figure 4.7) 
 (a DTT and a WST per seed at reference contact values).
 
 A run is a dict: ``packing`` (its packing file), ``inputs`` (the other files it reads, by name), ``args``
-(the text of the rest of its ``python -m dem wst-cohesive`` command line, ``--packing`` and ``--out`` aside)
-and ``priority`` (None, or "calibration": the runs later campaigns wait for). Run ids are the output paths
+(the text of the rest of its ``python -m dem wst-cohesive`` command line, ``--packing`` and ``--out`` aside),
+``solver`` ("explicit" or "quasi_static") and ``priority`` (None, or "calibration": the runs later campaigns
+wait for). Run ids are the output paths
 under results/ without ``.nc``. Pure functions of the validated config (workflow/schemas).
 """
 from __future__ import annotations
@@ -28,8 +29,8 @@ def wedge_angle_deg(config) -> float:
     return float(config["interface_model"]["wedge_angle_deg"])
 
 
-def _run(packing, args, inputs=None, priority=None) -> dict:
-    return {"packing": packing, "inputs": dict(inputs or {}), "args": args, "priority": priority}
+def _run(packing, args, inputs=None, priority=None, solver="explicit") -> dict:
+    return {"packing": packing, "inputs": dict(inputs or {}), "args": args, "solver": solver, "priority": priority}
 
 
 def _check_args(config, v_h) -> str:
@@ -74,9 +75,11 @@ def ac_runs(config, calibration) -> dict:
                                    **window})])
     inputs = {"calibration": calibration}
     out = {}
-    for kind, args, name in (("dtt", dtt, ac["dtt_packing"]), ("wst", wst, ac["wst_packing"])):
+    for kind, args, name, solver in (("dtt", dtt, ac["dtt_packing"], "explicit"),
+                                     ("wst", wst, ac["wst_packing"], ac["solver"])):
         for s in ac["seeds"]:
-            out[f"wst_cohesive/ac/{kind}_seed{s}"] = _run(packing_path(config, name, s), args, inputs, "calibration")
+            out[f"wst_cohesive/ac/{kind}_seed{s}"] = _run(packing_path(config, name, s), args, inputs, "calibration",
+                                                          solver)
     return out
 
 

@@ -1,6 +1,6 @@
 """Run matrix of the interface WST campaign (thesis 4.4.4, Tables 4.1-4.4) and of the direct tension tests (4.5).
 
-Runs (dicts as in dem.campaigns.wst_cohesive; ids are the output paths under results/ without ``.nc``):
+Runs (dicts as in dem.campaigns.wst_cohesive, with their ``solver``; ids are the output paths under results/ without ``.nc``):
 
 * ``wst_interface/{point}/seed{seed}``: every point of the sweeps (their union: a point common to several
   sweeps runs once), the default point on ``default_seeds``, the others on ``seeds``, by ``solver``
@@ -126,7 +126,8 @@ def point_runs(config, fit) -> dict:
         args, inputs = _interface_run(config, p, w["v_h"], fit, w.get("solver", "explicit"))
         for s in seeds(config, tag):
             out[f"wst_interface/{tag}/seed{s}"] = {"packing": packing_path(config, w["packing"], s), "inputs": inputs,
-                                                   "args": args, "priority": None}
+                                                   "args": args, "solver": w.get("solver", "explicit"),
+                                                   "priority": None}
     return out
 
 
@@ -136,7 +137,8 @@ def servo_runs(config, fit) -> dict:
     args, inputs = _interface_run(config, points(config)[0][default_tag(config)], sc["v_h"], fit)
     args = f"{args} --profile-bins {sc['profile_bins']}"
     return {f"wst_interface/servo_check/seed{s}": {"packing": packing_path(config, w["packing"], s), "inputs": inputs,
-                                                   "args": args, "priority": "longest"} for s in sc["seeds"]}
+                                                   "args": args, "solver": "explicit", "priority": "longest"}
+            for s in sc["seeds"]}
 
 
 def band_runs(config, fit) -> dict:
@@ -145,7 +147,8 @@ def band_runs(config, fit) -> dict:
     args, inputs = _dtt_run(config, w["default"], bc["v_h"], fit, {"grip": "edges", "crack_length": 0.0},
                             window={"delta_max": bc["delta_max"]}, record={"profile_bins": bc["profile_bins"]})
     return {f"wst_interface/band_check/dtt_seed{s}": {"packing": packing_path(config, w["packing"], s),
-                                                      "inputs": inputs, "args": args, "priority": None}
+                                                      "inputs": inputs, "args": args, "solver": "explicit",
+                                                      "priority": None}
             for s in bc["seeds"]}
 
 
@@ -159,7 +162,8 @@ def dtt_runs(config, fit) -> dict:
                                 {"grip": d["grip"], "pin_height": d["pin_height"], "crack_length": a})
         for s in d["seeds"]:
             out[f"dtt/a{number_tag(a * 1e3)}mm_seed{s}"] = {"packing": packing_path(config, w["packing"], s),
-                                                           "inputs": inputs, "args": args, "priority": None}
+                                                           "inputs": inputs, "args": args, "solver": "explicit",
+                                                           "priority": None}
     return out
 
 

@@ -31,10 +31,12 @@ PRIORITY_LONGEST = 40
 
 # --- code version ----------------------------------------------------------------------------------------
 # Each rule has `params: code=code_version("<command>")`: a hash of the dem sources that the command can run
-# (dem.code_version says which). Snakemake reruns a job when its params change (rerun trigger "params").
+# (dem.code_version says which); a rupture run's, run_code_version(command, solver), leaves out the solver it
+# does not use. Snakemake reruns a job when its params change (rerun trigger "params").
 
 try:
     from dem.campaigns.args import cli_args, number_tag, packing_path as _packing_path
+    from dem.campaigns import run_code_version
     from dem.code_version import code_version
 except ImportError as err:
     raise WorkflowError(f"the dem package is not importable ({err}); install it (make install) or set PYTHONPATH")

@@ -37,6 +37,10 @@ def wst_cohesive_run_args(wildcards):
     return WST_COHESIVE_RUNS[wildcards.run]["args"]
 
 
+def wst_cohesive_run_code(wildcards):
+    return run_code_version("wst-cohesive", WST_COHESIVE_RUNS[wildcards.run]["solver"])
+
+
 def wst_cohesive_run_priority(wildcards):
     return RUN_PRIORITY[WST_COHESIVE_RUNS[wildcards.run]["priority"]]
 
@@ -52,7 +56,7 @@ rule wst_cohesive_run:
     output:
         "results/{run}.nc",
     params:
-        code=code_version("wst-cohesive"),
+        code=wst_cohesive_run_code,
         args=wst_cohesive_run_args,
     log:
         "results/logs/{run}.log",
