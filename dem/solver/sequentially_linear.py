@@ -65,7 +65,11 @@ generalised reactions (the two patterns' work conjugates) that the ratio of ``mi
 free across it: the energy is stationary across n exactly where the reactions keep that ratio (F_v =
 F_h tan(phi / 2) for a WST: a frictionless wedge), so the weight is an unknown of the same minimisation;
 the accepted solution is rescaled to a unit load factor by mix's r. A contact's state switches only
-beyond SWITCH_TOL (a state at rounding level stays). "stick" is not convex (a closed contact's shear
+beyond SWITCH_TOL (a state at rounding level stays). Where the minimum lies on a contact's kink
+(delta_n = 0) and one side's state is nearly a mechanism, the Newton points of the two states can both
+disagree by a little more than SWITCH_TOL (the accuracy of the near-singular solve): the descent then
+stalls, a full step lowering the energy by less than STALL_RTOL x the energy, and that step's Newton point
+is accepted as the minimum to rounding (counted in ``closure_stalls``). "stick" is not convex (a closed contact's shear
 spring switches with its normal state): it switches every disagreeing contact at once, one at a time when a
 state comes back. The path ends ("closure_cycle", with ``stop_message``) if the descent stalls or needs
 more than ``max_closure_iterations`` steps, or "stick" cycles one at a time too; and
@@ -129,6 +133,9 @@ TOOTH_CRITERIA = ("energy", "displacement", "law")
 REGULARISATION = 1e-10
 #: a contact switches (closure) only for |kn delta_n| above this x the largest |fn| of the first unit solution
 SWITCH_TOL = 1e-9
+#: the closure's descent is at the minimum to rounding when a full Newton step lowers the energy by less than
+#: this x the energy (its Newton point is then accepted: the contact at a kink disagrees at rounding level)
+STALL_RTOL = 1e-13
 #: events recorded when the broken bond's other particles lose their load path (not a rupture)
 DETACHED = 3
 
@@ -471,7 +478,8 @@ class RuptureResult:
     -1/2 sum_p u1_p . F1_p over the prescribed degrees of freedom of N_(k-1) (Clapeyron: = W1) [J];
     peak_force [N], peak_index; detached: particles removed (lost every load path), with the event they
     went at (-1: before the first); counters: n_solves (linear solves, closure repeats included),
-    n_factorisations, cg_iterations, closure_iterations, wall_s, cpu_s (process CPU time) [s];
+    n_factorisations, cg_iterations, closure_iterations, closure_stalls (descents accepted at a stall: module
+    docstring, "Closure"), wall_s, cpu_s (process CPU time) [s];
     stopped_by: "stop_fraction" | "unloaded" | "max_events" | "max_load_factor" | "closure_cycle" |
     "closure_no_opening" (:class:`ClosureCycle`, :class:`ClosureNoOpening`: the path ends before the event
     whose contact states found no consistent set; why in stop_message, "" otherwise);
@@ -508,6 +516,7 @@ class RuptureResult:
     n_factorisations: int = 0
     cg_iterations: int = 0
     closure_iterations: int = 0
+    closure_stalls: int = 0
     wall_s: float = 0.0
     cpu_s: float = 0.0
     closure: str = "normal"
@@ -876,7 +885,8 @@ class SequentiallyLinear:
         the weights on the line of fixed normal load); u_b is accepted when no contact state disagrees with it
         (beyond SWITCH_TOL); else u_a moves to u_b when that lowers the energy by Armijo's 1e-4 x the slope,
         or to the exact minimiser of the energy on the segment's line (a convex piecewise quadratic in the
-        step, its kinks where a contact's delta_n changes sign). With a second load pattern, the accepted
+        step, its kinks where a contact's delta_n changes sign). A full step that lowers the energy by less
+        than STALL_RTOL x the energy is the minimum to rounding: u_b is accepted (``closure_stalls``). With a second load pattern, the accepted
         solution is u0 + r u1 with r = mix(sol0, sol1) of the final states (the ratio exact to rounding).
         closure "stick" keeps the switching of :meth:`_solve_switching`."""
         if self.closure == "stick":
@@ -905,6 +915,13 @@ class SequentiallyLinear:
                 ua, xa, dna, dsa = ub, xb, dnb, dsb
             else:
                 t = self._step(dna, dsa, dnb, dsb)
+                if t == 1.0 and xb[0] > 0.0:
+                    e_a = self._closure_energy(dna, dsa)
+                    if self._closure_energy(dnb, dsb) >= e_a - STALL_RTOL * abs(e_a):
+                        self.closure_stalls += 1
+                        u = ub / xb[0]
+                        self._r = float(xb[1] / xb[0])
+                        return (u, u[self._free]) + self._contact_terms(u)
                 ua = ua + t * (ub - ua)
                 xa = xa + t * (xb - xa)
                 dna = dna + t * (dnb - dna)
@@ -1003,6 +1020,15 @@ class SequentiallyLinear:
             raise ClosureCycle(f"closure: the energy is unbounded along the Newton direction after "
                                f"{len(self._ev['lam'])} event(s)")
         return -a_j[k] / b_j[k]
+
+    def _closure_energy(self, dn, ds):
+        """The network's energy at the contact displacements (dn, ds) [J at the iterate's load]: each switching
+        contact at the stiffness of its sign of delta_n (:meth:`_switching`), the others at their current one."""
+        qs = self.qs
+        k = self._sn * qs.c.kn
+        sw, k_closed, k_open = self._switching()
+        k[sw] = np.where(dn[sw] < 0.0, k_closed, k_open)
+        return 0.5 * float(np.add.reduce(k * dn * dn + self._ss * qs.ks_eff * ds * ds))
 
     def _switching(self):
         """The contacts whose normal stiffness follows the sign of delta_n, with that stiffness closed and open
@@ -1143,6 +1169,7 @@ class SequentiallyLinear:
         self._prec = None
         self._pending = []
         self.n_solves = self.n_factorisations = self.cg_iterations = self.closure_iterations = 0
+        self.closure_stalls = 0
         self._unit = 1.0
         self._k_norm = 0.0
         self._data = self._assemble()
@@ -1356,6 +1383,6 @@ class SequentiallyLinear:
             detached_particles=np.asarray(self._detached, np.int64),
             detached_event=np.asarray(self._detached_event, np.int64), n_solves=self.n_solves,
             n_factorisations=self.n_factorisations, cg_iterations=self.cg_iterations,
-            closure_iterations=self.closure_iterations, wall_s=wall, closure=self.closure,
+            closure_iterations=self.closure_iterations, closure_stalls=self.closure_stalls, wall_s=wall, closure=self.closure,
             event_damage=np.asarray(ev["dmg"], np.float64), mix_before=arr["rb"], mix_after=arr["ra"],
             monitor_before=monitored(ev["mb"]), monitor_after=monitored(ev["ma"]))
