@@ -315,7 +315,10 @@ rows:
     thesis: 1.0
     unit: "1"
     tolerance: {kind: absolute, value: 0.05}
-    converged: {metric: wst_int.rate_change, max: 2.0e-2}
+    converged:
+      metric: wst_int.rate_change
+      max: 2.0e-2
+      note: the sweeps' F_h,max at the default point against the explicit engine at 1 mm/s (servo check)
     single: >-
       a slope through the IM fits of the sweep points' mean curves (three specimens each), as the thesis fits
       its means of three specimens; per-specimen fits would triple the IM fits and their spread is not the
@@ -330,7 +333,10 @@ rows:
     thesis: 1.16
     unit: "1"
     tolerance: {kind: absolute, value: 0.05}
-    converged: {metric: wst_int.rate_change, max: 2.0e-2}
+    converged:
+      metric: wst_int.rate_change
+      max: 2.0e-2
+      note: the sweeps' F_h,max at the default point against the explicit engine at 1 mm/s (servo check)
     single: >-
       as wst_int.Ei_slope (IM fits of mean curves).
     section: "4.4.4.2, Table 4.2"
@@ -344,7 +350,10 @@ rows:
     thesis: 1.15
     unit: "1"
     tolerance: {kind: absolute, value: 0.05}
-    converged: {metric: wst_int.rate_change, max: 2.0e-2}
+    converged:
+      metric: wst_int.rate_change
+      max: 2.0e-2
+      note: the sweeps' F_h,max at the default point against the explicit engine at 1 mm/s (servo check)
     single: >-
       as wst_int.Ei_slope (IM fits of mean curves).
     section: "4.4.4.3, Table 4.3"

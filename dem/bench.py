@@ -33,9 +33,9 @@ Cases are registered in :data:`CASES` (name -> function(args) -> dict of figures
   ``wst_interface``, the interface WST default point of thesis 4.4.4 (200 mm x 220 mm, mean radius 2 mm,
   seed 1, about 2,900 particles; :data:`RUPTURE_WST_CASE`: the AC at fixed contact values, the interface
   E_int 0.8 MPa through the thesis's eq 3.12, sigma 14 kPa, G_c 5.5 N/m, w_i 2 mm; frictionless held plates)
-  by the quasi-static solver (to complete separation) and by the explicit engine at ``--rupture-wst-v-h``
-  (default the sweeps' 0.01 m/s; to 2 x the peak's opening and F_h <= 0.4 F_h,max, the campaign's window):
-  wall_s, f_max; quasi-static: n_events, n_solves, n_factorisations, cg_iterations; explicit: n_steps.
+  by the quasi-static solver and by the explicit engine at ``--rupture-wst-v-h`` (default 0.01 m/s), both
+  to the campaign's window (2 x the peak's opening and F_h <= 0.4 F_h,max): wall_s, f_max; quasi-static:
+  n_events, n_solves, n_factorisations, cg_iterations, closure_stalls, stop_reason; explicit: n_steps.
 """
 from __future__ import annotations
 
@@ -337,7 +337,8 @@ def case_rupture(args) -> dict:
 RUPTURE_WST_CASE = {"width": 0.2, "height": 0.22, "r_mean": 0.002, "seed": 1, "crack_length": 0.056,
                     "groove_width": 0.03, "groove_depth": 0.028, "support_width": 0.008, "w_i": 0.002,
                     "ac_e_cmod": 2.0e10, "ac_k_ratio": 4.3, "ac_sigma": 4.0e6, "ac_g_c": 100.0, "mu": 0.5,
-                    "int_E": 8.0e5, "int_k_ratio": 1.0, "int_sigma": 1.4e4, "int_g_c": 5.5, "stop_fraction": 0.02}
+                    "int_E": 8.0e5, "int_k_ratio": 1.0, "int_sigma": 1.4e4, "int_g_c": 5.5, "stop_fraction": 0.02,
+                    "stop_opening_factor": 2.0, "window_force_fraction": 0.4}
 
 
 def _rupture_wst_interface(args) -> dict:
@@ -364,16 +365,18 @@ def _rupture_wst_interface(args) -> dict:
     out = {"params": {**wc, "int_E_over_Ecmod": ratio}, "n_particles": int(pk.particles.n),
            "n_interface_contacts": int(np.count_nonzero(spec.interface_contact))}
     t0 = time.perf_counter()
-    qs = run_wst_quasi_static(spec, ac, itf, stop_fraction=wc["stop_fraction"])
+    window = {"stop_fraction": wc["stop_fraction"], "stop_opening_factor": wc["stop_opening_factor"],
+              "window_force_fraction": wc["window_force_fraction"]}
+    qs = run_wst_quasi_static(spec, ac, itf, **window)
     r = qs.rupture
     out["quasi_static"] = {"wall_s": time.perf_counter() - t0, "f_max": qs.f_max, "n_events": r.n_events,
                            "n_solves": r.n_solves, "n_factorisations": r.n_factorisations,
-                           "cg_iterations": r.cg_iterations, "stop_reason": qs.stop_reason}
+                           "cg_iterations": r.cg_iterations, "closure_stalls": r.closure_stalls,
+                           "stop_reason": qs.stop_reason}
     if not args.rupture_skip_explicit:
         t0 = time.perf_counter()
         ex = run_cohesive(build_wst_interface(pk.particles, geom), ac, itf, v_h=args.rupture_wst_v_h,
-                          stop_fraction=wc["stop_fraction"], stop_opening_factor=2.0, window_force_fraction=0.4,
-                          ramp_opening=4.0e-5, progress=False)
+                          ramp_opening=4.0e-5, progress=False, **window)
         wall = time.perf_counter() - t0
         out["explicit"] = {"wall_s": wall, "f_max": ex.f_max, "n_steps": int(ex.n_steps), "v_h": args.rupture_wst_v_h}
         out["explicit_over_quasi_static_wall"] = wall / out["quasi_static"]["wall_s"]

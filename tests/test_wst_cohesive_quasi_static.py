@@ -169,10 +169,12 @@ def test_the_window_is_a_prefix_of_the_path_that_meets_the_explicit_rule():
     meets = (np.arange(ru.n_events) > k) & (d >= factor * d[k]) & (f <= fraction * ru.peak_force)
     meets &= np.cumsum(ru.is_break) > 0
     assert meets[n - 1] and not meets[:n - 1].any()
-    # through the experiment: the same prefix, the stop named as the explicit run names it
+    # through the experiment, the solver stops at that event: the same prefix, the stop named as the explicit
+    # run names it
     res = run_cohesive_quasi_static(build_wst_interface(lattice, g), AC, None, n_teeth=4, max_events=400,
                                     stop_opening_factor=factor, window_force_fraction=fraction)
     assert res.stop_reason == "opening" and res.rupture.n_events == n
+    assert np.array_equal(res.rupture.load_factor, ru.load_factor[:n])
     assert np.array_equal(res.delta_h[:2 * n + 1], np.concatenate([[0.0], np.repeat(d[:n], 2)]))
     with pytest.raises(ConfigError, match="window_force_fraction"):
         run_cohesive_quasi_static(build_wst_interface(lattice, g), AC, None, window_force_fraction=0.5)

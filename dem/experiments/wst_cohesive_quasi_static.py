@@ -41,8 +41,9 @@ The specimen, materials and contacts are those of :func:`dem.experiments.wst_coh
   minimum-energy state under the wedge's load does not open the plates (``"closure_no_opening"``); the
   rupture result's ``stop_message`` says why.
 - **Window**: with ``stop_opening_factor`` (and ``window_force_fraction``) the path ends where the explicit
-  run's window would end it (``"opening"``, :func:`window`): the interface sweeps' IM fits read the same
-  part of the softening branch from either solver.
+  run's window would end it (``"opening"``): the solver stops there (``SequentiallyLinear.run``'s
+  ``window``), and :func:`window` cuts a traced path by the same rule (the reference the tests hold it
+  to). The interface sweeps' IM fits read the same part of the softening branch from either solver.
 
 Units: SI (m, N, J).
 """
@@ -205,8 +206,8 @@ def run_cohesive_quasi_static(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf:
     n_teeth, tooth_peaks, tooth_criterion: the saw-tooth of every contact (:mod:`dem.laws.sawtooth`) and when
     it steps down (:class:`dem.solver.sequentially_linear.SequentiallyLinear`); closure: broken contacts in compression
     (:data:`dem.solver.sequentially_linear.CLOSURES`); stop_opening_factor, window_force_fraction: the explicit
-    run's window of the softening branch (:func:`dem.experiments.wst_cohesive.run_cohesive`), applied to the
-    traced path (:func:`window`); solver_options: of
+    run's window of the softening branch (:func:`dem.experiments.wst_cohesive.run_cohesive`), where the
+    solver stops (the rule of :func:`window`); solver_options: of
     :class:`dem.solver.sequentially_linear.SequentiallyLinear` (refactor_iters, max_columns, cg_rtol)."""
     check_supported(test=test, plate_mu=plate_mu, plate_rotation=plate_rotation)
     if not 0 < stop_fraction < 1:
@@ -263,8 +264,8 @@ def run_cohesive_quasi_static(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf:
                 "plate_fn_min": float(np.min(sol.fn[on_plate], initial=0.0))}
 
     res = sla.run(force_h, stop_fraction=stop_fraction, max_events=max_events, mix=mix, monitor=monitor,
-                  max_load_factor=delta_max)
-    res = window(res, stop_opening_factor, window_force_fraction)
+                  max_load_factor=delta_max,
+                  window=None if stop_opening_factor is None else (stop_opening_factor, window_force_fraction))
     return _result(spec, contacts, res, coh.m, plates.m, n_teeth, wedge_half_angle, delta_max)
 
 

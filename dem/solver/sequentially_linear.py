@@ -1130,7 +1130,7 @@ class SequentiallyLinear:
 
     # ------------------------------------------------------------------ run
     def run(self, measure, *, stop_fraction=0.5, max_events=None, min_events=1, mix=None,
-            monitor=None, max_load_factor=None) -> RuptureResult:
+            monitor=None, max_load_factor=None, window=None) -> RuptureResult:
         """Trace the rupture path (module docstring).
 
         measure(sol) -> the measured force [N] of a unit solution (a
@@ -1145,6 +1145,10 @@ class SequentiallyLinear:
         every unit solution, recorded as ``monitor_before`` / ``monitor_after`` (like force_unit_*).
         max_load_factor: the run also ends (stopped_by "max_load_factor") before an event whose envelope
         factor D would exceed it (a displacement-controlled test that stops at that opening).
+        window: (opening_factor, force_fraction or None): the run also ends (stopped_by "opening") after the
+        first event past the peak, with a contact broken, whose envelope factor is at least opening_factor x
+        the peak's and whose envelope force after it is at most force_fraction x the peak (the explicit WST's
+        window of the softening branch; the peak so far, as a displacement-controlled run knows it).
         """
         if max_load_factor is not None and not max_load_factor > 0:
             raise ConfigError(f"max_load_factor = {max_load_factor!r}; it must be > 0 (or None)")
@@ -1184,6 +1188,8 @@ class SequentiallyLinear:
         watch = (lambda sol: {}) if monitor is None else monitor
         self._ev = ev
         peak = 0.0
+        peak_k = -1  # the event of the peak so far (the first of equal ones)
+        n_ruptured = 0
         d_env = 0.0
         stopped_by = "max_events"
         stop_message = ""
@@ -1223,7 +1229,8 @@ class SequentiallyLinear:
             ev["wb"].append(wb)
             ev["rb"].append(self._r)
             ev["mb"].append(mon)
-            peak = max(peak, lam_c * f1)
+            if lam_c * f1 > peak:
+                peak, peak_k = lam_c * f1, len(ev["lam"]) - 1
             # break it (a cohesive contact: one tooth down); remove what lost its load path; re-solve
             k = len(ev["lam"]) - 1
             if self.cohesive[c]:
@@ -1256,6 +1263,11 @@ class SequentiallyLinear:
             ev["w1a"].append(w1)
             ev["ra"].append(self._r)
             ev["ma"].append(mon)
+            n_ruptured += ev["dmg"][k] >= 1.0
+            if (window is not None and k > peak_k >= 0 and n_ruptured > 0 and d_env >= window[0] * ev["D"][peak_k]
+                    and (window[1] is None or d_env * f1 <= window[1] * peak)):
+                stopped_by = "opening"
+                break
             if len(ev["lam"]) >= min_events and peak > 0 and d_env * f1 < stop_fraction * peak:
                 stopped_by = "stop_fraction"
                 break
