@@ -1,6 +1,7 @@
 """Run matrix of the interface WST campaign (thesis 4.4.4, Tables 4.1-4.4) and of the direct tension tests (4.5).
 
-Runs (dicts as in dem.campaigns.wst_cohesive, with their ``solver``; ids are the output paths under results/ without ``.nc``):
+Runs (dicts as in dem.campaigns.wst_cohesive, with their ``solver``; ids are the output paths under
+results/ without ``.nc``):
 
 * ``wst_interface/{point}/seed{seed}``: every point of the sweeps (their union: a point common to several
   sweeps runs once), the default point on ``default_seeds``, the others on ``seeds``, by ``solver``

@@ -69,10 +69,11 @@ beyond SWITCH_TOL (a state at rounding level stays). Where the minimum lies on a
 (delta_n = 0) and one side's state is nearly a mechanism, the Newton points of the two states can both
 disagree by a little more than SWITCH_TOL (the accuracy of the near-singular solve): the descent then
 stalls, a full step lowering the energy by less than STALL_RTOL x the energy, and that step's Newton point
-is accepted as the minimum to rounding (counted in ``closure_stalls``). "stick" is not convex (a closed contact's shear
-spring switches with its normal state): it switches every disagreeing contact at once, one at a time when a
-state comes back. The path ends ("closure_cycle", with ``stop_message``) if the descent stalls or needs
-more than ``max_closure_iterations`` steps, or "stick" cycles one at a time too; and
+is accepted as the minimum to rounding (counted in ``closure_stalls``). "stick" is not convex (a closed
+contact's shear spring switches with its normal state): it switches every disagreeing contact at once, one
+at a time when a state comes back. The path ends ("closure_cycle", with ``stop_message``) if the descent
+cannot step (its Newton point is the iterate, or the energy is unbounded along it) or needs more than
+``max_closure_iterations`` steps, or "stick" cycles one at a time too; and
 ("closure_no_opening") where the minimum-energy state opens pattern 0 by <= 0.
 Measured on cracked plates in tension (campaign contacts, clamped bands): on a 1,289-disk plate (a = 0 and
 6 mm) no broken contact closes; on the 20,622-disk plate of seed 1 at a = 10.5 mm the closure repeats 5
@@ -886,9 +887,9 @@ class SequentiallyLinear:
         (beyond SWITCH_TOL); else u_a moves to u_b when that lowers the energy by Armijo's 1e-4 x the slope,
         or to the exact minimiser of the energy on the segment's line (a convex piecewise quadratic in the
         step, its kinks where a contact's delta_n changes sign). A full step that lowers the energy by less
-        than STALL_RTOL x the energy is the minimum to rounding: u_b is accepted (``closure_stalls``). With a second load pattern, the accepted
-        solution is u0 + r u1 with r = mix(sol0, sol1) of the final states (the ratio exact to rounding).
-        closure "stick" keeps the switching of :meth:`_solve_switching`."""
+        than STALL_RTOL x the energy is the minimum to rounding: u_b is accepted (``closure_stalls``). With a
+        second load pattern, the accepted solution is u0 + r u1 with r = mix(sol0, sol1) of the final states
+        (the ratio exact to rounding). closure "stick" keeps the switching of :meth:`_solve_switching`."""
         if self.closure == "stick":
             return self._solve_switching(x0)
         ua = dna = dsa = None
@@ -1264,7 +1265,8 @@ class SequentiallyLinear:
             ev["ra"].append(self._r)
             ev["ma"].append(mon)
             n_ruptured += ev["dmg"][k] >= 1.0
-            if (window is not None and k > peak_k >= 0 and n_ruptured > 0 and d_env >= window[0] * ev["D"][peak_k]
+            if (window is not None and k > peak_k >= 0 and n_ruptured > 0
+                    and d_env >= window[0] * ev["D"][peak_k]
                     and (window[1] is None or d_env * f1 <= window[1] * peak)):
                 stopped_by = "opening"
                 break
@@ -1395,6 +1397,7 @@ class SequentiallyLinear:
             detached_particles=np.asarray(self._detached, np.int64),
             detached_event=np.asarray(self._detached_event, np.int64), n_solves=self.n_solves,
             n_factorisations=self.n_factorisations, cg_iterations=self.cg_iterations,
-            closure_iterations=self.closure_iterations, closure_stalls=self.closure_stalls, wall_s=wall, closure=self.closure,
+            closure_iterations=self.closure_iterations, closure_stalls=self.closure_stalls, wall_s=wall,
+            closure=self.closure,
             event_damage=np.asarray(ev["dmg"], np.float64), mix_before=arr["rb"], mix_after=arr["ra"],
             monitor_before=monitored(ev["mb"]), monitor_after=monitored(ev["ma"]))
