@@ -131,13 +131,13 @@ wst_interface:
   default_seeds: [1]
   v_h: 0.05
   servo_check:
-    v_h: 0.005             # the band check reads its peak: slow enough for a quasi-static hinge
+    v_h: 0.02              # m/s: the reduced run's explicit reference of the quasi-static sweeps
     seeds: [1]
     profile_bins: 8
   band_check:
     seeds: [1]
-    v_h: 0.005             # at 0.05 m/s the grips' start (a stress wave in the stiff AC) sets the peak
-    delta_max: 0.0015
+    v_h: 0.01              # at 0.05 m/s the grips' start (a stress wave in the stiff AC) sets the peak
+    delta_max: 0.0008      # m, twice the band's complete separation (G_int/sigma_int = 0.39 mm)
     profile_bins: 8
   ramp_opening: 1.0e-5
   geometry:

@@ -336,11 +336,21 @@ def test_bench_rupture_case_on_a_small_plate(capsys, monkeypatch):
 
     for k, v in {"width": 0.012, "height": 0.036, "r_mean": 0.0008, "half_crack": 0.002}.items():
         monkeypatch.setitem(bench.RUPTURE_CASE, k, v)  # a small plate instead of the 96 mm x 288 mm one
-    assert cli.main(["bench", "--case", "rupture", "--rupture-velocity", "0.05", "--json"]) == 0
+    # and the reduced config's 60 mm x 66 mm interface WST (about 270 disks) instead of the 200 mm x 220 mm one
+    for k, v in {"width": 0.06, "height": 0.066, "crack_length": 0.02, "groove_width": 0.012,
+                 "groove_depth": 0.012, "w_i": 0.003}.items():
+        monkeypatch.setitem(bench.RUPTURE_WST_CASE, k, v)
+    assert cli.main(["bench", "--case", "rupture", "--rupture-velocity", "0.05", "--rupture-wst-v-h", "0.1",
+                     "--json"]) == 0
     out = json.loads(capsys.readouterr().out)
     q, e = out["quasi_static"], out["explicit"]
     assert out["case"] == "rupture" and q["n_events"] >= 1 and q["n_factorisations"] >= 1
     assert abs(out["sigma_max_difference"]) < 0.1 and e["n_steps"] > 0
+    w = out["wst_interface"]
+    assert w["n_particles"] < 400 and w["n_interface_contacts"] > 0
+    assert w["quasi_static"]["n_events"] >= 1 and w["quasi_static"]["stop_reason"] == "opening"
+    assert w["explicit"]["n_steps"] > 0
+    assert w["quasi_static"]["f_max"] > 0 and w["explicit"]["f_max"] > 0
 
 
 def test_small_cracked_plate_matches_the_converged_explicit_engine(small_plate):

@@ -1,176 +1,27 @@
-"""The Snakemake workflow: reduced end-to-end run, thesis-scale dry run, config validation, no-op reruns and
-reruns on code changes. Each test works in a temporary copy of Snakefile, workflow/ and config/, never in the
-repository itself. The end-to-end run imports a snapshot of the dem package taken when it starts, so that
-edits made to dem/ while the suite runs cannot change its code versions; the code-change test edits a copy.
+"""The Snakemake workflow's reduced end-to-end run: its outputs, no-op reruns, reruns on config and code
+changes, the report in Chromium and the own-material path on its results. It works in a temporary copy of
+Snakefile, workflow/ and config/ (tests/workflow_copy.py), never in the repository itself, and imports a
+snapshot of the dem package taken when it starts, so that edits made to dem/ while the suite runs cannot
+change its code versions; the code-change test edits a copy. The DAG and config tests without a run are
+tests/test_workflow_dag.py.
 """
 import ast
 import csv
 import json
-import os
 import re
 import shutil
-import subprocess
 import sys
 import types
 from pathlib import Path
 
 import pytest
 
-from dem.campaigns import wst_cohesive as wstc_campaign
-from dem.campaigns import wst_interface as wsti_campaign
-from dem.config import check_config, deep_merge, load_config, read_yaml
-from dem.errors import ConfigError
+from dem.config import read_yaml
+from workflow_copy import IGNORE, copy_workflow, job_counts, logs_of, snakemake
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "benchmarks"))
 import report_check  # noqa: E402  (benchmarks/report_check.py: the Chromium helpers)
-
-SNAKEMAKE = [sys.executable, "-m", "snakemake"]
-IGNORE = shutil.ignore_patterns("__pycache__", "*.pyc", "*.nbi", "*.nbc", ".snakemake")
-
-
-def copy_workflow(dst: Path) -> Path:
-    shutil.copy(ROOT / "Snakefile", dst / "Snakefile")
-    shutil.copytree(ROOT / "workflow", dst / "workflow", ignore=IGNORE)
-    shutil.copytree(ROOT / "config", dst / "config", ignore=IGNORE)
-    shutil.copytree(ROOT / "profiles", dst / "profiles", ignore=IGNORE)  # the default workflow profile
-    return dst
-
-
-def snakemake(cwd: Path, *args, package_root: Path = ROOT, timeout=120):
-    """Run Snakemake in ``cwd`` with ``package_root`` first on PYTHONPATH (the dem that jobs import)."""
-    env = dict(os.environ)
-    env["PYTHONPATH"] = os.pathsep.join([str(package_root)] + [p for p in [env.get("PYTHONPATH")] if p])
-    env.setdefault("NUMBA_CACHE_DIR", str(ROOT / ".numba_cache"))
-    p = subprocess.run(SNAKEMAKE + list(args), cwd=cwd, env=env, capture_output=True, text=True,
-                       timeout=timeout)
-    p.output = p.stdout + p.stderr
-    return p
-
-
-def job_counts(output: str) -> dict:
-    """The 'Job stats' table of a Snakemake run or dry run: rule -> number of jobs (without 'total')."""
-    counts, table = {}, False
-    for line in output.splitlines():
-        if line.startswith("Job stats:"):
-            table, counts = True, {}
-            continue
-        if table:
-            m = re.match(r"^(\w+)\s+(\d+)$", line.strip())
-            if m and m.group(1) != "total":
-                counts[m.group(1)] = int(m.group(2))
-            elif m or (not line.strip() and counts):
-                table = False
-    return counts
-
-
-def logs_of(workdir: Path, n=3000) -> str:
-    out = []
-    for log in sorted((workdir / "results" / "logs").rglob("*.log")):
-        text = log.read_text(errors="replace")
-        if text.strip():
-            out.append(f"--- {log.relative_to(workdir)}\n{text[-n:]}")
-    return "\n".join(out[-6:])
-
-
-# --- configuration -------------------------------------------------------------------------------------
-
-def test_both_configs_are_valid():
-    thesis = load_config(ROOT / "config" / "config.yaml")
-    ci = load_config(ROOT / "config" / "config.yaml", ROOT / "config" / "ci.yaml")
-    assert thesis["packings"]["elastic"]["width"] == 0.32 and thesis["elastic"]["seeds"] == [1, 2, 3, 4, 5]
-    assert thesis["elastic"]["e_cmod_sweep"]["e_cmod"] == [1e9, 5e9, 10e9, 20e9, 50e9]
-    assert thesis["elastic"]["k_ratio_sweep"]["k_ratio"] == [1.0, 1.5, 2.0, 2.5, 3.0, 3.5, 4.0, 4.5]
-    assert ci["packings"]["elastic"]["ratio"] == 1.6 and len(ci["elastic"]["seeds"]) == 2
-
-
-@pytest.mark.parametrize("overlay, message", [
-    ({"elastic": {"e_cmod_sweep": {"e_cmod": [1.0e9, 10.0]}}},
-     "elastic.e_cmod_sweep.e_cmod[1] = 10.0 Pa; must be >= 1e+06 Pa"),
-    ({"elastic": {"sigma_yy": "1e5"}}, "elastic.sigma_yy = '1e5'; must be of type number"),
-    ({"engine": {"thikness": 1.0}}, "unknown key engine.thikness"),
-    ({"engine": {"solver": "newton"}}, "engine.solver = 'newton'; must be one of 'implicit', 'explicit'"),
-    ({"calibration": {"nu": 0.6}}, "calibration.nu = 0.6; must be > 0 and < 0.5"),
-    ({"packings": {"elastic": {"width": 0.005}}}, "packings.elastic.width = 0.005 m; must exceed"),
-    ({"elastic": {"seeds": [1, 1]}}, "elastic.seeds = [1, 1]; items must be unique"),
-])
-def test_bad_values_name_the_key_value_and_range(overlay, message):
-    cfg = deep_merge(read_yaml(ROOT / "config" / "config.yaml"), overlay)
-    with pytest.raises(ConfigError) as e:
-        check_config(cfg, ROOT / "workflow" / "schemas" / "config.schema.yaml")
-    assert message in str(e.value)
-
-
-@pytest.mark.parametrize("overlay, message", [
-    ("elastic:\n  k_ratio_sweep:\n    k_ratio: [1.0, -2.0]\n", "elastic.k_ratio_sweep.k_ratio[1] = -2.0"),
-    ("elastic:\n  seedz: [1]\n", "unknown key elastic.seedz"),
-    ("wst_interface:\n  im_load_point: pivot\n", "needs wst_interface.plate_rotation = 'free'"),
-])
-def test_bad_config_fails_before_any_job_runs(tmp_path, overlay, message):
-    copy_workflow(tmp_path)
-    (tmp_path / "bad.yaml").write_text(overlay)
-    p = snakemake(tmp_path, "-j1", "--configfile", "bad.yaml")
-    assert p.returncode != 0
-    assert message in p.output
-    assert not (tmp_path / "results").exists(), "a job ran before the config was rejected"
-
-
-# --- dry runs ---------------------------------------------------------------------------------------------
-
-def test_thesis_scale_dry_run(tmp_path):
-    copy_workflow(tmp_path)
-    p = snakemake(tmp_path, "-n")
-    assert p.returncode == 0, p.output[-3000:]
-    counts = job_counts(p.output)
-    # 5 seeds of 3 packing families (elastic, cracked plate, brittle WST); fatigue: 5 beams and 5 beams of
-    # 2.9 mm (fatigue.ensemble_seeds), 3 tension-compression bars; cohesive WST (issue 5): 4 radii x 3 seeds,
-    # the AC block (1 seed) and the interface specimen (3 seeds)
-    assert counts["packing"] + counts["packing_calibration"] == 15 + 13 + 16
-    # the packings of the calibration chains that gate the interface campaign start first (order only):
-    # elastic (5 seeds), the AC calibration's block (1) and WST (wst_coh_r2: 3 seeds), the interface (3)
-    assert counts["packing_calibration"] == 5 + 1 + 3 + 3
-    # one wst-cohesive job per run of the Chapter 4 run matrices (their design: tests/test_campaigns_wst_interface.py),
-    # a mean curve per point and the servo check's, the band check's im-band reading
-    cfg = load_config(ROOT / "config" / "config.yaml")
-    matrix = {**wstc_campaign.runs(cfg, "calibration.json"), **wsti_campaign.runs(cfg, "fit.json")}
-    assert counts["wst_cohesive_run"] == len(matrix)
-    assert counts["wst_int_mean"] == len(wsti_campaign.mean_inputs(cfg)) and counts["wst_int_band_im"] == 1
-    # 5 E_cmod values at k_ratio = 1 and 8 k_ratio values at 10 GPa share one point: 12 points x 5 seeds
-    assert counts["elastic_ctt"] == 60
-    # 12 crack lengths x 5 seeds (thesis 3.5.3.1); 6 a/b x 5 seeds (thesis 3.6)
-    assert counts["cracked_plate_run"] == 60 and counts["wst_brittle_run"] == 30
-    # the rate checks by the explicit engine: the plates at a = 0, 7 and 38.5 mm (the strength's and the
-    # toughness's range), the brittle WSTs at a/b = 0.3 and 0.7, seed 1
-    assert counts["cracked_plate_half_rate"] == 3 and counts["wst_brittle_half_rate"] == 2
-    for rule in ("elastic_aggregate", "elastic_fit", "elastic_figures", "elastic_calibration",
-                 "cracked_plate_aggregate", "cracked_plate_fit", "cracked_plate_figures",
-                 "wst_brittle_aggregate", "wst_brittle_figures", "scorecard", "all"):
-        assert counts[rule] == 1
-
-
-def test_one_target_builds_only_its_chain(tmp_path):
-    copy_workflow(tmp_path)
-    # targets go before --configfile, which takes several files
-    p = snakemake(tmp_path, "-n", "-j1", "results/elastic/fit.json", "--configfile", "config/ci.yaml")
-    assert p.returncode == 0, p.output[-3000:]
-    assert job_counts(p.output) == {"packing_calibration": 2, "elastic_ctt": 10, "elastic_aggregate": 1,
-                                    "elastic_fit": 1}
-
-
-def test_hinged_plates_reach_the_runs_and_the_fits(tmp_path):
-    """wst_interface.plate_rotation: free and im_load_point: pivot reach the WST runs (and the servo check)
-    and the IM fits; the DTTs and the specimen readers (crack-plane) take neither."""
-    copy_workflow(tmp_path)
-    (tmp_path / "hinged.yaml").write_text("wst_interface:\n  plate_rotation: free\n  im_load_point: pivot\n")
-    p = snakemake(tmp_path, "-n", "-p", "-j1", "--configfile", "config/ci.yaml", "hinged.yaml")
-    assert p.returncode == 0, p.output[-3000:]
-    runs = [ln for ln in p.output.splitlines() if "python -m dem wst-cohesive " in ln
-            and "results/wst_interface/" in ln and "--out results/wst_interface/band_check" not in ln]
-    assert runs and all("--plate-rotation free" in ln for ln in runs)
-    fits = [ln for ln in p.output.splitlines() if "python -m dem im-fit " in ln and "wst_interface" in ln]
-    assert fits and all("--load-point pivot" in ln for ln in fits)
-    assert not [ln for ln in p.output.splitlines() if "--plate-rotation" in ln
-                and ("--test dtt" in ln or "crack-plane" in ln)]
 
 
 # --- end to end (reduced config) ---------------------------------------------------------------------------
