@@ -27,7 +27,7 @@ readme: install
 	$(PY) -m dem scorecard-readme --csv results/scorecard.csv --readme README.md
 
 test: install
-	NUMBA_CACHE_DIR=$${NUMBA_CACHE_DIR:-$(CURDIR)/.numba_cache} $(PY) -m pytest -q -ra -n 2 --dist loadfile tests
+	NUMBA_CACHE_DIR=$${NUMBA_CACHE_DIR:-$(CURDIR)/.numba_cache} $(PY) -m pytest -q -ra -n 2 --dist loadfile --no-loadscope-reorder tests
 
 bench: install
 	$(PY) -m dem bench --json

@@ -2,7 +2,8 @@ import numpy as np
 import pytest
 
 #: test files that run the reduced workflow end to end: collected first, so that under `pytest -n 2 --dist
-#: loadfile` (make test) one worker starts them at once while the other runs the rest
+#: loadfile --no-loadscope-reorder` (make test; xdist's default reorder puts files with many tests first)
+#: one worker starts them at once while the other runs the rest
 LONG_FILES = ("test_workflow.py",)
 
 
