@@ -57,5 +57,5 @@ def test_an_explicit_run_hashes_the_command_without_its_quasi_static_path(comman
 
 
 def test_an_unknown_solver_is_refused():
-    with pytest.raises(ValueError, match="'implicit'.*explicit, quasi_static"):
+    with pytest.raises(ValueError, match="'implicit'.*quasi_static, explicit"):
         run_code_version("cracked-plate", "implicit")

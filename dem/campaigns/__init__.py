@@ -1,6 +1,7 @@
 """Run matrices: pure functions that turn a validated config section into the runs a campaign needs."""
 from __future__ import annotations
 
+from dem.analysis.cracked_plate import SOLVERS
 from dem.code_version import code_version
 
 #: per rupture command, the modules of its quasi-static path, which an explicit run never imports
@@ -9,9 +10,6 @@ QUASI_STATIC_MODULES = {
     "wst-brittle": ("dem.experiments.wst_quasi_static", "dem.experiments.tension_quasi_static"),
     "wst-cohesive": ("dem.experiments.wst_cohesive_quasi_static",),
 }
-
-#: the solvers of the rupture campaigns (config keys ``<campaign>.solver``)
-SOLVERS = ("explicit", "quasi_static")
 
 
 def run_code_version(command: str, solver: str) -> str:
