@@ -3,11 +3,10 @@
 The Numba kernels run single-threaded unless ``NUMBA_NUM_THREADS`` asks for more (Snakemake runs one job
 per core). SciPy's SuperLU triangular solves and NumPy's ``dot`` call OpenBLAS, which otherwise starts one
 thread per core: on a machine whose cores are busy with other jobs those threads spin and wait, which
-measured 23.4 s instead of 12.4 s of CPU for 150 damage steps of the thesis-scale 4PB fatigue beam
-(docs/fatigue.md). So the BLAS libraries get the same thread count as Numba: ``NUMBA_NUM_THREADS`` when
-it is set, else 1. A variable the user has set (``OPENBLAS_NUM_THREADS``, ``MKL_NUM_THREADS``) wins.
-It only has an effect before NumPy is first imported, hence the import at the top of ``dem.__main__`` and
-``dem.cli``.
+nearly doubles the CPU time of a thesis-scale 4PB fatigue run. So the BLAS libraries get the same thread
+count as Numba: ``NUMBA_NUM_THREADS`` when it is set, else 1. A variable the user has set
+(``OPENBLAS_NUM_THREADS``, ``MKL_NUM_THREADS``) wins. It only has an effect before NumPy is first
+imported, hence the import at the top of ``dem.__main__`` and ``dem.cli``.
 """
 import os
 

@@ -26,10 +26,9 @@ from dem.solver.fatigue_cycles import FatigueParams, ImplicitProblem, run_fatigu
 from dem.specimens.beam import DRIVEN, SUPPORT_NAMES, delta_v_from_strain, four_point_bending_layout
 
 BACKENDS = ("implicit", "explicit")
-#: implicit solver settings of the fatigue runs (measured on the 8,050-particle beam, 150 damage steps:
-#: 21.4 s CPU with the solver defaults cg_rtol 1e-12 / refactor_iters 25, 11.5 s with these; F/F0 within
-#: 1e-4). A SuperLU factorisation costs ~0.12-0.24 s there and one preconditioner solve ~6-10 ms, so
-#: refactorising once CG needs more than 8 iterations pays.
+#: implicit solver settings of the fatigue runs: a looser CG tolerance than the solver's default (F/F0
+#: unchanged to 1e-4 on the thesis-scale beam) and a refactorisation once CG needs more than 8 iterations
+#: (on that beam a factorisation costs tens of preconditioned iterations).
 SOLVER_OPTIONS = {"cg_rtol": 1e-10, "refactor_iters": 8}
 
 

@@ -8,18 +8,17 @@ ordering keeps a particle's three unknowns together. :class:`BlockPattern` there
 the degrees of freedom, and embeds the free-free block ``K_ff`` in the full 3n space with a decoupled unit
 row for every prescribed degree of freedom (its unknown stays 0). SuperLU factorises that matrix in this
 order (``permc_spec="NATURAL"``, diagonal pivots, symmetric mode), so ``P A P^T = L U`` with ``U = D L^T``
-up to rounding (measured 9e-16 of max |U| on the 4PB beam). Only ``L`` (as 3 x 3 blocks) and ``D`` are
-kept:
+up to rounding (tests/test_block_ldl.py checks the solves against SciPy's). Only ``L`` (as 3 x 3 blocks)
+and ``D`` are kept:
 
     solve:  y = P b;  y <- L^-1 y (block columns, scattered);  y <- D^-1 y;  y <- L^-T y (gathered);  x = P^T y
 
-Measured on the thesis-scale 4PB beam (24,120 free unknowns, 714,131 strictly-lower entries in L; AMD EPYC,
-one thread): the two substitutions take 0.72 ms in blocks against 1.74 ms for the row-oriented CSR
-substitutions over L and U of :mod:`dem.solver.triangular` (the reference kept for the tests): a third of
-the bytes (one index per 9 entries, L only) and nine-wide inner loops. :func:`pcg_block` runs the whole
-preconditioned conjugate-gradient loop in that ordering (block matrix-vector product of ``K``, the two
-substitutions and the vector updates in one Numba call), with the stopping test of
-:meth:`dem.solver.implicit.QuasiStaticSolver._pcg`, which stays the reference.
+Against the row-oriented CSR substitutions over L and U of :mod:`dem.solver.triangular` (the reference
+kept for the tests), the block substitutions read a third of the bytes (one index per 9 entries, L only)
+and run nine-wide inner loops. :func:`pcg_block` runs the whole preconditioned conjugate-gradient loop
+in that ordering (block matrix-vector product of ``K``, the two substitutions and the vector updates in
+one Numba call), with the stopping test of :meth:`dem.solver.implicit.QuasiStaticSolver._pcg`, which
+stays the reference.
 
 When SuperLU does not keep the blocks aligned (its column post-order could in principle split a
 particle's unknowns), :meth:`BlockLDL.factorise` returns None and the caller falls back to the CSR path.

@@ -430,9 +430,8 @@ class QuasiStaticSolver:
         warm_start: start conjugate gradients from the previous solution with the same prescribed set
         (instead of the kept factorisation's solution): fewer iterations when the stiffness changes a little
         between solves (the fatigue integrator, :mod:`dem.solver.fatigue_cycles`); "extrapolate": from the linear
-        extrapolation 2 u_k - u_(k-1) of the last two such solutions (a sequence of small, similar stiffness
-        changes: measured on the 8,050-particle 4PB beam, 300 damage steps, 10 instead of 13
-        factorisations, 17 % less CPU); the stopping test is the same.
+        extrapolation 2 u_k - u_(k-1) of the last two such solutions (for a sequence of small, similar
+        stiffness changes it saves factorisations); the stopping test is the same.
         """
         if warm_start not in (False, True, "extrapolate"):
             raise ConfigError(f"warm_start = {warm_start!r}; allowed: False, True, 'extrapolate'")

@@ -1,13 +1,11 @@
 """Triangular solves with a SuperLU factorisation's L and U in Numba: the CG preconditioner of the
 implicit solver (:mod:`dem.solver.implicit`).
 
-SciPy's ``SuperLU.solve`` is supernodal; on the 2D contact networks of this project (24,112 free degrees
-of freedom and 1.5e6 entries in L + U for the thesis-scale 4PB beam) its supernodes are small and one
-solve measured 10-14 ms, 85 % of a fatigue damage step (docs/fatigue.md, benchmarks/README.md). The same
-two substitutions over plain arrays take a few milliseconds; row-oriented (CSR, each unknown gathered in
-a register) they are ~18 % faster than column-oriented (CSC, scattered updates): 4.7 vs 5.7 ms on that
-beam's 714,131 + 714,131 entries. :class:`LUSolve` keeps L (unit lower) and U (upper) of
-``scipy.sparse.linalg.splu`` as CSR arrays and solves ``A x = b`` from
+SciPy's ``SuperLU.solve`` is supernodal; on the 2D contact networks of this project its supernodes are
+small, and its solve dominates a fatigue damage step. The same two substitutions over plain arrays are
+several times faster; row-oriented (CSR, each unknown gathered in a register) beats column-oriented (CSC,
+scattered updates), which is why they are kept row-oriented. :class:`LUSolve` keeps L (unit lower) and U
+(upper) of ``scipy.sparse.linalg.splu`` as CSR arrays and solves ``A x = b`` from
 
     Pr A Pc = L U   (SciPy's convention; Pr[perm_r[j], j] = 1, Pc[i, perm_c[i]] = 1)
     x = Pc U^-1 L^-1 Pr b:   y[perm_r] = b;  y <- L^-1 y;  y <- U^-1 y;  x = y[perm_c]
