@@ -41,6 +41,8 @@ def test_quasi_static_run_writes_the_curve_contract(packing, tmp_path):
     work = np.trapezoid(np.concatenate([[0.0], c["F_h"]]), np.concatenate([[0.0], c["delta_h"]]))
     a = c["attrs"]
     assert a["G_IC"] == pytest.approx(work / (a["ligament"] * a["t"]), rel=1e-9) and a["n_events"] > 0
+    # the closure's counters: a stall is a descent accepted at rounding level, one of its iterations
+    assert 0 <= a["closure_stalls"] <= a["closure_iterations"]
     with xr.open_dataset(out, engine="h5netcdf") as d:
         assert {"break_i", "break_j", "break_x", "break_y", "break_mode", "x", "y", "r", "uy_plates",
                 "path_F_h"} <= set(d.variables)

@@ -8,7 +8,7 @@ from dem.code_version import code_version
 QUASI_STATIC_MODULES = {
     "cracked-plate": ("dem.experiments.tension_quasi_static",),
     "wst-brittle": ("dem.experiments.wst_quasi_static", "dem.experiments.tension_quasi_static"),
-    "wst-cohesive": ("dem.experiments.wst_cohesive_quasi_static",),
+    "wst-cohesive": ("dem.experiments.wst_cohesive_quasi_static", "dem.analysis.wst_cohesive_run_quasi_static"),
 }
 
 

@@ -99,7 +99,8 @@ def run_main(args) -> int:
         r = qs.rupture
         counters = {"events": r.n_events, "breaks": len(res.breaks["step"]), "solves": r.n_solves,
                     "factorisations": r.n_factorisations, "cg_iterations": r.cg_iterations,
-                    "closure_iterations": r.closure_iterations, "detached": int(r.detached_particles.size)}
+                    "closure_iterations": r.closure_iterations, "closure_stalls": r.closure_stalls,
+                    "detached": int(r.detached_particles.size)}
     # elastic constants of the uncracked plate by the CTT identification (eq 3.10, implicit solve, 2D
     # plane-stress form as in the elastic campaign): the thesis's "samples without cracks confirm eq 3.9"
     e_ctt = nu_ctt = float("nan")

@@ -93,7 +93,8 @@ def run_main(args) -> int:
         r = qs.rupture
         counters = {"events": r.n_events, "breaks": len(res.breaks["step"]), "solves": r.n_solves,
                     "factorisations": r.n_factorisations, "cg_iterations": r.cg_iterations,
-                    "closure_iterations": r.closure_iterations, "detached": int(r.detached_particles.size)}
+                    "closure_iterations": r.closure_iterations, "closure_stalls": r.closure_stalls,
+                    "detached": int(r.detached_particles.size)}
     seed = int(pk.params.get("seed", pk.stats.get("seed", -1)))
     cfg = {k: v for k, v in vars(args).items() if not k.startswith("_")}
     ds = run_dataset(res, cfg, a_over_b=args.a_over_b, fn_max=args.fn_max, seed=seed,

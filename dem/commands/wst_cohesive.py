@@ -187,7 +187,7 @@ def _finish(args, pk, ds):
 
 
 def run_main(args) -> int:
-    from dem.analysis.wst_cohesive_run import quasi_static_run, run_dataset
+    from dem.analysis.wst_cohesive_run import run_dataset
     from dem.errors import ConfigError
     from dem.experiments.wst_cohesive import run_cohesive
     from dem.packing import load_packing
@@ -209,6 +209,8 @@ def run_main(args) -> int:
     spec = build_wst_interface(pk.particles, g) if args.test == "wst" else build_dtt(pk.particles, g, grip=args.grip)
     half = 0.5 * math.radians(args.wedge_angle_deg)
     if args.solver == "quasi-static":
+        from dem.analysis.wst_cohesive_run_quasi_static import quasi_static_run
+
         ds, s = quasi_static_run(spec, g, ac, itf, ratio, test=args.test, stop_fraction=args.stop_fraction,
                                  delta_max=args.delta_max, energy_width=args.energy_width, wedge_half_angle=half,
                                  plate_rotation=args.plate_rotation, plate_mu=args.plate_mu, n_teeth=args.n_teeth,
