@@ -55,7 +55,6 @@ from __future__ import annotations
 
 import json
 import math
-import sys
 import time
 from dataclasses import dataclass, field
 
@@ -402,15 +401,9 @@ class _Relaxer:
 
 class _Progress:
     def __init__(self, progress):
-        self.bar = None
-        if progress is None:
-            progress = sys.stderr.isatty()
-        if progress:
-            try:
-                from tqdm import tqdm
-                self.bar = tqdm(desc="packing", file=sys.stderr, leave=False, unit="it")
-            except ImportError:  # pragma: no cover
-                self.bar = None
+        from dem.progress import terminal_bar
+
+        self.bar = terminal_bar(None, "packing", enabled=progress)
 
     def update(self, text):
         if self.bar is not None:

@@ -186,3 +186,25 @@ def test_curvature_phases_counts_like_the_thesis():
     three = 1.0 - 0.4 * x ** (1 / 3) - 0.5 * x**4          # fast, stable, then accelerating decrease
     ph, where = curvature_phases(x, three)
     assert ph == 3 and 0.2 < where[0] < 0.9
+
+
+def test_terminal_bar_follows_the_run_and_changes_nothing(capsys):
+    """A fatigue run shows its bar only on a terminal: under a redirected stderr (the workflow's logs,
+    pytest) the default writes nothing; a bar asked for follows F/F0 from 1 to stop_ratio and the run's
+    results are those of a run without it."""
+    from dem.progress import FatigueBar
+
+    params = FatigueParams(c=1e10, tol=0.05, stop_ratio=0.5, residual_stiffness=1e-6)
+    quiet = run_fatigue(_chain(), params)
+    assert capsys.readouterr().err == ""
+    bar = FatigueBar(params.stop_ratio, enabled=True)
+    seen = []
+    shown = run_fatigue(_chain(), params, progress=lambda s, n, r: (seen.append((bar.bar.n, r)), bar(s, n, r)))
+    bar(len(seen), shown.n_cycles[-1], shown.ratio[-1])
+    assert bar.bar.n == 100
+    bar.close()
+    assert "fatigue" in capsys.readouterr().err
+    # the bar's share is the way F/F0 has gone from 1 to stop_ratio, never back
+    assert [n for n, _ in seen] == sorted(n for n, _ in seen) and seen[0] == (0, 1.0)
+    np.testing.assert_array_equal(quiet.n_cycles, shown.n_cycles)
+    np.testing.assert_array_equal(quiet.force, shown.force)

@@ -20,6 +20,7 @@ import numpy as np
 from dem import detection
 from dem.errors import ConfigError, DivergenceError
 from dem.laws import BOND, BREAK_SHEAR, BREAK_TENSION, LINEAR
+from dem.progress import terminal_bar
 from dem.solver import energy as _energy
 from dem.solver import kernels
 from dem.solver.kernels import FREE, VELOCITY
@@ -57,13 +58,7 @@ class Group:
 
 
 def _progress(total, enabled, desc):
-    if not enabled:
-        return None
-    try:
-        from tqdm import tqdm
-    except ImportError:  # pragma: no cover - tqdm is a declared dependency
-        return None
-    return tqdm(total=total, desc=desc, file=sys.stderr, leave=False, unit="step")
+    return terminal_bar(total, desc, unit="step", enabled=bool(enabled))
 
 
 class Simulation:

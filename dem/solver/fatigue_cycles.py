@@ -173,10 +173,25 @@ def run_fatigue(problem, params: FatigueParams, damage=None, progress=None) -> F
     """Integrate the L2R damage of ``problem`` (an :class:`ImplicitProblem` or any object with the same
     ``m, kn, ks, r_i, r_j, active, solve(scale)``) until F/F0 <= stop_ratio (module docstring).
 
-    damage: initial D (default 0). progress: callable(step, N, ratio) or None.
+    damage: initial D (default 0). progress: callable(step, N, ratio) called after every solve; None: a
+    terminal bar (:class:`dem.progress.FatigueBar`) when stderr is a terminal; False: nothing.
     Raises SingularSystemError (from the solver) when residual_stiffness = 0 and K becomes singular.
     """
     params.validate()
+    bar = None
+    if progress is None:
+        from dem.progress import FatigueBar
+
+        bar = FatigueBar(params.stop_ratio)
+        progress = bar if bar.bar is not None else False
+    try:
+        return _run_fatigue(problem, params, damage, progress or None)
+    finally:
+        if bar is not None:
+            bar.close()
+
+
+def _run_fatigue(problem, params, damage, progress):
     t0 = time.perf_counter()
     c0 = time.process_time()
     m = problem.m
