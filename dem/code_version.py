@@ -7,10 +7,12 @@ relative imports, ``importlib.import_module("dem....")`` with a literal name; im
 ``dem/__init__.py`` and ``dem/a/__init__.py``), plus ``dem/__init__.py``, ``dem/__main__.py`` and the
 command's own entry of ``COMMANDS`` in ``dem/cli.py`` (module and function prefix; not its help text and not
 the rest of cli.py, so registering a new command reruns nothing). ``without`` names modules that a
-command's path does not run (the quasi-static solver of an explicit run, ``dem.campaigns.SOLVER_MODULES``):
+command's path does not run (the quasi-static solver of an explicit run, ``dem.campaigns.QUASI_STATIC_MODULES``):
 they and the modules only they import leave the hash. A command that is not registered hashes the whole
-package (any change reruns it). Not covered: modules imported under computed names, and the
-versions of numpy, numba, scipy (every output's provenance records them). Nothing here imports the package.
+package (any change reruns it). A Python source counts by its syntax tree without docstrings
+(:func:`source_digest`): editing a docstring, a comment or the layout reruns nothing. Not covered: modules
+imported under computed names, and the versions of numpy, numba, scipy (every output's provenance records
+them). Nothing here imports the package.
 """
 from __future__ import annotations
 
@@ -107,11 +109,33 @@ def cli_commands(root: Path) -> dict:
     return {}
 
 
+def source_digest(path: Path) -> bytes:
+    """What of a file can change what it does: a Python source's syntax tree without its string statements
+    (docstrings; comments and layout are not in the tree), any other file's bytes."""
+    data = path.read_bytes()
+    if path.suffix != ".py":
+        return data
+    return _tree_digest(data)
+
+
+@lru_cache(maxsize=None)
+def _tree_digest(source: bytes) -> bytes:
+    tree = ast.parse(source)
+    for node in ast.walk(tree):
+        body = getattr(node, "body", None)
+        if isinstance(body, list):
+            kept = [s for s in body if not (isinstance(s, ast.Expr) and isinstance(s.value, ast.Constant)
+                                            and isinstance(s.value.value, str))]
+            node.body = kept or [ast.Pass()]
+    return ast.dump(tree, annotate_fields=False).encode()
+
+
 def hash_files(root: Path, files, extra: str = "") -> str:
-    """16 hex digits of SHA-256 over ``extra`` and each file's package-relative path and bytes (sorted)."""
+    """16 hex digits of SHA-256 over ``extra`` and each file's package-relative path and
+    :func:`source_digest` (sorted by path)."""
     h = hashlib.sha256(extra.encode())
     for p in sorted(files):
-        for chunk in (b"\0", p.relative_to(root).as_posix().encode(), b"\0", p.read_bytes()):
+        for chunk in (b"\0", p.relative_to(root).as_posix().encode(), b"\0", source_digest(p)):
             h.update(chunk)
     return h.hexdigest()[:16]
 

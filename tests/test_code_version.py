@@ -65,6 +65,30 @@ def test_registering_a_command_or_editing_help_reruns_nothing(tmp_path):
     assert versions(pkg)["run"] != before["run"]
 
 
+def test_docstrings_comments_and_layout_rerun_nothing_code_and_strings_in_use_do(tmp_path):
+    """A source counts by what it does: its syntax tree without docstrings."""
+    pkg = make_package(tmp_path)
+    geometry = pkg / "laws" / "geometry.py"
+    geometry.write_text('"""Geometry."""\ndef gap():\n    """The gap [m]."""\n    return 0.0\n')
+    before = versions(pkg)
+    geometry.write_text('"""Geometry of two disks,\nsaid better."""\n# a comment\n\n\ndef gap():  # why\n'
+                        '    """The gap between two disks [m]."""\n    "a bare string does nothing"\n'
+                        '    return (0.0)\n')
+    assert versions(pkg) == before
+    geometry.write_text('"""Geometry."""\ndef gap():\n    """The gap [m]."""\n    return 0.0 + 0.0\n')
+    assert versions(pkg)["run"] != before["run"]
+    geometry.write_text('"""Geometry."""\ndef gap():\n    """The gap [m]."""\n    return "0.0"\n')
+    changed = versions(pkg)
+    assert changed["run"] != before["run"] and changed["other"] == before["other"]
+    # a function left empty by its docstring keeps a body (pass) and still hashes apart from another
+    geometry.write_text('def gap():\n    """Nothing."""\n')
+    empty = versions(pkg)["run"]
+    geometry.write_text("def gap():\n    pass\n")
+    assert versions(pkg)["run"] == empty
+    geometry.write_text("def gap2():\n    pass\n")
+    assert versions(pkg)["run"] != empty
+
+
 def test_the_installed_package_is_found_without_importing_it():
     assert (package_root() / "cli.py").is_file()
     code_version.cache_clear()
