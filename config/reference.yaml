@@ -28,7 +28,7 @@
 
 rows:
   # ---------------------------------------------------------------------------------------------------
-  # Elastic calibration (Section 3.4; issue 3). E, nu as identified by the CTT (eq 3.10); E/E_cmod and nu
+  # Elastic calibration (Section 3.4). E, nu as identified by the CTT (eq 3.10); E/E_cmod and nu
   # at a given k_ratio are read from our fit of the thesis's forms (eq 3.11, 3.12) at E_cmod = 10 GPa.
   - id: elastic.nu_kr3.5
     quantity: Poisson's ratio nu at k_ratio = 3.5 from our fit nu = a ln(k_ratio) + b
@@ -121,7 +121,7 @@ rows:
       in its figures. (With stiffnesses proportional to E_cmod, linear elasticity predicts exactly 0.)
 
   # ---------------------------------------------------------------------------------------------------
-  # Cracked plates and brittle wedge-splitting tests (Sections 3.5, 3.6; issue 4).
+  # Cracked plates and brittle wedge-splitting tests (Sections 3.5, 3.6).
   - id: crack.sigma_t
     quantity: tensile strength Sigma^t fitted to the short-crack nominal strengths
     thesis: 2.4e+6
@@ -224,7 +224,7 @@ rows:
       a_t and a long crack, the points the strength and the toughness are fitted on).
     section: "3.5.3.1, Appendix A.4 (quasi-static loading)"
     why: >-
-      The thesis's plates are loaded quasi-statically (Appendix A.4) without a stated rate; issue 4 asks
+      The thesis's plates are loaded quasi-statically (Appendix A.4) without a stated rate; we ask
       that halving ours changes the peak by less than 2 %, which is the precision of crack.sigma_t; the
       quasi-static solver has no rate, so its peak must be as close to the explicit peak at that rate.
     reason: 'quasi-static loading (Appendix A.4): halving the rate moves the peak < 2 %'
@@ -256,7 +256,7 @@ rows:
     why: The thesis's own acceptance band, +-20 % for every a/b from 0.3 to 0.8.
 
   # ---------------------------------------------------------------------------------------------------
-  # Cohesive law, interfaces and the interface model (Chapter 4; issue 5).
+  # Cohesive law, interfaces and the interface model (Chapter 4).
   - id: wst_coh.rate_converged
     quantity: largest relative change of F_h(delta_h) between v_h = 1 and 0.5 mm/s, over the peak F_h
     thesis: converged
@@ -434,7 +434,7 @@ rows:
     why: A closed formula; two significant figures printed (+-0.6 %) and f(a/b) accurate to 0.5 %.
 
   # ---------------------------------------------------------------------------------------------------
-  # Fatigue with the L2R law (Sections 5.3-5.7; issue 6).
+  # Fatigue with the L2R law (Sections 5.3-5.7).
   - id: fatigue.symmetry
     quantity: largest |difference| of F_v/F_v0 between +delta_v and -delta_v over N_C
     thesis: identical
@@ -569,7 +569,7 @@ rows:
     why: 'A count: the same three phases or not.'
 
   # ---------------------------------------------------------------------------------------------------
-  # Fiber glass grids and interfaces (Section 5.8; issue 7).
+  # Fiber glass grids and interfaces (Section 5.8).
   - id: fiber.EI_vs_composite_theory
     quantity: relative error |EI_DEM - EI_theory| / EI_theory of the reinforced beam, composite beam theory (eq 5.18-5.20)
     thesis: 0.005-0.12

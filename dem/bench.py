@@ -1,4 +1,4 @@
-"""Benchmarks: ``python -m dem bench [--case NAME] [--json]`` (issue 2, section 5; cases below).
+"""Benchmarks: ``python -m dem bench [--case NAME] [--json]`` (cases below).
 
 Cases are registered in :data:`CASES` (name -> function(args) -> dict of figures); a later case
 (e.g. ``fatigue4pb``) adds one function and one entry.
@@ -22,7 +22,7 @@ Cases are registered in :data:`CASES` (name -> function(args) -> dict of figures
   servo of eq 4.15 with the active gain at every step, 10 mm/s): ``--wst-steps`` steps (default 20,000:
   the peak and the start of the softening), JIT compilation excluded (200 steps first). Figures:
   steps_per_s, wall_s, F_h,max.
-- ``rupture``: the thesis-scale cracked plate of issue 25 (96 mm x 288 mm, mean radius 0.6 mm, seed 1, about
+- ``rupture``: the thesis-scale cracked plate (96 mm x 288 mm, mean radius 0.6 mm, seed 1, about
   20,600 particles; the cracked-plate campaign's contacts, a = 10.5 mm, clamped bands, to 0.5 Sigma_max
   after the peak), by the sequentially linear solver (:mod:`dem.experiments.tension_quasi_static`) and by
   the explicit engine at ``--rupture-velocity`` (default the campaign's 0.01 m/s), side by side, JIT

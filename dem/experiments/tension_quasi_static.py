@@ -1,4 +1,4 @@
-"""Uniaxial tension of a (cracked) bonded plate by the sequentially linear solver (thesis 3.5.3.1; issue 25).
+"""Uniaxial tension of a (cracked) bonded plate by the sequentially linear solver (thesis 3.5.3.1).
 
 The specimen and its boundary are those of :func:`dem.experiments.tension.uniaxial_tension` (the same
 bonds, crack and bands: a band of ``band_thickness`` at the bottom and at the top, moved apart along y,

@@ -1,4 +1,4 @@
-"""Cohesive wedge-splitting test by the sequentially linear solver (thesis 4.3.2, 4.4.2.1, 4.4; issue 25).
+"""Cohesive wedge-splitting test by the sequentially linear solver (thesis 4.3.2, 4.4.2.1, 4.4).
 
 The specimen, materials and contacts are those of :func:`dem.experiments.wst_cohesive.run_cohesive`
 (:func:`dem.specimens.wst_interface.build_wst_interface`, :func:`dem.experiments.wst_cohesive.cohesive_contacts`);

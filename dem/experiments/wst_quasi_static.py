@@ -1,4 +1,4 @@
-"""Brittle wedge-splitting test by the sequentially linear solver (thesis 3.6; issue 25).
+"""Brittle wedge-splitting test by the sequentially linear solver (thesis 3.6).
 
 The specimen and its boundary are those of :func:`dem.experiments.wst.run_brittle_wst`
 (:func:`dem.specimens.wst.build_wst`: groove, starter crack, loading groups, support), loaded by the

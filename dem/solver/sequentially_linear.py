@@ -1,4 +1,4 @@
-"""Sequentially linear (event-driven) quasi-static rupture of bonded and cohesive packings (issue 25).
+"""Sequentially linear (event-driven) quasi-static rupture of bonded and cohesive packings.
 
 The quasi-static equilibrium path of a bonded packing under a *proportional* load pattern is traced
 without time, one bond rupture or cohesive tooth (an *event*) at a time:
@@ -25,7 +25,7 @@ without time, one bond rupture or cohesive tooth (an *event*) at a time:
 
 Linear elasticity with brittle bonds makes the state at load factor lambda on network N exactly
 lambda times the unit solution, so the order of the breaks does not depend on how the load is driven.
-Two curves are reported (issue 25, point 6): the *equilibrium path* (lambda_k, lambda_k R1(N_(k-1))), which
+Two curves are reported: the *equilibrium path* (lambda_k, lambda_k R1(N_(k-1))), which
 snaps back when lambda_k < lambda_(k-1), and the *envelope* a displacement-controlled test records,
 D_k = max(D_(k-1), lambda_k): at a snap-back the bond breaks at the held displacement D_k and the force drops
 from D_k R1(N_(k-1)) to D_k R1(N_k). Both share the peak.
