@@ -80,7 +80,7 @@ class Contacts:
     i, j: int64 particle indices; law: int8 law id (:mod:`dem.laws`); material: int16 material id;
     kn, ks: normal and shear stiffness [N/m]; fn, fs: normal and shear force on i [N] (fs accumulated);
     fn_max, fs_max: strengths [N] (bonds); mu: friction coefficient [-]; damage: D [-];
-    param: (m, N_PARAM) law-specific parameters (documented by each law).
+    param: (m, N_PARAM) law state, in the columns each law names (``PARAM``, :mod:`dem.laws.registry`).
     Contacts whose law is not LINEAR (bonds, bars, damaged contacts) are *persistent*: detection keeps
     them even when the particles move apart; fiber bars are added this way without detection.
     """

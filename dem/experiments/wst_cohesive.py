@@ -70,7 +70,8 @@ from numba import njit
 from dem.analysis.crack_plane import plane_force_profile
 from dem.errors import ConfigError
 from dem.laws import COHESIVE, LINEAR
-from dem.laws.cohesive import DEFAULT_ENERGY_WIDTH, energy_width_factor
+from dem.laws.cohesive import DEFAULT_ENERGY_WIDTH, DISSIPATED, U_C, energy_width_factor
+from dem.laws.registry import energy_slot
 from dem.solver import kernels
 from dem.solver.explicit import ContactMaterial, Simulation
 from dem.specimens.wst_interface import CohesiveSpecimen
@@ -104,7 +105,7 @@ def cohesive_contacts(p, ci, cj, interface, ac: CohesiveMaterial, itf: CohesiveM
                       energy_width=DEFAULT_ENERGY_WIDTH) -> Contacts:
     """Cohesive contacts (law COHESIVE) for the pairs: kn, ks by eq 3.5, fn_max, fs_max by eq 4.11,
     U_c = G_c c t min(R_i, R_j) (eq 4.13; c = 1 for ``energy_width`` "radius", 2 for "diameter":
-    :mod:`dem.laws.cohesive`) in param[:, 1], param[:, 0] = 0 (no shear displacement yet)."""
+    :mod:`dem.laws.cohesive`) in param[:, U_C], delta_s = param[:, DELTA_S] = 0 (no shear displacement yet)."""
     width = energy_width_factor(energy_width)
     m = ci.size
     mats = [ac, itf if itf is not None else ac]
@@ -118,7 +119,7 @@ def cohesive_contacts(p, ci, cj, interface, ac: CohesiveMaterial, itf: CohesiveM
     area = 2.0 * p.thickness * r_min
     c = Contacts(ci, cj, COHESIVE, kn, kn / pick("k_ratio"), fn_max=pick("sigma_n") * area,
                  fs_max=pick("sigma_s") * area, mu=pick("mu"), material=sel.astype(np.int16))
-    c.param[:, 1] = pick("g_c") * width * p.thickness * r_min
+    c.param[:, U_C] = pick("g_c") * width * p.thickness * r_min
     return c
 
 
@@ -478,7 +479,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     # U_c and material of every initial cohesive pair (a ruptured contact turns law (a), and detection drops it
     # once its particles part): for the ruptured contacts' U_c at the end
     u_c_of = {(int(a), int(b)): (float(u), int(mt)) for a, b, u, mt in
-              zip(contacts.i, contacts.j, contacts.param[:, 1], contacts.material)}
+              zip(contacts.i, contacts.j, contacts.param[:, U_C], contacts.material)}
 
     state = {"fmax": 0.0, "d_at_fmax": 0.0, "ramped": False, "reason": ""}
     y_bottom = float(np.min(p.y - p.r))
@@ -511,7 +512,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         if n_records > len(rec_fracture):
             k = n_records - len(rec_fracture)
             e = s.energy - e_start
-            rec_fracture.extend([np.array([e[kernels.E_COHESIVE], e[kernels.E_COHESIVE_1]])] * k)
+            rec_fracture.extend([np.array([e[energy_slot(COHESIVE, 0)], e[energy_slot(COHESIVE, 1)]])] * k)
             rec_stored.extend([s.strain_energy() + s.kinetic_energy()] * k)
         if test == "wst" and n_records > len(rec_theta):
             k = n_records - len(rec_theta)
@@ -632,8 +633,8 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
     c = sim.c
     holding = c.law == COHESIVE
     itf_c = c.material == 1
-    fracture_holding = np.array([float(np.sum(c.param[holding & ~itf_c, 2])),
-                                 float(np.sum(c.param[holding & itf_c, 2]))])
+    fracture_holding = np.array([float(np.sum(c.param[holding & ~itf_c, DISSIPATED])),
+                                 float(np.sum(c.param[holding & itf_c, DISSIPATED]))])
     u_c_ruptured = np.zeros(2)
     for a, b in zip(sim.breaks["contact_i"], sim.breaks["contact_j"]):
         u, mt = u_c_of.get((min(a, b), max(a, b)), (0.0, 0))

@@ -59,7 +59,7 @@ from dem.errors import ConfigError
 from dem.experiments.wst_cohesive import (DEFAULT_PLATE_MU, WEDGE_HALF_ANGLE, CohesiveMaterial, check_window,
                                           cohesive_contacts, released_energy, resultant_height)
 from dem.laws import LINEAR
-from dem.laws.cohesive import DEFAULT_ENERGY_WIDTH
+from dem.laws.cohesive import DEFAULT_ENERGY_WIDTH, U_C
 from dem.solver.sequentially_linear import RuptureResult, SequentiallyLinear
 from dem.specimens.wst_interface import CohesiveSpecimen
 from dem.state import Contacts
@@ -335,7 +335,7 @@ def _result(spec, contacts, res: RuptureResult, n_coh, n_plate, n_teeth, wedge_h
         g_ic=work / (spec.ligament * p.thickness), work=work, event_contact=res.break_contact,
         event_i=res.break_i, event_j=res.break_j, event_x=res.break_x, event_y=res.break_y,
         event_mode=res.break_mode, event_damage=res.event_damage, energy_released=res.energy_released,
-        contact_dissipation=dissipation, u_c=np.where(is_coh, contacts.param[:, 1], 0.0), is_cohesive=is_coh,
+        contact_dissipation=dissipation, u_c=np.where(is_coh, contacts.param[:, U_C], 0.0), is_cohesive=is_coh,
         breaks=res.breaks(), stop_reason=stop, n_particles=p.n, n_contacts=n_coh, n_plate_contacts=n_plate,
         n_interface_contacts=int(np.count_nonzero(spec.interface_contact)), n_ruptured=int(res.is_break.sum()),
         n_teeth=int(n_teeth), wedge_half_angle=float(wedge_half_angle), ligament=spec.ligament,

@@ -14,6 +14,8 @@ from numba import njit
 
 from dem.laws import BREAK_SHEAR, BREAK_TENSION
 
+PARAM = ()  #: the law keeps no state in ``Contacts.param``
+
 
 @njit(cache=True)
 def stiffness(e_cmod, thickness, r_i, r_j, k_ratio):
@@ -56,3 +58,12 @@ def released_energy(kn, ks, fn, fs):
     if ks > 0.0:
         e += 0.5 * fs * fs / ks
     return e
+
+
+def reference(c, ct, d, delta_n, d_delta_s):
+    """Pure-Python reference of the force loop's bond branch (arguments and result: :mod:`dem.laws.registry`);
+    a breaking bond releases its springs' energy (:func:`released_energy`)."""
+    kn, ks = ct["kn"][c], ct["ks"][c]
+    f_n, f_s = forces.py_func(kn, ks, ct["fs"][c], delta_n, d_delta_s)
+    mode = break_mode.py_func(f_n, f_s, ct["fn_max"][c], ct["fs_max"][c])
+    return f_n, f_s, True, mode, released_energy.py_func(kn, ks, f_n, f_s) if mode != 0 else 0.0

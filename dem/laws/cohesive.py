@@ -28,13 +28,19 @@ min R weights). The choice is ``energy_width`` (config key ``cohesive_law.energy
 ``"radius"`` (eq 4.13 as printed). Evidence and measurements in docs/cohesive.md.
 
 Sign convention (dem.laws): delta_n > 0 opens the contact; f_n > 0 is tension. Units: N, m, J.
-Per-contact storage: ``param[:, 0]`` accumulated shear displacement delta_s [m], ``param[:, 1]`` U_c [J],
-``param[:, 2]`` the energy the contact has dissipated by damage so far [J] (the solver's account,
-:func:`damage_dissipation` summed step by step).
+Per-contact storage: the columns :data:`PARAM` of ``Contacts.param``: ``param[:, DELTA_S]`` accumulated
+shear displacement delta_s [m], ``param[:, U_C]`` U_c [J], ``param[:, DISSIPATED]`` the energy the contact
+has dissipated by damage so far [J] (the solver's account, :func:`damage_dissipation` summed step by step).
 """
 import math
 
 from numba import njit
+
+from dem.laws import BREAK_SHEAR, BREAK_TENSION
+
+#: the law's columns of ``Contacts.param``, in column order (the registry, :mod:`dem.laws.registry`)
+PARAM = ("delta_s", "u_c", "dissipated")
+DELTA_S, U_C, DISSIPATED = 0, 1, 2  #: column of delta_s [m], U_c [J], the damage dissipated so far [J]
 
 
 @njit(cache=True)
@@ -178,6 +184,32 @@ def dissipated_energy(kn, ks, fn_max, fs_max, u_c, f_n, f_s, d):
         return 0.0
     kappa = delta_max * delta_e / (delta_max - d * (delta_max - delta_e))
     return 0.5 * kappa * fmax * d
+
+
+@njit(cache=True)
+def break_mode(kn, ks, delta_n, delta_s):
+    """Break mode recorded for a cohesive contact reaching D = 1: BREAK_TENSION when the tensile normal
+    force dominates the undamaged force direction (theta >= 45 deg, eq 4.8), else BREAK_SHEAR."""
+    dn = delta_n if delta_n > 0.0 else 0.0
+    return BREAK_TENSION if kn * dn >= ks * abs(delta_s) else BREAK_SHEAR
+
+
+def reference(c, ct, d, delta_n, d_delta_s):
+    """Pure-Python reference of the force loop's cohesive branch for contact c (``ct``: the contact
+    arrays by name, updated in place; d: centre distance, d_delta_s: the step's shear increment [m]).
+    Returns (f_n, f_s, active, mode, dissipated [J]); mode != 0: D reached 1 (thesis 4.3.1.4)."""
+    param = ct["param"]
+    kn, ks = ct["kn"][c], ct["ks"][c]
+    delta_s = param[c, DELTA_S] + d_delta_s
+    param[c, DELTA_S] = delta_s
+    d_old = ct["damage"][c]
+    f_n, f_s, dmg = forces.py_func(kn, ks, ct["fn_max"][c], ct["fs_max"][c], param[c, U_C], delta_n, delta_s,
+                                   d_old)
+    e = damage_dissipation.py_func(kn, ks, delta_n, delta_s, d_old, dmg)
+    param[c, DISSIPATED] += e
+    ct["damage"][c] = dmg
+    mode = break_mode.py_func(kn, ks, delta_n, delta_s) if dmg >= 1.0 else 0
+    return f_n, f_s, True, mode, e
 
 
 #: the width of the section whose area divides U_c in eq 4.13, in units of min(R_i, R_j) (module docstring)

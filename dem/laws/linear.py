@@ -7,6 +7,8 @@ Sign convention and units: see :mod:`dem.laws`.
 """
 from numba import njit
 
+PARAM = ()  #: the law keeps no state in ``Contacts.param``
+
 
 @njit(cache=True)
 def normal_force(kn, delta_n):
@@ -45,3 +47,14 @@ def slip_energy(ks, fs_old, d_delta_s, fs):
     if trial == fs or not ks > 0.0:
         return 0.0
     return 0.5 * (fs_old + fs) * (trial - fs) / ks
+
+
+def reference(c, ct, d, delta_n, d_delta_s):
+    """Pure-Python reference of the force loop's law (a) branch (arguments and result:
+    :mod:`dem.laws.registry`): Coulomb slip, and the shear spring a contact forgets when it opens."""
+    kn, ks, fs_old = ct["kn"][c], ct["ks"][c], ct["fs"][c]
+    if delta_n < 0.0:
+        f_n = normal_force.py_func(kn, delta_n)
+        f_s = shear_force.py_func(ks, ct["mu"][c], fs_old, d_delta_s, f_n)
+        return f_n, f_s, True, 0, slip_energy.py_func(ks, fs_old, d_delta_s, f_s)
+    return 0.0, 0.0, False, 0, slip_energy.py_func(ks, fs_old, d_delta_s, 0.0) if fs_old != 0.0 else 0.0

@@ -7,6 +7,7 @@ import numpy as np
 from numba import njit
 
 from dem.laws import BAR, BOND, COHESIVE, LINEAR
+from dem.laws.bar import REST_LENGTH
 from dem.laws.geometry import kinematics
 
 
@@ -29,7 +30,7 @@ def potential_energy(x, y, r, ci, cj, law, kn, ks, fs, param, wnx, wny, woff, wk
             # energy budget of the divergence check
             e += 0.5 * kn[c] * delta_n * delta_n
         elif lw == BAR:
-            s = d - param[c, 0]
+            s = d - param[c, REST_LENGTH]
             e += 0.5 * kn[c] * s * s
         if ks[c] > 0.0 and lw != BAR:
             e += 0.5 * fs[c] * fs[c] / ks[c]

@@ -23,30 +23,30 @@ import math
 import numpy as np
 from numba import njit
 
-from dem.laws import BAR, BOND, BREAK_SHEAR, BREAK_TENSION, COHESIVE, LINEAR
+from dem.laws import BAR, BOND, COHESIVE, LINEAR
 from dem.laws import bar as bar_law
 from dem.laws import bond as bond_law
 from dem.laws import cohesive as cohesive_law
 from dem.laws import linear as linear_law
+from dem.laws.registry import DASHPOT_ACCOUNT, ENERGY_NAMES, N_ENERGY, energy_slot  # noqa: F401 (re-exported)
 
 FREE = 0  #: degree of freedom integrated from its forces
 VELOCITY = 1  #: degree of freedom driven at a prescribed velocity (0 = fixed)
 
-# The solver's energy accounts [J], slots of the ``energy`` array the kernels add to (Simulation.energy).
+# The solver's energy accounts [J], slots of the ``energy`` array the kernels add to (Simulation.energy),
+# indexed by (law, material) through the law registry (dem.laws.registry: names ENERGY_NAMES).
 # The integration books the boundary's work and local damping; the force loop books what the contact
 # laws dissipate (damage, rupture, slip, dashpots: each law module's pure function, the part of the
 # step's work that its springs do not store), so that work = kinetic + spring energy + the dissipations
 # to the time integration's error, for any path (tests/test_energy_account.py).
-E_ABS_WORK = 0  #: sum of |work| of the driven degrees of freedom and external forces
-E_WORK = 1  #: work of the boundary (driven degrees of freedom, external forces) on the particles
-E_DAMPING = 2  #: Cundall's local damping
-E_COHESIVE = 3  #: cohesive damage (eq 4.14), contacts of material 0 (the WST's asphalt concrete)
-E_COHESIVE_1 = 4  #: cohesive damage, contacts of material 1 (the WST's interface band)
-E_BOND = 5  #: the springs of bonds at their rupture
-E_FRICTION = 6  #: Coulomb slip of law (a), and the shear spring a law (a) contact forgets when it opens
-E_DASHPOT = 7  #: the viscous contact dashpots (eq A.4)
-N_ENERGY = 8
-ENERGY_NAMES = ("abs_work", "work", "damping", "cohesive", "cohesive_1", "bond", "friction", "dashpot")
+E_ABS_WORK = ENERGY_NAMES.index("abs_work")  #: sum of |work| of the driven degrees of freedom and external forces
+E_WORK = ENERGY_NAMES.index("work")  #: work of the boundary (driven dofs, external forces) on the particles
+E_DAMPING = ENERGY_NAMES.index("damping")  #: Cundall's local damping
+E_COHESIVE = energy_slot(COHESIVE, 0)  #: cohesive damage (eq 4.14), contacts of material 0 and of any material > 1
+E_COHESIVE_1 = energy_slot(COHESIVE, 1)  #: cohesive damage, contacts of material 1
+E_BOND = energy_slot(BOND)  #: the springs of bonds at their rupture
+E_FRICTION = energy_slot(LINEAR)  #: Coulomb slip of law (a), and the shear spring of a law (a) contact that opens
+E_DASHPOT = ENERGY_NAMES.index(DASHPOT_ACCOUNT)  #: the viscous contact dashpots (eq A.4)
 
 
 #: contacts per block of the force loop; the block's buffer (_N_ROWS rows of BLOCK) stays in L1
@@ -110,14 +110,6 @@ def _geometry_block(nb, buf):
         buf[_VT + k] = -dvx * ny + dvy * nx - wi * a_i - wj * a_j
     if zero:
         raise ZeroDivisionError("float division by zero (two particles with the same centre)")
-
-
-@njit(cache=True)
-def cohesive_mode(kn, ks, delta_n, delta_s):
-    """Break mode recorded for a cohesive contact reaching D = 1: BREAK_TENSION when the tensile normal
-    force dominates the undamaged force direction (theta >= 45 deg, eq 4.8), else BREAK_SHEAR."""
-    dn = delta_n if delta_n > 0.0 else 0.0
-    return BREAK_TENSION if kn * dn >= ks * abs(delta_s) else BREAK_SHEAR
 
 
 @njit(cache=True, inline="always")
@@ -191,24 +183,24 @@ def _forces_block(c0, nb, step, dt, beta_visc, x, y, mass, ciu, cju, law, kn, ks
                     f_s = 0.0
                     active = False
             elif lw == BAR:
-                f_n = bar_law.normal_force(kn[c], buf[_D + k], param[c, 0])
+                f_n = bar_law.normal_force(kn[c], buf[_D + k], param[c, bar_law.REST_LENGTH])
                 f_s = 0.0
             elif lw == COHESIVE:
-                delta_s = param[c, 0] + vt * dt
-                param[c, 0] = delta_s
+                delta_s = param[c, cohesive_law.DELTA_S] + vt * dt
+                param[c, cohesive_law.DELTA_S] = delta_s
                 d_old = damage[c]
-                f_n, f_s, d = cohesive_law.forces(kn[c], ks[c], fn_max[c], fs_max[c], param[c, 1], delta_n,
-                                                  delta_s, d_old)
+                f_n, f_s, d = cohesive_law.forces(kn[c], ks[c], fn_max[c], fs_max[c], param[c, cohesive_law.U_C],
+                                                  delta_n, delta_s, d_old)
                 damage[c] = d
                 if d > d_old:
                     e = cohesive_law.damage_dissipation(kn[c], ks[c], delta_n, delta_s, d_old, d)
-                    param[c, 2] += e
-                    if material[c] == 1:
+                    param[c, cohesive_law.DISSIPATED] += e
+                    if material[c] == 1:  # slot energy_slot(COHESIVE, material[c])
                         e_coh1 += e
                     else:
                         e_coh0 += e
                 if d >= 1.0:
-                    _record_break(c, step, cohesive_mode(kn[c], ks[c], delta_n, delta_s), x[i] + a_i * nx,
+                    _record_break(c, step, cohesive_law.break_mode(kn[c], ks[c], delta_n, delta_s), x[i] + a_i * nx,
                                   y[i] + a_i * ny, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count)
                     law[c] = LINEAR
                     f_n = linear_law.normal_force(kn[c], delta_n)
@@ -347,9 +339,9 @@ def contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
 
     Broken bonds, and cohesive contacts whose damage reaches D = 1 (thesis 4.3.1.4), are switched to the
     linear law and recorded in the break buffers. ``energy`` (N_ENERGY) gets the laws' dissipation
-    (slots E_COHESIVE .. E_DASHPOT; ``material`` picks the cohesive slot). A cohesive contact accumulates
-    its shear displacement in ``param[c, 0]`` and its damage dissipation in ``param[c, 2]``, and keeps its
-    damage in ``damage[c]`` (never decreasing).
+    (the law's slot for the contact's material, :func:`dem.laws.registry.energy_slot`, and E_DASHPOT).
+    Each law keeps its state in its named columns of ``param`` (:mod:`dem.laws.registry`); a cohesive
+    contact keeps its damage in ``damage[c]`` (never decreasing).
 
     The loop runs in blocks of BLOCK contacts, in passes: gather, geometry (the square roots and
     divisions, vectorized), then laws and force scatter (vectorized bond law for a block whose contacts

@@ -1,10 +1,11 @@
 """Pure-Python reference of the explicit step (thesis Appendix A, PFC's cycle), for the tests only.
 
 A contact-by-contact, degree-of-freedom-by-degree-of-freedom transcription of what
-:mod:`dem.solver.kernels` computes, written for reading rather than speed: the force loop calls the
-contact laws' pure-Python bodies (``.py_func`` of the Numba functions in :mod:`dem.laws`), in contact
-order; the integration is central differences with Cundall's local damping F_d = -alpha |F| sign(v)
-(eq A.1) and optional viscous dashpots c = 2 beta sqrt(m_eff k) (eq A.4). The optimized kernels reorder
+:mod:`dem.solver.kernels` computes, written for reading rather than speed: the force loop calls each
+contact's law reference (:mod:`dem.laws.registry`: the laws' pure-Python bodies, ``.py_func`` of the
+Numba functions in :mod:`dem.laws`), in contact order; the integration is central differences with
+Cundall's local damping F_d = -alpha |F| sign(v) (eq A.1) and optional viscous dashpots
+c = 2 beta sqrt(m_eff k) (eq A.4). The optimized kernels reorder
 memory accesses (blocks, runs of equal i, vector passes) but must give the same numbers; the test
 ``tests/test_kernel_reference.py`` holds them to that. Units: SI; sign conventions: :mod:`dem.laws`.
 """
@@ -12,89 +13,49 @@ from __future__ import annotations
 
 import math
 
-from dem.laws import BAR, BOND, BREAK_SHEAR, BREAK_TENSION, COHESIVE, LINEAR
-from dem.laws import bar as bar_law
-from dem.laws import bond as bond_law
-from dem.laws import cohesive as cohesive_law
-from dem.laws import linear as linear_law
+from dem.laws import BAR, LINEAR
 from dem.laws import geometry
-from dem.solver.kernels import E_BOND, E_COHESIVE, E_COHESIVE_1, E_DASHPOT, E_FRICTION  # the accounts' slots
+from dem.laws import linear as linear_law
+from dem.laws.registry import BY_ID, energy_slot
+from dem.solver.kernels import E_DASHPOT
 
 FREE = 0
 VELOCITY = 1
 
 _kinematics = geometry.kinematics.py_func
 _relative_velocity = geometry.relative_velocity.py_func
-_bond_forces = bond_law.forces.py_func
-_break_mode = bond_law.break_mode.py_func
 _linear_normal = linear_law.normal_force.py_func
-_linear_shear = linear_law.shear_force.py_func
-_bar_normal = bar_law.normal_force.py_func
-_cohesive_forces = cohesive_law.forces.py_func
-_damage_dissipation = cohesive_law.damage_dissipation.py_func
-_bond_released = bond_law.released_energy.py_func
-_slip_energy = linear_law.slip_energy.py_func
-
-
-def _cohesive_mode(kn, ks, delta_n, delta_s):
-    """BREAK_TENSION when the tensile normal force dominates the force direction, else BREAK_SHEAR."""
-    return BREAK_TENSION if kn * max(delta_n, 0.0) >= ks * abs(delta_s) else BREAK_SHEAR
 
 
 def contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass, ci, cj, law, kn, ks, fn, fs, fn_max, fs_max,
                    mu, param, damage, material, force, breaks, energy):
     """Add every contact's force to ``force`` (n, 3); update law, fn, fs, param, damage in place.
 
-    ``breaks`` (a list) gets one ``(contact, step, mode, x, y)`` per bond that breaks and per cohesive
-    contact whose damage reaches 1 (it then follows the linear law (a), thesis 4.3.1.4). ``energy``
-    gets the laws' dissipation: cohesive damage (material 1 apart), the springs of breaking bonds,
-    Coulomb slip and the shear spring of an opening contact, the dashpots (slots E_COHESIVE .. E_DASHPOT).
+    Each contact's law is its registry entry's reference (:mod:`dem.laws.registry`). ``breaks`` (a list)
+    gets one ``(contact, step, mode, x, y)`` per contact that breaks (a bond, a cohesive contact whose
+    damage reaches 1); it then follows the linear law (a) (thesis 4.3.1.4). ``energy`` gets what each
+    law dissipates in its slot for the contact's material (``energy_slot``), and the dashpots' E_DASHPOT.
     """
+    ct = {"law": law, "kn": kn, "ks": ks, "fn": fn, "fs": fs, "fn_max": fn_max, "fs_max": fs_max, "mu": mu,
+          "param": param, "damage": damage, "material": material}
     for c in range(len(ci)):
         i, j = int(ci[c]), int(cj[c])
         nx, ny, d, delta_n, a_i, a_j = _kinematics(x[i], y[i], x[j], y[j], r[i], r[j])
         vn, vt = _relative_velocity(nx, ny, vx[i], vy[i], w[i], vx[j], vy[j], w[j], a_i, a_j)
         lw = int(law[c])
-        active = True
-        if lw == BOND:
-            f_n, f_s = _bond_forces(kn[c], ks[c], fs[c], delta_n, vt * dt)
-            mode = _break_mode(f_n, f_s, fn_max[c], fs_max[c])
+        entry = BY_ID.get(lw)
+        if entry is None or entry.reference is None:
+            f_n, f_s, active = 0.0, 0.0, False
+        else:
+            f_n, f_s, active, mode, e = entry.reference(c, ct, d, delta_n, vt * dt)
+            if entry.accounts:
+                energy[energy_slot(lw, int(material[c]))] += e
             if mode != 0:
                 breaks.append((c, step, mode, x[i] + a_i * nx, y[i] + a_i * ny))
-                energy[E_BOND] += _bond_released(kn[c], ks[c], f_n, f_s)
                 law[c] = LINEAR
                 f_n = _linear_normal(kn[c], delta_n)
                 f_s = 0.0
                 active = delta_n < 0.0
-        elif lw == LINEAR:
-            if delta_n < 0.0:
-                f_n = _linear_normal(kn[c], delta_n)
-                f_s = _linear_shear(ks[c], mu[c], fs[c], vt * dt, f_n)
-                energy[E_FRICTION] += _slip_energy(ks[c], fs[c], vt * dt, f_s)
-            else:
-                energy[E_FRICTION] += _slip_energy(ks[c], fs[c], vt * dt, 0.0) if fs[c] != 0.0 else 0.0
-                f_n, f_s, active = 0.0, 0.0, False
-        elif lw == BAR:
-            f_n = _bar_normal(kn[c], d, param[c, 0])
-            f_s = 0.0
-        elif lw == COHESIVE:
-            delta_s = param[c, 0] + vt * dt
-            param[c, 0] = delta_s
-            f_n, f_s, dmg = _cohesive_forces(kn[c], ks[c], fn_max[c], fs_max[c], param[c, 1], delta_n, delta_s,
-                                             damage[c])
-            e = _damage_dissipation(kn[c], ks[c], delta_n, delta_s, damage[c], dmg)
-            param[c, 2] += e
-            energy[E_COHESIVE_1 if material[c] == 1 else E_COHESIVE] += e
-            damage[c] = dmg
-            if dmg >= 1.0:
-                breaks.append((c, step, _cohesive_mode(kn[c], ks[c], delta_n, delta_s), x[i] + a_i * nx,
-                               y[i] + a_i * ny))
-                law[c] = LINEAR
-                f_n = _linear_normal(kn[c], delta_n)
-                f_s = 0.0
-                active = delta_n < 0.0
-        else:
-            f_n, f_s, active = 0.0, 0.0, False
         fn[c] = f_n
         fs[c] = f_s
         if beta_visc > 0.0 and active:

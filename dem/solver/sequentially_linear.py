@@ -618,8 +618,8 @@ class SequentiallyLinear:
                               f"(dem.solver.explicit) supports Coulomb friction")
         self.cohesive = contacts.law == COHESIVE
         if self.cohesive.any():
-            if not np.all(contacts.param[self.cohesive, 1] > 0):
-                raise ConfigError("contacts: cohesive contacts need U_c = param[:, 1] > 0 J")
+            if not np.all(contacts.param[self.cohesive, cohesive_law.U_C] > 0):
+                raise ConfigError("contacts: cohesive contacts need U_c = param[:, U_C] > 0 J")
             if np.any(contacts.damage[self.cohesive] != 0):
                 raise ConfigError("contacts: cohesive contacts must start undamaged (damage = 0)")
             sawtooth.teeth(1.0, 1.0, 1.0, n_teeth, tooth_peaks)  # validates n_teeth and tooth_peaks
@@ -1296,13 +1296,13 @@ class SequentiallyLinear:
             a_n = b.kn[c] * max(dn[c], 0.0)
             a_s = b.ks[c] * abs(ds[c])
             ke, fmax, _ = cohesive_law._mode_values(b.kn[c], b.ks[c], b.fn_max[c], b.fs_max[c], a_n, a_s)
-            t = sawtooth.teeth(ke, fmax, float(b.param[c, 1]), n, self.tooth_peaks)
+            t = sawtooth.teeth(ke, fmax, float(b.param[c, cohesive_law.U_C]), n, self.tooth_peaks)
             k = t.n_teeth
             self._t_delta[c, :k] = t.delta_peak
             self._t_scale[c, :k + 1] = t.scale
             self._t_count[c] = k
             self._t_ke[c] = ke
-            self._t_stretch[c] = t.delta_u * fmax / (2.0 * float(b.param[c, 1])) if k > 1 else 1.0
+            self._t_stretch[c] = t.delta_u * fmax / (2.0 * float(b.param[c, cohesive_law.U_C])) if k > 1 else 1.0
 
     def _cohesive_factors(self, dn, ds, lam, mode):
         """Load factor at which each intact cohesive contact reaches the peak of its current tooth
@@ -1343,7 +1343,7 @@ class SequentiallyLinear:
             ke = np.where(on, kn * ks * h2 / (kn * s2 + ks * n2), kn)
             fmax = np.where(on, fn_max * fs_max * h2 / (fn_max * s2 + fs_max * n2), fn_max)
             d_e = fmax / ke
-            d_max = np.maximum(2.0 * b.param[coh, 1] / fmax * self._t_stretch[coh], d_e)
+            d_max = np.maximum(2.0 * b.param[coh, cohesive_law.U_C] / fmax * self._t_stretch[coh], d_e)
             dmg = 1.0 - self._t_scale[coh, self._tooth[coh]]
             lam[coh] = np.where(on, d_max * d_e / (d_max - dmg * (d_max - d_e)) / np.where(on, d1, 1.0), np.inf)
 

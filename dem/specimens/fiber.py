@@ -34,7 +34,8 @@ import numpy as np
 
 from dem.errors import ConfigError
 from dem.laws import BAR
-from dem.state import Contacts
+from dem.laws.bar import REST_LENGTH
+from dem.state import N_PARAM, Contacts
 
 
 def grid_lines(height, offset=0.0):
@@ -58,8 +59,8 @@ def bar_contacts(particles, y_lines, e_f, a_f_per_m):
     """BAR contacts of the grid layers (module docstring, eq 5.17).
 
     y_lines: grid line heights [m]; e_f: fiber Young's modulus [Pa]; a_f_per_m: fiber cross-section of one
-    layer per metre of beam width [m^2/m], scaled by the disk thickness t [m]. param[:, 0] holds the rest
-    length l_i [m]. Returns Contacts (kn = E_f A_f / l_i [N/m], ks = 0).
+    layer per metre of beam width [m^2/m], scaled by the disk thickness t [m]. param[:, REST_LENGTH] holds the
+    rest length l_i [m]. Returns Contacts (kn = E_f A_f / l_i [N/m], ks = 0).
     """
     if not (math.isfinite(e_f) and e_f > 0):
         raise ConfigError(f"fiber.e_f = {e_f!r} Pa; the fiber Young's modulus must be > 0")
@@ -80,8 +81,8 @@ def bar_contacts(particles, y_lines, e_f, a_f_per_m):
     if not np.all(length > 0):
         raise ConfigError("grid line: two linked particles share a centre (segment length 0 m)")
     kn = e_f * a_f / length
-    param = np.zeros((i.size, 4))
-    param[:, 0] = length
+    param = np.zeros((i.size, N_PARAM))
+    param[:, REST_LENGTH] = length
     z = np.zeros(i.size)
     return Contacts(i, j, BAR, kn, z, fn_max=np.full(i.size, np.inf), fs_max=np.full(i.size, np.inf),
                     mu=z, param=param)
