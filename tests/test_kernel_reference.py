@@ -13,7 +13,7 @@ import pytest
 from dem.laws import BAR, BOND, BREAK_SHEAR, BREAK_TENSION, COHESIVE, LINEAR
 from dem.laws.geometry import kinematics, relative_velocity
 from dem.solver import kernels, reference
-from dem.state import Walls
+from dem.state import Contacts, Walls
 
 RTOL = 1e-12
 
@@ -109,17 +109,23 @@ def assert_same(a, b, keys=STATE):
         np.testing.assert_allclose(a[k], b[k], rtol=RTOL, atol=RTOL * scale, err_msg=k)
 
 
+PARTICLES = ("x", "y", "th", "vx", "vy", "w", "r", "mass", "inertia", "force", "f_ext", "dof_mode", "dof_value",
+             "x_ref", "y_ref")
+CONTACTS = ("ci", "cj", "law", "kn", "ks", "fn", "fs", "fn_max", "fs_max", "mu", "damage", "material", "param")
+WALLS = ("wnx", "wny", "woff", "wkn", "wall_force")
+
+
+def groups(s):
+    """The kernels' argument groups (particles, contacts, walls) of system s (dem.solver.kernels)."""
+    return tuple(tuple(s[k] for k in keys) for keys in (PARTICLES, CONTACTS, WALLS))
+
+
 def run_kernel(s, n_steps, step0, alpha, beta_visc, half_skin2):
     nb = max(int(np.count_nonzero((s["law"] == BOND) | (s["law"] == COHESIVE))), 1)
     buf = dict(brk_idx=np.zeros(nb, np.int64), brk_step=np.zeros(nb, np.int64), brk_mode=np.zeros(nb, np.int8),
                brk_x=np.zeros(nb), brk_y=np.zeros(nb), brk_count=np.zeros(1, np.int64))
-    done = kernels.run_chunk(
-        n_steps, step0, s["dt"], alpha, beta_visc, s["x"], s["y"], s["th"], s["vx"], s["vy"], s["w"], s["r"],
-        s["mass"], s["inertia"], s["force"], s["f_ext"], s["dof_mode"], s["dof_value"],
-        s["ci"], s["cj"], s["law"], s["kn"], s["ks"], s["fn"], s["fs"], s["fn_max"], s["fs_max"], s["mu"],
-        s["param"], s["damage"], s["material"], s["wnx"], s["wny"], s["woff"], s["wkn"], s["wall_force"], s["x_ref"], s["y_ref"],
-        half_skin2, s["energy"], buf["brk_idx"], buf["brk_step"], buf["brk_mode"], buf["brk_x"], buf["brk_y"],
-        buf["brk_count"])
+    done = kernels.run_chunk(n_steps, step0, s["dt"], alpha, beta_visc, half_skin2, *groups(s), tuple(buf.values()),
+                             s["energy"])
     k = int(buf["brk_count"][0])
     breaks = [(int(buf["brk_idx"][q]), int(buf["brk_step"][q]), int(buf["brk_mode"][q]), buf["brk_x"][q],
                buf["brk_y"][q]) for q in range(k)]
@@ -128,12 +134,7 @@ def run_kernel(s, n_steps, step0, alpha, beta_visc, half_skin2):
 
 def run_reference(s, n_steps, step0, alpha, beta_visc, half_skin2):
     breaks = []
-    done = reference.run_steps(
-        n_steps, step0, s["dt"], alpha, beta_visc, s["x"], s["y"], s["th"], s["vx"], s["vy"], s["w"], s["r"],
-        s["mass"], s["inertia"], s["force"], s["f_ext"], s["dof_mode"], s["dof_value"],
-        s["ci"], s["cj"], s["law"], s["kn"], s["ks"], s["fn"], s["fs"], s["fn_max"], s["fs_max"], s["mu"],
-        s["param"], s["damage"], s["material"], s["wnx"], s["wny"], s["woff"], s["wkn"], s["wall_force"], s["x_ref"], s["y_ref"],
-        half_skin2, s["energy"], breaks)
+    done = reference.run_steps(n_steps, step0, s["dt"], alpha, beta_visc, half_skin2, *groups(s), breaks, s["energy"])
     return done, breaks
 
 
@@ -202,15 +203,11 @@ def test_contact_forces_and_integrate_alone_match_reference():
     nb = s["ci"].size
     bufs = (np.zeros(nb, np.int64), np.zeros(nb, np.int64), np.zeros(nb, np.int8), np.zeros(nb), np.zeros(nb),
             np.zeros(1, np.int64))
-    common = ("x", "y", "vx", "vy", "w", "r", "mass", "ci", "cj", "law", "kn", "ks", "fn", "fs", "fn_max", "fs_max",
-              "mu", "param", "damage", "material", "force")
-    kernels.contact_forces(3, s["dt"], 0.01, *(ker[k] for k in common), *bufs, ker["energy"])
-    reference.contact_forces(3, s["dt"], 0.01, *(ref[k] for k in common), [], ref["energy"])
+    kernels.contact_forces(3, s["dt"], 0.01, *groups(ker)[:2], bufs, ker["energy"])
+    reference.contact_forces(3, s["dt"], 0.01, *groups(ref)[:2], [], ref["energy"])
     assert_same(ker, ref, ("force", "fn", "fs", "energy"))
-    args = ("x", "y", "th", "vx", "vy", "w", "mass", "inertia", "force", "f_ext", "dof_mode", "dof_value",
-            "x_ref", "y_ref")
-    mk = kernels.integrate(s["dt"], 0.7, *(ker[k] for k in args), 1e9, ker["energy"])
-    mr = reference.integrate(s["dt"], 0.7, *(ref[k] for k in args), 1e9, ref["energy"])
+    mk = kernels.integrate(s["dt"], 0.7, 1e9, groups(ker)[0], ker["energy"])
+    mr = reference.integrate(s["dt"], 0.7, 1e9, groups(ref)[0], ref["energy"])
     assert mk == mr
     assert_same(ker, ref)
 
@@ -259,12 +256,14 @@ def test_coincident_centres_raise_as_the_scalar_law_does():
     z = np.zeros(2)
     r = np.full(2, 1e-3)
     one = np.ones(1)
+    c = Contacts([0], [1], BOND, one, one)
+    particles = (x, y, z, z, z, z, r, np.ones(2), np.ones(2), np.zeros((2, 3)), np.zeros((2, 3)),
+                 np.zeros((2, 3), np.int8), np.zeros((2, 3)), x.copy(), y.copy())
+    breaks = (np.zeros(1, np.int64), np.zeros(1, np.int64), np.zeros(1, np.int8), np.zeros(1), np.zeros(1),
+              np.zeros(1, np.int64))
     with pytest.raises(ZeroDivisionError):
-        kernels.contact_forces(0, 1e-6, 0.0, x, y, z, z, z, r, np.ones(2), np.array([0]), np.array([1]),
-                               np.array([BOND], np.int8), one, one, np.zeros(1), np.zeros(1), one, one, one,
-                               np.zeros((1, 4)), np.zeros(1), np.zeros(1, np.int16), np.zeros((2, 3)),
-                               np.zeros(1, np.int64), np.zeros(1, np.int64), np.zeros(1, np.int8), np.zeros(1),
-                               np.zeros(1), np.zeros(1, np.int64), np.zeros(kernels.N_ENERGY))
+        kernels.contact_forces(0, 1e-6, 0.0, particles, tuple(getattr(c, f) for f in Contacts.FIELDS), breaks,
+                               np.zeros(kernels.N_ENERGY))
 
 
 @pytest.mark.parametrize("seed, alpha, beta_visc", [(11, 0.7, 0.0), (12, 0.3, 0.03)])

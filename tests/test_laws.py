@@ -32,9 +32,11 @@ def one_step(xj, vj=(0.0, 0.0), wi=0.0, wj=0.0, law=BOND, fs0=0.0, fn_max=np.inf
     bi = np.zeros(1, np.int64); bs = np.zeros(1, np.int64); bm = np.zeros(1, np.int8)
     bx = np.zeros(1); by = np.zeros(1); bc = np.zeros(1, np.int64)
     energy = np.zeros(kernels.N_ENERGY)
-    kernels.contact_forces(7, dt, 0.0, x, y, vx, vy, w, rr, mass, c.i, c.j, c.law, c.kn, c.ks, c.fn, c.fs,
-                           c.fn_max, c.fs_max, c.mu, c.param, c.damage, c.material, force, bi, bs, bm, bx, by, bc,
-                           energy)
+    z = np.zeros(2)
+    particles = (x, y, z, vx, vy, w, rr, mass, z, force, np.zeros((2, 3)), np.zeros((2, 3), np.int8),
+                 np.zeros((2, 3)), x.copy(), y.copy())
+    kernels.contact_forces(7, dt, 0.0, particles, tuple(getattr(c, f) for f in Contacts.FIELDS),
+                           (bi, bs, bm, bx, by, bc), energy)
     return c, force, (bi, bs, bm, bx, by, bc, energy)
 
 

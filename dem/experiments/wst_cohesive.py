@@ -228,30 +228,25 @@ def _plates_vertical_stiffness_kernel(plate, ci, cj, law, kn, ks, fn, x, y, line
 
 
 @njit(cache=True)
-def _servo_chunk_kernel(n_steps, step0, dt, alpha, beta_visc,
-                        x, y, th, vx, vy, w, r, mass, inertia, force, f_ext, dof_mode, dof_value,
-                        ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage, material,
-                        wnx, wny, woff, wkn, wall_force,
-                        x_ref, y_ref, half_skin2, energy,
-                        brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count,
-                        left, right, plate, linear, run_start, servo_every, ramp, ramped, v_h, eta, tan_w,
-                        dt_servo, k_fixed, active):
+def _servo_chunk_kernel(n_steps, step0, dt, alpha, beta_visc, half_skin2, particles, contacts, walls, breaks, energy,
+                        servo):
     """:func:`dem.solver.kernels.run_chunk` with the held plates' ramp and servo of eq 4.15 after every
     step whose number from ``run_start`` is a multiple of ``servo_every``: the same operations, in the
     same order, as the Python servo of :func:`run_cohesive` (``servo_in_kernel=False``), which is its
-    reference (bit-identical runs, tests/test_wst_cohesive.py). ``left``, ``right``: the plates'
-    particles; ``plate``: 0 / 1 / 2 per particle; ``ramped``: int64[1], 1 once the opening ramp (``ramp``
-    steps) is done; ``active``: the gain is the plates' current vertical stiffness
-    (:func:`_plates_vertical_stiffness_kernel`, ``k_fixed`` where it is 0), else ``k_fixed``.
+    reference (bit-identical runs, tests/test_wst_cohesive.py). The argument groups are those of run_chunk;
+    ``servo`` is the tuple (left, right, plate, linear, run_start, servo_every, ramp, ramped, v_h, eta,
+    tan_w, dt_servo, k_fixed, active). ``left``, ``right``: the plates' particles; ``plate``: 0 / 1 / 2 per
+    particle; ``ramped``: int64[1], 1 once the opening ramp (``ramp`` steps) is done; ``active``: the gain
+    is the plates' current vertical stiffness (:func:`_plates_vertical_stiffness_kernel`, ``k_fixed`` where
+    it is 0), else ``k_fixed``.
     Returns (steps done, rebuild) as run_chunk."""
-    buf = np.empty(kernels._N_ROWS * kernels.BLOCK)
-    plain = np.empty(x.size, np.uint8)
-    kernels.plain_particles(f_ext, dof_mode, plain)  # the plates' dof_mode stays VELOCITY
+    left, right, plate, linear, run_start, servo_every, ramp, ramped, v_h, eta, tan_w, dt_servo, k_fixed, active = servo
+    x, y, th, vx, vy, w, r, mass, inertia, force, f_ext, dof_mode, dof_value, x_ref, y_ref = particles
+    ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, damage, material, param = contacts
+    buf, plain = kernels.step_buffers(particles)  # the plates' dof_mode stays VELOCITY
     for s in range(n_steps):
-        moved = kernels.one_step(step0 + s, dt, alpha, beta_visc, x, y, th, vx, vy, w, r, mass, inertia, force,
-                                 f_ext, dof_mode, dof_value, ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu,
-                                 param, damage, material, wnx, wny, woff, wkn, wall_force, x_ref, y_ref, half_skin2,
-                                 energy, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, buf, plain)
+        moved = kernels.one_step(step0 + s, dt, alpha, beta_visc, half_skin2, particles, contacts, walls, breaks,
+                                 energy, buf, plain)
         step = step0 + s + 1
         if (step - run_start) % servo_every == 0:
             if ramped[0] == 0:  # opening velocity ramped up from 0 (no impact of the rigid plates)
@@ -563,7 +558,7 @@ def run_cohesive(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf: CohesiveMate
         ramped = np.zeros(1, np.int64)
         gain = (left_idx, right_idx, plate_id, np.int8(LINEAR), run_start, np.int64(servo_every), np.int64(ramp),
                 ramped, float(v_h), float(eta), tan_w, dt_servo, float(k_servo), servo_k == "active")
-        sim.chunk_kernel = lambda args: _servo_chunk_kernel(*args, *gain)
+        sim.chunk_kernel = lambda args: _servo_chunk_kernel(*args, gain)
 
     def stop(s):
         if not compiled and not state["ramped"]:  # opening velocity ramped up from 0 (no impact of the plates)

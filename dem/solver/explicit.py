@@ -347,7 +347,7 @@ class Simulation:
 
     # ------------------------------------------------------------------ running
     def _chunk(self, n_steps) -> int:
-        p, c, w = self.p, self.c, self.walls
+        c = self.c
         # break buffers: room for every bond and cohesive contact of the chunk (each breaks at most once), kept between chunks
         # (sized by the number of contacts, a bound that needs no pass over the laws at every chunk)
         nb = max(int(c.m), 1)
@@ -359,13 +359,8 @@ class Simulation:
         brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count = bufs
         brk_count[0] = 0
         dt = self.dt
-        args = (n_steps, self.step, dt, self.alpha, self.beta_visc,
-                p.x, p.y, p.theta, p.vx, p.vy, p.omega, p.r, self._mass, self._inertia,
-                self.force, self.f_ext, self.dof_mode, self.dof_value,
-                c.i, c.j, c.law, c.kn, c.ks, c.fn, c.fs, c.fn_max, c.fs_max, c.mu, c.param, c.damage, c.material,
-                w.nx, w.ny, w.offset, w.kn, self.wall_force,
-                self._x_ref, self._y_ref, (0.5 * self.skin) ** 2, self.energy,
-                brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count)
+        args = (n_steps, self.step, dt, self.alpha, self.beta_visc, (0.5 * self.skin) ** 2, *self.kernel_groups(),
+                bufs, self.energy)
         if self.chunk_kernel is None:
             done, rebuild = kernels.run_chunk(*args)
         else:
@@ -384,6 +379,14 @@ class Simulation:
         self.time += done * dt
         self._rebuild_due = bool(rebuild)
         return done
+
+    def kernel_groups(self):
+        """(particles, contacts, walls): the argument groups of the step kernels (:mod:`dem.solver.kernels`),
+        views of the state; the masses and inertias are those cached at the start of a run."""
+        p, c, w = self.p, self.c, self.walls
+        particles = (p.x, p.y, p.theta, p.vx, p.vy, p.omega, p.r, self._mass, self._inertia, self.force, self.f_ext,
+                     self.dof_mode, self.dof_value, self._x_ref, self._y_ref)
+        return particles, tuple(getattr(c, f) for f in Contacts.FIELDS), (w.nx, w.ny, w.offset, w.kn, self.wall_force)
 
     def _advance(self, n_steps, bar=None, stop=None):
         """Advance n_steps (rebuilding the neighbour list as needed), recording and checking on the way.

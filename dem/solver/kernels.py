@@ -17,6 +17,14 @@ version, and ``tests/test_kernel_reference.py`` holds these kernels to it):
 - indices are unsigned (no negative-index wraparound code), local damping is branch-free in the sign
   of v, and free particles without external force take a short integration path.
 All of it keeps the arithmetic of the reference term by term: results are bit-identical.
+
+The step kernels (:func:`run_chunk`, :func:`one_step`, :func:`contact_forces`, :func:`integrate`) take
+their arrays in groups, tuples in this order (:func:`dem.solver.explicit.Simulation.kernel_groups`):
+- ``particles``: x, y, theta, vx, vy, omega, r, mass, inertia, force (n, 3), f_ext (n, 3), dof_mode (n, 3),
+  dof_value (n, 3), x_ref, y_ref (positions at the last neighbour-list build);
+- ``contacts``: the arrays of :class:`dem.state.Contacts` in the order of ``Contacts.FIELDS``;
+- ``walls``: nx, ny, offset, kn (:class:`dem.state.Walls`), wall_force (nw, 2);
+- ``breaks``: the break record: contact, step, mode, x, y (room for as many breaks) and count (int64[1]).
 """
 import math
 
@@ -332,10 +340,9 @@ def _contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
 
 
 @njit(cache=True)
-def contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
-                   ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage, material,
-                   force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, energy):
-    """Update every contact's forces for one step and add them to ``force`` (n, 3): fx, fy, moment.
+def contact_forces(step, dt, beta_visc, particles, contacts, breaks, energy):
+    """Update every contact's forces for one step and add them to ``force`` (n, 3): fx, fy, moment
+    (argument groups ``particles``, ``contacts``, ``breaks``: module docstring).
 
     Broken bonds, and cohesive contacts whose damage reaches D = 1 (thesis 4.3.1.4), are switched to the
     linear law and recorded in the break buffers. ``energy`` (N_ENERGY) gets the laws' dissipation
@@ -349,6 +356,14 @@ def contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
     is that of a single contact-by-contact loop (:func:`dem.solver.reference.contact_forces`).
     """
     buf = np.empty(_N_ROWS * BLOCK)
+    _contact_forces_grouped(step, dt, beta_visc, particles, contacts, breaks, energy, buf)
+
+
+@njit(cache=True)
+def _contact_forces_grouped(step, dt, beta_visc, particles, contacts, breaks, energy, buf):
+    x, y, th, vx, vy, w, r, mass, inertia, force, f_ext, dof_mode, dof_value, x_ref, y_ref = particles
+    ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, damage, material, param = contacts
+    brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count = breaks
     _contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
                     ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage, material,
                     force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, energy, buf)
@@ -479,16 +494,16 @@ def _integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_
 
 
 @njit(cache=True)
-def integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_mode, dof_value,
-              x_ref, y_ref, half_skin2, energy):
-    """Central-difference update of every degree of freedom; returns True when a particle has moved
-    more than skin / 2 since the last neighbour-list build.
+def integrate(dt, alpha, half_skin2, particles, energy):
+    """Central-difference update of every degree of freedom of ``particles`` (module docstring); returns
+    True when a particle has moved more than skin / 2 since the last neighbour-list build.
 
     energy[0] += |work of the boundary|, energy[1] += work of the boundary, energy[2] += local damping
     dissipation [J] (the boundary supplies -F_contact on a driven degree of freedom). The sums run in
     registers, particle by particle, component by component; a free particle without external force
     takes a short path that skips its zero boundary work.
     """
+    x, y, th, vx, vy, w, r, mass, inertia, force, f_ext, dof_mode, dof_value, x_ref, y_ref = particles
     plain = np.empty(x.size, np.uint8)
     plain_particles(f_ext, dof_mode, plain)
     return _integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_mode, dof_value,
@@ -496,39 +511,43 @@ def integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_m
 
 
 @njit(cache=True)
-def run_chunk(n_steps, step0, dt, alpha, beta_visc,
-              x, y, th, vx, vy, w, r, mass, inertia, force, f_ext, dof_mode, dof_value,
-              ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage, material,
-              wnx, wny, woff, wkn, wall_force,
-              x_ref, y_ref, half_skin2, energy,
-              brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count):
-    """Run up to n_steps steps; stop early (after the step) when the neighbour list must be rebuilt.
+def run_chunk(n_steps, step0, dt, alpha, beta_visc, half_skin2, particles, contacts, walls, breaks, energy):
+    """Run up to n_steps steps; stop early (after the step) when the neighbour list must be rebuilt
+    (argument groups ``particles``, ``contacts``, ``walls``, ``breaks``: module docstring).
 
     Returns (steps done, rebuild): rebuild is True when the last step moved a particle more than
     skin / 2 from its position at the last build (also when that step was the chunk's last: a caller
     that runs one step at a time, a servo, must still rebuild). On return ``force`` holds the contact +
     wall forces of the last step (the reaction that boundary groups report).
     """
-    buf = np.empty(_N_ROWS * BLOCK)
-    plain = np.empty(x.size, np.uint8)
-    plain_particles(f_ext, dof_mode, plain)  # f_ext and dof_mode do not change within a chunk
+    buf, plain = step_buffers(particles)
     for s in range(n_steps):
-        if one_step(step0 + s, dt, alpha, beta_visc, x, y, th, vx, vy, w, r, mass, inertia, force, f_ext,
-                    dof_mode, dof_value, ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage, material,
-                    wnx, wny, woff, wkn, wall_force, x_ref, y_ref, half_skin2, energy,
-                    brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, buf, plain):
+        if one_step(step0 + s, dt, alpha, beta_visc, half_skin2, particles, contacts, walls, breaks, energy, buf,
+                    plain):
             return s + 1, True
     return n_steps, False
 
 
 @njit(cache=True)
-def one_step(step, dt, alpha, beta_visc, x, y, th, vx, vy, w, r, mass, inertia, force, f_ext,
-             dof_mode, dof_value, ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage, material,
-             wnx, wny, woff, wkn, wall_force, x_ref, y_ref, half_skin2, energy,
-             brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, buf, plain):
+def step_buffers(particles):
+    """(buf, plain) of :func:`one_step`: the force loop's block buffer and :func:`plain_particles` of the
+    particles (their f_ext and dof_mode do not change within a chunk)."""
+    x, y, th, vx, vy, w, r, mass, inertia, force, f_ext, dof_mode, dof_value, x_ref, y_ref = particles
+    buf = np.empty(_N_ROWS * BLOCK)
+    plain = np.empty(x.size, np.uint8)
+    plain_particles(f_ext, dof_mode, plain)
+    return buf, plain
+
+
+@njit(cache=True)
+def one_step(step, dt, alpha, beta_visc, half_skin2, particles, contacts, walls, breaks, energy, buf, plain):
     """One explicit step of :func:`run_chunk` (contact and wall forces, then the update of every degree
-    of freedom; ``buf``: the force loop's block buffer, ``plain``: :func:`plain_particles`); returns
-    True when a particle has moved more than skin / 2 since the last neighbour-list build."""
+    of freedom; ``buf``, ``plain``: :func:`step_buffers`); returns True when a particle has moved more
+    than skin / 2 since the last neighbour-list build."""
+    x, y, th, vx, vy, w, r, mass, inertia, force, f_ext, dof_mode, dof_value, x_ref, y_ref = particles
+    ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, damage, material, param = contacts
+    wnx, wny, woff, wkn, wall_force = walls
+    brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count = breaks
     force[:, :] = 0.0
     _contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass,
                     ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage, material,

@@ -18,6 +18,7 @@ from dem.laws import geometry
 from dem.laws import linear as linear_law
 from dem.laws.registry import BY_ID, energy_slot
 from dem.solver.kernels import E_DASHPOT
+from dem.state import Contacts
 
 FREE = 0
 VELOCITY = 1
@@ -27,17 +28,19 @@ _relative_velocity = geometry.relative_velocity.py_func
 _linear_normal = linear_law.normal_force.py_func
 
 
-def contact_forces(step, dt, beta_visc, x, y, vx, vy, w, r, mass, ci, cj, law, kn, ks, fn, fs, fn_max, fs_max,
-                   mu, param, damage, material, force, breaks, energy):
-    """Add every contact's force to ``force`` (n, 3); update law, fn, fs, param, damage in place.
+def contact_forces(step, dt, beta_visc, particles, contacts, breaks, energy):
+    """Add every contact's force to ``force`` (n, 3); update law, fn, fs, param, damage in place
+    (``particles``, ``contacts``: the argument groups of :mod:`dem.solver.kernels`).
 
     Each contact's law is its registry entry's reference (:mod:`dem.laws.registry`). ``breaks`` (a list)
     gets one ``(contact, step, mode, x, y)`` per contact that breaks (a bond, a cohesive contact whose
     damage reaches 1); it then follows the linear law (a) (thesis 4.3.1.4). ``energy`` gets what each
     law dissipates in its slot for the contact's material (``energy_slot``), and the dashpots' E_DASHPOT.
     """
-    ct = {"law": law, "kn": kn, "ks": ks, "fn": fn, "fs": fs, "fn_max": fn_max, "fs_max": fs_max, "mu": mu,
-          "param": param, "damage": damage, "material": material}
+    x, y, th, vx, vy, w, r, mass, inertia, force, f_ext, dof_mode, dof_value, x_ref, y_ref = particles
+    ct = dict(zip(Contacts.FIELDS, contacts))
+    ci, cj, law, kn, ks, fn, fs = (ct[k] for k in ("i", "j", "law", "kn", "ks", "fn", "fs"))
+    material = ct["material"]
     for c in range(len(ci)):
         i, j = int(ci[c]), int(cj[c])
         nx, ny, d, delta_n, a_i, a_j = _kinematics(x[i], y[i], x[j], y[j], r[i], r[j])
@@ -91,12 +94,12 @@ def wall_forces(x, y, r, wnx, wny, woff, wkn, force, wall_force):
                 wall_force[k, 1] -= f * wny[k]
 
 
-def integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_mode, dof_value,
-              x_ref, y_ref, half_skin2, energy):
+def integrate(dt, alpha, half_skin2, particles, energy):
     """Central differences for every degree of freedom; True when a particle moved more than skin / 2.
 
     energy[0] += |boundary work|, energy[1] += boundary work, energy[2] += local damping dissipation [J].
     """
+    x, y, th, vx, vy, w, r, mass, inertia, force, f_ext, dof_mode, dof_value, x_ref, y_ref = particles
     moved = False
     pos = (x, y, th)
     vel = (vx, vy, w)
@@ -126,17 +129,15 @@ def integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_m
     return moved
 
 
-def run_steps(n_steps, step0, dt, alpha, beta_visc, x, y, th, vx, vy, w, r, mass, inertia, force, f_ext,
-              dof_mode, dof_value, ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, param, damage, material,
-              wnx, wny, woff, wkn, wall_force, x_ref, y_ref, half_skin2, energy, breaks):
+def run_steps(n_steps, step0, dt, alpha, beta_visc, half_skin2, particles, contacts, walls, breaks, energy):
     """Reference of :func:`dem.solver.kernels.run_chunk`: returns (steps done, rebuild); it stops after
-    the step in which a particle moved more than skin / 2 (rebuild True)."""
+    the step in which a particle moved more than skin / 2 (rebuild True). ``breaks``: a list."""
+    x, y, r, force = particles[0], particles[1], particles[6], particles[9]
+    wnx, wny, woff, wkn, wall_force = walls
     for s in range(n_steps):
         force[:, :] = 0.0
-        contact_forces(step0 + s, dt, beta_visc, x, y, vx, vy, w, r, mass, ci, cj, law, kn, ks, fn, fs,
-                       fn_max, fs_max, mu, param, damage, material, force, breaks, energy)
+        contact_forces(step0 + s, dt, beta_visc, particles, contacts, breaks, energy)
         wall_forces(x, y, r, wnx, wny, woff, wkn, force, wall_force)
-        if integrate(dt, alpha, x, y, th, vx, vy, w, mass, inertia, force, f_ext, dof_mode, dof_value,
-                     x_ref, y_ref, half_skin2, energy):
+        if integrate(dt, alpha, half_skin2, particles, energy):
             return s + 1, True
     return n_steps, False
