@@ -53,8 +53,11 @@ def read_yaml(path) -> dict:
 
 
 def load_schema(schema=None) -> dict:
-    schema = read_yaml(schema or DEFAULT_SCHEMA)
-    return schema
+    """The config schema: ``schema`` (a path), else the source checkout's :data:`DEFAULT_SCHEMA`."""
+    if schema is None and not DEFAULT_SCHEMA.is_file():
+        raise ConfigError(f"no config schema given and none at {DEFAULT_SCHEMA} (the package is not in a source "
+                          f"checkout): pass schema=<repository>/workflow/schemas/config.schema.yaml")
+    return read_yaml(schema or DEFAULT_SCHEMA)
 
 
 def _unit(schema: dict) -> str:

@@ -24,7 +24,7 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from dem.io import atomic_path
+from dem.io import atomic_path, write_json
 from dem.states import States
 
 #: the run's provenance attributes copied into the exported files (dem.provenance)
@@ -117,7 +117,6 @@ def export(states: States, run_attrs: dict, outdir, run_name: str = "run", expor
                 "n_broken": int(np.count_nonzero(s.contacts["broken"]))} for k, s in enumerate(states.states)]
     doc = {"run": run_name, "run_provenance": prov, "exporter": {**(exporter or {}), "meshio": meshio.__version__},
            "states": listing}
-    with atomic_path(out / "provenance.json") as tmp:
-        tmp.write_text(json.dumps(doc, indent=2, sort_keys=True) + "\n")
+    write_json(out / "provenance.json", doc)
     written.append(out / "provenance.json")
     return written

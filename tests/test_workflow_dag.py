@@ -115,3 +115,13 @@ def test_hinged_plates_reach_the_runs_and_the_fits(tmp_path):
     assert fits and all("--load-point pivot" in ln for ln in fits)
     assert not [ln for ln in p.output.splitlines() if "--plate-rotation" in ln
                 and ("--test dtt" in ln or "crack-plane" in ln)]
+
+
+def test_schema_outside_a_source_checkout_is_asked_for(monkeypatch, tmp_path):
+    """An installed package has no workflow folder: validating without a schema says what to pass."""
+    import dem.config
+
+    monkeypatch.setattr(dem.config, "DEFAULT_SCHEMA", tmp_path / "workflow" / "schemas" / "config.schema.yaml")
+    with pytest.raises(ConfigError, match="no config schema given.*pass schema="):
+        check_config({})
+    check_config(read_yaml(ROOT / "config" / "config.yaml"), ROOT / "workflow" / "schemas" / "config.schema.yaml")
