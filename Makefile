@@ -14,8 +14,9 @@ $(VENV)/.installed: pyproject.toml
 
 install: $(VENV)/.installed
 
+# the AC calibration (4.4.2.1) first: the interface campaign waits for it, the rest fills the other cores
 reproduce: install
-	$(VENV)/bin/snakemake -j$(JOBS) --configfile config/config.yaml
+	$(VENV)/bin/snakemake -j$(JOBS) --configfile config/config.yaml --prioritize results/wst_cohesive/ac_contact.json
 
 # Snakemake's report of the finished run (docs/workflow.md); runs no job. Reduced run: REPORT_CONFIG=config/ci.yaml
 REPORT_CONFIG ?= config/config.yaml
