@@ -1,0 +1,42 @@
+"""benchmarks/quasi_static_rerun.py rebuilds a run's command line from its provenance config: the rebuilt
+line parses to the same arguments, less the explicit-only ones (the quasi-static solver refuses them)."""
+import importlib.util
+from pathlib import Path
+
+import pytest
+
+from dem.cli import build_parser
+
+SPEC = importlib.util.spec_from_file_location(
+    "quasi_static_rerun", Path(__file__).resolve().parent.parent / "benchmarks" / "quasi_static_rerun.py")
+rerun = importlib.util.module_from_spec(SPEC)
+SPEC.loader.exec_module(rerun)
+
+LINES = {
+    "cracked-plate": ["--packing", "p.h5", "--half-crack", "0.0105", "--e-cmod", "2e10", "--k-ratio", "3.5",
+                      "--fn-max", "7200.0", "--fs-max", "7200.0", "--velocity", "0.01", "--record-every", "100",
+                      "--ends", "free"],
+    "wst-brittle": ["--packing", "p.h5", "--a-over-b", "0.7", "--e-cmod", "2e10", "--k-ratio", "3.5",
+                    "--fn-max", "6000.0", "--fs-max", "6000.0", "--v-h", "0.002"],
+    "wst-cohesive": ["--packing", "p.h5", "--ac-e-cmod", "2.046e10", "--ac-k-ratio", "4.28", "--ac-sigma", "4e6",
+                     "--ac-g-c", "100", "--w-i", "0.002", "--int-E", "8e5", "--thesis-fit", "--v-h", "0.001",
+                     "--delta-max", "0.0008", "--energy-width", "diameter"],
+}
+
+
+@pytest.mark.parametrize("command", sorted(LINES))
+def test_rebuilt_line_parses_to_the_run_arguments(command):
+    parser = build_parser()
+    ran = vars(parser.parse_args([command, *LINES[command], "--out", "x.nc"]))
+    config = {k: v for k, v in ran.items() if not k.startswith("_")}
+    again = vars(parser.parse_args(rerun.argv_of(config, command) + ["--out", "y.nc"]))
+    dropped = rerun.explicit_only(command)
+    for key, value in config.items():
+        if key in dropped or key in rerun.NOT_OPTIONS:
+            continue
+        assert again[key] == value, key
+    # the explicit-only options are not passed on: cracked-plate and wst-brittle leave them unset (None),
+    # which the quasi-static solver accepts; wst-cohesive's quasi-static path does not read them
+    if command != "wst-cohesive":
+        assert config["record_every" if command == "cracked-plate" else "v_h"] is not None
+        assert all(again[k] is None for k in dropped if k in again)
