@@ -526,3 +526,35 @@ def test_closure_of_rotating_halves_keeps_the_energy_identities(rotating_wst):
     # each tooth releases its Y dD > 0, and the account sums per contact to what the events released
     assert np.all(ru.energy_released > 0) and np.count_nonzero(res.event_damage >= 1.0) > 0
     assert res.fracture_energy == pytest.approx(res.contact_dissipation.sum(), rel=1e-12)
+
+
+def test_law_factors_kernel_is_its_numpy_reference():
+    """The compiled tooth factors of tooth_criterion "law" equal the NumPy form bit for bit, over random
+    contacts in every regime: tension, compression, pure shear, no displacement, damaged teeth."""
+    from dem.solver.sequentially_linear import law_factors, law_factors_reference
+
+    rng = np.random.default_rng(7)
+    m = 4000
+    kn = rng.uniform(1e6, 1e9, m)
+    ks = kn / rng.uniform(1.0, 5.0, m)
+    fn_max = rng.uniform(1.0, 1e3, m)
+    fs_max = fn_max * rng.uniform(0.5, 2.0, m)
+    dn = rng.normal(0.0, 1e-6, m)
+    ds = rng.normal(0.0, 1e-6, m)
+    dn[:50], ds[:50] = 0.0, 0.0            # no displacement: never the next event
+    dn[50:100] = -np.abs(dn[50:100])       # compression with shear
+    ds[100:150] = 0.0                      # pure opening
+    dn[150:200], ds[150:200] = -1e-6, 0.0  # pure compression
+    param = np.zeros((m, 4))
+    param[:, 1] = rng.uniform(1e-6, 1e-3, m)
+    stretch = rng.uniform(1.0, 1.5, m)
+    tooth = rng.integers(0, 8, m)
+    scale = np.sort(rng.uniform(0.0, 1.0, (m, 9)), axis=1)[:, ::-1].copy()
+    coh = np.sort(rng.choice(m, 3000, replace=False))
+    lam = np.full(m, -1.0)
+    law_factors(kn, ks, fn_max, fs_max, dn, ds, param, 1, stretch, scale, tooth, coh, lam)
+    ref = law_factors_reference(kn[coh], ks[coh], fn_max[coh], fs_max[coh], dn[coh], ds[coh], param[coh, 1],
+                                stretch[coh], scale[coh, tooth[coh]])
+    assert np.array_equal(lam[coh].view(np.uint64), ref.view(np.uint64))
+    assert np.all(lam[np.setdiff1d(np.arange(m), coh)] == -1.0)  # only the contacts asked for
+    assert np.isinf(lam[coh][np.isin(coh, np.arange(50))]).all() and np.isfinite(ref).sum() > 2000

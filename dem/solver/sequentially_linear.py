@@ -257,6 +257,52 @@ def along_direction(kn, ks, dn, ds):
     return out
 
 
+def law_factors_reference(kn, ks, fn_max, fs_max, dn, ds, u_c, stretch, scale):
+    """Load factors of tooth_criterion "law" (:meth:`SequentiallyLinear._law_factors`) over arrays of
+    contacts, in NumPy: the reference of :func:`law_factors` (tests/test_sequentially_linear.py holds the
+    two bit-identical). kn, ks [N/m], fn_max, fs_max [N], dn, ds [m] of the unit solution, u_c [J], stretch
+    (the teeth's delta_u over the law's delta_max), scale (the current tooth's stiffness scale 1 - D)."""
+    d1 = along_direction(kn, ks, dn, ds)
+    # eq 4.9, 4.10 through the force components (dem.laws.cohesive._mode_values, vectorised)
+    n2 = (kn * np.maximum(dn, 0.0)) ** 2
+    s2 = (ks * np.abs(ds)) ** 2
+    h2 = n2 + s2
+    on = (d1 > 0.0) & (h2 > 0.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ke = np.where(on, kn * ks * h2 / (kn * s2 + ks * n2), kn)
+        fmax = np.where(on, fn_max * fs_max * h2 / (fn_max * s2 + fs_max * n2), fn_max)
+        d_e = fmax / ke
+        d_max = np.maximum(2.0 * u_c / fmax * stretch, d_e)
+        dmg = 1.0 - scale
+        return np.where(on, d_max * d_e / (d_max - dmg * (d_max - d_e)) / np.where(on, d1, 1.0), np.inf)
+
+
+@njit(cache=True)
+def law_factors(kn, ks, fn_max, fs_max, dn, ds, param, u_col, t_stretch, t_scale, tooth, coh, lam):
+    """:func:`law_factors_reference` compiled, for the contacts ``coh`` of the full arrays (``param[:, u_col]``
+    U_c, ``t_scale[c, tooth[c]]`` the current tooth's scale), written into ``lam[coh]``; the same operations
+    in the same order, contact by contact."""
+    for k in range(coh.size):
+        c = coh[k]
+        dn_p = dn[c] if dn[c] > 0.0 else 0.0
+        a_n = kn[c] * dn_p
+        a_s = ks[c] * abs(ds[c])
+        h2 = a_n * a_n + a_s * a_s
+        d1 = (dn_p * a_n + abs(ds[c]) * a_s) / math.sqrt(h2) if h2 > 0.0 else 0.0
+        if not (d1 > 0.0 and h2 > 0.0):
+            lam[c] = np.inf
+            continue
+        n2 = a_n * a_n
+        s2 = a_s * a_s
+        ke = kn[c] * ks[c] * h2 / (kn[c] * s2 + ks[c] * n2)
+        fmax = fn_max[c] * fs_max[c] * h2 / (fn_max[c] * s2 + fs_max[c] * n2)
+        d_e = fmax / ke
+        d_u = 2.0 * param[c, u_col] / fmax * t_stretch[c]
+        d_max = d_u if (d_u >= d_e or d_u != d_u) else d_e  # np.maximum: NaN propagates
+        dmg = 1.0 - t_scale[c, tooth[c]]
+        lam[c] = d_max * d_e / (d_max - dmg * (d_max - d_e)) / d1
+
+
 @njit(cache=True)
 def lost_load_paths(adj_ptr, adj_c, adj_o, intact, held, removed):
     """Particles [mask] that no longer take part in carrying load: not linked by intact bonds to any held
@@ -1330,22 +1376,10 @@ class SequentiallyLinear:
         """tooth_criterion "law": the load factor at which the bilinear law at the contact's current force
         direction (eq 4.7-4.14, its delta_max stretched as the teeth's delta_u) would damage it beyond its
         current D: its displacement along that direction reaches
-        kappa(D) = delta_u delta_e / (delta_u - D (delta_u - delta_e))."""
+        kappa(D) = delta_u delta_e / (delta_u - D (delta_u - delta_e)) (:func:`law_factors`)."""
         b = self.bonds
-        kn, ks, fn_max, fs_max = b.kn[coh], b.ks[coh], b.fn_max[coh], b.fs_max[coh]
-        d1 = along_direction(kn, ks, dn[coh], ds[coh])
-        # eq 4.9, 4.10 through the force components (dem.laws.cohesive._mode_values, vectorised)
-        n2 = (kn * np.maximum(dn[coh], 0.0)) ** 2
-        s2 = (ks * np.abs(ds[coh])) ** 2
-        h2 = n2 + s2
-        on = (d1 > 0.0) & (h2 > 0.0)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            ke = np.where(on, kn * ks * h2 / (kn * s2 + ks * n2), kn)
-            fmax = np.where(on, fn_max * fs_max * h2 / (fn_max * s2 + fs_max * n2), fn_max)
-            d_e = fmax / ke
-            d_max = np.maximum(2.0 * b.param[coh, cohesive_law.U_C] / fmax * self._t_stretch[coh], d_e)
-            dmg = 1.0 - self._t_scale[coh, self._tooth[coh]]
-            lam[coh] = np.where(on, d_max * d_e / (d_max - dmg * (d_max - d_e)) / np.where(on, d1, 1.0), np.inf)
+        law_factors(b.kn, b.ks, b.fn_max, b.fs_max, dn, ds, b.param, cohesive_law.U_C, self._t_stretch,
+                    self._t_scale, self._tooth, coh, lam)
 
     def _tooth_down(self, c, dn_c):
         """Step cohesive contact c to its next tooth; (D before, D after) [-]; the last tooth breaks it."""
