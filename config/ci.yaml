@@ -120,6 +120,7 @@ wst_cohesive:
     packings: [wst_coh_r1, wst_coh_r2]
     seeds: [1]
     v_h: 0.1
+    solver: quasi_static   # the reduced size check without a rate (both solvers run in the reduced workflow)
   ac_calibration:
     wst_packing: wst_coh_r1
     v_h: 0.1

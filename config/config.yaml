@@ -201,6 +201,7 @@ wst_cohesive:              # Section 4.3.2: homogeneous cohesive WST checks and 
     packings: [wst_coh_r1, wst_coh_r2, wst_coh_r3, wst_coh_r4]
     seeds: [1, 2, 3]
     v_h: 0.001             # m/s: the rate check's converged rate (10 mm/s would measure the rate, not the size)
+    solver: explicit       # explicit | quasi_static (no rate; docs/quasi_static.md)
   ac_calibration:          # Sigma^t / sigma_n (DTT of a block) and G_IC / G_c (WST) of the AC law, by a calibration run
     reference_sigma: 4.0e+6 # Pa, the contact values the ratios are read at (thesis 4.4.2.1)
     reference_g_c: 100.0

@@ -23,7 +23,7 @@ CONFIG = {
         "servo": {"eta": 0.5, "servo_every": 5},
         "stop_fraction": 0.02, "delta_max": 1e-4, "record_every": 50,
         "rate_check": {"packing": "r2", "seed": 1, "v_h": [0.01, 0.001, 0.0005]},
-        "size_check": {"packings": ["r1", "r2"], "seeds": [1, 2], "v_h": 0.001},
+        "size_check": {"packings": ["r1", "r2"], "seeds": [1, 2], "v_h": 0.001, "solver": "explicit"},
         "ac_calibration": {"reference_sigma": 4e6, "reference_g_c": 100.0, "dtt_packing": "block",
                            "wst_packing": "r1", "seeds": [1, 2], "v_h": 0.001, "delta_max": 8e-4,
                            "solver": "quasi_static"},
@@ -82,6 +82,23 @@ def test_wst_cohesive_runs_one_per_rate_size_point_and_calibration_seed():
     assert "--wedge-angle-deg" not in d and "--test" not in w and w["--delta-max"] == "0.0008"  # a DTT has no servo
     assert w["--solver"] == "quasi-static" and "--solver" not in d  # the DTT runs explicitly
     assert all(r["inputs"] == {} for k, r in runs.items() if "/ac/" not in k)
+
+
+def test_size_check_solver_switch_keeps_the_explicit_runs_as_they_were():
+    """size_check.solver: explicit runs keep their command line (no --solver: the engine's default, so their
+    code version and arguments, and the workflow's record of them, do not change); quasi_static adds it."""
+    import copy
+
+    explicit = C.size_runs(CONFIG)
+    cfg = copy.deepcopy(CONFIG)
+    cfg["wst_cohesive"]["size_check"]["solver"] = "quasi_static"
+    qs = C.size_runs(cfg)
+    assert sorted(qs) == sorted(explicit)
+    for rid, run in explicit.items():
+        assert run["solver"] == "explicit" and "--solver" not in options(run["args"])
+        assert qs[rid]["solver"] == "quasi_static" and options(qs[rid]["args"])["--solver"] == "quasi-static"
+        assert qs[rid]["args"] == run["args"] + " --solver quasi-static"
+    assert all("--solver" not in options(r["args"]) for r in C.rate_runs(cfg).values())  # the rates stay explicit
 
 
 def test_interface_points_are_the_union_of_the_sweeps():

@@ -51,10 +51,14 @@ def rate_runs(config) -> dict:
 
 
 def size_runs(config) -> dict:
-    """wst_cohesive/size/{packing}_seed{seed}: every packing and seed of size_check at its one rate."""
+    """wst_cohesive/size/{packing}_seed{seed}: every packing and seed of size_check at its one rate, by its
+    solver (size_check.solver; the quasi-static solver has no rate and ignores v_h)."""
     sc = config["wst_cohesive"]["size_check"]
+    solver = sc["solver"]
     args = _check_args(config, sc["v_h"])
-    return {f"wst_cohesive/size/{pk}_seed{seed}": _run(packing_path(config, pk, seed), args)
+    if solver == "quasi_static":
+        args = f"{args} --solver quasi-static"
+    return {f"wst_cohesive/size/{pk}_seed{seed}": _run(packing_path(config, pk, seed), args, solver=solver)
             for pk in sc["packings"] for seed in sc["seeds"]}
 
 

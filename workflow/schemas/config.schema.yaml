@@ -584,8 +584,11 @@ properties:
       size_check:
         type: object
         additionalProperties: false
-        required: [packings, seeds, v_h]
+        required: [packings, seeds, v_h, solver]
         properties:
+          solver:
+            description: solver of the size check's WSTs (v_h is the explicit engine's rate)
+            $ref: "#/$defs/rupture_solver"
           packings:
             type: array
             minItems: 2
