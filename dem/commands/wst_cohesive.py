@@ -21,10 +21,8 @@ Tables 4.1-4.4, the DEM inputs that the IM outputs are compared with).
 """
 from __future__ import annotations
 
-import json
 import math
 import sys
-from pathlib import Path
 
 from dem.commands import add_damping_arguments, require_positive
 
@@ -115,27 +113,19 @@ def add_run_arguments(p):
 def _ac_material(args):
     from dem.errors import ConfigError
     from dem.experiments.wst_cohesive import CohesiveMaterial
+    from dem.io import read_json
 
     if args.ac_contact:
-        path = Path(args.ac_contact)
-        if not path.is_file():
-            raise ConfigError(f"--ac-contact {args.ac_contact!r}: no such file")
-        d = json.loads(path.read_text())
+        d = read_json(args.ac_contact, "--ac-contact", numbers=("e_cmod", "k_ratio", "sigma_n", "sigma_s", "g_c"))
         width = d.get("energy_width", "radius")
         if width != args.energy_width:
             raise ConfigError(f"--ac-contact {args.ac_contact!r} was calibrated with energy_width = {width!r}; "
                               f"this run has --energy-width {args.energy_width!r} (the G_c of one section "
                               "read in the other would be off by 2)")
-        try:
-            return CohesiveMaterial(float(d["e_cmod"]), float(d["k_ratio"]), float(d["sigma_n"]), float(d["sigma_s"]),
-                                    float(d["g_c"]), args.mu)
-        except KeyError as e:
-            raise ConfigError(f"--ac-contact {args.ac_contact!r}: key {e} missing") from None
+        return CohesiveMaterial(float(d["e_cmod"]), float(d["k_ratio"]), float(d["sigma_n"]), float(d["sigma_s"]),
+                                float(d["g_c"]), args.mu)
     if args.ac_elastic:
-        path = Path(args.ac_elastic)
-        if not path.is_file():
-            raise ConfigError(f"--ac-elastic {args.ac_elastic!r}: no such file (python -m dem calibrate)")
-        d = json.loads(path.read_text())
+        d = read_json(args.ac_elastic, "--ac-elastic (python -m dem calibrate)", numbers=("e_cmod", "k_ratio"))
         args.ac_e_cmod, args.ac_k_ratio = float(d["e_cmod"]), float(d["k_ratio"])
     missing = [k for k in ("ac_e_cmod", "ac_k_ratio", "ac_sigma", "ac_g_c") if getattr(args, k) is None]
     if missing:
@@ -291,10 +281,10 @@ def add_calibrate_arguments(p):
 def calibrate_main(args) -> int:
     """AC contact strength and energy from measured Sigma^t/sigma_n, G_IC/G_c (analysis.wst_cohesive.ac_calibration)."""
     from dem.analysis.wst_cohesive import ac_calibration, read_curve
-    from dem.io import write_json
+    from dem.io import read_json, write_json
 
     require_positive(args, "target_sigma", "target_gic")
-    calibration = json.loads(Path(args.calibration).read_text())
+    calibration = read_json(args.calibration, "--calibration", numbers=("e_cmod", "k_ratio"))
     dtt, wst = ([read_curve(r)["attrs"] for r in runs] for runs in (args.dtt, args.wst))
     out, metrics = ac_calibration(dtt, wst, calibration, args.target_sigma, args.target_gic)
     write_json(args.out, out)
