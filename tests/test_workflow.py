@@ -136,7 +136,7 @@ def test_code_change_reruns_what_it_affects(e2e, tmp_path, command, expected):
     p = snakemake(e2e.dir, "-n", "--configfile", "config/ci.yaml", package_root=tmp_path)
     assert "Nothing to be done" in p.output, p.output[-3000:]
     src = _command_module(tmp_path, command)
-    src.write_text(src.read_text() + "\n# a change\n")
+    src.write_text(src.read_text() + "\nA_CHANGE = 1\n")  # code (a comment would change nothing that runs)
     p = snakemake(e2e.dir, "-n", "--configfile", "config/ci.yaml", package_root=tmp_path)
     assert p.returncode == 0, p.output[-3000:]
     assert job_counts(p.output) == expected, p.output[-3000:]

@@ -12,6 +12,7 @@ kinetic energy beyond what the run can have received (initial energy plus bounda
 from __future__ import annotations
 
 import math
+import operator
 import sys
 from dataclasses import dataclass, field
 
@@ -55,6 +56,10 @@ class Group:
     index: np.ndarray
     x0: np.ndarray = field(default=None, repr=False)
     y0: np.ndarray = field(default=None, repr=False)
+
+
+#: the arrays of a Contacts in the order of Contacts.FIELDS (one C call: a generator of getattr costs ~50 x more)
+_CONTACT_ARRAYS = operator.attrgetter(*Contacts.FIELDS)
 
 
 def _progress(total, enabled, desc):
@@ -362,7 +367,7 @@ class Simulation:
         args = (n_steps, self.step, dt, self.alpha, self.beta_visc, (0.5 * self.skin) ** 2, *self.kernel_groups(),
                 bufs, self.energy)
         if self.chunk_kernel is None:
-            done, rebuild = kernels.run_chunk(*args)
+            done, rebuild = kernels.run_chunk_flat(*args[:6], *(a for group in args[6:10] for a in group), args[10])
         else:
             done, rebuild = self.chunk_kernel(args)
         k = int(brk_count[0])
@@ -386,7 +391,7 @@ class Simulation:
         p, c, w = self.p, self.c, self.walls
         particles = (p.x, p.y, p.theta, p.vx, p.vy, p.omega, p.r, self._mass, self._inertia, self.force, self.f_ext,
                      self.dof_mode, self.dof_value, self._x_ref, self._y_ref)
-        return particles, tuple(getattr(c, f) for f in Contacts.FIELDS), (w.nx, w.ny, w.offset, w.kn, self.wall_force)
+        return particles, _CONTACT_ARRAYS(c), (w.nx, w.ny, w.offset, w.kn, self.wall_force)
 
     def _advance(self, n_steps, bar=None, stop=None):
         """Advance n_steps (rebuilding the neighbour list as needed), recording and checking on the way.

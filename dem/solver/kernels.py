@@ -511,6 +511,20 @@ def integrate(dt, alpha, half_skin2, particles, energy):
 
 
 @njit(cache=True)
+def run_chunk_flat(n_steps, step0, dt, alpha, beta_visc, half_skin2,
+                   x, y, th, vx, vy, w, r, mass, inertia, force, f_ext, dof_mode, dof_value, x_ref, y_ref,
+                   ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, damage, material, param,
+                   wnx, wny, woff, wkn, wall_force, brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count, energy):
+    """:func:`run_chunk` called with its groups' arrays one by one: the entry from Python. Numba's dispatcher
+    types plain arrays in C but a tuple of arrays in Python, which doubled the cost of a call (31 -> 70 us);
+    the groups are built here, in compiled code."""
+    return run_chunk(n_steps, step0, dt, alpha, beta_visc, half_skin2,
+                     (x, y, th, vx, vy, w, r, mass, inertia, force, f_ext, dof_mode, dof_value, x_ref, y_ref),
+                     (ci, cj, law, kn, ks, fn, fs, fn_max, fs_max, mu, damage, material, param),
+                     (wnx, wny, woff, wkn, wall_force), (brk_idx, brk_step, brk_mode, brk_x, brk_y, brk_count), energy)
+
+
+@njit(cache=True)
 def run_chunk(n_steps, step0, dt, alpha, beta_visc, half_skin2, particles, contacts, walls, breaks, energy):
     """Run up to n_steps steps; stop early (after the step) when the neighbour list must be rebuilt
     (argument groups ``particles``, ``contacts``, ``walls``, ``breaks``: module docstring).
