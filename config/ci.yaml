@@ -132,7 +132,7 @@ wst_interface:
   default_seeds: [1]
   v_h: 0.05
   servo_check:
-    v_h: 0.02              # m/s: the reduced run's explicit reference of the quasi-static sweeps
+    v_h: 0.05              # m/s: the reduced run's explicit reference of the quasi-static sweeps
     seeds: [1]
     profile_bins: 8
   band_check:
