@@ -26,7 +26,7 @@ CONFIG = {
         "size_check": {"packings": ["r1", "r2"], "seeds": [1, 2], "v_h": 0.001, "solver": "explicit"},
         "ac_calibration": {"reference_sigma": 4e6, "reference_g_c": 100.0, "dtt_packing": "block",
                            "wst_packing": "r1", "seeds": [1, 2], "v_h": 0.001, "delta_max": 8e-4,
-                           "solver": "quasi_static"},
+                           "dtt_solver": "explicit", "wst_solver": "quasi_static"},
     },
     "wst_interface": {
         "packing": "itf", "seeds": [1], "default_seeds": [1, 2], "solver": "explicit", "v_h": 0.01,

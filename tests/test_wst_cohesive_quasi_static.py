@@ -92,8 +92,8 @@ def test_unsupported_explicit_options_are_refused(small_wst):
     spec, _ = small_wst
     with pytest.raises(ConfigError, match="free.*explicit"):
         run_cohesive_quasi_static(spec, AC, None, plate_rotation="free")
-    with pytest.raises(ConfigError, match="DTT"):
-        run_cohesive_quasi_static(spec, AC, None, test="dtt")
+    with pytest.raises(ConfigError, match="test = 'tension'.*allowed: wst, dtt"):
+        run_cohesive_quasi_static(spec, AC, None, test="tension")
 
 
 def test_mixed_mode_pair_follows_the_law_at_its_direction():

@@ -76,10 +76,37 @@ def test_quasi_static_interface_wst_accounts_for_the_band(packing, tmp_path):
     assert (a["G_fracture_ac"] + a["G_fracture_interface"]) * area == pytest.approx(released, rel=1e-9)
 
 
-@pytest.mark.parametrize("extra, key", [(["--plate-mu", "0.3"], "plate_mu"),
-                                        (["--test", "dtt", "--grip", "edges"], "test")])
-def test_what_the_quasi_static_solver_does_not_cover_is_a_config_error(packing, tmp_path, extra, key):
+def test_quasi_static_dtt_meets_the_explicit_one(packing, tmp_path):
+    """The face-grip DTT of the AC calibration (4.4.2.1) by both solvers on one specimen: the same peak and
+    the same crack. The explicit run is frictionless (mu = 0) and slow enough that halving its rate moves the
+    peak by < 0.2 %: the quasi-static solver has no friction and no rate, so what is left is the solver."""
+    dtt = ["--test", "dtt", "--grip", "edges", "--crack-length", "0", "--delta-max", "1e-3", "--stop-fraction",
+           "0.02", "--mu", "0"]
+    qs, ex = tmp_path / "qs.nc", tmp_path / "ex.nc"
+    for out, extra in ((qs, ["--solver", "quasi-static", "--n-teeth", "64"]), (ex, ["--v-h", "0.02"])):
+        p = wst(packing, out, *dtt, *extra)
+        assert p.returncode == 0, p.stderr
+    c, e = read_curve(qs), read_curve(ex)
+    a = c["attrs"]
+    assert a["test"] == "dtt" and a["grip"] == "edges" and a["solver"] == "quasi_static"
+    assert a["f_max"] == pytest.approx(e["attrs"]["f_max"], rel=0.02)
+    # both separate the block completely: F_h falls below stop_fraction x F_max on either path
+    assert c["F_h"][-1] <= 0.02 * a["f_max"] and e["F_h"][-1] <= 0.02 * e["attrs"]["f_max"]
+    with xr.open_dataset(qs, engine="h5netcdf") as dq, xr.open_dataset(ex, engine="h5netcdf") as dx:
+        assert "F_v" not in dq.variables and "y_load" not in dq.variables
+        crack = [{tuple(sorted(ij)) for ij in zip(d["break_i"].values.tolist(), d["break_j"].values.tolist())}
+                 for d in (dq, dx)]
+        # every contact the quasi-static path damaged released energy that is in the fracture account
+        released = float(dq["energy_released"].sum())
+    assert len(crack[0] & crack[1]) / len(crack[0] | crack[1]) >= 0.8
+    assert a["G_fracture_ac"] * a["ligament"] * a["t"] == pytest.approx(released, rel=1e-9)
+    work = np.trapezoid(np.concatenate([[0.0], c["F_h"]]), np.concatenate([[0.0], c["delta_h"]]))
+    assert a["G_IC"] == pytest.approx(work / (a["ligament"] * a["t"]), rel=1e-9)
+    assert a["G_IC"] * a["ligament"] * a["t"] >= released * (1 - 1e-9)  # the work holds what the contacts released
+
+
+def test_what_the_quasi_static_solver_does_not_cover_is_a_config_error(packing, tmp_path):
     out = tmp_path / "bad.nc"
-    p = wst(packing, out, "--solver", "quasi-static", *extra)
-    assert p.returncode == 2 and key in p.stderr and "explicit" in p.stderr, p.stderr
+    p = wst(packing, out, "--solver", "quasi-static", "--plate-mu", "0.3")
+    assert p.returncode == 2 and "plate_mu" in p.stderr and "explicit" in p.stderr, p.stderr
     assert not out.exists()

@@ -65,7 +65,8 @@ def size_runs(config) -> dict:
 def ac_runs(config, calibration) -> dict:
     """wst_cohesive/ac/dtt_seed{seed} and wst_seed{seed}: the AC calibration's DTT (edge grips, no crack) and
     WST (no interface) of every seed, at the reference contact values, with the AC's elastic contact values
-    from ``calibration`` (the elastic campaign's calibration.json)."""
+    from ``calibration`` (the elastic campaign's calibration.json), each by its solver (``dtt_solver``,
+    ``wst_solver``; the quasi-static solver has no rate and ignores v_h)."""
     c = config["wst_cohesive"]
     ac = c["ac_calibration"]
     ref = " ".join([f"--ac-elastic {calibration}", cli_args({**law_args(config), "ac_sigma": ac["reference_sigma"],
@@ -73,14 +74,16 @@ def ac_runs(config, calibration) -> dict:
     window = {"stop_fraction": c["stop_fraction"], "record_every": c["record_every"], "quiet": True}
     dtt = " ".join([ref, cli_args({"test": "dtt", "grip": "edges", "crack_length": 0.0, "w_i": 0.0, "v_h": ac["v_h"],
                                    **window})])
+    if ac["dtt_solver"] == "quasi_static":
+        dtt = f"{dtt} --solver quasi-static"
     wst = " ".join([ref, cli_args({"w_i": 0.0, **c["geometry"], **c["servo"],
                                    "wedge_angle_deg": wedge_angle_deg(config), "v_h": ac["v_h"],
-                                   "delta_max": ac["delta_max"], "solver": ac["solver"].replace("_", "-"),
+                                   "delta_max": ac["delta_max"], "solver": ac["wst_solver"].replace("_", "-"),
                                    **window})])
     inputs = {"calibration": calibration}
     out = {}
-    for kind, args, name, solver in (("dtt", dtt, ac["dtt_packing"], "explicit"),
-                                     ("wst", wst, ac["wst_packing"], ac["solver"])):
+    for kind, args, name, solver in (("dtt", dtt, ac["dtt_packing"], ac["dtt_solver"]),
+                                     ("wst", wst, ac["wst_packing"], ac["wst_solver"])):
         for s in ac["seeds"]:
             out[f"wst_cohesive/ac/{kind}_seed{s}"] = _run(packing_path(config, name, s), args, inputs, "calibration",
                                                           solver)

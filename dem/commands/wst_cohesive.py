@@ -104,7 +104,8 @@ def add_run_arguments(p):
                    help="also save the state (positions, contacts, forces, damage, broken flags) every N records; "
                         "default: the peak and the end (python -m dem export-vtk, docs/paraview.md)")
     p.add_argument("--solver", choices=("explicit", "quasi-static"), default="explicit", help="explicit (the "
-                   "reference) or quasi-static (no time; the WST, frictionless held plates; docs/quasi_static.md)")
+                   "reference) or quasi-static (no time; the WST with frictionless held plates, the DTT; "
+                   "docs/quasi_static.md)")
     p.add_argument("--n-teeth", type=int, default=None, help="quasi-static: saw teeth per contact (default 64)")
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--out", required=True)
@@ -201,13 +202,14 @@ def run_main(args) -> int:
     if args.solver == "quasi-static":
         from dem.analysis.wst_cohesive_run_quasi_static import quasi_static_run
 
-        ds, s = quasi_static_run(spec, g, ac, itf, ratio, test=args.test, stop_fraction=args.stop_fraction,
+        ds, s = quasi_static_run(spec, g, ac, itf, ratio, test=args.test, grip=args.grip,
+                                 stop_fraction=args.stop_fraction,
                                  delta_max=args.delta_max, energy_width=args.energy_width, wedge_half_angle=half,
                                  plate_rotation=args.plate_rotation, plate_mu=args.plate_mu, n_teeth=args.n_teeth,
                                  int_E=args.int_E, stop_opening_factor=args.stop_opening_factor,
                                  window_force_fraction=args.window_force_fraction)
         _finish(args, pk, ds)
-        print(f"wst (quasi-static): F_max = {s['f_max']:.4g} N  G_IC = {s['G_IC']:.4g} N/m  events = "
+        print(f"{args.test} (quasi-static): F_max = {s['f_max']:.4g} N  G_IC = {s['G_IC']:.4g} N/m  events = "
               f"{ds.attrs['n_events']}", file=sys.stderr)
         return 0
     res = run_cohesive(spec, ac, itf, test=args.test, v_h=args.v_h, eta=args.eta, servo_every=args.servo_every,

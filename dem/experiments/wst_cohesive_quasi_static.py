@@ -75,6 +75,8 @@ DEFAULT_TOOTH_CRITERION = "law"
 #: steps of the closure's energy descent per solve (dem.solver.sequentially_linear): the path ends
 #: ("closure_cycle") when the contact states still change after these
 MAX_CLOSURE_ITERATIONS = 400
+#: the tests the quasi-static path traces (dem.experiments.wst_cohesive.run_cohesive's ``test``)
+QS_TESTS = ("wst", "dtt")
 #: a plate particle and a specimen particle touch when their gap is <= this x the mean radius (rounding)
 TOUCH_GAP = 1e-9
 
@@ -167,10 +169,12 @@ def plate_contacts(spec: CohesiveSpecimen, ac: CohesiveMaterial, energy_width=DE
 
 
 def check_supported(*, test="wst", plate_mu=DEFAULT_PLATE_MU, plate_rotation="held"):
-    """The explicit run's options the quasi-static path does not have end here (the keys they come from)."""
-    if test != "wst":
-        raise ConfigError(f"test = {test!r}: the quasi-static solver covers the WST only; the explicit solver "
-                          f"(dem.experiments.wst_cohesive.run_cohesive) runs the DTT")
+    """The explicit run's options the quasi-static path does not have end here (the keys they come from). The
+    DTT has no plates: plate_mu and plate_rotation are not its options (the explicit run ignores them too)."""
+    if test not in QS_TESTS:
+        raise ConfigError(f"test = {test!r}; allowed: {', '.join(QS_TESTS)}")
+    if test == "dtt":
+        return
     if plate_mu is None or not plate_mu == 0:
         raise ConfigError(f"cohesive_law.plate_mu = {plate_mu!r}: the quasi-static solver supports frictionless "
                           f"plates only (plate_mu = 0); plate friction needs the explicit solver "
@@ -225,19 +229,24 @@ def run_cohesive_quasi_static(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf:
     p = spec.particles
     ci, cj = spec.pairs
     coh = cohesive_contacts(p, ci, cj, spec.interface_contact, ac, itf, energy_width)
-    plates = plate_contacts(spec, ac, energy_width)
-    contacts = Contacts.concat([coh, plates])
+    wst = test == "wst"
+    plates = plate_contacts(spec, ac, energy_width) if wst else Contacts.empty()
+    contacts = Contacts.concat([coh, plates]) if wst else coh
     solver_options.setdefault("max_closure_iterations", MAX_CLOSURE_ITERATIONS)
     sla = SequentiallyLinear(p, contacts, closure=closure, n_teeth=n_teeth, tooth_peaks=tooth_peaks,
                              tooth_criterion=tooth_criterion, **solver_options)
     sla.add_group("left", spec.left)
     sla.add_group("right", spec.right)
-    sla.add_group("support", spec.support)
-    sla.prescribe("left", ux=-0.5, uy=0.0, rotation=0.0)
-    sla.prescribe("right", ux=0.5, uy=0.0, rotation=0.0)
-    sla.prescribe("left", uy=-1.0, pattern=1)
-    sla.prescribe("right", uy=-1.0, pattern=1)
-    sla.fix("support", x=False, y=True, rotation=False)
+    if wst:
+        sla.add_group("support", spec.support)
+        sla.prescribe("left", ux=-0.5, uy=0.0, rotation=0.0)
+        sla.prescribe("right", ux=0.5, uy=0.0, rotation=0.0)
+        sla.prescribe("left", uy=-1.0, pattern=1)
+        sla.prescribe("right", uy=-1.0, pattern=1)
+        sla.fix("support", x=False, y=True, rotation=False)
+    else:  # the DTT's grips as the explicit run's: translation prescribed, each particle's own rotation free
+        sla.prescribe("left", ux=-0.5, uy=0.0)
+        sla.prescribe("right", ux=0.5, uy=0.0)
     tan_w = math.tan(wedge_half_angle)
 
     def force_h(sol):
@@ -263,7 +272,8 @@ def run_cohesive_quasi_static(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf:
                 "plate_fn_max": float(np.max(sol.fn[on_plate], initial=0.0)),
                 "plate_fn_min": float(np.min(sol.fn[on_plate], initial=0.0))}
 
-    res = sla.run(force_h, stop_fraction=stop_fraction, max_events=max_events, mix=mix, monitor=monitor,
+    res = sla.run(force_h, stop_fraction=stop_fraction, max_events=max_events, mix=mix if wst else None,
+                  monitor=monitor if wst else None,
                   max_load_factor=delta_max,
                   window=None if stop_opening_factor is None else (stop_opening_factor, window_force_fraction))
     return _result(spec, contacts, res, coh.m, plates.m, n_teeth, wedge_half_angle, delta_max)

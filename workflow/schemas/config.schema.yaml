@@ -602,11 +602,14 @@ properties:
         type: object
         additionalProperties: false
         required: [reference_sigma, reference_g_c, Sigma_t, G_IC, dtt_packing, wst_packing, seeds, v_h, delta_max,
-                   solver]
+                   dtt_solver, wst_solver]
         properties:
           delta_max: {$ref: "#/$defs/length"}
-          solver:
-            description: solver of the AC calibration's WST (the DTT runs explicitly)
+          dtt_solver:
+            description: solver of the AC calibration's DTT (docs/quasi_static.md, the DTT's validation)
+            $ref: "#/$defs/rupture_solver"
+          wst_solver:
+            description: solver of the AC calibration's WST
             $ref: "#/$defs/rupture_solver"
           reference_sigma: {$ref: "#/$defs/cohesive_strength"}
           reference_g_c: {$ref: "#/$defs/cohesive_energy"}
