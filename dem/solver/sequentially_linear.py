@@ -242,18 +242,25 @@ def critical_factors_reference(fn1, fs1, fn_max, fs_max, intact):
 
 
 @njit(cache=True)
+def direction_terms(kn, ks, dn, ds):
+    """One contact's (d1, a_n, a_s, h2): the displacement d1 [m] along the undamaged force direction of the
+    cohesive law (eq 4.7-4.8, :func:`dem.laws.cohesive.forces`), (dn+ a_n + |ds| a_s) / h with
+    a_n = kn dn+, a_s = ks |ds| [N] and h2 = a_n^2 + a_s^2 [N^2]; d1 = 0 when h2 = 0."""
+    d_p = dn if dn > 0.0 else 0.0
+    a_n = kn * d_p
+    a_s = ks * abs(ds)
+    h2 = a_n * a_n + a_s * a_s
+    d1 = (d_p * a_n + abs(ds) * a_s) / math.sqrt(h2) if h2 > 0.0 else 0.0
+    return d1, a_n, a_s, h2
+
+
+@njit(cache=True)
 def along_direction(kn, ks, dn, ds):
-    """Displacement [m] along the undamaged force direction of the cohesive law (eq 4.7-4.8,
-    :func:`dem.laws.cohesive.forces`): (dn+ a_n + |ds| a_s) / h with a_n = kn dn+, a_s = ks |ds|."""
+    """:func:`direction_terms`'s d1 [m] of every contact."""
     m = dn.size
     out = np.zeros(m)
     for c in range(m):
-        d_p = dn[c] if dn[c] > 0.0 else 0.0
-        a_n = kn[c] * d_p
-        a_s = ks[c] * abs(ds[c])
-        h2 = a_n * a_n + a_s * a_s
-        if h2 > 0.0:
-            out[c] = (d_p * a_n + abs(ds[c]) * a_s) / math.sqrt(h2)
+        out[c] = direction_terms(kn[c], ks[c], dn[c], ds[c])[0]
     return out
 
 
@@ -284,11 +291,7 @@ def law_factors(kn, ks, fn_max, fs_max, dn, ds, param, u_col, t_stretch, t_scale
     in the same order, contact by contact."""
     for k in range(coh.size):
         c = coh[k]
-        dn_p = dn[c] if dn[c] > 0.0 else 0.0
-        a_n = kn[c] * dn_p
-        a_s = ks[c] * abs(ds[c])
-        h2 = a_n * a_n + a_s * a_s
-        d1 = (dn_p * a_n + abs(ds[c]) * a_s) / math.sqrt(h2) if h2 > 0.0 else 0.0
+        d1, a_n, a_s, h2 = direction_terms(kn[c], ks[c], dn[c], ds[c])
         if not (d1 > 0.0 and h2 > 0.0):
             lam[c] = np.inf
             continue
