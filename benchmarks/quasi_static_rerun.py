@@ -6,8 +6,10 @@ same arguments and ``--solver quasi-static`` (the explicit-only options, a rate,
 the command refuses them), writes the run under ``--out`` at the same relative path, and tables, per run:
 
 - the peak (Sigma_max of a plate, F_h,max of a WST) by each solver and their relative difference;
-- for the cohesive WST, the work of F_h over delta_h per ligament area up to the smaller of the two runs'
-  last openings (G over the common window, like with like) by each solver;
+- for the cohesive WST and DTT, the work of F_h over delta_h per ligament area up to the smaller of the two
+  runs' last openings (G over the common window, like with like) by each solver;
+- the crack: the Jaccard index of the first 80 % of each run's broken contacts (as many from each, in
+  rupture order; the validation criterion of docs/quasi_static.md and docs/rupture.md);
 - the quasi-static run's events, closure stalls and wall time.
 
 So the validation matrix of the quasi-static solver is the reproduction's own: every crack length and seed
@@ -20,7 +22,7 @@ are from the rate limit). Run it from the workflow's folder, after the explicit 
 
 Outputs under ``--out``: the quasi-static run files, ``quasi_static_rerun.json`` (every row) and
 ``quasi_static_rerun.md`` (the table). Runs whose options the quasi-static solver does not have (plate
-friction, hinged plates, the DTT) are listed as skipped with the command's reason.
+friction, hinged plates) are listed as skipped with the command's reason.
 """
 from __future__ import annotations
 
@@ -91,13 +93,26 @@ def work_per_area(ds, delta_end: float) -> float:
     return float(np.trapezoid(f_cut, d_cut)) / area
 
 
+def crack_jaccard(a, b, fraction=0.8) -> float:
+    """Jaccard index |A & B| / |A | B| of the first ``fraction`` of the broken contacts of two runs: k =
+    ceil(fraction x the smaller count) contacts of each, in rupture order, as unordered particle pairs (NaN
+    when either run broke none)."""
+    pairs = [[tuple(sorted(ij)) for ij in zip(np.asarray(d["break_i"]).tolist(), np.asarray(d["break_j"]).tolist())]
+             for d in (a, b)]
+    k = math.ceil(fraction * min(len(pairs[0]), len(pairs[1])))
+    if k == 0:
+        return math.nan
+    sa, sb = set(pairs[0][:k]), set(pairs[1][:k])
+    return len(sa & sb) / len(sa | sb)
+
+
 def compare(explicit_path: Path, qs_path: Path, command: str) -> dict:
     import xarray as xr
 
     with xr.open_dataset(explicit_path, engine="h5netcdf") as ex, xr.open_dataset(qs_path, engine="h5netcdf") as qs:
         p_ex, p_qs = peak(ex, command), peak(qs, command)
         row = {"peak_explicit": p_ex, "peak_quasi_static": p_qs, "peak_difference": p_qs / p_ex - 1.0,
-               "n_events": int(qs.attrs.get("n_events", -1)),
+               "crack_jaccard": crack_jaccard(ex, qs), "n_events": int(qs.attrs.get("n_events", -1)),
                "closure_stalls": int(qs.attrs.get("closure_stalls", qs.attrs.get("n_closure_stalls", -1)))}
         if command == "wst-cohesive":
             end = min(float(ex["delta_h"][-1]), float(qs["delta_h"][-1]))
@@ -125,15 +140,16 @@ def explicit_runs(results: Path, pattern: str):
 
 def table(rows) -> str:
     lines = ["| run | command | peak explicit | peak quasi-static | difference | G explicit | G quasi-static | "
-             "difference | events | stalls | wall [s] |", "|---|---|---|---|---|---|---|---|---|---|---|"]
+             "difference | crack Jaccard | events | stalls | wall [s] |", "|---|---|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         if "skipped" in r:
-            lines.append(f"| {r['run']} | {r['command']} | skipped: {r['skipped']} |||||||||")
+            lines.append(f"| {r['run']} | {r['command']} | skipped: {r['skipped']} ||||||||||")
             continue
         g = (f"{r['G_explicit']:.4g} | {r['G_quasi_static']:.4g} | {100 * r['G_difference']:+.2f} %"
              if "G_explicit" in r else "| |")
         lines.append(f"| {r['run']} | {r['command']} | {r['peak_explicit']:.5g} | {r['peak_quasi_static']:.5g} | "
-                     f"{100 * r['peak_difference']:+.2f} % | {g} | {r['n_events']} | {r['closure_stalls']} | "
+                     f"{100 * r['peak_difference']:+.2f} % | {g} | {r['crack_jaccard']:.2f} | {r['n_events']} | "
+                     f"{r['closure_stalls']} | "
                      f"{r['wall_s']:.1f} |")
     return "\n".join(lines) + "\n"
 

@@ -40,3 +40,17 @@ def test_rebuilt_line_parses_to_the_run_arguments(command):
     if command != "wst-cohesive":
         assert config["record_every" if command == "cracked-plate" else "v_h"] is not None
         assert all(again[k] is None for k in dropped if k in again)
+
+
+def test_crack_jaccard_reads_the_first_80_percent_of_each_crack_as_unordered_pairs():
+    import math
+
+    import numpy as np
+
+    a = {"break_i": np.array([1, 3, 5, 7, 9]), "break_j": np.array([2, 4, 6, 8, 10])}
+    # the same first contacts, one written (j, i), then a different tail: k = ceil(0.8 x 4) = 4 of each
+    b = {"break_i": np.array([2, 3, 5, 11]), "break_j": np.array([1, 4, 12, 13])}
+    # A = {12, 34, 56, 78}, B = {12, 34, 5-12, 11-13}: 2 shared of 6
+    assert rerun.crack_jaccard(a, b) == pytest.approx(2 / 6)
+    assert rerun.crack_jaccard(a, a) == 1.0
+    assert math.isnan(rerun.crack_jaccard(a, {"break_i": np.zeros(0, int), "break_j": np.zeros(0, int)}))
