@@ -40,7 +40,7 @@ CONFIG = {
         "servo_check": {"v_h": 0.001, "seeds": [1], "profile_bins": 16},
         "band_check": {"seeds": [1], "v_h": 0.002, "delta_max": 0.0015, "profile_bins": 22},
         "dtt": {"crack_length": [0.0, 0.014], "E": 1e6, "sigma": 1.4e4, "g_c": 5.0, "w_i": 0.002, "grip": "mid",
-                "pin_height": 0.004, "seeds": [1, 2]},
+                "pin_height": 0.004, "seeds": [1, 2], "solver": "explicit"},
     },
 }
 
@@ -80,24 +80,39 @@ def test_wst_cohesive_runs_one_per_rate_size_point_and_calibration_seed():
     d, w = options(dtt["args"]), options(wst["args"])
     assert (d["--ac-elastic"], d["--test"], d["--grip"], d["--ac-sigma"]) == (CAL, "dtt", "edges", "4000000.0")
     assert "--wedge-angle-deg" not in d and "--test" not in w and w["--delta-max"] == "0.0008"  # a DTT has no servo
-    assert w["--solver"] == "quasi-static" and "--solver" not in d  # the DTT runs explicitly
+    assert w["--solver"] == "quasi-static" and "--solver" not in d  # dtt_solver explicit: the engine's default
     assert all(r["inputs"] == {} for k, r in runs.items() if "/ac/" not in k)
 
 
-def test_size_check_solver_switch_keeps_the_explicit_runs_as_they_were():
-    """size_check.solver: explicit runs keep their command line (no --solver: the engine's default, so their
-    code version and arguments, and the workflow's record of them, do not change); quasi_static adds it."""
+SOLVER_SWITCHES = {  # run matrix, the solver key's block, the key, the runs it selects
+    "size_check": (lambda cfg: C.size_runs(cfg), ("wst_cohesive", "size_check"), "solver", "/size/"),
+    "ac_dtt": (lambda cfg: C.ac_runs(cfg, CAL), ("wst_cohesive", "ac_calibration"), "dtt_solver", "/ac/dtt"),
+    "interface_dtt": (lambda cfg: I.runs(cfg, FIT), ("wst_interface", "dtt"), "solver", "dtt/a"),
+}
+
+
+@pytest.mark.parametrize("switch", sorted(SOLVER_SWITCHES))
+def test_solver_switch_keeps_the_explicit_runs_as_they_were(switch):
+    """size_check.solver, ac_calibration.dtt_solver, wst_interface.dtt.solver: explicit runs keep their command
+    line (no --solver: the engine's default, so their code version and arguments, and the workflow's record
+    of them, do not change); quasi_static adds it to the runs the key selects and to no other run."""
     import copy
 
-    explicit = C.size_runs(CONFIG)
+    matrix, block, key, selected = SOLVER_SWITCHES[switch]
     cfg = copy.deepcopy(CONFIG)
-    cfg["wst_cohesive"]["size_check"]["solver"] = "quasi_static"
-    qs = C.size_runs(cfg)
+    cfg[block[0]][block[1]][key] = "explicit"
+    explicit = matrix(cfg)
+    cfg[block[0]][block[1]][key] = "quasi_static"
+    qs = matrix(cfg)
     assert sorted(qs) == sorted(explicit)
-    for rid, run in explicit.items():
+    chosen = [rid for rid in explicit if selected in rid]
+    assert chosen
+    for rid in chosen:
+        run = explicit[rid]
         assert run["solver"] == "explicit" and "--solver" not in options(run["args"])
         assert qs[rid]["solver"] == "quasi_static" and options(qs[rid]["args"])["--solver"] == "quasi-static"
         assert qs[rid]["args"] == run["args"] + " --solver quasi-static"
+    assert all(qs[rid] == explicit[rid] for rid in explicit if rid not in chosen)
     assert all("--solver" not in options(r["args"]) for r in C.rate_runs(cfg).values())  # the rates stay explicit
 
 

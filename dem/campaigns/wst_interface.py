@@ -154,16 +154,21 @@ def band_runs(config, fit) -> dict:
 
 
 def dtt_runs(config, fit) -> dict:
+    """dtt/a{a in mm}mm_seed{seed}: the DTTs of 4.5 at every crack length and seed, by ``dtt.solver``
+    (explicit: at the campaign's v_h; quasi_static: no rate)."""
     w = config["wst_interface"]
     d = w["dtt"]
     interface = {"E": d["E"], "k_ratio": w["default"]["k_ratio"], "sigma": d["sigma"], "g_c": d["g_c"], "w_i": d["w_i"]}
+    solver = d["solver"]
     out = {}
     for a in d["crack_length"]:
         args, inputs = _dtt_run(config, interface, w["v_h"], fit,
                                 {"grip": d["grip"], "pin_height": d["pin_height"], "crack_length": a})
+        if solver == "quasi_static":
+            args = f"{args} --solver quasi-static"
         for s in d["seeds"]:
             out[f"dtt/a{number_tag(a * 1e3)}mm_seed{s}"] = {"packing": packing_path(config, w["packing"], s),
-                                                           "inputs": inputs, "args": args, "solver": "explicit",
+                                                           "inputs": inputs, "args": args, "solver": solver,
                                                            "priority": None}
     return out
 

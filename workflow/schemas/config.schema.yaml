@@ -717,8 +717,11 @@ properties:
       dtt:
         type: object
         additionalProperties: false
-        required: [crack_length, E, sigma, g_c, w_i, grip, pin_height, seeds]
+        required: [crack_length, E, sigma, g_c, w_i, grip, pin_height, seeds, solver]
         properties:
+          solver:
+            description: solver of the DTTs (docs/quasi_static.md)
+            $ref: "#/$defs/rupture_solver"
           crack_length:
             type: array
             minItems: 1
