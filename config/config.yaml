@@ -219,7 +219,7 @@ wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); campa
   packing: wst_interface
   seeds: [1, 2, 3]         # sweep points: 3 specimens each, as the thesis (4.4.4)
   default_seeds: [1, 2, 3]  # the default point (Figures 4.12-4.14): 3 specimens
-  solver: quasi_static     # quasi_static | explicit: the sweep points (docs/quasi_static.md); servo check and DTTs explicit
+  solver: quasi_static     # quasi_static | explicit: the sweep points (docs/quasi_static.md); servo, band checks explicit
   v_h: 0.01                # m/s, explicit sweeps and the DTTs, for cost: not a converged rate with held plates
   ramp_opening: 4.0e-5     # m: the opening rate ramps up until delta_h = 40 um (no inertial spike)
   geometry:

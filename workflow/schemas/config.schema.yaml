@@ -635,7 +635,7 @@ properties:
         $ref: "#/$defs/rupture_solver"
         description: >-
           solver of the sweep points' WSTs: quasi_static (no rate, to complete separation) or explicit (at
-          v_h, with the IM's window); the servo check and the DTTs run explicitly
+          v_h, with the IM's window); the servo and band checks run explicitly, the DTTs by dtt.solver
       ramp_opening:
         description: the opening rate ramps up from 0 until delta_h reaches this (no inertial spike)
         unit: m
