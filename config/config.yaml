@@ -265,7 +265,7 @@ wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); campa
     grip: mid
     pin_height: 0.004
     seeds: [1, 2, 3]       # 3 specimens per crack length (the thesis's 4.4.4 specimens; mean curves)
-    solver: explicit       # explicit (at wst_interface.v_h) | quasi_static (no rate; docs/quasi_static.md)
+    solver: quasi_static   # quasi_static (no rate; validated: docs/quasi_static.md) | explicit (at wst_interface.v_h)
 
 calibration:              # asphalt concrete of Chapters 4 and 5 -> (E_cmod, k_ratio) for later campaigns
   E: 11.0e+9               # Pa
