@@ -158,6 +158,9 @@ wst_interface:
     w_i: 0.003
     pin_height: 0.008
     seeds: [1]
+    rate_check:
+      crack_length: 0.008
+      v_h: 0.05            # m/s, the reduced campaign's rate (cost): exercises the check, not its convergence
 
 fiber:                    # one 0.4-scale beam, a coarse shear sweep, five coarse fatigue runs
   seeds: [1]

@@ -266,6 +266,10 @@ wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); campa
     pin_height: 0.004
     seeds: [1, 2, 3]       # 3 specimens per crack length (the thesis's 4.4.4 specimens; mean curves)
     solver: quasi_static   # quasi_static (no rate; validated: docs/quasi_static.md) | explicit (at wst_interface.v_h)
+    rate_check:            # the a = 14 mm DTT of seed 1 again, explicit at a converged rate: row flags (dtt.rate_change)
+      crack_length: 0.014
+      seeds: [1]
+      v_h: 0.00125         # m/s: halving it from 2.5 mm/s moves the explicit peak by 1.0 % (docs/quasi_static.md)
 
 calibration:              # asphalt concrete of Chapters 4 and 5 -> (E_cmod, k_ratio) for later campaigns
   E: 11.0e+9               # Pa

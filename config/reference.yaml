@@ -399,7 +399,7 @@ rows:
     converged:
       metric: dtt.rate_change
       max: 2.0e-2
-      note: the DTTs run by the explicit engine at wst_interface.v_h, with no rate check of their own
+      note: the campaign's DTT peak against the explicit engine at a converged rate on the same specimens (wst_interface.dtt.rate_check)
     single: >-
       a choice among three crack lengths, read on the mean curves; each crack length's peak stress and its
       seed std are the ensembles dtt.peak_stress_a*mm.

@@ -40,7 +40,8 @@ CONFIG = {
         "servo_check": {"v_h": 0.001, "seeds": [1], "profile_bins": 16},
         "band_check": {"seeds": [1], "v_h": 0.002, "delta_max": 0.0015, "profile_bins": 22},
         "dtt": {"crack_length": [0.0, 0.014], "E": 1e6, "sigma": 1.4e4, "g_c": 5.0, "w_i": 0.002, "grip": "mid",
-                "pin_height": 0.004, "seeds": [1, 2], "solver": "explicit"},
+                "pin_height": 0.004, "seeds": [1, 2], "solver": "explicit",
+                "rate_check": {"crack_length": 0.014, "seeds": [2], "v_h": 0.00125}},
     },
 }
 
@@ -131,8 +132,9 @@ def test_interface_runs_ids_counts_and_arguments():
     kinds = {}
     for rid in runs:
         kinds.setdefault(rid.split("/")[1] if rid.startswith("wst_interface") else "dtt", []).append(rid)
-    # default point on 2 seeds, the other 4 points on 1; one servo check, one band check, 2 crack lengths x 2 seeds
-    assert len(runs) == 2 + 4 + 1 + 1 + 4
+    # default point on 2 seeds, the other 4 points on 1; one servo check, one band check, 2 crack lengths x 2 seeds,
+    # one DTT rate check
+    assert len(runs) == 2 + 4 + 1 + 1 + 4 + 1
     assert sorted(kinds["dtt"]) == ["dtt/a0mm_seed1", "dtt/a0mm_seed2", "dtt/a14mm_seed1", "dtt/a14mm_seed2"]
     default = runs["wst_interface/E800000_S14000_G5.5_w2mm/seed2"]
     o = options(default["args"])
@@ -150,6 +152,19 @@ def test_interface_runs_ids_counts_and_arguments():
     dtt = options(runs["dtt/a14mm_seed2"]["args"])
     assert (dtt["--grip"], dtt["--crack-length"], dtt["--int-E"], dtt["--int-g-c"]) == ("mid", "0.014", "1000000.0", "5.0")
     assert "--wedge-angle-deg" not in dtt and "--wedge-angle-deg" not in band
+    # the DTTs' rate check: the campaign's DTT of its crack length and seed, explicit at its own rate
+    check = runs["wst_interface/dtt_check/a14mm_seed2"]
+    c = options(check["args"])
+    assert check["solver"] == "explicit" and "--solver" not in c and c["--v-h"] == "0.00125"
+    assert {k: v for k, v in c.items() if k != "--v-h"} == {k: v for k, v in dtt.items() if k != "--v-h"}
+    assert check["packing"] == runs["dtt/a14mm_seed2"]["packing"]
+    assert I.dtt_check_pairs(CONFIG) == (["results/dtt/a14mm_seed2.nc"],
+                                         ["results/wst_interface/dtt_check/a14mm_seed2.nc"])
+    for key, value, named in (("crack_length", 0.002, "dtt.crack_length"), ("seeds", [3], "dtt.seeds")):
+        bad = copy.deepcopy(CONFIG)
+        bad["wst_interface"]["dtt"]["rate_check"][key] = value
+        with pytest.raises(ConfigError, match=f"rate_check.{key}.*{named}"):
+            I.runs(bad, FIT)
     # the quasi-static sweeps: no rate, no servo, no window; the servo check and the DTTs stay explicit
     qs = copy.deepcopy(CONFIG)
     qs["wst_interface"]["solver"] = "quasi_static"
@@ -219,7 +234,7 @@ def test_the_readers_arguments():
 def test_the_thesis_scale_config_has_the_thesis_design():
     """config/config.yaml's Chapter 4 matrix (the dry run of tests/test_workflow.py counts one job per run):
     4 rates, 4 radii x 3 seeds, the AC calibration's DTT and WST, 16 interface points x 3 specimens, the servo
-    check, the band check's DTT, 3 DTT crack lengths x 3 specimens."""
+    check, the band check's DTT, 3 DTT crack lengths x 3 specimens and the DTTs' rate check."""
     from pathlib import Path
 
     from dem.config import load_config
@@ -230,7 +245,7 @@ def test_the_thesis_scale_config_has_the_thesis_design():
     for rid in {**wc, **wi}:
         head = rid.split("/")
         kind.setdefault(head[1] if head[0] in ("wst_cohesive", "wst_interface") else head[0], []).append(rid)
-    points = [k for k in kind if k not in ("rate", "size", "ac", "servo_check", "band_check", "dtt")]
+    points = [k for k in kind if k not in ("rate", "size", "ac", "servo_check", "band_check", "dtt", "dtt_check")]
     assert (len(kind["rate"]), len(kind["size"]), len(kind["ac"])) == (4, 12, 2)
     assert len(points) == 16 and sum(len(kind[p]) for p in points) == 48
-    assert (len(kind["servo_check"]), len(kind["band_check"]), len(kind["dtt"])) == (1, 1, 9)
+    assert (len(kind["servo_check"]), len(kind["band_check"]), len(kind["dtt"]), len(kind["dtt_check"])) == (1, 1, 9, 1)

@@ -34,6 +34,9 @@ def test_rate_change_by_hand_on_the_common_seeds():
     assert m["wst_int.rate_change"] == pytest.approx(0.03)   # seed 2 is the worse pair
     with pytest.raises(ConfigError, match="one seed at both rates"):
         rate_change({2: 1.0}, {1: 1.0})
+    # the DTTs' check names its metric by its campaign
+    assert rate_change({1: 3205.0}, {1: 3261.0}, name="dtt") == pytest.approx(
+        {"dtt.rate_change": 56.0 / 3261.0, "dtt.rate_change_seed1": 56.0 / 3261.0}, rel=1e-15)
 
 
 def test_command_reads_the_runs(tmp_path):
@@ -55,3 +58,9 @@ def test_command_reads_the_runs(tmp_path):
                  runs["fast2"], "--slow-runs", runs["slow1"], "--out", str(out)]) == 0
     m = json.loads(out.read_text())
     assert m["wst_int.rate_change"] == pytest.approx(0.1) and m["wst_int.Fv_over_Fh_band_campaign"] == 0.10
+    assert not any(k.startswith("dtt.") for k in m)  # no DTT runs given: no DTT check
+    # with the DTTs and their rate check (the runs' seeds pair them)
+    assert main(["wst-interface-metrics", "--servo-point", pts[0], "--points", *pts, "--fast-runs", runs["fast1"],
+                 "--slow-runs", runs["slow1"], "--dtt-runs", runs["fast2"], "--dtt-check-runs", runs["fast2"],
+                 "--out", str(out)]) == 0
+    assert json.loads(out.read_text())["dtt.rate_change"] == 0.0

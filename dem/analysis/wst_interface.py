@@ -38,10 +38,12 @@ def fv_band_metrics(point_groups: dict, tan_half_wedge: float) -> dict:
     return out
 
 
-def rate_change(peak_fast: dict, peak_slow: dict) -> dict:
-    """The default point's loading-rate check: for every seed run at both rates,
-    |F_h,max(campaign rate) - F_h,max(servo check's rate)| / F_h,max(servo check's rate); the metric
-    ``wst_int.rate_change`` is the largest (the scorecard's converged flag of the rate-dependent rows).
+def rate_change(peak_fast: dict, peak_slow: dict, name="wst_int") -> dict:
+    """A loading-rate check of the campaign's runs (the campaign's rate, or the quasi-static solver) against the
+    explicit engine at a converged rate, on the same specimens: for every seed run both ways,
+    |F_h,max(campaign) - F_h,max(check)| / F_h,max(check); the metric ``{name}.rate_change`` is the largest
+    (the scorecard's converged flag of the rate-dependent rows): ``wst_int`` the default point against the
+    servo check, ``dtt`` the DTTs against their rate check.
 
     peak_fast, peak_slow: {seed: F_h,max [N]}. Returns the metric and the per-seed changes."""
     seeds = sorted(set(peak_fast) & set(peak_slow))
@@ -51,8 +53,8 @@ def rate_change(peak_fast: dict, peak_slow: dict) -> dict:
     changes = {s: abs(peak_fast[s] - peak_slow[s]) / peak_slow[s] for s in seeds}
     if not all(math.isfinite(v) for v in changes.values()):
         raise ConfigError(f"non-finite F_h,max in the rate check: {peak_fast} / {peak_slow}")
-    return {"wst_int.rate_change": max(changes.values()),
-            **{f"wst_int.rate_change_seed{s}": v for s, v in changes.items()}}
+    return {f"{name}.rate_change": max(changes.values()),
+            **{f"{name}.rate_change_seed{s}": v for s, v in changes.items()}}
 
 
 # ------------------------------------------------------------------------------------- Tables 4.1-4.4

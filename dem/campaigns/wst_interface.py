@@ -75,6 +75,13 @@ def check(config) -> None:
         raise ConfigError(f"config cohesive_law.plate_mu = {plate_mu!r} with wst_interface.solver = 'quasi_static': "
                           "the quasi-static solver has frictionless plates only (plate_mu: 0); plate friction "
                           "needs wst_interface.solver: explicit")
+    rc = w["dtt"]["rate_check"]
+    if not any(abs(rc["crack_length"] - a) < 1e-12 for a in w["dtt"]["crack_length"]):
+        raise ConfigError(f"config wst_interface.dtt.rate_check.crack_length = {rc['crack_length']!r} m must be one of "
+                          f"wst_interface.dtt.crack_length = {w['dtt']['crack_length']} (it checks those DTTs)")
+    if not set(rc["seeds"]) <= set(w["dtt"]["seeds"]):
+        raise ConfigError(f"config wst_interface.dtt.rate_check.seeds = {rc['seeds']} must be a subset of "
+                          f"wst_interface.dtt.seeds = {w['dtt']['seeds']} (it checks those DTTs)")
     if not set(w["band_check"]["seeds"]) <= set(w["servo_check"]["seeds"]):
         raise ConfigError(f"config wst_interface.band_check.seeds = {w['band_check']['seeds']} must be a subset of "
                           f"wst_interface.servo_check.seeds = {w['servo_check']['seeds']} (im-band reads both runs)")
@@ -153,30 +160,61 @@ def band_runs(config, fit) -> dict:
             for s in bc["seeds"]}
 
 
+def _dtt_args(config, fit, a, v_h, solver) -> tuple:
+    """(args, inputs) of a DTT of 4.5 (``dtt``'s interface, grip and pins) with crack length a [m]."""
+    w = config["wst_interface"]
+    d = w["dtt"]
+    interface = {"E": d["E"], "k_ratio": w["default"]["k_ratio"], "sigma": d["sigma"], "g_c": d["g_c"], "w_i": d["w_i"]}
+    args, inputs = _dtt_run(config, interface, v_h, fit,
+                            {"grip": d["grip"], "pin_height": d["pin_height"], "crack_length": a})
+    if solver == "quasi_static":
+        args = f"{args} --solver quasi-static"
+    return args, inputs
+
+
+def _dtt_id(a, seed) -> str:
+    return f"dtt/a{number_tag(a * 1e3)}mm_seed{seed}"
+
+
 def dtt_runs(config, fit) -> dict:
     """dtt/a{a in mm}mm_seed{seed}: the DTTs of 4.5 at every crack length and seed, by ``dtt.solver``
     (explicit: at the campaign's v_h; quasi_static: no rate)."""
     w = config["wst_interface"]
     d = w["dtt"]
-    interface = {"E": d["E"], "k_ratio": w["default"]["k_ratio"], "sigma": d["sigma"], "g_c": d["g_c"], "w_i": d["w_i"]}
-    solver = d["solver"]
     out = {}
     for a in d["crack_length"]:
-        args, inputs = _dtt_run(config, interface, w["v_h"], fit,
-                                {"grip": d["grip"], "pin_height": d["pin_height"], "crack_length": a})
-        if solver == "quasi_static":
-            args = f"{args} --solver quasi-static"
+        args, inputs = _dtt_args(config, fit, a, w["v_h"], d["solver"])
         for s in d["seeds"]:
-            out[f"dtt/a{number_tag(a * 1e3)}mm_seed{s}"] = {"packing": packing_path(config, w["packing"], s),
-                                                           "inputs": inputs, "args": args, "solver": solver,
-                                                           "priority": None}
+            out[_dtt_id(a, s)] = {"packing": packing_path(config, w["packing"], s), "inputs": inputs, "args": args,
+                                  "solver": d["solver"], "priority": None}
     return out
+
+
+def dtt_check_runs(config, fit) -> dict:
+    """wst_interface/dtt_check/a{a}mm_seed{seed}: the DTTs' rate check, the DTT of ``dtt.rate_check``'s crack
+    length and seeds by the explicit engine at its v_h (a converged rate), against which the campaign's DTTs
+    of the same specimens are read (``dtt.rate_change``, :func:`dtt_check_pairs`)."""
+    w = config["wst_interface"]
+    rc = w["dtt"]["rate_check"]
+    args, inputs = _dtt_args(config, fit, rc["crack_length"], rc["v_h"], "explicit")
+    return {f"wst_interface/dtt_check/a{number_tag(rc['crack_length'] * 1e3)}mm_seed{s}":
+            {"packing": packing_path(config, w["packing"], s), "inputs": inputs, "args": args, "solver": "explicit",
+             "priority": None} for s in rc["seeds"]}
+
+
+def dtt_check_pairs(config) -> tuple:
+    """(the campaign's DTT files, the rate check's files) of the same specimens, in seed order."""
+    rc = config["wst_interface"]["dtt"]["rate_check"]
+    tag = number_tag(rc["crack_length"] * 1e3)
+    return ([f"results/{_dtt_id(rc['crack_length'], s)}.nc" for s in rc["seeds"]],
+            [f"results/wst_interface/dtt_check/a{tag}mm_seed{s}.nc" for s in rc["seeds"]])
 
 
 def runs(config, fit) -> dict:
     """Every run of the campaign; fit: the elastic fit.json (read where calibration.source = fit)."""
     check(config)
-    return {**point_runs(config, fit), **servo_runs(config, fit), **band_runs(config, fit), **dtt_runs(config, fit)}
+    return {**point_runs(config, fit), **servo_runs(config, fit), **band_runs(config, fit), **dtt_runs(config, fit),
+            **dtt_check_runs(config, fit)}
 
 
 # ---------------------------------------------------------------------------------------- what reads them

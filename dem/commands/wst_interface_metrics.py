@@ -1,12 +1,14 @@
 """Commands of the interface WST campaign's numbers (thesis 4.4.2.2, eq 4.15; 4.4.4; 4.5).
 
   python -m dem wst-interface-metrics --servo-point point.json --points point.json ... --fast-runs RUN.nc ...
-                                      --slow-runs RUN.nc ... [--wedge-angle-deg 14] --out metrics.json
+                                      --slow-runs RUN.nc ... [--dtt-runs RUN.nc ... --dtt-check-runs RUN.nc ...]
+                                      [--wedge-angle-deg 14] --out metrics.json
   python -m dem wst-interface-table --points SWEEP=MEAN.nc=IM_FIT.json ... [--dtt RUN.nc ...]
                                     [--dtt-reference IM_FIT.json] --outdir DIR --metrics metrics_im.json
 
 wst-interface-metrics: the F_v/F_h band of the servo check and of every sweep point, and the default point's
-rate check (its runs at the campaign's rate against the servo check's runs at the thesis's 1 mm/s).
+rate check (its runs at the campaign's rate against the servo check's runs at the thesis's 1 mm/s), and the
+DTTs' (the campaign's DTTs against the explicit engine at the DTT rate check's rate).
 wst-interface-table: Tables 4.1-4.4 (DEM inputs against the IM outputs fitted to the mean curves) with their
 slopes through the origin, and the DTT's best crack length. The analysis is dem.analysis.wst_interface.
 """
@@ -22,6 +24,8 @@ def add_arguments(p):
     p.add_argument("--points", nargs="+", required=True, help="point.json of every sweep point")
     p.add_argument("--fast-runs", nargs="+", required=True, help="the default point's runs at the campaign rate")
     p.add_argument("--slow-runs", nargs="+", required=True, help="the servo check's runs (same specimens)")
+    p.add_argument("--dtt-runs", nargs="*", default=[], help="the campaign's DTTs of the DTT rate check's specimens")
+    p.add_argument("--dtt-check-runs", nargs="*", default=[], help="the DTT rate check's explicit runs (same specimens)")
     p.add_argument("--wedge-angle-deg", type=float, default=None,
                    help="full wedge angle phi [deg] of the runs' servo: the band is read against tan(phi / 2) "
                         "(default: the library's, 14 deg)")
@@ -49,6 +53,8 @@ def main(args) -> int:
     half = WEDGE_HALF_ANGLE if args.wedge_angle_deg is None else 0.5 * math.radians(args.wedge_angle_deg)
     out = fv_band_metrics({"": read([args.servo_point]), "_campaign": read(args.points)}, math.tan(half))
     out.update(rate_change(_peaks(args.fast_runs), _peaks(args.slow_runs)))
+    if args.dtt_runs or args.dtt_check_runs:
+        out.update(rate_change(_peaks(args.dtt_runs), _peaks(args.dtt_check_runs), name="dtt"))
     write_json(args.out, out)
     print(f"wst_int.rate_change = {out['wst_int.rate_change']:.4g}")
     return 0

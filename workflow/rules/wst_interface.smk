@@ -170,6 +170,8 @@ rule wst_int_metrics:
         servo="results/wst_interface/servo_check/point.json",
         fast=wsti_campaign.rate_fast_runs(config),
         slow=WSTI_MEANS["servo_check"],
+        dtt=wsti_campaign.dtt_check_pairs(config)[0],
+        dtt_check=wsti_campaign.dtt_check_pairs(config)[1],
     output:
         "results/wst_interface/metrics.json",
     params:
@@ -180,7 +182,8 @@ rule wst_int_metrics:
     threads: 1
     shell:
         "python -m dem wst-interface-metrics --servo-point {input.servo} --points {input.points} "
-        "--fast-runs {input.fast} --slow-runs {input.slow} {params.args} --out {output} > {log} 2>&1"
+        "--fast-runs {input.fast} --slow-runs {input.slow} --dtt-runs {input.dtt} --dtt-check-runs {input.dtt_check} "
+        "{params.args} --out {output} > {log} 2>&1"
 
 
 rule wst_cohesive_figures:

@@ -717,11 +717,20 @@ properties:
       dtt:
         type: object
         additionalProperties: false
-        required: [crack_length, E, sigma, g_c, w_i, grip, pin_height, seeds, solver]
+        required: [crack_length, E, sigma, g_c, w_i, grip, pin_height, seeds, solver, rate_check]
         properties:
           solver:
             description: solver of the DTTs (docs/quasi_static.md)
             $ref: "#/$defs/rupture_solver"
+          rate_check:
+            description: the DTTs of one crack length and its seeds again, by the explicit engine at v_h (dtt.rate_change)
+            type: object
+            additionalProperties: false
+            required: [crack_length, seeds, v_h]
+            properties:
+              crack_length: {type: number, minimum: 0, maximum: 10}
+              seeds: {$ref: "#/$defs/seeds"}
+              v_h: {$ref: "#/$defs/opening_rate"}
           crack_length:
             type: array
             minItems: 1
