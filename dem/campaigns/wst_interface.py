@@ -172,8 +172,9 @@ def _dtt_args(config, fit, a, v_h, solver) -> tuple:
     return args, inputs
 
 
-def _dtt_id(a, seed) -> str:
-    return f"dtt/a{number_tag(a * 1e3)}mm_seed{seed}"
+def _dtt_id(a, seed, check=False) -> str:
+    """The run id of the DTT with crack length a [m] on seed's packing (check: its rate check's)."""
+    return f"{'wst_interface/dtt_check' if check else 'dtt'}/a{number_tag(a * 1e3)}mm_seed{seed}"
 
 
 def dtt_runs(config, fit) -> dict:
@@ -197,17 +198,15 @@ def dtt_check_runs(config, fit) -> dict:
     w = config["wst_interface"]
     rc = w["dtt"]["rate_check"]
     args, inputs = _dtt_args(config, fit, rc["crack_length"], rc["v_h"], "explicit")
-    return {f"wst_interface/dtt_check/a{number_tag(rc['crack_length'] * 1e3)}mm_seed{s}":
-            {"packing": packing_path(config, w["packing"], s), "inputs": inputs, "args": args, "solver": "explicit",
-             "priority": None} for s in rc["seeds"]}
+    return {_dtt_id(rc["crack_length"], s, check=True): {"packing": packing_path(config, w["packing"], s),
+                                                         "inputs": inputs, "args": args, "solver": "explicit",
+                                                         "priority": None} for s in rc["seeds"]}
 
 
 def dtt_check_pairs(config) -> tuple:
     """(the campaign's DTT files, the rate check's files) of the same specimens, in seed order."""
     rc = config["wst_interface"]["dtt"]["rate_check"]
-    tag = number_tag(rc["crack_length"] * 1e3)
-    return ([f"results/{_dtt_id(rc['crack_length'], s)}.nc" for s in rc["seeds"]],
-            [f"results/wst_interface/dtt_check/a{tag}mm_seed{s}.nc" for s in rc["seeds"]])
+    return tuple([f"results/{_dtt_id(rc['crack_length'], s, check)}.nc" for s in rc["seeds"]] for check in (False, True))
 
 
 def runs(config, fit) -> dict:
