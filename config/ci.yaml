@@ -125,7 +125,6 @@ wst_cohesive:
     wst_packing: wst_coh_r1
     v_h: 0.1
     delta_max: 4.0e-4      # m, half the thesis-scale window (cost)
-    wst_solver: quasi_static   # the reduced AC WST completes quasi-statically (the thesis-scale default: explicit)
 
 wst_interface:
   seeds: [1]

@@ -213,7 +213,7 @@ wst_cohesive:              # Section 4.3.2: homogeneous cohesive WST checks and 
     v_h: 0.001               # m/s, the thesis's rate (4.4.2.2)
     delta_max: 8.0e-4        # m, WST end: 4 x the checks' window, as the contact G_c/sigma
     dtt_solver: quasi_static # explicit | quasi_static (validated against 1 mm/s: docs/quasi_static.md)
-    wst_solver: explicit     # explicit | quasi_static (docs/quasi_static.md)
+    wst_solver: quasi_static # quasi_static (validated at R_mean 2 mm: docs/quasi_static.md) | explicit
 
 wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); campaign design and costs in docs/cohesive.md
   packing: wst_interface
