@@ -109,7 +109,7 @@ def test_hinged_plates_reach_the_runs_and_the_fits(tmp_path):
     p = snakemake(tmp_path, "-n", "-p", "-j1", "--configfile", "config/ci.yaml", "hinged.yaml")
     assert p.returncode == 0, p.output[-3000:]
     runs = [ln for ln in p.output.splitlines() if "python -m dem wst-cohesive " in ln
-            and "results/wst_interface/" in ln and "--out results/wst_interface/band_check" not in ln]
+            and "results/wst_interface/" in ln and "--test dtt" not in ln]  # the WSTs, not the band or DTT check
     assert runs and all("--plate-rotation free" in ln for ln in runs)
     fits = [ln for ln in p.output.splitlines() if "python -m dem im-fit " in ln and "wst_interface" in ln]
     assert fits and all("--load-point pivot" in ln for ln in fits)
