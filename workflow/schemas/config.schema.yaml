@@ -96,7 +96,7 @@ properties:
         minimum: 0
         maximum: 1
       k_ratio_int:
-        description: kn/ks of the interface contacts (thesis 4.5)
+        description: kn/ks of the interface contacts (thesis 5.8.2)
         type: number
         minimum: 0.1
         maximum: 100
