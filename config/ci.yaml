@@ -125,6 +125,10 @@ wst_cohesive:
     wst_packing: wst_coh_r1
     v_h: 0.1
     delta_max: 4.0e-4      # m, half the thesis-scale window (cost)
+    solver_check:
+      packing: wst_coh_r2
+      seeds: [1]
+      v_h: 0.1
 
 wst_interface:
   seeds: [1]

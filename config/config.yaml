@@ -214,6 +214,10 @@ wst_cohesive:              # Section 4.3.2: homogeneous cohesive WST checks and 
     delta_max: 8.0e-4        # m, WST end: 4 x the checks' window, as the contact G_c/sigma
     dtt_solver: quasi_static # explicit | quasi_static (validated against 1 mm/s: docs/quasi_static.md)
     wst_solver: quasi_static # quasi_static (validated at R_mean 2 mm: docs/quasi_static.md) | explicit
+    solver_check:          # the AC WST by wst_solver and by the explicit engine at v_h (wst_coh_ac_GIC.rate_change)
+      packing: wst_coh_r2  # R_mean 2 mm: the explicit run at 1 mm/s costs an eighth of R_mean 1 mm's
+      seeds: [1]
+      v_h: 0.001           # m/s, a converged rate of the cohesive WST (rate_check)
 
 wst_interface:            # Sections 4.4.4 (Tables 4.1-4.4) and 4.5 (DTT); campaign design and costs in docs/cohesive.md
   packing: wst_interface

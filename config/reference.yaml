@@ -287,7 +287,10 @@ rows:
     thesis: 1.2
     unit: "1"
     tolerance: {kind: relative, value: 0.10}
-    converged: {metric: wst_coh.rate_converged, max: 2.0e-2}
+    converged:
+      metric: wst_coh_ac_GIC.rate_change
+      max: 2.0e-2
+      note: the calibration's WST by its solver against the explicit engine at 1 mm/s, on the coarser packing of wst_cohesive.ac_calibration.solver_check
     section: "4.4.2.1 (G_IC = 120 N/m 'due to the calibration' for G_c = 100 N/m); 4.3.2.2 says only that
       G_c 'effectively defines' G_IC"
     why: A choice, no precision printed; G_IC itself may vary by 10 % with the particle size

@@ -80,6 +80,8 @@ COMMANDS = {
                             "checks.json, metrics", "checks"),
     "wst-cohesive-calibrate": ("dem.commands.wst_cohesive", "AC contact strength and energy from measured "
                                "Sigma^t/sigma_n and G_IC/G_c (4.4.2.1) -> ac_contact.json, metrics", "calibrate"),
+    "wst-cohesive-ac-check": ("dem.commands.wst_cohesive_ac_check", "the AC calibration's WST by its solver "
+                              "against the explicit engine at a converged rate (4.4.2.1) -> metrics.json"),
     "crack-plane": ("dem.commands.crack_plane", "energy a straight crack releases along the interface WST's crack "
                     "plane, over the contact G_c (4.3.1, eq 4.12, 4.13) -> JSON, metrics"),
     "wst-interface-metrics": ("dem.commands.wst_interface_metrics", "interface WST metrics: the F_v/F_h band of eq "
@@ -111,7 +113,7 @@ GROUPS = {
     "Brittle wedge-splitting test (3.6)": ["wst-brittle", "wst-brittle-aggregate", "wst-brittle-figures"],
     "Interface model IM (4.4.3, App. D)": ["im-fit", "im-band", "im-convergence", "im-experiments", "im-figures"],
     "Cohesive WST and interfaces (4.3-4.5)": ["wst-cohesive", "wst-cohesive-mean", "wst-cohesive-checks",
-                                              "wst-cohesive-calibrate", "crack-plane", "wst-interface-metrics",
+                                              "wst-cohesive-calibrate", "wst-cohesive-ac-check", "crack-plane", "wst-interface-metrics",
                                               "wst-interface-table", "wst-cohesive-figures"],
     "Fatigue, L2R law (5.3-5.7)": ["fatigue-4pb", "fatigue-tc", "fatigue-aggregate", "fatigue-figures"],
     "Fiber glass grids (5.8)": ["fiber-monotonic", "fiber-shear", "fiber-fit", "fiber-fv0", "fiber-fatigue",

@@ -26,7 +26,8 @@ CONFIG = {
         "size_check": {"packings": ["r1", "r2"], "seeds": [1, 2], "v_h": 0.001, "solver": "explicit"},
         "ac_calibration": {"reference_sigma": 4e6, "reference_g_c": 100.0, "dtt_packing": "block",
                            "wst_packing": "r1", "seeds": [1, 2], "v_h": 0.001, "delta_max": 8e-4,
-                           "dtt_solver": "explicit", "wst_solver": "quasi_static"},
+                           "dtt_solver": "explicit", "wst_solver": "quasi_static",
+                           "solver_check": {"packing": "r2", "seeds": [2], "v_h": 0.001}},
     },
     "wst_interface": {
         "packing": "itf", "seeds": [1], "default_seeds": [1, 2], "solver": "explicit", "v_h": 0.01,
@@ -70,7 +71,8 @@ def test_wst_cohesive_runs_one_per_rate_size_point_and_calibration_seed():
     assert sorted(runs) == sorted(
         ["wst_cohesive/rate/v10mm_s", "wst_cohesive/rate/v1mm_s", "wst_cohesive/rate/v0.5mm_s"]
         + [f"wst_cohesive/size/{pk}_seed{s}" for pk in ("r1", "r2") for s in (1, 2)]
-        + [f"wst_cohesive/ac/{k}_seed{s}" for k in ("dtt", "wst") for s in (1, 2)])
+        + [f"wst_cohesive/ac/{k}_seed{s}" for k in ("dtt", "wst") for s in (1, 2)]
+        + ["wst_cohesive/ac_check/wst_r2_seed2", "wst_cohesive/ac_check/wst_r2_seed2_reference"])
     slow = options(runs["wst_cohesive/rate/v0.5mm_s"]["args"])
     assert (slow["--v-h"], slow["--ac-sigma"], slow["--wedge-angle-deg"], slow["--w-i"]) == ("0.0005", "50000.0", "14.0", "0.0")
     assert runs["wst_cohesive/rate/v0.5mm_s"]["packing"] == "results/packings/r2/seed1.h5"
@@ -82,7 +84,33 @@ def test_wst_cohesive_runs_one_per_rate_size_point_and_calibration_seed():
     assert (d["--ac-elastic"], d["--test"], d["--grip"], d["--ac-sigma"]) == (CAL, "dtt", "edges", "4000000.0")
     assert "--wedge-angle-deg" not in d and "--test" not in w and w["--delta-max"] == "0.0008"  # a DTT has no servo
     assert w["--solver"] == "quasi-static" and "--solver" not in d  # dtt_solver explicit: the engine's default
-    assert all(r["inputs"] == {} for k, r in runs.items() if "/ac/" not in k)
+    assert all(r["inputs"] == {} for k, r in runs.items() if "/ac/" not in k and "/ac_check/" not in k)
+
+
+def test_ac_solver_check_runs_the_calibration_wst_by_its_solver_and_by_the_explicit_engine():
+    """ac_calibration.solver_check: on its packing and seeds, the calibration's WST twice, by wst_solver and by
+    the explicit engine at the check's v_h; the rest of the command line is the calibration WST's."""
+    runs = C.runs(CONFIG, CAL)
+    cal = runs["wst_cohesive/ac/wst_seed2"]
+    by_solver, ref = (runs[f"wst_cohesive/ac_check/wst_r2_seed2{t}"] for t in ("", "_reference"))
+    assert by_solver["packing"] == ref["packing"] == "results/packings/r2/seed2.h5"
+    assert by_solver["args"] == cal["args"] and by_solver["solver"] == "quasi_static"
+    o = options(ref["args"])
+    assert ref["solver"] == "explicit" and o["--solver"] == "explicit" and o["--v-h"] == "0.001"
+    assert ref["args"] == cal["args"].replace("--solver quasi-static", "--solver explicit")
+    assert by_solver["inputs"] == ref["inputs"] == {"calibration": CAL}
+    assert by_solver["priority"] is None and ref["priority"] is None  # the interface campaign does not wait
+    assert C.ac_check_pairs(CONFIG) == (["results/wst_cohesive/ac_check/wst_r2_seed2.nc"],
+                                        ["results/wst_cohesive/ac_check/wst_r2_seed2_reference.nc"])
+    # an explicit calibration is checked against the explicit engine at another rate, never against itself
+    cfg = copy.deepcopy(CONFIG)
+    cfg["wst_cohesive"]["ac_calibration"]["wst_solver"] = "explicit"
+    cfg["wst_cohesive"]["ac_calibration"]["solver_check"]["v_h"] = 0.0005
+    fast, slow = (C.ac_check_runs(cfg, CAL)[f"wst_cohesive/ac_check/wst_r2_seed2{t}"] for t in ("", "_reference"))
+    assert (options(fast["args"])["--v-h"], options(slow["args"])["--v-h"]) == ("0.001", "0.0005")
+    cfg["wst_cohesive"]["ac_calibration"]["solver_check"]["v_h"] = 0.001
+    with pytest.raises(ConfigError, match=r"ac_calibration.solver_check.v_h = 0.001 m/s equals ac_calibration.v_h"):
+        C.ac_check_runs(cfg, CAL)
 
 
 SOLVER_SWITCHES = {  # run matrix, the solver key's block, the key, the runs it selects
@@ -194,7 +222,7 @@ def test_one_wedge_angle_reaches_the_servo_of_every_wst():
     cfg["interface_model"]["wedge_angle_deg"] = 10.0
     runs = {**C.runs(cfg, CAL), **I.runs(cfg, FIT)}
     wst = [r for r in runs.values() if "--test dtt" not in r["args"]]
-    assert len(wst) == 3 + 4 + 2 + 6 + 1
+    assert len(wst) == 3 + 4 + 2 + 2 + 6 + 1  # rates, sizes, AC WSTs, AC solver check, points, servo
     assert all(options(r["args"])["--wedge-angle-deg"] == "10.0" for r in wst)
 
 
@@ -233,8 +261,9 @@ def test_the_readers_arguments():
 
 def test_the_thesis_scale_config_has_the_thesis_design():
     """config/config.yaml's Chapter 4 matrix (the dry run of tests/test_workflow.py counts one job per run):
-    4 rates, 4 radii x 3 seeds, the AC calibration's DTT and WST, 16 interface points x 3 specimens, the servo
-    check, the band check's DTT, 3 DTT crack lengths x 3 specimens and the DTTs' rate check."""
+    4 rates, 4 radii x 3 seeds, the AC calibration's DTT and WST and its solver check's two WSTs, 16 interface
+    points x 3 specimens, the servo check, the band check's DTT, 3 DTT crack lengths x 3 specimens and the DTTs'
+    rate check."""
     from pathlib import Path
 
     from dem.config import load_config
@@ -245,7 +274,8 @@ def test_the_thesis_scale_config_has_the_thesis_design():
     for rid in {**wc, **wi}:
         head = rid.split("/")
         kind.setdefault(head[1] if head[0] in ("wst_cohesive", "wst_interface") else head[0], []).append(rid)
-    points = [k for k in kind if k not in ("rate", "size", "ac", "servo_check", "band_check", "dtt", "dtt_check")]
-    assert (len(kind["rate"]), len(kind["size"]), len(kind["ac"])) == (4, 12, 2)
+    points = [k for k in kind if k not in ("rate", "size", "ac", "ac_check", "servo_check", "band_check", "dtt",
+                                           "dtt_check")]
+    assert (len(kind["rate"]), len(kind["size"]), len(kind["ac"]), len(kind["ac_check"])) == (4, 12, 2, 2)
     assert len(points) == 16 and sum(len(kind[p]) for p in points) == 48
     assert (len(kind["servo_check"]), len(kind["band_check"]), len(kind["dtt"]), len(kind["dtt_check"])) == (1, 1, 9, 1)

@@ -120,9 +120,9 @@ def _command_module(work: Path, command: str) -> Path:
     ("ctt", {"elastic_ctt": 10, "elastic_aggregate": 1, "elastic_fit": 1, "elastic_figures": 1,
              "elastic_calibration": 1, "scorecard": 1, "all": 1,
              # issue 5: the cohesive campaigns take the AC contact parameters from the elastic calibration
-             # the runs: the AC calibration's DTT and WST, 2 DTTs, 4 interface points, the servo check's WST,
-             # the band check's DTT and the DTTs' rate check
-             "wst_cohesive_run": 2 + 2 + 4 + 1 + 1 + 1, "wst_coh_ac_calibrate": 1,
+             # the runs: the AC calibration's DTT and WST, its solver check's two WSTs, 2 DTTs, 4 interface
+             # points, the servo check's WST, the band check's DTT and the DTTs' rate check
+             "wst_cohesive_run": 2 + 2 + 2 + 4 + 1 + 1 + 1, "wst_coh_ac_calibrate": 1, "wst_coh_ac_check": 1,
              "wst_int_mean": 4 + 1, "wst_int_metrics": 1, "wst_cohesive_figures": 1,
              # and the interface-model fits of the interface WST's mean curves (wst_interface.im_fit)
              "wst_int_im_fit": 4, "wst_int_table": 1,

@@ -32,7 +32,7 @@ def test_rate_change_by_hand_on_the_common_seeds():
     assert set(m) == {"wst_int.rate_change", "wst_int.rate_change_seed1"}
     m = rate_change({1: 100.0, 2: 97.0}, {1: 101.0, 2: 100.0})
     assert m["wst_int.rate_change"] == pytest.approx(0.03)   # seed 2 is the worse pair
-    with pytest.raises(ConfigError, match="one seed at both rates"):
+    with pytest.raises(ConfigError, match="wst_int rate check needs one seed run both ways"):
         rate_change({2: 1.0}, {1: 1.0})
     # the DTTs' check names its metric by its campaign
     assert rate_change({1: 3205.0}, {1: 3261.0}, name="dtt") == pytest.approx(
@@ -64,3 +64,28 @@ def test_command_reads_the_runs(tmp_path):
                  "--slow-runs", runs["slow1"], "--dtt-runs", runs["fast2"], "--dtt-check-runs", runs["fast2"],
                  "--out", str(out)]) == 0
     assert json.loads(out.read_text())["dtt.rate_change"] == 0.0
+
+
+def test_ac_check_command_reads_f_max_and_g_ic_by_seed(tmp_path):
+    """wst-cohesive-ac-check: per seed, |X(campaign solver) - X(explicit)| / X(explicit) of F_h,max and G_IC."""
+    from dem.cli import main
+
+    paths = {}
+    for name, seed, f, g in (("qs1", 1, 63308.0, 93.8), ("qs2", 2, 60000.0, 90.0), ("ex1", 1, 62252.0, 94.0),
+                             ("ex2", 2, 61000.0, 95.0)):
+        p = tmp_path / f"{name}.nc"
+        xr.Dataset({"F_h": ("step", np.array([0.0, f]))}, attrs={"seed": seed, "f_max": f, "G_IC": g}).to_netcdf(
+            p, engine="h5netcdf")
+        paths[name] = str(p)
+    out = tmp_path / "m.json"
+    assert main(["wst-cohesive-ac-check", "--runs", paths["qs2"], paths["qs1"], "--reference-runs", paths["ex1"],
+                 paths["ex2"], "--out", str(out)]) == 0
+    m = json.loads(out.read_text())
+    assert m["wst_coh_ac.rate_change_seed2"] == pytest.approx(1000.0 / 61000.0, rel=1e-14)
+    assert m["wst_coh_ac.rate_change"] == pytest.approx(1056.0 / 62252.0, rel=1e-14)  # seed 1 is the worse F
+    assert m["wst_coh_ac_GIC.rate_change_seed1"] == pytest.approx(0.2 / 94.0, rel=1e-12)
+    assert m["wst_coh_ac_GIC.rate_change"] == pytest.approx(5.0 / 95.0, rel=1e-14)  # and seed 2 the worse G
+    # a reference of another specimen is no check
+    assert main(["wst-cohesive-ac-check", "--runs", paths["qs2"], "--reference-runs", paths["ex1"],
+                 "--out", str(tmp_path / "n.json")]) == 2
+    assert not (tmp_path / "n.json").exists()

@@ -43,13 +43,15 @@ def rate_change(peak_fast: dict, peak_slow: dict, name="wst_int") -> dict:
     explicit engine at a converged rate, on the same specimens: for every seed run both ways,
     |F_h,max(campaign) - F_h,max(check)| / F_h,max(check); the metric ``{name}.rate_change`` is the largest
     (the scorecard's converged flag of the rate-dependent rows): ``wst_int`` the default point against the
-    servo check, ``dtt`` the DTTs against their rate check.
+    servo check, ``dtt`` the DTTs against their rate check, ``wst_coh_ac`` (and ``wst_coh_ac_GIC``, with G_IC
+    for F_h,max) the AC calibration's WST against its solver check.
 
-    peak_fast, peak_slow: {seed: F_h,max [N]}. Returns the metric and the per-seed changes."""
+    peak_fast, peak_slow: {seed: F_h,max [N]} (or another positive quantity of the runs). Returns the metric
+    and the per-seed changes."""
     seeds = sorted(set(peak_fast) & set(peak_slow))
     if not seeds:
-        raise ConfigError(f"the rate check needs one seed at both rates; campaign rate seeds {sorted(peak_fast)}, "
-                          f"servo check seeds {sorted(peak_slow)}")
+        raise ConfigError(f"the {name} rate check needs one seed run both ways; the campaign's runs have seeds "
+                          f"{sorted(peak_fast)}, the check's {sorted(peak_slow)}")
     changes = {s: abs(peak_fast[s] - peak_slow[s]) / peak_slow[s] for s in seeds}
     if not all(math.isfinite(v) for v in changes.values()):
         raise ConfigError(f"non-finite F_h,max in the rate check: {peak_fast} / {peak_slow}")

@@ -1,6 +1,7 @@
 """Run matrix of the cohesive WST campaign (thesis 4.3.2): the loading-rate check (one specimen at every rate,
-Figure 4.6), the particle-size check (several mean radii and seeds, Figure 4.7) and the AC calibration runs
-(a DTT and a WST per seed at reference contact values).
+Figure 4.6), the particle-size check (several mean radii and seeds, Figure 4.7), the AC calibration runs
+(a DTT and a WST per seed at reference contact values) and the AC WST's solver check (the calibration's
+solver against the explicit engine on a coarser packing).
 
 A run is a dict: ``packing`` (its packing file), ``inputs`` (the other files it reads, by name), ``args``
 (the text of the rest of its ``python -m dem wst-cohesive`` command line, ``--packing`` and ``--out`` aside),
@@ -11,6 +12,7 @@ under results/ without ``.nc``. Pure functions of the validated config (workflow
 from __future__ import annotations
 
 from dem.campaigns.args import cli_args, number_tag, packing_path
+from dem.errors import ConfigError
 
 #: the file of the AC contact parameters the calibration writes, read by the interface runs
 AC_CONTACT = "results/wst_cohesive/ac_contact.json"
@@ -62,6 +64,29 @@ def size_runs(config) -> dict:
             for pk in sc["packings"] for seed in sc["seeds"]}
 
 
+def _ac_reference(config, calibration) -> str:
+    """The options every AC calibration run shares: the AC's elastic contact values (``calibration``), the
+    law's options and the reference contact strength and energy."""
+    ac = config["wst_cohesive"]["ac_calibration"]
+    return " ".join([f"--ac-elastic {calibration}", cli_args({**law_args(config), "ac_sigma": ac["reference_sigma"],
+                                                              "ac_g_c": ac["reference_g_c"]})])
+
+
+def _window(config) -> dict:
+    c = config["wst_cohesive"]
+    return {"stop_fraction": c["stop_fraction"], "record_every": c["record_every"], "quiet": True}
+
+
+def _ac_wst_args(config, calibration, solver, v_h) -> str:
+    """The AC calibration's WST (no interface) by ``solver`` (explicit: at v_h [m/s]; quasi_static: no rate)."""
+    c = config["wst_cohesive"]
+    ac = c["ac_calibration"]
+    return " ".join([_ac_reference(config, calibration),
+                     cli_args({"w_i": 0.0, **c["geometry"], **c["servo"], "wedge_angle_deg": wedge_angle_deg(config),
+                               "v_h": v_h, "delta_max": ac["delta_max"], "solver": solver.replace("_", "-"),
+                               **_window(config)})])
+
+
 def ac_runs(config, calibration) -> dict:
     """wst_cohesive/ac/dtt_seed{seed} and wst_seed{seed}: the AC calibration's DTT (edge grips, no crack) and
     WST (no interface) of every seed, at the reference contact values, with the AC's elastic contact values
@@ -69,17 +94,12 @@ def ac_runs(config, calibration) -> dict:
     ``wst_solver``; the quasi-static solver has no rate and ignores v_h)."""
     c = config["wst_cohesive"]
     ac = c["ac_calibration"]
-    ref = " ".join([f"--ac-elastic {calibration}", cli_args({**law_args(config), "ac_sigma": ac["reference_sigma"],
-                                                              "ac_g_c": ac["reference_g_c"]})])
-    window = {"stop_fraction": c["stop_fraction"], "record_every": c["record_every"], "quiet": True}
-    dtt = " ".join([ref, cli_args({"test": "dtt", "grip": "edges", "crack_length": 0.0, "w_i": 0.0, "v_h": ac["v_h"],
-                                   **window})])
+    dtt = " ".join([_ac_reference(config, calibration),
+                    cli_args({"test": "dtt", "grip": "edges", "crack_length": 0.0, "w_i": 0.0, "v_h": ac["v_h"],
+                              **_window(config)})])
     if ac["dtt_solver"] == "quasi_static":
         dtt = f"{dtt} --solver quasi-static"
-    wst = " ".join([ref, cli_args({"w_i": 0.0, **c["geometry"], **c["servo"],
-                                   "wedge_angle_deg": wedge_angle_deg(config), "v_h": ac["v_h"],
-                                   "delta_max": ac["delta_max"], "solver": ac["wst_solver"].replace("_", "-"),
-                                   **window})])
+    wst = _ac_wst_args(config, calibration, ac["wst_solver"], ac["v_h"])
     inputs = {"calibration": calibration}
     out = {}
     for kind, args, name, solver in (("dtt", dtt, ac["dtt_packing"], ac["dtt_solver"]),
@@ -90,9 +110,44 @@ def ac_runs(config, calibration) -> dict:
     return out
 
 
+def _ac_check_id(packing, seed, reference=False) -> str:
+    return f"wst_cohesive/ac_check/wst_{packing}_seed{seed}{'_reference' if reference else ''}"
+
+
+def ac_check_runs(config, calibration) -> dict:
+    """wst_cohesive/ac_check/wst_{packing}_seed{seed} and ..._reference: the AC calibration's WST on
+    ``ac_calibration.solver_check``'s packing and seeds twice, by the calibration's ``wst_solver`` (as the
+    calibration runs it) and by the explicit engine at the check's v_h (a converged rate), the reference it
+    is read against (``wst_coh_ac.rate_change``, ``wst_coh_ac_GIC.rate_change``: :func:`ac_check_pairs`).
+    The check's packing may be coarser than the calibration's, whose explicit run would cost the most of any
+    job (docs/quasi_static.md)."""
+    ac = config["wst_cohesive"]["ac_calibration"]
+    sc = ac["solver_check"]
+    if ac["wst_solver"] == "explicit" and sc["v_h"] == ac["v_h"]:
+        raise ConfigError(f"config wst_cohesive.ac_calibration.solver_check.v_h = {sc['v_h']!r} m/s equals "
+                          f"ac_calibration.v_h with wst_solver = 'explicit': the check would compare a run with "
+                          "itself; give the check another (slower) rate")
+    inputs = {"calibration": calibration}
+    out = {}
+    for reference, solver, v_h in ((False, ac["wst_solver"], ac["v_h"]), (True, "explicit", sc["v_h"])):
+        args = _ac_wst_args(config, calibration, solver, v_h)
+        for s in sc["seeds"]:
+            out[_ac_check_id(sc["packing"], s, reference)] = _run(packing_path(config, sc["packing"], s), args, inputs,
+                                                                  solver=solver)
+    return out
+
+
+def ac_check_pairs(config) -> tuple:
+    """(the check's runs by the calibration's solver, its explicit references) of the same specimens, in seed
+    order: the netCDF files."""
+    sc = config["wst_cohesive"]["ac_calibration"]["solver_check"]
+    return tuple([f"results/{_ac_check_id(sc['packing'], s, ref)}.nc" for s in sc["seeds"]] for ref in (False, True))
+
+
 def runs(config, calibration) -> dict:
-    """Every run of the campaign: the rate and size checks and the AC calibration."""
-    return {**rate_runs(config), **size_runs(config), **ac_runs(config, calibration)}
+    """Every run of the campaign: the rate and size checks, the AC calibration and its solver check."""
+    return {**rate_runs(config), **size_runs(config), **ac_runs(config, calibration),
+            **ac_check_runs(config, calibration)}
 
 
 def outputs(ids) -> list:

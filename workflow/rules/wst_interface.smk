@@ -113,6 +113,22 @@ rule wst_coh_ac_calibrate:
         "> {log} 2>&1"
 
 
+rule wst_coh_ac_check:
+    input:
+        runs=wstc_campaign.ac_check_pairs(config)[0],
+        reference=wstc_campaign.ac_check_pairs(config)[1],
+    output:
+        "results/wst_cohesive/metrics_ac_check.json",
+    params:
+        code=code_version("wst-cohesive-ac-check"),
+    log:
+        "results/logs/wst_cohesive/ac_check.log",
+    threads: 1
+    shell:
+        "python -m dem wst-cohesive-ac-check --runs {input.runs} --reference-runs {input.reference} "
+        "--out {output} > {log} 2>&1"
+
+
 # the band's own law: a face-grip DTT (a = 0, uniform opening) of the servo check's specimens; `dem im-band`
 # reads it with the servo check's WST (the IM's band law, strength profile and lever; docs/cohesive.md)
 rule wst_int_band_im:
@@ -315,6 +331,12 @@ register_campaign(
     "wst_cohesive_ac_calibration",
     targets=[wstc_campaign.AC_CONTACT],
     metrics="results/wst_cohesive/metrics_ac.json",
+)
+
+register_campaign(
+    "wst_cohesive_ac_check",
+    targets=["results/wst_cohesive/metrics_ac_check.json"],
+    metrics="results/wst_cohesive/metrics_ac_check.json",
 )
 
 register_campaign(

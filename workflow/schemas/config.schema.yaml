@@ -602,9 +602,18 @@ properties:
         type: object
         additionalProperties: false
         required: [reference_sigma, reference_g_c, Sigma_t, G_IC, dtt_packing, wst_packing, seeds, v_h, delta_max,
-                   dtt_solver, wst_solver]
+                   dtt_solver, wst_solver, solver_check]
         properties:
           delta_max: {$ref: "#/$defs/length"}
+          solver_check:
+            description: the AC WST on this packing and these seeds by wst_solver and by the explicit engine at v_h (wst_coh_ac.rate_change)
+            type: object
+            additionalProperties: false
+            required: [packing, seeds, v_h]
+            properties:
+              packing: {type: string}
+              seeds: {$ref: "#/$defs/seeds"}
+              v_h: {$ref: "#/$defs/opening_rate"}
           dtt_solver:
             description: solver of the AC calibration's DTT (docs/quasi_static.md, the DTT's validation)
             $ref: "#/$defs/rupture_solver"
