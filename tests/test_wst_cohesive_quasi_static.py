@@ -178,3 +178,48 @@ def test_the_window_is_a_prefix_of_the_path_that_meets_the_explicit_rule():
     assert np.array_equal(res.delta_h[:2 * n + 1], np.concatenate([[0.0], np.repeat(d[:n], 2)]))
     with pytest.raises(ConfigError, match="window_force_fraction"):
         run_cohesive_quasi_static(build_wst_interface(lattice, g), AC, None, window_force_fraction=0.5)
+
+
+def _interface_wst(seed):
+    """Half the interface WST of 4.4.4 (100 x 110 mm, a = 28 mm, 2 mm disks of a seeded packing, about 740; the
+    default point's band, the AC at fixed contact values)."""
+    from dem.analysis.elastic import THESIS
+    from dem.analysis.wst_cohesive import e_over_ecmod
+    from dem.packing import generate_packing
+    from dem.specimens.wst_interface import InterfaceGeometry, build_wst_interface
+
+    pk = generate_packing(0.1, 0.11, 0.002, seed=seed, progress=False)
+    g = InterfaceGeometry(width=0.1, height=0.11, crack_length=0.028, w_i=0.002, groove_width=0.015,
+                          groove_depth=0.014, support_width=0.004)
+    ac = CohesiveMaterial(2.0e10, 4.3, 4.0e6, 4.0e6, 100.0, 0.5)
+    itf = CohesiveMaterial(8.0e5 / e_over_ecmod(1.0, THESIS), 1.0, 1.4e4, 1.4e4, 5.5, 0.5)
+    return build_wst_interface(pk.particles, g), ac, itf
+
+
+def test_closure_stalls_keep_the_load_ratio_the_plates_and_the_energy_accounts():
+    """Where the closure's descent stalls on a kink (a closed contact at delta_n = 0 that holds a nearly loose
+    particle), the solver accepts the stalled step's Newton point. Those states are consistent to within the
+    switch tolerance, not to rounding: the path keeps the load ratio, the plates' compression-only contacts
+    and Clapeyron's identity to about 1e-6, and the fracture account exactly."""
+    spec, ac, itf = _interface_wst(seed=2)
+    res = run_cohesive_quasi_static(spec, ac, itf, n_teeth=8, stop_fraction=0.02, stop_opening_factor=2.0,
+                                    window_force_fraction=0.4)
+    ru = res.rupture
+    assert ru.closure_stalls >= 5 and ru.n_events > 50 and res.stop_reason == "opening"
+    t = math.tan(WEDGE_HALF_ANGLE)
+    assert np.max(np.abs(res.path_force_v - t * res.path_force_h)) <= 1e-6 * res.f_max
+    assert np.max(np.abs(res.force_v - t * res.force_h)) <= 1e-6 * res.f_max
+    assert res.plate_fn_max.max() <= 1e-6 * np.abs(res.plate_fn_min).max()  # plates push, never pull
+    np.testing.assert_allclose(ru.energy_unit_before, ru.work_unit_before, rtol=1e-5)
+    assert res.fracture_energy == pytest.approx(res.contact_dissipation.sum(), rel=1e-12)
+
+
+def test_plates_that_do_not_press_on_the_groove_faces_end_with_an_error():
+    """On this packing the plates' starting contacts cannot hold F_v = F_h tan 7 deg (the unit opening gives
+    F_h = 0.2 N/m): the run stops with an error that says why and which solver forms the contacts, instead of
+    a run with F_h,max = 0."""
+    from dem.solver.implicit import SingularSystemError
+
+    spec, ac, itf = _interface_wst(seed=3)
+    with pytest.raises(SingularSystemError, match=r"do not hold the WST's load ratio.*after 0 event\(s\).*explicit"):
+        run_cohesive_quasi_static(spec, ac, itf, n_teeth=8)

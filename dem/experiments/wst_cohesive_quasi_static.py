@@ -60,6 +60,7 @@ from dem.experiments.wst_cohesive import (DEFAULT_PLATE_MU, WEDGE_HALF_ANGLE, Co
                                           cohesive_contacts, released_energy, resultant_height)
 from dem.laws import LINEAR
 from dem.laws.cohesive import DEFAULT_ENERGY_WIDTH, U_C
+from dem.solver.implicit import SingularSystemError
 from dem.solver.sequentially_linear import RuptureResult, SequentiallyLinear
 from dem.specimens.wst_interface import CohesiveSpecimen
 from dem.state import Contacts
@@ -79,6 +80,10 @@ MAX_CLOSURE_ITERATIONS = 400
 QS_TESTS = ("wst", "dtt")
 #: a plate particle and a specimen particle touch when their gap is <= this x the mean radius (rounding)
 TOUCH_GAP = 1e-9
+#: largest |F_v - F_h tan(phi / 2)| of an accepted unit solution, over |F_h| tan(phi / 2), before the run stops
+#: with an error: far above the closure's stalls (about 1e-7 of F_h,max), far below plates that do not load
+#: the groove faces (their pairs that touch at the start cannot hold the ratio)
+LOAD_RATIO_TOL = 1e-3
 
 
 @dataclass
@@ -261,14 +266,30 @@ def run_cohesive_quasi_static(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf:
         return (tan_w * force_h(sol0) - force_v(sol0)) / den if den != 0.0 else math.nan
 
     on_plate = np.arange(coh.m, contacts.m)
+    ratio_check = {"f_ref": None, "events": 0}  # the intact unit solution's F_h [N/m]; events since
     y_bottom = float(np.min(p.y - p.r))
     plate_y = [p.y[spec.left], p.y[spec.right]]
 
     def monitor(sol):
         """F_v, the height of the plates' F_h resultant (as the explicit run's y_load) and the largest normal
-        force of a plate contact (tension > 0; 0 when none is closed)."""
+        force of a plate contact (tension > 0; 0 when none is closed). An intact specimen that the unit opening
+        does not load (F_h <= 0), or a unit solution that misses F_v = F_h tan(phi / 2) by more than
+        LOAD_RATIO_TOL x tan(phi / 2) x the intact F_h, ends the run with an error."""
+        fh, fv = force_h(sol), force_v(sol)
+        if ratio_check["f_ref"] is None:  # the intact network's unit solution: the check's force scale
+            ratio_check["f_ref"] = fh
+        f_ref = ratio_check["f_ref"]
+        if not (f_ref > 0.0 and abs(fv - tan_w * fh) <= LOAD_RATIO_TOL * tan_w * f_ref):
+            raise SingularSystemError(
+                f"the plates do not hold the WST's load ratio: per metre of opening F_h = {fh:.6g} N, F_v = "
+                f"{fv:.6g} N (F_v / F_h must be tan(phi / 2) = {tan_w:.6g}; the intact specimen's F_h is "
+                f"{f_ref:.6g} N) after {ratio_check['events']} event(s). The plates' {plates.m} contacts are the pairs "
+                "that touch at the start, and these do not press on the groove faces as the test needs (a packing "
+                "whose groove faces the plates do not touch): the explicit solver (solver: explicit) forms the "
+                "contacts as the plates move")
+        ratio_check["events"] += 1
         y_load = resultant_height([sol.force[spec.left, 0], sol.force[spec.right, 0]], plate_y, y_bottom)
-        return {"force_v": force_v(sol), "y_load": y_load,
+        return {"force_v": fv, "y_load": y_load,
                 "plate_fn_max": float(np.max(sol.fn[on_plate], initial=0.0)),
                 "plate_fn_min": float(np.min(sol.fn[on_plate], initial=0.0))}
 
