@@ -257,18 +257,28 @@ def run_cohesive_quasi_static(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf:
     def force_h(sol):
         return 0.5 * (sol.reaction("left")[0] - sol.reaction("right")[0])
 
+    mix, monitor = _wst_mix_and_monitor(spec, force_h, tan_w, np.arange(coh.m, contacts.m)) if wst else (None, None)
+    res = sla.run(force_h, stop_fraction=stop_fraction, max_events=max_events, mix=mix, monitor=monitor,
+                  max_load_factor=delta_max,
+                  window=None if stop_opening_factor is None else (stop_opening_factor, window_force_fraction))
+    return _result(spec, contacts, res, coh.m, plates.m, n_teeth, wedge_half_angle, delta_max)
+
+
+def _wst_mix_and_monitor(spec: CohesiveSpecimen, force_h, tan_w, on_plate):
+    """The WST's mix (the weight of the vertical pattern that holds F_v = F_h tan(phi / 2)) and monitor of
+    :meth:`dem.solver.sequentially_linear.SequentiallyLinear.run`; force_h(sol) [N per unit opening], tan_w =
+    tan(phi / 2), on_plate: the plate contacts' indices."""
+    p = spec.particles
+    y_bottom = float(np.min(p.y - p.r))
+    plate_y = [p.y[spec.left], p.y[spec.right]]
+    ratio_check = {"f_ref": None, "events": 0}  # the intact unit solution's F_h [N/m]; events since
+
     def force_v(sol):
         return 0.5 * (sol.reaction("left")[1] + sol.reaction("right")[1])
 
     def mix(sol0, sol1):
-        """The weight of the vertical pattern that holds F_v = F_h tan(phi / 2)."""
         den = force_v(sol1) - tan_w * force_h(sol1)
         return (tan_w * force_h(sol0) - force_v(sol0)) / den if den != 0.0 else math.nan
-
-    on_plate = np.arange(coh.m, contacts.m)
-    ratio_check = {"f_ref": None, "events": 0}  # the intact unit solution's F_h [N/m]; events since
-    y_bottom = float(np.min(p.y - p.r))
-    plate_y = [p.y[spec.left], p.y[spec.right]]
 
     def monitor(sol):
         """F_v, the height of the plates' F_h resultant (as the explicit run's y_load) and the largest normal
@@ -283,21 +293,17 @@ def run_cohesive_quasi_static(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf:
             raise SingularSystemError(
                 f"the plates do not hold the WST's load ratio: per metre of opening F_h = {fh:.6g} N, F_v = "
                 f"{fv:.6g} N (F_v / F_h must be tan(phi / 2) = {tan_w:.6g}; the intact specimen's F_h is "
-                f"{f_ref:.6g} N) after {ratio_check['events']} event(s). The plates' {plates.m} contacts are the pairs "
-                "that touch at the start, and these do not press on the groove faces as the test needs (a packing "
-                "whose groove faces the plates do not touch): the explicit solver (solver: explicit) forms the "
-                "contacts as the plates move")
+                f"{f_ref:.6g} N) after {ratio_check['events']} event(s). The plates' {on_plate.size} contacts are "
+                "the pairs that touch at the start, and these do not press on the groove faces as the test needs "
+                "(a packing whose groove faces the plates do not touch): the explicit solver (solver: explicit) "
+                "forms the contacts as the plates move")
         ratio_check["events"] += 1
         y_load = resultant_height([sol.force[spec.left, 0], sol.force[spec.right, 0]], plate_y, y_bottom)
         return {"force_v": fv, "y_load": y_load,
                 "plate_fn_max": float(np.max(sol.fn[on_plate], initial=0.0)),
                 "plate_fn_min": float(np.min(sol.fn[on_plate], initial=0.0))}
 
-    res = sla.run(force_h, stop_fraction=stop_fraction, max_events=max_events, mix=mix if wst else None,
-                  monitor=monitor if wst else None,
-                  max_load_factor=delta_max,
-                  window=None if stop_opening_factor is None else (stop_opening_factor, window_force_fraction))
-    return _result(spec, contacts, res, coh.m, plates.m, n_teeth, wedge_half_angle, delta_max)
+    return mix, monitor
 
 
 def window(res: RuptureResult, stop_opening_factor=None, window_force_fraction=None) -> RuptureResult:
