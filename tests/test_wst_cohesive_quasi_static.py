@@ -200,10 +200,12 @@ def test_closure_stalls_keep_the_load_ratio_the_plates_and_the_energy_accounts()
     """Where the closure's descent stalls on a kink (a closed contact at delta_n = 0 that holds a nearly loose
     particle), the solver accepts the stalled step's Newton point. Those states are consistent to within the
     switch tolerance, not to rounding: the path keeps the load ratio, the plates' compression-only contacts
-    and Clapeyron's identity to about 1e-6, and the fracture account exactly."""
+    and Clapeyron's identity to about 1e-6, and the fracture account exactly. The stalls arise from errors
+    near SWITCH_TOL in the solves: a coarser preconditioner and tolerance (1e-10, not the defaults) make them
+    here."""
     spec, ac, itf = _interface_wst(seed=2)
     res = run_cohesive_quasi_static(spec, ac, itf, n_teeth=8, stop_fraction=0.02, stop_opening_factor=2.0,
-                                    window_force_fraction=0.4)
+                                    window_force_fraction=0.4, regularisation=1e-10, cg_rtol=1e-10)
     ru = res.rupture
     assert ru.closure_stalls >= 5 and ru.n_events > 50 and res.stop_reason == "opening"
     t = math.tan(WEDGE_HALF_ANGLE)
@@ -215,11 +217,12 @@ def test_closure_stalls_keep_the_load_ratio_the_plates_and_the_energy_accounts()
 
 
 def test_plates_that_do_not_press_on_the_groove_faces_end_with_an_error():
-    """On this packing the plates' starting contacts cannot hold F_v = F_h tan 7 deg (the unit opening gives
-    F_h = 0.2 N/m): the run stops with an error that says why and which solver forms the contacts, instead of
-    a run with F_h,max = 0."""
+    """On this packing the plates' starting contacts do not press on the groove faces (the unit opening gives
+    F_h of order 1e-2 N/m, against some 1e7 N/m on the other seeds): the run stops with an error that says why
+    and which solver forms the contacts, instead of a run with F_h,max = 0."""
     from dem.solver.implicit import SingularSystemError
 
     spec, ac, itf = _interface_wst(seed=3)
-    with pytest.raises(SingularSystemError, match=r"do not hold the WST's load ratio.*after 0 event\(s\).*explicit"):
+    with pytest.raises(SingularSystemError, match=r"does not load the intact WST: F_h = \S+ N per metre of opening "
+                                                  r"\(its contacts' median k_n: \S+ N/m\).*solver: explicit"):
         run_cohesive_quasi_static(spec, ac, itf, n_teeth=8)

@@ -76,7 +76,7 @@ def run_dataset_quasi_static(res, spec, g, ac, itf=None, ratio=None, *, test="ws
         "energy_width": energy_width, "n_teeth": res.n_teeth, "wedge_half_angle": res.wedge_half_angle,
         "n_events": int(ru.n_events), "n_solves": int(ru.n_solves), "n_factorisations": int(ru.n_factorisations),
         "cg_iterations": int(ru.cg_iterations), "closure_iterations": int(ru.closure_iterations),
-        "closure_stalls": int(ru.closure_stalls),
+        "closure_stalls": int(ru.closure_stalls), "n_floor_solves": int(ru.n_floor_solves),
     }
     if itf is not None:
         attrs.update({"title": "Cohesive wedge-splitting test with an interface (thesis 4.4), quasi-static solver",

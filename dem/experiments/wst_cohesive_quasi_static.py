@@ -84,6 +84,10 @@ TOUCH_GAP = 1e-9
 #: with an error: far above the closure's stalls (about 1e-7 of F_h,max), far below plates that do not load
 #: the groove faces (their pairs that touch at the start cannot hold the ratio)
 LOAD_RATIO_TOL = 1e-3
+#: smallest F_h per metre of opening of the intact WST, over the median contact k_n: a specimen that the plates
+#: load is about as stiff as its contacts (about 0.1-1 x k_n); far below, the plates' starting contacts do not
+#: press on the groove faces
+LOAD_STIFFNESS_TOL = 1e-6
 
 
 @dataclass
@@ -257,17 +261,26 @@ def run_cohesive_quasi_static(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf:
     def force_h(sol):
         return 0.5 * (sol.reaction("left")[0] - sol.reaction("right")[0])
 
-    mix, monitor = _wst_mix_and_monitor(spec, force_h, tan_w, np.arange(coh.m, contacts.m)) if wst else (None, None)
+    mix, monitor, intact = (_wst_mix_and_monitor(spec, force_h, tan_w, np.arange(coh.m, contacts.m),
+                                                 float(np.median(coh.kn))) if wst else (None, None, {}))
     res = sla.run(force_h, stop_fraction=stop_fraction, max_events=max_events, mix=mix, monitor=monitor,
                   max_load_factor=delta_max,
                   window=None if stop_opening_factor is None else (stop_opening_factor, window_force_fraction))
+    if res.n_events == 0:
+        load = f" (the unit opening gives F_h = {intact['f_ref']:.6g} N per metre)" if intact.get("f_ref") else ""
+        raise SingularSystemError(
+            f"no contact of the {test.upper()} reached its strength up to delta_max = {delta_max:.6g} m{load}: the "
+            f"specimen is not loaded as the test needs. A WST's plate contacts are the pairs that touch at the start "
+            f"({plates.m} here); plates that do not press on the groove faces need the explicit solver "
+            f"(solver: explicit), which forms the contacts as the plates move")
     return _result(spec, contacts, res, coh.m, plates.m, n_teeth, wedge_half_angle, delta_max)
 
 
-def _wst_mix_and_monitor(spec: CohesiveSpecimen, force_h, tan_w, on_plate):
+def _wst_mix_and_monitor(spec: CohesiveSpecimen, force_h, tan_w, on_plate, kn_median):
     """The WST's mix (the weight of the vertical pattern that holds F_v = F_h tan(phi / 2)) and monitor of
-    :meth:`dem.solver.sequentially_linear.SequentiallyLinear.run`; force_h(sol) [N per unit opening], tan_w =
-    tan(phi / 2), on_plate: the plate contacts' indices."""
+    :meth:`dem.solver.sequentially_linear.SequentiallyLinear.run`, and the monitor's record (``f_ref``: F_h of
+    the intact unit solution [N per m of opening]; ``events``); force_h(sol) [N per unit opening], tan_w =
+    tan(phi / 2), on_plate: the plate contacts' indices, kn_median: the specimen contacts' median k_n [N/m]."""
     p = spec.particles
     y_bottom = float(np.min(p.y - p.r))
     plate_y = [p.y[spec.left], p.y[spec.right]]
@@ -283,13 +296,20 @@ def _wst_mix_and_monitor(spec: CohesiveSpecimen, force_h, tan_w, on_plate):
     def monitor(sol):
         """F_v, the height of the plates' F_h resultant (as the explicit run's y_load) and the largest normal
         force of a plate contact (tension > 0; 0 when none is closed). An intact specimen that the unit opening
-        does not load (F_h <= 0), or a unit solution that misses F_v = F_h tan(phi / 2) by more than
-        LOAD_RATIO_TOL x tan(phi / 2) x the intact F_h, ends the run with an error."""
+        does not load (F_h <= LOAD_STIFFNESS_TOL x kn_median per metre), or a unit solution that misses
+        F_v = F_h tan(phi / 2) by more than LOAD_RATIO_TOL x tan(phi / 2) x the intact F_h, ends the run with
+        an error."""
         fh, fv = force_h(sol), force_v(sol)
         if ratio_check["f_ref"] is None:  # the intact network's unit solution: the check's force scale
             ratio_check["f_ref"] = fh
         f_ref = ratio_check["f_ref"]
-        if not (f_ref > 0.0 and abs(fv - tan_w * fh) <= LOAD_RATIO_TOL * tan_w * f_ref):
+        if not f_ref > LOAD_STIFFNESS_TOL * kn_median:
+            raise SingularSystemError(
+                f"the unit opening of the plates does not load the intact WST: F_h = {f_ref:.6g} N per metre of "
+                f"opening (its contacts' median k_n: {kn_median:.6g} N/m). The plates' {on_plate.size} contacts are the pairs that touch at the start, and these do "
+                "not press on the groove faces (a packing whose groove faces the plates do not touch): the explicit "
+                "solver (solver: explicit) forms the contacts as the plates move")
+        if not abs(fv - tan_w * fh) <= LOAD_RATIO_TOL * tan_w * f_ref:
             raise SingularSystemError(
                 f"the plates do not hold the WST's load ratio: per metre of opening F_h = {fh:.6g} N, F_v = "
                 f"{fv:.6g} N (F_v / F_h must be tan(phi / 2) = {tan_w:.6g}; the intact specimen's F_h is "
@@ -303,7 +323,7 @@ def _wst_mix_and_monitor(spec: CohesiveSpecimen, force_h, tan_w, on_plate):
                 "plate_fn_max": float(np.max(sol.fn[on_plate], initial=0.0)),
                 "plate_fn_min": float(np.min(sol.fn[on_plate], initial=0.0))}
 
-    return mix, monitor
+    return mix, monitor, ratio_check
 
 
 def window(res: RuptureResult, stop_opening_factor=None, window_force_fraction=None) -> RuptureResult:

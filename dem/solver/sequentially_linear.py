@@ -93,8 +93,13 @@ Mechanisms and singular systems. The only load is prescribed displacements, so `
 is always consistent (for a positive semi-definite K the range of K_fp lies in that of K_ff): a mechanism
 (a disk free to roll about its last bond, a thread of three disks held by two bonds, which the 20,622-disk
 cracked plate has at its free edges before any break) has solutions, all with the same contact forces.
-The kept factorisation, used only as the preconditioner, is that of ``K_ff + REGULARISATION x (mean
-diagonal) x I`` (always regular); conjugate gradients on K_ff itself give the solution, to ``cg_rtol``.
+The kept factorisation, used only as the preconditioner, is that of ``K_ff + regularisation x (mean
+diagonal) x I`` (always regular; ``regularisation`` defaults to REGULARISATION); conjugate gradients on K_ff
+itself give the solution, to ``cg_rtol`` (CG_RTOL, or CG_RTOL_FLOOR where an ill-conditioned K_ff does not
+allow it). The regularisation and the tolerance set how exactly the contact forces are solved: at 1e-10 both,
+the solves left errors near SWITCH_TOL in the contact forces, which made the closure's descent stall at
+kinks and forced new factorisations (on the thesis-scale interface WST: 34 stalls and 103 factorisations in
+2,108 events, against none and 28 at 1e-12 both).
 A solve whose CG does not converge on a fresh factorisation, or whose residual exceeds
 :data:`dem.solver.implicit.RESIDUAL_TOL`, raises :class:`dem.solver.implicit.SingularSystemError`:
 never a silent NaN.
@@ -131,7 +136,13 @@ from dem.state import Contacts, Particles
 CLOSURES = ("normal", "stick", "none")
 TOOTH_CRITERIA = ("energy", "displacement", "law")
 #: the preconditioner factorises K_ff + REGULARISATION x (mean diagonal) x I (module docstring)
-REGULARISATION = 1e-10
+REGULARISATION = 1e-12
+#: relative residual |K_ff u - b| / |b| at which CG stops: the near-mechanisms of a softened network amplify
+#: a residual into the energy account (Clapeyron's identity to about 1e4 x it)
+CG_RTOL = 1e-12
+#: where CG cannot reach cg_rtol on a fresh factorisation (the rounding floor of an ill-conditioned K_ff), it
+#: is solved again to this relative residual before the solve fails (counted in ``n_floor_solves``)
+CG_RTOL_FLOOR = 1e-10
 #: a contact switches (closure) only for |kn delta_n| above this x the largest |fn| of the first unit solution
 SWITCH_TOL = 1e-9
 #: the closure's descent is at the minimum to rounding when a full Newton step lowers the energy by less than
@@ -529,7 +540,7 @@ class RuptureResult:
     peak_force [N], peak_index; detached: particles removed (lost every load path), with the event they
     went at (-1: before the first); counters: n_solves (linear solves, closure repeats included),
     n_factorisations, cg_iterations, closure_iterations, closure_stalls (descents accepted at a stall: module
-    docstring, "Closure"), wall_s, cpu_s (process CPU time) [s];
+    docstring, "Closure"), n_floor_solves (solves at CG_RTOL_FLOOR), wall_s, cpu_s (process CPU time) [s];
     stopped_by: "stop_fraction" | "unloaded" | "max_events" | "max_load_factor" | "closure_cycle" |
     "closure_no_opening" (:class:`ClosureCycle`, :class:`ClosureNoOpening`: the path ends before the event
     whose contact states found no consistent set; why in stop_message, "" otherwise);
@@ -567,6 +578,7 @@ class RuptureResult:
     cg_iterations: int = 0
     closure_iterations: int = 0
     closure_stalls: int = 0
+    n_floor_solves: int = 0
     wall_s: float = 0.0
     cpu_s: float = 0.0
     closure: str = "normal"
@@ -621,7 +633,8 @@ class SequentiallyLinear:
     closure: "normal" | "stick" | "none" (broken contacts in compression); refactor_iters: CG iterations
     of one solve beyond which a new factorisation is made; max_columns: stiffness changes (columns of the
     low-rank correction, 2 per broken bond) kept before a new factorisation; cg_rtol: relative residual
-    of the solves; l_ref: as :class:`dem.solver.implicit.QuasiStaticSolver`; max_closure_iterations: repeats
+    of the solves; regularisation: of the preconditioner's factorisation, x the mean diagonal (module
+    docstring); l_ref: as :class:`dem.solver.implicit.QuasiStaticSolver`; max_closure_iterations: repeats
     of a solve (Newton steps of the closure) while contacts change state (more ends the path,
     "closure_cycle");
     n_teeth: saw-tooth teeth of a cohesive contact; tooth_criterion: when a cohesive contact reaches the
@@ -643,8 +656,8 @@ class SequentiallyLinear:
     """
 
     def __init__(self, particles: Particles, contacts: Contacts, *, closure="normal", refactor_iters=8,
-                 max_columns=160, cg_rtol=1e-10, l_ref=None, max_closure_iterations=50, n_teeth=32,
-                 tooth_criterion="energy", tooth_peaks="band"):
+                 max_columns=160, cg_rtol=CG_RTOL, l_ref=None, max_closure_iterations=50, n_teeth=32,
+                 tooth_criterion="energy", tooth_peaks="band", regularisation=REGULARISATION):
         if closure not in CLOSURES:
             raise ConfigError(f"closure = {closure!r}; allowed: {', '.join(CLOSURES)}")
         if tooth_criterion not in TOOTH_CRITERIA:
@@ -684,6 +697,9 @@ class SequentiallyLinear:
             raise ConfigError(f"refactor_iters = {refactor_iters!r}; it must be >= 1")
         if int(max_columns) < 2:
             raise ConfigError(f"max_columns = {max_columns!r}; it must be >= 2")
+        if not (isinstance(regularisation, (int, float)) and 0 < regularisation < 1):
+            raise ConfigError(f"regularisation = {regularisation!r}; allowed: 0 < regularisation < 1")
+        self.regularisation = float(regularisation)
         self.p = particles
         self.bonds = contacts
         self.m = contacts.m
@@ -848,10 +864,10 @@ class SequentiallyLinear:
 
     # ------------------------------------------------------------------ solves
     def _factorise(self):
-        """Factorise K_ff + REGULARISATION x (mean diagonal) x I, the preconditioner (module docstring)."""
+        """Factorise K_ff + regularisation x (mean diagonal) x I, the preconditioner (module docstring)."""
         self._data[:] = self._assemble()  # a fresh sum: no drift of the in-place updates
         reg = self._data.copy()
-        reg[self._diag_pos] += REGULARISATION * self._unit
+        reg[self._diag_pos] += self.regularisation * self._unit
         k_reg = self._matrix(reg)
         try:
             fact = BlockLDL.factorise(self.qs.block_pattern(k_reg), k_reg)
@@ -901,6 +917,10 @@ class SequentiallyLinear:
             maxiter = max(4 * self.refactor_iters, 50)
             u_f, it = pcg(k_ff.dot, self._prec.solve, rhs, None, tol, maxiter)
             self.cg_iterations += it
+            if u_f is None and self.cg_rtol < CG_RTOL_FLOOR:  # at the rounding floor of an ill-conditioned K_ff
+                u_f, it = pcg(k_ff.dot, self._prec.solve, rhs, None, CG_RTOL_FLOOR * bnorm, maxiter)
+                self.cg_iterations += it
+                self.n_floor_solves += 1
             if u_f is None:
                 raise SingularSystemError(
                     f"conjugate gradients do not converge in {maxiter} iterations on a fresh factorisation "
@@ -957,9 +977,7 @@ class SequentiallyLinear:
                     raise ClosureNoOpening(f"closure: the minimum-energy state of the load has no opening "
                                            f"(weight of pattern 0: {xb[0]!r}) after {len(self._ev['lam'])} "
                                            f"event(s)")
-                u = ub / xb[0]
-                self._r = float(xb[1] / xb[0])
-                return (u, u[self._free]) + self._contact_terms(u)
+                return self._accept(ub, xb)
             self.closure_iterations += 1
             if ua is None:
                 ua, xa, dna, dsa = ub, xb, dnb, dsb
@@ -969,9 +987,7 @@ class SequentiallyLinear:
                     e_a = self._closure_energy(dna, dsa)
                     if self._closure_energy(dnb, dsb) >= e_a - STALL_RTOL * abs(e_a):
                         self.closure_stalls += 1
-                        u = ub / xb[0]
-                        self._r = float(xb[1] / xb[0])
-                        return (u, u[self._free]) + self._contact_terms(u)
+                        return self._accept(ub, xb)
                 ua = ua + t * (ub - ua)
                 xa = xa + t * (xb - xa)
                 dna = dna + t * (dnb - dna)
@@ -981,6 +997,14 @@ class SequentiallyLinear:
                 self._set_scale(c, sn, ss)
         raise ClosureCycle(f"closure: the contact states still change after {self.max_closure_iterations} "
                            f"Newton steps of decreasing energy ({len(self._ev['lam'])} event(s))")
+
+    def _accept(self, ub, xb):
+        """The unit solution (u, u_f, dn, ds, fn, fs) of a Newton point ub with pattern weights xb (one pattern:
+        xb = (1,); two: the weight of pattern 1 per unit of pattern 0 is kept as the mix, ``_r``)."""
+        u = ub / xb[0]
+        if xb.size > 1:
+            self._r = float(xb[1] / xb[0])
+        return (u, u[self._free]) + self._contact_terms(u)
 
     def _state_solve(self):
         """The Newton point of the current contact states: (u_b [3n], x_b (weights of the patterns), u_f, sol)
@@ -1223,7 +1247,7 @@ class SequentiallyLinear:
         self._prec = None
         self._pending = []
         self.n_solves = self.n_factorisations = self.cg_iterations = self.closure_iterations = 0
-        self.closure_stalls = 0
+        self.closure_stalls = self.n_floor_solves = 0
         self._unit = 1.0
         self._k_norm = 0.0
         self._data = self._assemble()
@@ -1434,7 +1458,8 @@ class SequentiallyLinear:
             detached_particles=np.asarray(self._detached, np.int64),
             detached_event=np.asarray(self._detached_event, np.int64), n_solves=self.n_solves,
             n_factorisations=self.n_factorisations, cg_iterations=self.cg_iterations,
-            closure_iterations=self.closure_iterations, closure_stalls=self.closure_stalls, wall_s=wall,
+            closure_iterations=self.closure_iterations, closure_stalls=self.closure_stalls,
+            n_floor_solves=self.n_floor_solves, wall_s=wall,
             closure=self.closure,
             event_damage=np.asarray(ev["dmg"], np.float64), mix_before=arr["rb"], mix_after=arr["ra"],
             monitor_before=monitored(ev["mb"]), monitor_after=monitored(ev["ma"]))
