@@ -80,14 +80,18 @@ MAX_CLOSURE_ITERATIONS = 400
 QS_TESTS = ("wst", "dtt")
 #: a plate particle and a specimen particle touch when their gap is <= this x the mean radius (rounding)
 TOUCH_GAP = 1e-9
-#: largest |F_v - F_h tan(phi / 2)| of an accepted unit solution, over |F_h| tan(phi / 2), before the run stops
-#: with an error: far above the closure's stalls (about 1e-7 of F_h,max), far below plates that do not load
-#: the groove faces (their pairs that touch at the start cannot hold the ratio)
+#: largest |F_v - F_h tan(phi / 2)| of an accepted unit solution, over tan(phi / 2) x the intact unit solution's
+#: F_h, before the run stops with an error: far above the closure's stalls (about 1e-7 of F_h,max), far below
+#: plates that do not load the groove faces (their pairs that touch at the start cannot hold the ratio)
 LOAD_RATIO_TOL = 1e-3
 #: smallest F_h per metre of opening of the intact WST, over the median contact k_n: a specimen that the plates
 #: load is about as stiff as its contacts (about 0.1-1 x k_n); far below, the plates' starting contacts do not
 #: press on the groove faces
 LOAD_STIFFNESS_TOL = 1e-6
+#: what a WST whose plates do not load it needs (the end of the errors that say so)
+PLATES_HINT = ("the plates' contacts are the pairs that touch at the start ({n} here), and these do not press on "
+               "the groove faces as the test needs (a packing whose groove faces the plates do not touch): the "
+               "explicit solver (solver: explicit) forms the contacts as the plates move")
 
 
 @dataclass
@@ -270,9 +274,7 @@ def run_cohesive_quasi_static(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf:
         load = f" (the unit opening gives F_h = {intact['f_ref']:.6g} N per metre)" if intact.get("f_ref") else ""
         raise SingularSystemError(
             f"no contact of the {test.upper()} reached its strength up to delta_max = {delta_max:.6g} m{load}: the "
-            f"specimen is not loaded as the test needs. A WST's plate contacts are the pairs that touch at the start "
-            f"({plates.m} here); plates that do not press on the groove faces need the explicit solver "
-            f"(solver: explicit), which forms the contacts as the plates move")
+            f"specimen is not loaded as the test needs" + (f"; {PLATES_HINT.format(n=plates.m)}" if wst else ""))
     return _result(spec, contacts, res, coh.m, plates.m, n_teeth, wedge_half_angle, delta_max)
 
 
@@ -306,17 +308,12 @@ def _wst_mix_and_monitor(spec: CohesiveSpecimen, force_h, tan_w, on_plate, kn_me
         if not f_ref > LOAD_STIFFNESS_TOL * kn_median:
             raise SingularSystemError(
                 f"the unit opening of the plates does not load the intact WST: F_h = {f_ref:.6g} N per metre of "
-                f"opening (its contacts' median k_n: {kn_median:.6g} N/m). The plates' {on_plate.size} contacts are the pairs that touch at the start, and these do "
-                "not press on the groove faces (a packing whose groove faces the plates do not touch): the explicit "
-                "solver (solver: explicit) forms the contacts as the plates move")
+                f"opening (its contacts' median k_n: {kn_median:.6g} N/m); {PLATES_HINT.format(n=on_plate.size)}")
         if not abs(fv - tan_w * fh) <= LOAD_RATIO_TOL * tan_w * f_ref:
             raise SingularSystemError(
                 f"the plates do not hold the WST's load ratio: per metre of opening F_h = {fh:.6g} N, F_v = "
                 f"{fv:.6g} N (F_v / F_h must be tan(phi / 2) = {tan_w:.6g}; the intact specimen's F_h is "
-                f"{f_ref:.6g} N) after {ratio_check['events']} event(s). The plates' {on_plate.size} contacts are "
-                "the pairs that touch at the start, and these do not press on the groove faces as the test needs "
-                "(a packing whose groove faces the plates do not touch): the explicit solver (solver: explicit) "
-                "forms the contacts as the plates move")
+                f"{f_ref:.6g} N) after {ratio_check['events']} event(s); {PLATES_HINT.format(n=on_plate.size)}")
         ratio_check["events"] += 1
         y_load = resultant_height([sol.force[spec.left, 0], sol.force[spec.right, 0]], plate_y, y_bottom)
         return {"force_v": fv, "y_load": y_load,
