@@ -141,6 +141,20 @@ def test_released_energy_identities_on_a_small_plate(small_plate):
     assert r.peak_force == pytest.approx(float(np.max(r.envelope_force_before)), rel=1e-12)
 
 
+def test_a_tolerance_cg_cannot_reach_falls_back_to_the_floor(small_plate):
+    """A CG tolerance that no solve can reach (0: an exact residual) is not met on a fresh factorisation, as
+    the rounding floor of an ill-conditioned stiffness is not: every solve is repeated at CG_RTOL_FLOOR
+    (counted), and the path is the default tolerance's."""
+    from dem.experiments.tension_quasi_static import uniaxial_tension_quasi_static
+
+    pk, res = small_plate
+    floor = uniaxial_tension_quasi_static(pk.particles, pk.width, pk.height, e_cmod=2e10, k_ratio=3.5, fn_max=7.2e3,
+                                          fs_max=7.2e3, half_crack=0.002, cg_rtol=0.0)
+    assert res.rupture.n_floor_solves == 0 and 0 < floor.rupture.n_floor_solves <= floor.rupture.n_solves
+    assert floor.rupture.n_events == res.rupture.n_events
+    assert floor.sigma_max == pytest.approx(res.sigma_max, rel=1e-8)
+
+
 def test_lost_load_path_search_matches_brute_force():
     rng = np.random.default_rng(7)
     for trial in range(12):
