@@ -181,18 +181,20 @@ def test_the_window_is_a_prefix_of_the_path_that_meets_the_explicit_rule():
 
 
 def _interface_wst(seed):
-    """Half the interface WST of 4.4.4 (100 x 110 mm, a = 28 mm, 2 mm disks of a seeded packing, about 740; the
-    default point's band, the AC at fixed contact values)."""
+    """Half the interface WST of the rupture bench's case (dem.bench.RUPTURE_WST_CASE, the default point of 4.4.4:
+    100 x 110 mm, a = 28 mm, 2 mm disks of a seeded packing, about 740; its band and its AC contact values)."""
     from dem.analysis.elastic import THESIS
     from dem.analysis.wst_cohesive import e_over_ecmod
+    from dem.bench import RUPTURE_WST_CASE as wc
     from dem.packing import generate_packing
     from dem.specimens.wst_interface import InterfaceGeometry, build_wst_interface
 
-    pk = generate_packing(0.1, 0.11, 0.002, seed=seed, progress=False)
-    g = InterfaceGeometry(width=0.1, height=0.11, crack_length=0.028, w_i=0.002, groove_width=0.015,
-                          groove_depth=0.014, support_width=0.004)
-    ac = CohesiveMaterial(2.0e10, 4.3, 4.0e6, 4.0e6, 100.0, 0.5)
-    itf = CohesiveMaterial(8.0e5 / e_over_ecmod(1.0, THESIS), 1.0, 1.4e4, 1.4e4, 5.5, 0.5)
+    pk = generate_packing(0.5 * wc["width"], 0.5 * wc["height"], wc["r_mean"], seed=seed, progress=False)
+    g = InterfaceGeometry(**{k: 0.5 * wc[k] for k in ("width", "height", "crack_length", "groove_width",
+                                                      "groove_depth", "support_width")}, w_i=wc["w_i"])
+    ac = CohesiveMaterial(wc["ac_e_cmod"], wc["ac_k_ratio"], wc["ac_sigma"], wc["ac_sigma"], wc["ac_g_c"], wc["mu"])
+    itf = CohesiveMaterial(wc["int_E"] / e_over_ecmod(wc["int_k_ratio"], THESIS), wc["int_k_ratio"], wc["int_sigma"],
+                           wc["int_sigma"], wc["int_g_c"], wc["mu"])
     return build_wst_interface(pk.particles, g), ac, itf
 
 
