@@ -13,7 +13,8 @@ For each saved state k, two unstructured grids on the same points (the particle 
 Both carry field data ``step``, ``time`` [s], ``is_peak``, ``is_end``, ``seed`` and ``provenance_json``
 (the UTF-8 bytes of the run's provenance as JSON: config, seed, versions, git commit). ``particles.pvd`` and
 ``contacts.pvd`` collect them by time (the state's simulated time [s]); ``provenance.json`` beside them holds
-the run's provenance, the exporter's and the list of states. Every file is written to a temporary name and
+the run's provenance, the exporter's and the list of states. A quasi-static run has no time (its states' time
+is NaN): its collections are ordered by the states' step, the event index. Every file is written to a temporary name and
 renamed (:func:`dem.io.atomic_path`); the same run gives the same bytes.
 """
 from __future__ import annotations
@@ -94,6 +95,7 @@ def export(states: States, run_attrs: dict, outdir, run_name: str = "run", expor
     prov = {k: (v.item() if isinstance(v, np.generic) else v) for k, v in run_attrs.items() if k in PROVENANCE_KEYS}
     prov_bytes = np.frombuffer(json.dumps(prov, sort_keys=True).encode(), np.uint8)
     seed = int(prov.get("seed", -1))
+    timeless = any(not np.isfinite(s.time) for s in states.states)  # a quasi-static run: its steps are events
     written, entries = [], {"particles": [], "contacts": []}
     for k, s in enumerate(states.states):
         field = {"step": np.array([s.step], np.int64), "time": np.array([s.time]),
@@ -104,7 +106,7 @@ def export(states: States, run_attrs: dict, outdir, run_name: str = "run", expor
             with atomic_path(out / name) as tmp:
                 meshio.write(tmp, _mesh(states, k, kind), file_format="vtu")
                 _with_field_data(tmp, field)
-            entries[kind].append((s.time, name))
+            entries[kind].append((float(s.step) if timeless else s.time, name))
             written.append(out / name)
     comment = (f"dem export-vtk of {run_name}: seed {seed}, git commit {prov.get('git_commit', 'unknown')}, "
                f"dem {prov.get('dem_version', '?')}, meshio {meshio.__version__}; provenance.json beside this file")

@@ -37,8 +37,9 @@ def wst_run(tmp_path_factory):
     return d
 
 
-def check_export(run, out):
-    """Export ``run`` into ``out``; every VTU file read back with meshio equals the run's saved states."""
+def check_export(run, out, quasi_static=False):
+    """Export ``run`` into ``out``; every VTU file read back with meshio equals the run's saved states. A
+    quasi-static run's state of event k is the point just before that event's break (broken: the events < k)."""
     assert main(["export-vtk", str(run), "--out", str(out)]) == 0
     with xr.open_dataset(run, engine="h5netcdf") as ds:
         d = {k: ds[k].values for k in ds.variables if k.startswith(("state_", "particle_", "break_"))}
@@ -77,7 +78,8 @@ def check_export(run, out):
         broken = con.cell_data_dict["broken"]["line"]
         n_broken.append(np.count_nonzero(broken))
         if "break_step" in d:
-            assert n_broken[-1] == np.count_nonzero(d["break_step"] <= d["state_step"][k])
+            before = d["break_step"] < d["state_step"][k] if quasi_static else d["break_step"] <= d["state_step"][k]
+            assert n_broken[-1] == np.count_nonzero(before)
         assert np.all(con.cell_data_dict["damage"]["line"][broken == 1] == 1.0)
     end = int(np.nonzero(d["state_is_end"])[0][0])
     assert np.all(np.diff(n_broken) >= 0) and n_broken[end] == d["break_x"].size > 0
@@ -159,3 +161,82 @@ def test_bad_input_names_the_key(plate_run, tmp_path, capsys):
     assert main(["export-vtk", str(tmp_path / "old.nc"), "--out", str(tmp_path / "v")]) == 2
     err = capsys.readouterr().err
     assert "no such file" in err and "no saved states" in err and not (tmp_path / "v").exists()
+
+
+# ----------------------------------------------------------------------------- quasi-static runs
+@pytest.fixture(scope="module")
+def plate_qs_run(plate_run):
+    args = [a for a in PLATE if a not in ("--velocity", "0.05")]
+    assert main(["cracked-plate", "--packing", str(plate_run / "p.h5"), *args, "--solver", "quasi-static",
+                 "--out", str(plate_run / "qs.nc")]) == 0
+    return plate_run / "qs.nc"
+
+
+def test_quasi_static_plate_states_are_the_equilibrium_at_the_peak_and_the_end(plate_qs_run, tmp_path):
+    """The states of a quasi-static plate: the peak event's equilibrium (the path's largest stress, before its
+    break) and the envelope's last point; no time (NaN), the event index as step and ParaView's time. Their
+    forces are the linear network's of their own positions: an intact bond carries kn x its normal opening
+    (eq 3.5, small displacements), to rounding."""
+    d = check_export(plate_qs_run, tmp_path / "vtk", quasi_static=True)
+    with xr.open_dataset(plate_qs_run, engine="h5netcdf") as ds:
+        stress = ds["stress"].values
+        e_cmod, t, n_events = float(ds.attrs["e_cmod"]), float(ds.attrs["thickness"]), int(ds.sizes["break"])
+        sigma_max = float(ds["sigma_max"].values)
+    assert d["state_is_peak"].tolist() == [1, 0] and d["state_is_end"].tolist() == [0, 1]
+    assert np.all(np.isnan(d["state_time"]))
+    peak = 0
+    # the peak state is the envelope point just before the peak event (record 1 + 2 k), the end the last point
+    assert d["state_record"][peak] == 1 + 2 * d["state_step"][peak] and d["state_record"][1] == stress.size - 1
+    assert stress[d["state_record"][peak]] >= 0.999 * sigma_max
+    pvd = (tmp_path / "vtk" / "contacts.pvd").read_text()
+    assert f'timestep="{float(d["state_step"][1])!r}"' in pvd
+    sl = slice(0, d["state_contact_count"][peak])
+    i, j = d["state_contact_i"][sl], d["state_contact_j"][sl]
+    x, y, r = d["state_x"][peak], d["state_y"][peak], d["particle_r"]
+    x0, y0 = d["particle_x0"], d["particle_y0"]
+    intact = (d["state_contact_law"][sl] == 1) & (d["state_contact_broken"][sl] == 0)
+    kn = e_cmod * t * 2 * np.minimum(r[i], r[j]) / (r[i] + r[j])
+    nx, ny = x0[j] - x0[i], y0[j] - y0[i]
+    ln = np.hypot(nx, ny)
+    opening = ((x[j] - x0[j] - x[i] + x0[i]) * nx + (y[j] - y0[j] - y[i] + y0[i]) * ny) / ln
+    fn = d["state_contact_fn"][sl]
+    assert intact.sum() > 0.9 * intact.size
+    np.testing.assert_allclose(fn[intact], kn[intact] * opening[intact], rtol=1e-6,
+                               atol=1e-9 * np.max(np.abs(fn)))
+    assert n_events > 0
+
+
+@pytest.fixture(scope="module")
+def wst_qs_run(wst_run):
+    drop = {"--v-h": 1, "--record-every": 1}
+    args, skip = [], 0
+    for a in WST:
+        if skip:
+            skip -= 1
+        elif a in drop:
+            skip = drop[a]
+        else:
+            args.append(a)
+    assert main(["wst-cohesive", "--packing", str(wst_run / "p.h5"), *args, "--solver", "quasi-static",
+                 "--n-teeth", "8", "--out", str(wst_run / "qs.nc")]) == 0
+    return wst_run / "qs.nc"
+
+
+def test_quasi_static_wst_states(wst_qs_run, tmp_path):
+    """The quasi-static interface WST's states: the peak (the path's F_h,max) and the end, the crack in the
+    interface band, the damaged contacts' D in (0, 1), the closed plate contacts in compression."""
+    d = check_export(wst_qs_run, tmp_path / "vtk", quasi_static=True)
+    with xr.open_dataset(wst_qs_run, engine="h5netcdf") as ds:
+        path_f = ds["path_F_h"].values
+        f_h = ds["F_h"].values
+    peak = int(np.nonzero(d["state_is_peak"])[0][0])
+    assert d["state_step"][peak] == int(np.argmax(path_f)) and d["state_record"][-1] == 2 * path_f.size
+    assert f_h.size >= d["state_record"][-1] + 1
+    count = d["state_contact_count"]
+    end = slice(int(count[:-1].sum()), int(count.sum()))
+    broken = d["state_contact_broken"][end] == 1
+    assert broken.any() and np.all(d["state_contact_material"][end][broken] == 1)
+    dmg = d["state_contact_damage"][end]
+    assert np.any((dmg > 0) & (dmg < 1)) and np.all((dmg >= 0) & (dmg <= 1))
+    plate = d["state_contact_law"][end] == 0
+    assert plate.any() and np.all(d["state_contact_fn"][end][plate] <= 0.0)

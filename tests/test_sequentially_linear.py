@@ -1,4 +1,5 @@
 """Sequentially linear rupture solver (dem.solver.sequentially_linear): physics checks on small specimens."""
+import math
 import numpy as np
 import pytest
 
@@ -572,3 +573,62 @@ def test_law_factors_kernel_is_its_numpy_reference():
     assert np.array_equal(lam[coh].view(np.uint64), ref.view(np.uint64))
     assert np.all(lam[np.setdiff1d(np.arange(m), coh)] == -1.0)  # only the contacts asked for
     assert np.isinf(lam[coh][np.isin(coh, np.arange(50))]).all() and np.isfinite(ref).sum() > 2000
+
+
+def test_saved_states_only_read_the_path_and_follow_its_events():
+    """EventStates: a run saving every event's state gives the same path as one saving none; the state of
+    event k holds the breaks before it (the point just before its break) at lambda_k, the end the last
+    network at the last envelope factor; the peak flag is on the path's largest force."""
+    from dem.experiments.tension_quasi_static import plate_problem
+    from dem.packing import generate_packing
+    from dem.solver.sequentially_linear import EventStates
+
+    pk = generate_packing(0.012, 0.036, 0.0008, seed=1, progress=False)
+
+    def run(states):
+        sla, measure, _ = plate_problem(pk.particles, pk.width, pk.height, e_cmod=E_CMOD, k_ratio=K_RATIO,
+                                        fn_max=7.2e3, fs_max=7.2e3, half_crack=0.002)
+        return sla.run(measure, stop_fraction=0.3, states=states)
+
+    plain, saved = run(None), run(EventStates(every=1))
+    assert plain.states is None and plain.n_events >= 4
+    for name in ("load_factor", "force", "break_contact", "energy_released", "envelope_factor"):
+        np.testing.assert_array_equal(getattr(plain, name), getattr(saved, name))
+    st = saved.states
+    k_end = saved.n_events
+    assert [s.step for s in st.states] == list(range(k_end + 1))
+    assert st.end.tolist() == [False] * k_end + [True]
+    assert np.nonzero(st.peak)[0].tolist() == [saved.peak_index]
+    broken_before = [int(np.count_nonzero(saved.is_break[:k])) for k in range(k_end + 1)]
+    assert [int(s.contacts["broken"].sum()) for s in st.states] == broken_before
+    assert all(math.isnan(s.time) for s in st.states) and [s.record for s in st.states][-1] == 2 * k_end
+    # event k's state is where its bond reaches its strength: that bond carries the break's forces there
+    for k, s in enumerate(st.states[:-1]):
+        i, j = saved.break_i[k], saved.break_j[k]
+        at = np.nonzero((s.contacts["i"] == min(i, j)) & (s.contacts["j"] == max(i, j)))[0]
+        assert at.size == 1 and s.contacts["broken"][at[0]] == 0
+        assert s.contacts["fn"][at[0]] == pytest.approx(saved.break_fn[k], rel=1e-12)
+        assert s.contacts["fs"][at[0]] == pytest.approx(saved.break_fs[k], rel=1e-12, abs=1e-12 * 7.2e3)
+    with pytest.raises(ConfigError, match="save_states_every"):
+        EventStates(every=0)
+
+
+def test_an_event_the_path_ends_before_is_not_the_saved_peak():
+    """When the closure finds no state after an event, run() ends the path before it (EventStates.drop): a
+    peak it had set goes back to the largest of the events before."""
+    from dem.solver.sequentially_linear import EventStates
+
+    sla, _ = chain([7.0e3, 6.0e3])
+    res = sla.run(lambda sol: -sol.reaction("right")[0])
+    n = sla.p.n
+    rec = EventStates()
+    rec.start(sla)
+    u = np.zeros(3 * n)
+    f = np.zeros(sla.m)
+    rec.solved(u, f, f)
+    rec.event(0, 1.0, 5.0)
+    rec.event(1, 2.0, 7.0)
+    rec.drop(1)
+    st = rec.finish(1, 1.0)
+    assert [s.step for s in st.states] == [0, 1] and st.peak.tolist() == [True, False]
+    assert res.n_events == 1

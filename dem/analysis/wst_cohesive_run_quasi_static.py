@@ -23,12 +23,16 @@ def run_dataset_quasi_static(res, spec, g, ac, itf=None, ratio=None, *, test="ws
     band ``itf``: ratio and int_E as :func:`dem.analysis.wst_cohesive_run.run_dataset`) traced by the quasi-static
     solver (a :class:`dem.experiments.wst_cohesive_quasi_static.CohesiveQSResult`): the explicit run's curve
     contract (F_h [N], delta_h [m], F_v [N], uy_plates [m] along ``step``: the displacement-controlled
-    envelope; the breaks; the particles) and its attributes (G_IC [N/m] as the explicit analysis computes it,
-    f_max [N], the F_v/F_h band), plus the equilibrium path along ``event`` and the solver's counters. No
+    envelope; the breaks; the particles; the saved states of the peak and the end,
+    :class:`dem.solver.sequentially_linear.EventStates`) and its attributes (G_IC [N/m] as the explicit analysis
+    computes it, f_max [N], the F_v/F_h band), plus the equilibrium path along ``event`` and the solver's
+    counters. No
     loading rate: ``v_h`` is NaN. The explicit run's time series (energy account per step, plate pivots,
     support moment) have no quasi-static counterpart and are not written. A DTT (``test`` "dtt", its ``grip``)
     has no F_v, plates or load height, as its explicit run."""
     import xarray as xr
+
+    from dem.states import variables as state_variables
 
     p = spec.particles
     t = res.thickness
@@ -47,6 +51,7 @@ def run_dataset_quasi_static(res, spec, g, ac, itf=None, ratio=None, *, test="ws
         "path_delta_h": ("event", res.path_delta_h, {"units": "m", "long_name": "delta_h of the equilibrium path"}),
         "energy_released": ("event", res.energy_released, {"units": "J", "long_name": "energy the stepped-down "
                                                            "contact's springs lose at the event (Y dD)"}),
+        **state_variables(ru.states),
     }
     coords = {"step": ("step", np.arange(res.force_h.size)), "event": ("event", np.arange(res.path_force_h.size))}
     k_peak = int(np.argmax(res.force_h)) if res.force_h.size else 0

@@ -17,7 +17,7 @@ import numpy as np
 
 from dem.bonding import make_bonds
 from dem.errors import ConfigError
-from dem.solver.sequentially_linear import RuptureResult, SequentiallyLinear
+from dem.solver.sequentially_linear import EventStates, RuptureResult, SequentiallyLinear
 from dem.specimens import cracks
 from dem.state import Particles
 
@@ -45,13 +45,14 @@ class TensionQSResult:
     def as_tension_result(self):
         """The explicit run's :class:`dem.experiments.tension.TensionResult` with this run's envelope: ``step``
         is the point index of the envelope (two per event), ``breaks`` the solver's breaks (event numbers for
-        steps); the lateral strain and nu_2d are not computed (nan), dt = 0 and n_steps = the events."""
+        steps); the lateral strain and nu_2d are not computed (nan), dt = 0 and n_steps = the events; states: the
+        solver's saved states of the peak and the end (:class:`dem.solver.sequentially_linear.EventStates`)."""
         from dem.experiments.tension import TensionResult
 
         r = self.rupture
         return TensionResult(np.arange(self.strain.size), self.strain, self.stress, np.full(self.strain.size, np.nan),
                              self.sigma_max, self.strain_at_peak, self.e_2d, float("nan"), self.n_bonds, self.n_cut,
-                             self.mean_coordination, r.breaks(), 0.0, r.n_events, r.wall_s)
+                             self.mean_coordination, r.breaks(), 0.0, r.n_events, r.wall_s, r.states)
 
 
 def plate_problem(particles: Particles, width, height, *, e_cmod, k_ratio, fn_max, fs_max, half_crack=0.0,
@@ -105,7 +106,7 @@ def uniaxial_tension_quasi_static(particles: Particles, width, height, *, e_cmod
     sla, measure, info = plate_problem(particles, width, height, e_cmod=e_cmod, k_ratio=k_ratio, fn_max=fn_max,
                                        fs_max=fs_max, half_crack=half_crack, band_thickness=band_thickness,
                                        mu=mu, bond_gap=bond_gap, ends=ends, **solver_options)
-    res = sla.run(measure, stop_fraction=stop_fraction, max_events=max_events)
+    res = sla.run(measure, stop_fraction=stop_fraction, max_events=max_events, states=EventStates())
     area = info["area"]
     d, f = res.envelope()
     k = res.peak_index

@@ -61,7 +61,7 @@ from dem.experiments.wst_cohesive import (DEFAULT_PLATE_MU, WEDGE_HALF_ANGLE, Co
 from dem.laws import LINEAR
 from dem.laws.cohesive import DEFAULT_ENERGY_WIDTH, U_C
 from dem.solver.implicit import SingularSystemError
-from dem.solver.sequentially_linear import RuptureResult, SequentiallyLinear
+from dem.solver.sequentially_linear import EventStates, RuptureResult, SequentiallyLinear
 from dem.specimens.wst_interface import CohesiveSpecimen
 from dem.state import Contacts
 
@@ -269,7 +269,8 @@ def run_cohesive_quasi_static(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf:
                                                  float(np.median(coh.kn))) if wst else (None, None, {}))
     res = sla.run(force_h, stop_fraction=stop_fraction, max_events=max_events, mix=mix, monitor=monitor,
                   max_load_factor=delta_max,
-                  window=None if stop_opening_factor is None else (stop_opening_factor, window_force_fraction))
+                  window=None if stop_opening_factor is None else (stop_opening_factor, window_force_fraction),
+                  states=EventStates())
     if res.n_events == 0:
         load = f" (the unit opening gives F_h = {intact['f_ref']:.6g} N per metre)" if intact.get("f_ref") else ""
         raise SingularSystemError(

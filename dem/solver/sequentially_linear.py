@@ -524,6 +524,105 @@ class LowRankPreconditioner:
         return y - w @ self.z[:k]
 
 
+# ------------------------------------------------------------------------------------------- saved states
+class EventStates:
+    """Saved states (:class:`dem.states.States`, for ParaView) of a :meth:`SequentiallyLinear.run`: the peak, the
+    end and, with ``every``, every that many events (0, every, 2 every, ...).
+
+    The state of event k is the equilibrium point where that event happens: the unit solution of the network
+    before it times lambda_k (positions x0 + lambda_k u, forces lambda_k f), with the damage and the broken
+    contacts before it; its ``step`` is k and its ``record`` the envelope point just before the event (1 + 2 k
+    along the run file's ``step``). The peak is the event of the largest force (the path's peak, the first of
+    equal ones). The end is the envelope point after the last event: the network after it at that event's
+    envelope factor D (step = the number of events, record 2 x that). A quasi-static run has no time: ``time``
+    is NaN. A state's contacts are the bonds and cohesive contacts (the broken ones with damage 1 and
+    ``broken`` 1: the crack) and the compression-only contacts that are closed; the contacts of a particle
+    removed for a lost load path are left out unless an event broke them. The states only read the solver:
+    a run computes the same numbers with or without them."""
+
+    def __init__(self, every=None):
+        from dem.states import check_every
+
+        self.every = check_every(every)
+
+    def start(self, solver):
+        c = solver.bonds
+        p = solver.p
+        self._solver = solver
+        self._i = np.minimum(c.i, c.j).astype(np.int64)
+        self._j = np.maximum(c.i, c.j).astype(np.int64)
+        self._law = c.law.copy()
+        self._material = c.material.copy()
+        self._broken = np.zeros(c.m, bool)
+        self._seen = 0
+        self._last = None
+        self._best = self._before_best = None
+        self._saved = {}
+        self._particles = (p.r.copy(), p.material.copy(), p.x.copy(), p.y.copy(), p.theta.copy())
+
+    def solved(self, u, fn, fs):
+        """After every accepted unit solution (u: 3n, rotations scaled; fn, fs per contact [N per unit lambda])
+        of the current network: the events since the last one are booked (broken contacts)."""
+        sv = self._solver
+        ev = sv._ev
+        for k in range(self._seen, len(ev["dmg"])):
+            if ev["dmg"][k] >= 1.0:
+                self._broken[ev["c"][k]] = True
+        self._seen = len(ev["dmg"])
+        # u, fn, fs are new arrays at every solve; the solver's state arrays change in place
+        self._last = (u, fn, fs, sv._sn.copy(), sv._ss.copy(), sv._intact.copy(), self._broken.copy(),
+                      sv._removed.copy())
+
+    def event(self, k, lam, force):
+        """Event k at load factor lam with the path's force [N]: keep its state if it is the peak so far or an
+        ``every``-th event."""
+        raw = (k, 1 + 2 * k, lam, self._last)
+        if self._best is None or force > self._best[0]:
+            self._before_best, self._best = self._best, (force, raw)
+        if self.every is not None and k % self.every == 0:
+            self._saved[k] = raw
+
+    def drop(self, k):
+        """Event k is not part of the path (:meth:`SequentiallyLinear.run` ends before it)."""
+        self._saved.pop(k, None)
+        if self._best is not None and self._best[1][0] == k:
+            self._best = self._before_best
+
+    def finish(self, n_events, factor):
+        """The States: the peak, the end (the last accepted network at the envelope factor ``factor``) and the
+        every-th events, by step."""
+        from dem.states import States
+
+        by_step = {k: self._state(raw) for k, raw in self._saved.items()}
+        end = self._state((n_events, 2 * n_events, factor, self._last))
+        by_step[end.step] = end
+        peak_step = end.step if self._best is None else self._best[1][0]
+        if peak_step not in by_step:
+            by_step[peak_step] = self._state(self._best[1])
+        steps = sorted(by_step)
+        r, material, x0, y0, theta0 = self._particles
+        return States(r, material, x0, y0, theta0, [by_step[k] for k in steps],
+                      np.array([k == peak_step for k in steps]), np.array([k == end.step for k in steps]))
+
+    def _state(self, raw):
+        from dem.states import CONTACT_FIELDS, State
+
+        k, record, lam, (u, fn, fs, sn, ss, intact, broken, removed) = raw
+        sv = self._solver
+        uu = u.reshape(-1, 3)
+        r, material, x0, y0, theta0 = self._particles
+        uni = sv.unilateral
+        touches_removed = removed[self._i] | removed[self._j]
+        keep = np.nonzero(np.where(uni, sn > 0.0, intact | broken) & (~touches_removed | broken))[0]
+        damage = np.where(broken, 1.0, np.where(sv.cohesive & intact, 1.0 - ss, 0.0))
+        cols = {"i": self._i, "j": self._j, "law": self._law, "material": self._material, "fn": lam * fn,
+                "fs": lam * fs, "damage": damage, "broken": broken}
+        contacts = {name: np.asarray(cols[name][keep]).astype(CONTACT_FIELDS[name][0]) for name in CONTACT_FIELDS}
+        order = np.lexsort((contacts["j"], contacts["i"]))
+        return State(int(k), math.nan, int(record), x0 + lam * uu[:, 0], y0 + lam * uu[:, 1],
+                     theta0 + lam * uu[:, 2] / sv.qs.l_ref, {name: v[order] for name, v in contacts.items()})
+
+
 # ------------------------------------------------------------------------------------------- result
 @dataclass
 class RuptureResult:
@@ -546,7 +645,8 @@ class RuptureResult:
     whose contact states found no consistent set; why in stop_message, "" otherwise);
     event_damage: D of the event's contact after it (1: broken); mix_before /
     mix_after: the weight r of load pattern 1 in the unit solution of N_(k-1), N_k (0 without one);
-    monitor_before / monitor_after: {name: per-event values} of ``run``'s monitor on the same solutions.
+    monitor_before / monitor_after: {name: per-event values} of ``run``'s monitor on the same solutions;
+    states: the saved states (:class:`dem.states.States`) when ``run`` was given an :class:`EventStates`.
     """
 
     load_factor: np.ndarray
@@ -588,6 +688,7 @@ class RuptureResult:
     monitor_before: dict = field(default_factory=dict)
     monitor_after: dict = field(default_factory=dict)
     stop_message: str = ""
+    states: object = None
 
     @property
     def is_break(self) -> np.ndarray:
@@ -1204,7 +1305,7 @@ class SequentiallyLinear:
 
     # ------------------------------------------------------------------ run
     def run(self, measure, *, stop_fraction=0.5, max_events=None, min_events=1, mix=None,
-            monitor=None, max_load_factor=None, window=None) -> RuptureResult:
+            monitor=None, max_load_factor=None, window=None, states=None) -> RuptureResult:
         """Trace the rupture path (module docstring).
 
         measure(sol) -> the measured force [N] of a unit solution (a
@@ -1223,6 +1324,8 @@ class SequentiallyLinear:
         first event past the peak, with a contact broken, whose envelope factor is at least opening_factor x
         the peak's and whose envelope force after it is at most force_fraction x the peak (the explicit WST's
         window of the softening branch; the peak so far, as a displacement-controlled run knows it).
+        states: an :class:`EventStates` that saves the states of the peak, the end (and every N-th event) in
+        the result's ``states``; None: no states.
         """
         if max_load_factor is not None and not max_load_factor > 0:
             raise ConfigError(f"max_load_factor = {max_load_factor!r}; it must be > 0 (or None)")
@@ -1272,6 +1375,9 @@ class SequentiallyLinear:
         self._switch_tol = SWITCH_TOL * float(np.max(np.abs(self._contact_terms(u_start)[2]), initial=0.0))
         u, x0, dn, ds, fn1, fs1 = self._solve_closed(None)
         self._switch_tol = SWITCH_TOL * float(np.max(np.abs(fn1), initial=0.0))
+        if states is not None:
+            states.start(self)
+            states.solved(u, fn1, fs1)
         sol = self._solution(u, dn, ds, fn1, fs1)
         f1 = float(measure(sol))
         mon = watch(sol)
@@ -1305,6 +1411,8 @@ class SequentiallyLinear:
             ev["mb"].append(mon)
             if lam_c * f1 > peak:
                 peak, peak_k = lam_c * f1, len(ev["lam"]) - 1
+            if states is not None:
+                states.event(len(ev["lam"]) - 1, lam_c, lam_c * f1)
             # break it (a cohesive contact: one tooth down); remove what lost its load path; re-solve
             k = len(ev["lam"]) - 1
             if self.cohesive[c]:
@@ -1327,7 +1435,11 @@ class SequentiallyLinear:
                         v.pop()
                 stopped_by = "closure_no_opening" if isinstance(e, ClosureNoOpening) else "closure_cycle"
                 stop_message = str(e)
+                if states is not None:
+                    states.drop(k)
                 break
+            if states is not None:
+                states.solved(u, fn1, fs1)
             sol = self._solution(u, dn, ds, fn1, fs1)
             f1 = float(measure(sol))
             mon = watch(sol)
@@ -1347,6 +1459,8 @@ class SequentiallyLinear:
                 stopped_by = "stop_fraction"
                 break
         res = self._result(ev, stopped_by, time.perf_counter() - t0)
+        if states is not None:
+            res.states = states.finish(res.n_events, float(ev["D"][-1]) if ev["D"] else 0.0)
         res.cpu_s = time.process_time() - c0
         res.stop_message = stop_message
         return res
