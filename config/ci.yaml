@@ -53,9 +53,9 @@ elastic:
 
 cracked_plate:
   seeds: [1, 2]
-  half_crack: [0.0, 0.003, 0.006, 0.009]
+  half_crack: [0.0, 0.003, 0.006, 0.0075]   # at 8.5 mm the crack cuts seed 1's 24 mm plate in two
   solver: quasi_static     # seconds per plate; the rate check below runs the explicit engine
-  rate_check:              # two crack lengths at half the velocity (a = 9 mm of seed 1 alone takes minutes)
+  rate_check:              # two crack lengths at half the velocity
     seeds: [1]
     half_crack: [0.0, 0.003]
 

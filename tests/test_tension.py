@@ -96,7 +96,7 @@ def test_cli_chain(tmp_path, plate):
     pk = tmp_path / "p.h5"
     save_packing(plate, pk)
     runs = []
-    for a in (0.0, 0.003, 0.006, 0.009):
+    for a in (0.0, 0.003, 0.006, 0.0075):
         out = tmp_path / f"r{a}.nc"
         subprocess.run([sys.executable, "-m", "dem", "cracked-plate", "--packing", str(pk), "--half-crack", str(a),
                         "--e-cmod", "20e9", "--k-ratio", "3.5", "--fn-max", "7.2e3", "--fs-max", "7.2e3",
@@ -116,3 +116,28 @@ def test_cli_chain(tmp_path, plate):
                           "--e-cmod", "20e9", "--k-ratio", "3.5", "--fn-max", "7.2e3", "--fs-max", "7.2e3",
                           "--out", str(tmp_path / "bad.nc")], capture_output=True, text=True)
     assert bad.returncode == 2 and "half_crack" in bad.stderr and not (tmp_path / "bad.nc").exists()
+
+
+def test_a_crack_that_cuts_the_plate_is_an_error_not_a_curve(plate):
+    """At a = 9 mm the crack of the 24 mm plate (seed 1) leaves no bond path between the bands: the intact
+    network's Sigma / eps is rounding (about -0.4 Pa against its bonds' 2e10 Pa scale). The quasi-static run ends
+    with an error that says so instead of tracing "events" at strains of 1e7; at 7.5 mm it runs."""
+    from dem.experiments.tension_quasi_static import uniaxial_tension_quasi_static
+    from dem.solver.implicit import SingularSystemError
+
+    law = dict(e_cmod=20e9, k_ratio=3.5, fn_max=7.2e3, fs_max=7.2e3)
+    with pytest.raises(SingularSystemError, match="does not carry the load of its bands"):
+        uniaxial_tension_quasi_static(plate.particles, W, H, half_crack=0.009, **law)
+    ok = uniaxial_tension_quasi_static(plate.particles, W, H, half_crack=0.0075, **law)
+    assert ok.rupture.n_events >= 1 and 0 < ok.strain_at_peak < 1e-3 and ok.sigma_max > 0
+
+
+def test_the_command_of_a_cut_plate_fails_and_writes_nothing(plate, tmp_path, capsys):
+    from dem.cli import main
+
+    save_packing(plate, tmp_path / "p.h5")
+    out = tmp_path / "r.nc"
+    code = main(["cracked-plate", "--packing", str(tmp_path / "p.h5"), "--half-crack", "0.009", "--e-cmod", "20e9",
+                 "--k-ratio", "3.5", "--fn-max", "7.2e3", "--fs-max", "7.2e3", "--solver", "quasi-static", "--quiet",
+                 "--out", str(out)])
+    assert code != 0 and "no bond path between the bands" in capsys.readouterr().err and not out.exists()

@@ -17,7 +17,7 @@ import numpy as np
 
 from dem.bonding import make_bonds
 from dem.errors import ConfigError
-from dem.solver.sequentially_linear import EventStates, RuptureResult, SequentiallyLinear
+from dem.solver.sequentially_linear import EventStates, RuptureResult, SequentiallyLinear, intact_load_check
 from dem.specimens import cracks
 from dem.state import Particles
 
@@ -99,15 +99,27 @@ def uniaxial_tension_quasi_static(particles: Particles, width, height, *, e_cmod
                                   half_crack=0.0, band_thickness=None, mu=0.5, bond_gap=None,
                                   stop_fraction=0.5, ends="clamped", max_events=None,
                                   **solver_options) -> TensionQSResult:
-    """Sigma(eps) of a cracked plate to ``stop_fraction`` x Sigma_max after the peak (module docstring).
+    """Sigma(eps) of a cracked plate to ``stop_fraction`` x Sigma_max after the peak (module docstring). A plate
+    whose intact network the bands do not load (a crack that cuts it) ends with a SingularSystemError
+    (:func:`dem.solver.sequentially_linear.intact_load_check`).
 
     solver_options: closure, refactor_iters, cg_rtol of :class:`SequentiallyLinear`.
     """
     sla, measure, info = plate_problem(particles, width, height, e_cmod=e_cmod, k_ratio=k_ratio, fn_max=fn_max,
                                        fs_max=fs_max, half_crack=half_crack, band_thickness=band_thickness,
                                        mu=mu, bond_gap=bond_gap, ends=ends, **solver_options)
-    res = sla.run(measure, stop_fraction=stop_fraction, max_events=max_events, states=EventStates())
     area = info["area"]
+    bonds = info["bonds"]
+    scale = float(np.median(bonds.kn)) * info["l0"] if bonds.m else 0.0
+
+    def why(value):
+        return (f"the intact plate does not carry the load of its bands: Sigma / eps = {value / area:.6g} Pa (its "
+                f"bonds' median k_n x L0 / (W t) is {scale / area:.6g} Pa); the crack (half length {half_crack} m, "
+                f"{info['n_cut']} bonds cut) or the packing leaves no bond path between the bands: a shorter crack, "
+                f"a wider plate or another packing")
+
+    res = sla.run(measure, stop_fraction=stop_fraction, max_events=max_events, states=EventStates(),
+                  monitor=intact_load_check(measure, scale, why))
     d, f = res.envelope()
     k = res.peak_index
     return TensionQSResult(strain=d, stress=f / area, path_strain=res.load_factor, path_stress=res.force / area,

@@ -61,7 +61,7 @@ from dem.experiments.wst_cohesive import (DEFAULT_PLATE_MU, WEDGE_HALF_ANGLE, Co
 from dem.laws import LINEAR
 from dem.laws.cohesive import DEFAULT_ENERGY_WIDTH, U_C
 from dem.solver.implicit import SingularSystemError
-from dem.solver.sequentially_linear import EventStates, RuptureResult, SequentiallyLinear
+from dem.solver.sequentially_linear import LOAD_STIFFNESS_TOL, EventStates, RuptureResult, SequentiallyLinear
 from dem.specimens.wst_interface import CohesiveSpecimen
 from dem.state import Contacts
 
@@ -84,10 +84,6 @@ TOUCH_GAP = 1e-9
 #: F_h, before the run stops with an error: far above the closure's stalls (about 1e-7 of F_h,max), far below
 #: plates that do not load the groove faces (their pairs that touch at the start cannot hold the ratio)
 LOAD_RATIO_TOL = 1e-3
-#: smallest F_h per metre of opening of the intact WST, over the median contact k_n: a specimen that the plates
-#: load is about as stiff as its contacts (about 0.1-1 x k_n); far below, the plates' starting contacts do not
-#: press on the groove faces
-LOAD_STIFFNESS_TOL = 1e-6
 #: what a WST whose plates do not load it needs (the end of the errors that say so)
 PLATES_HINT = ("the plates' contacts are the pairs that touch at the start ({n} here), and these do not press on "
                "the groove faces as the test needs (a packing whose groove faces the plates do not touch): the "

@@ -17,7 +17,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from dem.bonding import make_bonds
-from dem.solver.sequentially_linear import RuptureResult, SequentiallyLinear
+from dem.solver.sequentially_linear import RuptureResult, SequentiallyLinear, intact_load_check
 from dem.specimens.wst import WSTGeometry, WSTSpecimen, build_wst
 from dem.state import Particles
 
@@ -58,7 +58,9 @@ class WSTQSResult:
 def brittle_wst_quasi_static(particles: Particles, geometry: WSTGeometry, a_over_b, *, e_cmod, k_ratio, fn_max,
                              fs_max, mu=0.5, bond_gap=None, stop_fraction=0.2, max_events=None,
                              **solver_options) -> WSTQSResult:
-    """F_h(delta_h) of a brittle WST to ``stop_fraction`` x F_h,max after the peak (module docstring)."""
+    """F_h(delta_h) of a brittle WST to ``stop_fraction`` x F_h,max after the peak (module docstring). A WST whose
+    intact network the groups' opening does not load ends with a SingularSystemError
+    (:func:`dem.solver.sequentially_linear.intact_load_check`)."""
     bonds = make_bonds(particles, e_cmod, k_ratio, fn_max=fn_max, fs_max=fs_max, bond_gap=bond_gap, mu=mu)
     spec = build_wst(particles, bonds, geometry, a_over_b)
     sla = SequentiallyLinear(spec.particles, spec.contacts, **solver_options)
@@ -74,7 +76,15 @@ def brittle_wst_quasi_static(particles: Particles, geometry: WSTGeometry, a_over
         """F_h of the unit opening [N per m]."""
         return 0.5 * (sol.reaction("left")[0] - sol.reaction("right")[0])
 
-    res = sla.run(measure, stop_fraction=stop_fraction, max_events=max_events)
+    scale = float(np.median(spec.contacts.kn)) if spec.contacts.m else 0.0
+
+    def why(value):
+        return (f"the loading groups' unit opening does not load the intact WST: F_h = {value:.6g} N per metre of "
+                f"opening (its bonds' median k_n: {scale:.6g} N/m); the groove, the starter crack (a/b = "
+                f"{a_over_b}) or the packing leaves no bond path between the groups and the support")
+
+    res = sla.run(measure, stop_fraction=stop_fraction, max_events=max_events,
+                  monitor=intact_load_check(measure, scale, why))
     d, f = res.envelope()
     k = res.peak_index
     return WSTQSResult(d, f, res.load_factor, res.force, res.peak_force, float(res.load_factor[k]), spec.a, spec.b,

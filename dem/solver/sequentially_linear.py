@@ -150,6 +150,10 @@ SWITCH_TOL = 1e-9
 STALL_RTOL = 1e-13
 #: events recorded when the broken bond's other particles lose their load path (not a rupture)
 DETACHED = 3
+#: smallest measure of the intact network's unit solution over its stiffness scale (the contacts' median k_n x
+#: the length that turns the load factor into a displacement): a specimen the pattern loads is about as stiff
+#: as its contacts (about 0.01-1 x); far below, no load path joins the loaded groups (:func:`intact_load_check`)
+LOAD_STIFFNESS_TOL = 1e-6
 
 
 # ------------------------------------------------------------------------------------------- kernels
@@ -522,6 +526,26 @@ class LowRankPreconditioner:
         uty = np.add.reduce(ye[self.uidx[:k]] * self.uval[:k], axis=1)
         w = sla.lu_solve(self._s_lu, uty, check_finite=False)
         return y - w @ self.z[:k]
+
+
+def intact_load_check(measure, stiffness_scale, why):
+    """A ``monitor`` of :meth:`SequentiallyLinear.run` (it records nothing) that ends the run with a
+    SingularSystemError at the first unit solution, the intact network's, when its measure is at most
+    LOAD_STIFFNESS_TOL x stiffness_scale [N per unit load factor]: a network that the load pattern does not load
+    (a crack that cuts the specimen, loading groups that no bond joins) has only the rounding's and the
+    regularisation's stiffness, and its "events" would come at load factors of 1e7. why(value) -> what that
+    means for the specimen (the error's text)."""
+    seen = []
+
+    def monitor(sol):
+        if not seen:
+            value = float(measure(sol))
+            seen.append(value)
+            if not value > LOAD_STIFFNESS_TOL * stiffness_scale:
+                raise SingularSystemError(why(value))
+        return {}
+
+    return monitor
 
 
 # ------------------------------------------------------------------------------------------- saved states
