@@ -61,7 +61,7 @@ from dem.experiments.wst_cohesive import (DEFAULT_PLATE_MU, WEDGE_HALF_ANGLE, Co
 from dem.laws import LINEAR
 from dem.laws.cohesive import DEFAULT_ENERGY_WIDTH, U_C
 from dem.solver.implicit import SingularSystemError
-from dem.solver.sequentially_linear import LOAD_STIFFNESS_TOL, EventStates, RuptureResult, SequentiallyLinear
+from dem.solver.sequentially_linear import EventStates, RuptureResult, SequentiallyLinear, intact_load_check
 from dem.specimens.wst_interface import CohesiveSpecimen
 from dem.state import Contacts
 
@@ -292,20 +292,21 @@ def _wst_mix_and_monitor(spec: CohesiveSpecimen, force_h, tan_w, on_plate, kn_me
         den = force_v(sol1) - tan_w * force_h(sol1)
         return (tan_w * force_h(sol0) - force_v(sol0)) / den if den != 0.0 else math.nan
 
+    intact = intact_load_check(force_h, kn_median, lambda f: (
+        f"the unit opening of the plates does not load the intact WST: F_h = {f:.6g} N per metre of opening (its "
+        f"contacts' median k_n: {kn_median:.6g} N/m); {PLATES_HINT.format(n=on_plate.size)}"))
+
     def monitor(sol):
         """F_v, the height of the plates' F_h resultant (as the explicit run's y_load) and the largest normal
         force of a plate contact (tension > 0; 0 when none is closed). An intact specimen that the unit opening
-        does not load (F_h <= LOAD_STIFFNESS_TOL x kn_median per metre), or a unit solution that misses
-        F_v = F_h tan(phi / 2) by more than LOAD_RATIO_TOL x tan(phi / 2) x the intact F_h, ends the run with
-        an error."""
+        does not load (:func:`dem.solver.sequentially_linear.intact_load_check`: F_h <= LOAD_STIFFNESS_TOL x
+        kn_median per metre), or a unit solution that misses F_v = F_h tan(phi / 2) by more than
+        LOAD_RATIO_TOL x tan(phi / 2) x the intact F_h, ends the run with an error."""
+        intact(sol)
         fh, fv = force_h(sol), force_v(sol)
         if ratio_check["f_ref"] is None:  # the intact network's unit solution: the check's force scale
             ratio_check["f_ref"] = fh
         f_ref = ratio_check["f_ref"]
-        if not f_ref > LOAD_STIFFNESS_TOL * kn_median:
-            raise SingularSystemError(
-                f"the unit opening of the plates does not load the intact WST: F_h = {f_ref:.6g} N per metre of "
-                f"opening (its contacts' median k_n: {kn_median:.6g} N/m); {PLATES_HINT.format(n=on_plate.size)}")
         if not abs(fv - tan_w * fh) <= LOAD_RATIO_TOL * tan_w * f_ref:
             raise SingularSystemError(
                 f"the plates do not hold the WST's load ratio: per metre of opening F_h = {fh:.6g} N, F_v = "
