@@ -38,8 +38,9 @@ from pathlib import Path
 import numpy as np
 
 COMMANDS = ("cracked-plate", "wst-brittle", "wst-cohesive")
-#: options of a run's config that are not command-line options (or that this script sets itself)
-NOT_OPTIONS = {"command", "out", "quiet", "solver", "_main"}
+#: options of a run's config that are not command-line options (or that this script sets itself; saved
+#: states count records in an explicit run and events in a quasi-static one)
+NOT_OPTIONS = {"command", "out", "quiet", "solver", "_main", "save_states_every"}
 
 
 def explicit_only(command: str) -> set:
@@ -48,9 +49,8 @@ def explicit_only(command: str) -> set:
         from dem.commands.cracked_plate import EXPLICIT_ONLY
     elif command == "wst-brittle":
         from dem.commands.wst_brittle import EXPLICIT_ONLY
-    else:  # the quasi-static WST ignores the explicit run's rate, servo and record options
-        return {"v_h", "eta", "servo_every", "servo_k", "ramp_steps", "ramp_opening", "alpha", "beta_visc",
-                "record_every", "max_steps", "save_states_every", "profile_bins"}
+    else:
+        from dem.commands.wst_cohesive import EXPLICIT_ONLY
     return set(EXPLICIT_ONLY)
 
 
@@ -113,7 +113,7 @@ def compare(explicit_path: Path, qs_path: Path, command: str) -> dict:
         p_ex, p_qs = peak(ex, command), peak(qs, command)
         row = {"peak_explicit": p_ex, "peak_quasi_static": p_qs, "peak_difference": p_qs / p_ex - 1.0,
                "crack_jaccard": crack_jaccard(ex, qs), "n_events": int(qs.attrs.get("n_events", -1)),
-               "closure_stalls": int(qs.attrs.get("closure_stalls", qs.attrs.get("n_closure_stalls", -1)))}
+               "closure_stalls": int(qs.attrs.get("n_closure_stalls", -1))}
         if command == "wst-cohesive":
             end = min(float(ex["delta_h"][-1]), float(qs["delta_h"][-1]))
             g_ex, g_qs = work_per_area(ex, end), work_per_area(qs, end)

@@ -8,6 +8,9 @@ import pytest
 from dem.campaigns import wst_cohesive as C
 from dem.campaigns import wst_interface as I
 from dem.campaigns.args import cli_args, number_tag, packing_path
+from dem.cli import build_parser
+from dem.commands import explicit_only
+from dem.commands.wst_cohesive import EXPLICIT_ONLY, SOLVER_KEYS
 from dem.errors import ConfigError
 
 CAL, FIT = "results/elastic/calibration.json", "results/elastic/fit.json"
@@ -57,6 +60,20 @@ def options(args):
     return out
 
 
+#: the command's options of the explicit engine, which a quasi-static run must not get (the command refuses them)
+EXPLICIT_FLAGS = {"--" + k.replace("_", "-") for k in EXPLICIT_ONLY}
+
+
+def without_explicit(opts: dict) -> dict:
+    return {k: v for k, v in opts.items() if k not in EXPLICIT_FLAGS and k != "--solver"}
+
+
+def parses_for_the_command(args: str):
+    """The run's command line is accepted by wst-cohesive's parser and its solver's option check."""
+    ns = build_parser().parse_args(["wst-cohesive", "--packing", "p.h5", *shlex.split(args), "--out", "x.nc"])
+    explicit_only(ns, SOLVER_KEYS, EXPLICIT_ONLY, zero_ok=("alpha", "beta_visc", "profile_bins"))
+
+
 def test_shared_helpers_write_the_workflow_text():
     assert cli_args({"e_cmod": 1e10, "k_ratio": 1.5, "quiet": True, "off": False, "none": None, "name": "a b"}) == \
         "--e-cmod 10000000000.0 --k-ratio 1.5 --quiet --name 'a b'"
@@ -97,7 +114,10 @@ def test_ac_solver_check_runs_the_calibration_wst_by_its_solver_and_by_the_expli
     assert by_solver["args"] == cal["args"] and by_solver["solver"] == "quasi_static"
     o = options(ref["args"])
     assert ref["solver"] == "explicit" and o["--solver"] == "explicit" and o["--v-h"] == "0.001"
-    assert ref["args"] == cal["args"].replace("--solver quasi-static", "--solver explicit")
+    assert without_explicit(o) == without_explicit(options(cal["args"]))
+    assert not EXPLICIT_FLAGS & set(options(cal["args"])) and {"--v-h", "--eta", "--alpha", "--beta-visc"} <= set(o)
+    for run in (by_solver, ref):
+        parses_for_the_command(run["args"])
     assert by_solver["inputs"] == ref["inputs"] == {"calibration": CAL}
     assert by_solver["priority"] is None and ref["priority"] is None  # the interface campaign does not wait
     assert C.ac_check_pairs(CONFIG) == (["results/wst_cohesive/ac_check/wst_r2_seed2.nc"],
@@ -124,7 +144,8 @@ SOLVER_SWITCHES = {  # run matrix, the solver key's block, the key, the runs it 
 def test_solver_switch_keeps_the_explicit_runs_as_they_were(switch):
     """size_check.solver, ac_calibration.dtt_solver, wst_interface.dtt.solver: explicit runs keep their command
     line (no --solver: the engine's default, so their code version and arguments, and the workflow's record
-    of them, do not change); quasi_static adds it to the runs the key selects and to no other run."""
+    of them, do not change); quasi_static adds it to the runs the key selects and to no other run, and leaves
+    out of them the explicit engine's options (rate, servo, damping, records), which the command refuses."""
     import copy
 
     matrix, block, key, selected = SOLVER_SWITCHES[switch]
@@ -140,7 +161,11 @@ def test_solver_switch_keeps_the_explicit_runs_as_they_were(switch):
         run = explicit[rid]
         assert run["solver"] == "explicit" and "--solver" not in options(run["args"])
         assert qs[rid]["solver"] == "quasi_static" and options(qs[rid]["args"])["--solver"] == "quasi-static"
-        assert qs[rid]["args"] == run["args"] + " --solver quasi-static"
+        q = options(qs[rid]["args"])
+        assert without_explicit(q) == without_explicit(options(run["args"])) and not EXPLICIT_FLAGS & set(q)
+        assert {"--alpha", "--beta-visc", "--record-every"} <= set(options(run["args"]))
+        parses_for_the_command(qs[rid]["args"])
+        parses_for_the_command(run["args"])
     assert all(qs[rid] == explicit[rid] for rid in explicit if rid not in chosen)
     assert all("--solver" not in options(r["args"]) for r in C.rate_runs(cfg).values())  # the rates stay explicit
 
@@ -199,7 +224,8 @@ def test_interface_runs_ids_counts_and_arguments():
     q_runs = I.runs(qs, FIT)
     q = options(q_runs["wst_interface/E800000_S14000_G5.5_w2mm/seed2"]["args"])
     assert q["--solver"] == "quasi-static" and q["--int-E"] == "800000.0" and q["--stop-fraction"] == "0.02"
-    assert not {"--v-h", "--servo-every", "--ramp-opening", "--record-every"} & set(q)
+    assert not EXPLICIT_FLAGS & set(q) and {"--v-h", "--servo-every", "--alpha", "--beta-visc"} <= set(o)
+    parses_for_the_command(q_runs["wst_interface/E800000_S14000_G5.5_w2mm/seed2"]["args"])
     assert (q["--stop-opening-factor"], q["--window-force-fraction"]) == ("2.0", "0.4")  # the IM's window
     assert q_runs["wst_interface/servo_check/seed1"] == servo and q_runs["dtt/a14mm_seed2"] == runs["dtt/a14mm_seed2"]
     assert {k: v for k, v in q.items() if k != "--solver"} == {k: v for k, v in o.items() if k in q}

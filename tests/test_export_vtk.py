@@ -172,6 +172,21 @@ def plate_qs_run(plate_run):
     return plate_run / "qs.nc"
 
 
+def test_quasi_static_plate_saves_every_nth_event(plate_run, plate_qs_run, tmp_path):
+    """cracked-plate --solver quasi-static --save-states-every 2: events 0, 2, 4, ..., the peak and the end;
+    the curve is the run's without them."""
+    args = [a for a in PLATE if a not in ("--velocity", "0.05")]
+    out = tmp_path / "every.nc"
+    assert main(["cracked-plate", "--packing", str(plate_run / "p.h5"), *args, "--solver", "quasi-static",
+                 "--save-states-every", "2", "--out", str(out)]) == 0
+    with xr.open_dataset(out, engine="h5netcdf") as a, xr.open_dataset(plate_qs_run, engine="h5netcdf") as b:
+        np.testing.assert_array_equal(a["stress"].values, b["stress"].values)
+        n_events = int(a.attrs["n_events"])
+    d = check_export(out, tmp_path / "vtk", quasi_static=True)
+    assert set(range(0, n_events, 2)) <= set(d["state_step"].tolist()) <= set(range(n_events + 1))
+    assert n_events in d["state_step"].tolist() and d["state_is_peak"].sum() == 1
+
+
 def test_quasi_static_plate_states_are_the_equilibrium_at_the_peak_and_the_end(plate_qs_run, tmp_path):
     """The states of a quasi-static plate: the peak event's equilibrium (the path's largest stress, before its
     break) and the envelope's last point; no time (NaN), the event index as step and ParaView's time. Their
@@ -206,8 +221,8 @@ def test_quasi_static_plate_states_are_the_equilibrium_at_the_peak_and_the_end(p
     assert n_events > 0
 
 
-@pytest.fixture(scope="module")
-def wst_qs_run(wst_run):
+def wst_qs_args():
+    """WST's options without the explicit engine's (the quasi-static solver refuses them)."""
     drop = {"--v-h": 1, "--record-every": 1}
     args, skip = [], 0
     for a in WST:
@@ -217,9 +232,33 @@ def wst_qs_run(wst_run):
             skip = drop[a]
         else:
             args.append(a)
-    assert main(["wst-cohesive", "--packing", str(wst_run / "p.h5"), *args, "--solver", "quasi-static",
-                 "--n-teeth", "8", "--out", str(wst_run / "qs.nc")]) == 0
+    return [*args, "--solver", "quasi-static", "--n-teeth", "8"]
+
+
+@pytest.fixture(scope="module")
+def wst_qs_run(wst_run):
+    assert main(["wst-cohesive", "--packing", str(wst_run / "p.h5"), *wst_qs_args(), "--out",
+                 str(wst_run / "qs.nc")]) == 0
     return wst_run / "qs.nc"
+
+
+def test_quasi_static_wst_saves_every_nth_event(wst_run, wst_qs_run, tmp_path):
+    """--save-states-every N with the quasi-static solver: the equilibrium of events 0, N, 2N, ... besides the
+    peak and the end, each at its envelope record 1 + 2 k; the path is the run's without them, number for
+    number."""
+    out = tmp_path / "every.nc"
+    assert main(["wst-cohesive", "--packing", str(wst_run / "p.h5"), *wst_qs_args(), "--save-states-every", "4",
+                 "--out", str(out)]) == 0
+    with xr.open_dataset(out, engine="h5netcdf") as a, xr.open_dataset(wst_qs_run, engine="h5netcdf") as b:
+        np.testing.assert_array_equal(a["F_h"].values, b["F_h"].values)
+        np.testing.assert_array_equal(a["path_F_h"].values, b["path_F_h"].values)
+        n_events = a.sizes["event"]
+        peak = int(np.argmax(a["path_F_h"].values))
+    d = check_export(out, tmp_path / "vtk", quasi_static=True)
+    steps = d["state_step"].tolist()
+    assert sorted(set(steps)) == sorted(set(range(0, n_events, 4)) | {peak, n_events})
+    nth = ~(d["state_is_peak"].astype(bool) | d["state_is_end"].astype(bool))
+    assert np.all(d["state_record"][nth] == 1 + 2 * d["state_step"][nth]) and nth.sum() >= 2
 
 
 def test_quasi_static_wst_states(wst_qs_run, tmp_path):

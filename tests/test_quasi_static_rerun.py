@@ -35,11 +35,10 @@ def test_rebuilt_line_parses_to_the_run_arguments(command):
         if key in dropped or key in rerun.NOT_OPTIONS:
             continue
         assert again[key] == value, key
-    # the explicit-only options are not passed on: cracked-plate and wst-brittle leave them unset (None),
-    # which the quasi-static solver accepts; wst-cohesive's quasi-static path does not read them
-    if command != "wst-cohesive":
-        assert config["record_every" if command == "cracked-plate" else "v_h"] is not None
-        assert all(again[k] is None for k in dropped if k in again)
+    # the explicit-only options are not passed on: the commands leave them unset (None), which the
+    # quasi-static solver accepts
+    assert config["record_every" if command == "cracked-plate" else "v_h"] is not None
+    assert all(again[k] is None for k in dropped if k in again)
 
 
 def test_crack_jaccard_reads_the_first_80_percent_of_each_crack_as_unordered_pairs():

@@ -44,6 +44,7 @@ def test_cracked_plate_solver_switch_writes_the_same_variables_and_peak(plate_ru
     assert qs.attrs["n_events"] >= qs.attrs["n_breaks"] >= 1 and qs.attrs["n_factorisations"] >= 1
     assert qs.attrs["n_solves"] >= qs.attrs["n_events"] and qs.attrs["n_cg_iterations"] >= qs.attrs["n_solves"]
     assert 0 <= qs.attrs["n_closure_stalls"] <= qs.attrs["n_closure_iterations"]
+    assert 0 <= qs.attrs["n_floor_solves"] <= qs.attrs["n_solves"] and qs.attrs["n_detached"] >= 0
     assert ex.attrs["n_steps"] > 0
     # the explicit engine at 5 mm/s is rate-converged on this plate (halving the rate moves Sigma_max by
     # < 0.5 %, tests/test_sequentially_linear.py) and its quasi-static limit is the sequentially linear

@@ -42,7 +42,7 @@ def test_quasi_static_run_writes_the_curve_contract(packing, tmp_path):
     a = c["attrs"]
     assert a["G_IC"] == pytest.approx(work / (a["ligament"] * a["t"]), rel=1e-9) and a["n_events"] > 0
     # the closure's counters: a stall is a descent accepted at rounding level, one of its iterations
-    assert 0 <= a["closure_stalls"] <= a["closure_iterations"]
+    assert 0 <= a["n_closure_stalls"] <= a["n_closure_iterations"] and a["n_floor_solves"] >= 0
     with xr.open_dataset(out, engine="h5netcdf") as d:
         assert {"break_i", "break_j", "break_x", "break_y", "break_mode", "x", "y", "r", "uy_plates",
                 "path_F_h"} <= set(d.variables)
@@ -110,3 +110,9 @@ def test_what_the_quasi_static_solver_does_not_cover_is_a_config_error(packing, 
     p = wst(packing, out, "--solver", "quasi-static", "--plate-mu", "0.3")
     assert p.returncode == 2 and "plate_mu" in p.stderr and "explicit" in p.stderr, p.stderr
     assert not out.exists()
+    # the explicit engine's options (a rate, the servo, dashpots, records) are refused by name, never ignored
+    for option, value in (("--v-h", "0.001"), ("--beta-visc", "0.003"), ("--servo-every", "5"),
+                          ("--record-every", "50"), ("--ramp-opening", "4e-5")):
+        p = wst(packing, out, "--solver", "quasi-static", option, value)
+        assert p.returncode == 2 and f"{option} = " in p.stderr and "--solver explicit" in p.stderr, p.stderr
+        assert not out.exists()

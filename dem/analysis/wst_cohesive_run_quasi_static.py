@@ -79,9 +79,7 @@ def run_dataset_quasi_static(res, spec, g, ac, itf=None, ratio=None, *, test="ws
         "plate_mu": 0.0 if wst else math.nan,
         "ac_e_cmod": ac.e_cmod, "ac_k_ratio": ac.k_ratio, "ac_sigma": ac.sigma_n, "ac_g_c": ac.g_c, "ac_mu": ac.mu,
         "energy_width": energy_width, "n_teeth": res.n_teeth, "wedge_half_angle": res.wedge_half_angle,
-        "n_events": int(ru.n_events), "n_solves": int(ru.n_solves), "n_factorisations": int(ru.n_factorisations),
-        "cg_iterations": int(ru.cg_iterations), "closure_iterations": int(ru.closure_iterations),
-        "closure_stalls": int(ru.closure_stalls), "n_floor_solves": int(ru.n_floor_solves),
+        **{f"n_{k}": v for k, v in ru.counters().items()},
     }
     if itf is not None:
         attrs.update({"title": "Cohesive wedge-splitting test with an interface (thesis 4.4), quasi-static solver",

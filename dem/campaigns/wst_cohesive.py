@@ -18,12 +18,25 @@ from dem.errors import ConfigError
 AC_CONTACT = "results/wst_cohesive/ac_contact.json"
 
 
-def law_args(config) -> dict:
-    """The cohesive law's and the engine's options of every wst-cohesive run (WST and DTT): the reading of
-    eq 4.13 (cohesive_law.energy_width), the frictions, the contact dashpots and the local damping."""
+def law_args(config, solver="explicit") -> dict:
+    """The cohesive law's and the engine's options of every wst-cohesive run (WST and DTT) by ``solver``: the
+    reading of eq 4.13 (cohesive_law.energy_width), the frictions and, for the explicit engine, the contact
+    dashpots and the local damping (the quasi-static solver has no velocities)."""
     law = config["cohesive_law"]
-    return {"energy_width": law["energy_width"], "mu": law["mu"], "plate_mu": law.get("plate_mu"),
-            "beta_visc": config["engine"]["beta_visc"], "alpha": config["engine"]["alpha"]}
+    out = {"energy_width": law["energy_width"], "mu": law["mu"], "plate_mu": law.get("plate_mu")}
+    return out if solver == "quasi_static" else {**out, "beta_visc": config["engine"]["beta_visc"],
+                                                 "alpha": config["engine"]["alpha"]}
+
+
+def explicit(solver, options: dict) -> dict:
+    """``options`` (a rate, the servo, the records: the explicit engine's) for an explicit run, {} for a
+    quasi-static one (``wst-cohesive --solver quasi-static`` refuses them)."""
+    return {} if solver == "quasi_static" else dict(options)
+
+
+def solver_flag(solver) -> dict:
+    """The command-line option of ``solver`` ("explicit": the command's default, no option)."""
+    return {"solver": "quasi-static"} if solver == "quasi_static" else {}
 
 
 def wedge_angle_deg(config) -> float:
@@ -35,14 +48,16 @@ def _run(packing, args, inputs=None, priority=None, solver="explicit") -> dict:
     return {"packing": packing, "inputs": dict(inputs or {}), "args": args, "solver": solver, "priority": priority}
 
 
-def _check_args(config, v_h) -> str:
-    """The homogeneous WST of the checks at the opening rate v_h [m/s]: material, geometry, servo, window."""
+def _check_args(config, v_h, solver="explicit") -> str:
+    """The homogeneous WST of the checks by ``solver`` (explicit: at the opening rate v_h [m/s], with the servo):
+    material, geometry, window."""
     c = config["wst_cohesive"]
     m = c["material"]
-    return cli_args({**law_args(config), "ac_e_cmod": m["e_cmod"], "ac_k_ratio": m["k_ratio"], "ac_sigma": m["sigma"],
-                     "ac_g_c": m["g_c"], "w_i": 0.0, **c["geometry"], **c["servo"],
-                     "wedge_angle_deg": wedge_angle_deg(config), "v_h": v_h, "stop_fraction": c["stop_fraction"],
-                     "delta_max": c["delta_max"], "record_every": c["record_every"], "quiet": True})
+    return cli_args({**law_args(config, solver), "ac_e_cmod": m["e_cmod"], "ac_k_ratio": m["k_ratio"],
+                     "ac_sigma": m["sigma"], "ac_g_c": m["g_c"], "w_i": 0.0, **c["geometry"],
+                     **explicit(solver, {**c["servo"], "v_h": v_h, "record_every": c["record_every"]}),
+                     "wedge_angle_deg": wedge_angle_deg(config), "stop_fraction": c["stop_fraction"],
+                     "delta_max": c["delta_max"], **solver_flag(solver), "quiet": True})
 
 
 def rate_runs(config) -> dict:
@@ -57,34 +72,34 @@ def size_runs(config) -> dict:
     solver (size_check.solver; the quasi-static solver has no rate and ignores v_h)."""
     sc = config["wst_cohesive"]["size_check"]
     solver = sc["solver"]
-    args = _check_args(config, sc["v_h"])
-    if solver == "quasi_static":
-        args = f"{args} --solver quasi-static"
+    args = _check_args(config, sc["v_h"], solver)
     return {f"wst_cohesive/size/{pk}_seed{seed}": _run(packing_path(config, pk, seed), args, solver=solver)
             for pk in sc["packings"] for seed in sc["seeds"]}
 
 
-def _ac_reference(config, calibration) -> str:
-    """The options every AC calibration run shares: the AC's elastic contact values (``calibration``), the
-    law's options and the reference contact strength and energy."""
+def _ac_reference(config, calibration, solver) -> str:
+    """The options every AC calibration run by ``solver`` shares: the AC's elastic contact values
+    (``calibration``), the law's options and the reference contact strength and energy."""
     ac = config["wst_cohesive"]["ac_calibration"]
-    return " ".join([f"--ac-elastic {calibration}", cli_args({**law_args(config), "ac_sigma": ac["reference_sigma"],
+    return " ".join([f"--ac-elastic {calibration}", cli_args({**law_args(config, solver),
+                                                              "ac_sigma": ac["reference_sigma"],
                                                               "ac_g_c": ac["reference_g_c"]})])
 
 
-def _window(config) -> dict:
+def _window(config, solver) -> dict:
     c = config["wst_cohesive"]
-    return {"stop_fraction": c["stop_fraction"], "record_every": c["record_every"], "quiet": True}
+    return {"stop_fraction": c["stop_fraction"], **explicit(solver, {"record_every": c["record_every"]}),
+            **solver_flag(solver), "quiet": True}
 
 
 def _ac_wst_args(config, calibration, solver, v_h) -> str:
     """The AC calibration's WST (no interface) by ``solver`` (explicit: at v_h [m/s]; quasi_static: no rate)."""
     c = config["wst_cohesive"]
     ac = c["ac_calibration"]
-    return " ".join([_ac_reference(config, calibration),
-                     cli_args({"w_i": 0.0, **c["geometry"], **c["servo"], "wedge_angle_deg": wedge_angle_deg(config),
-                               "v_h": v_h, "delta_max": ac["delta_max"], "solver": solver.replace("_", "-"),
-                               **_window(config)})])
+    return " ".join([_ac_reference(config, calibration, solver),
+                     cli_args({"w_i": 0.0, **c["geometry"], **explicit(solver, {**c["servo"], "v_h": v_h}),
+                               "wedge_angle_deg": wedge_angle_deg(config), "delta_max": ac["delta_max"],
+                               **_window(config, solver), "solver": solver.replace("_", "-")})])
 
 
 def ac_runs(config, calibration) -> dict:
@@ -94,11 +109,9 @@ def ac_runs(config, calibration) -> dict:
     ``wst_solver``; the quasi-static solver has no rate and ignores v_h)."""
     c = config["wst_cohesive"]
     ac = c["ac_calibration"]
-    dtt = " ".join([_ac_reference(config, calibration),
-                    cli_args({"test": "dtt", "grip": "edges", "crack_length": 0.0, "w_i": 0.0, "v_h": ac["v_h"],
-                              **_window(config)})])
-    if ac["dtt_solver"] == "quasi_static":
-        dtt = f"{dtt} --solver quasi-static"
+    dtt = " ".join([_ac_reference(config, calibration, ac["dtt_solver"]),
+                    cli_args({"test": "dtt", "grip": "edges", "crack_length": 0.0, "w_i": 0.0,
+                              **explicit(ac["dtt_solver"], {"v_h": ac["v_h"]}), **_window(config, ac["dtt_solver"])})])
     wst = _ac_wst_args(config, calibration, ac["wst_solver"], ac["v_h"])
     inputs = {"calibration": calibration}
     out = {}

@@ -19,7 +19,7 @@ calibration (dem.campaigns.wst_cohesive.AC_CONTACT) and, with calibration.source
 from __future__ import annotations
 
 from dem.campaigns.args import cli_args, number_tag, packing_path
-from dem.campaigns.wst_cohesive import AC_CONTACT, law_args, wedge_angle_deg
+from dem.campaigns.wst_cohesive import AC_CONTACT, explicit, law_args, solver_flag, wedge_angle_deg
 from dem.errors import ConfigError
 
 #: the interface keys a sweep may set besides its own (the thickness sweep sets E: Table 4.4)
@@ -101,29 +101,29 @@ def _interface_run(config, p, v_h, fit, solver="explicit") -> tuple:
     w = config["wst_interface"]
     opt, inputs = _elastic(config, fit)
     window = {"stop_opening_factor": w["stop_opening_factor"], "window_force_fraction": w.get("window_force_fraction")}
-    if solver == "quasi_static":
-        run = {"solver": "quasi-static", **window}
-    else:
-        run = {**config["wst_cohesive"]["servo"], "v_h": v_h, "ramp_opening": w["ramp_opening"], **window,
-               "record_every": w["record_every"]}
-    args = cli_args({**law_args(config), "int_E": p["E"], "int_k_ratio": p["k_ratio"], "int_sigma": p["sigma"],
+    run = {**explicit(solver, {**config["wst_cohesive"]["servo"], "v_h": v_h, "ramp_opening": w["ramp_opening"]}),
+           **window, **explicit(solver, {"record_every": w["record_every"]}), **solver_flag(solver)}
+    args = cli_args({**law_args(config, solver), "int_E": p["E"], "int_k_ratio": p["k_ratio"], "int_sigma": p["sigma"],
                      "int_g_c": p["g_c"], "w_i": p["w_i"], **w["geometry"],
                      "wedge_angle_deg": wedge_angle_deg(config), "plate_rotation": w.get("plate_rotation", "held"),
                      "stop_fraction": w["stop_fraction"], **run, "quiet": True})
     return f"--ac-contact {AC_CONTACT} {args} {opt}", {**inputs, "ac": AC_CONTACT}
 
 
-def _dtt_run(config, interface, v_h, fit, loading, window=None, record=None) -> tuple:
-    """(args, inputs) of a DTT of the interface {E, k_ratio, sigma, g_c, w_i} at v_h [m/s]; loading: grip, crack
-    length (and pin height); window: the end of the run (delta_max); record: what it records besides the curve."""
+def _dtt_run(config, interface, v_h, fit, loading, window=None, record=None, solver="explicit") -> tuple:
+    """(args, inputs) of a DTT of the interface {E, k_ratio, sigma, g_c, w_i} by ``solver`` (explicit: at v_h
+    [m/s]); loading: grip, crack length (and pin height); window: the end of the run (delta_max); record: what
+    an explicit run records besides the curve."""
     w = config["wst_interface"]
     opt, inputs = _elastic(config, fit)
-    args = cli_args({**law_args(config), "test": "dtt", **loading, "int_E": interface["E"],
+    args = cli_args({**law_args(config, solver), "test": "dtt", **loading, "int_E": interface["E"],
                      "int_k_ratio": interface["k_ratio"], "int_sigma": interface["sigma"],
-                     "int_g_c": interface["g_c"], "w_i": interface["w_i"], "v_h": v_h, **(window or {}),
-                     "ramp_opening": w["ramp_opening"], "interface_rule": w["geometry"]["interface_rule"],
-                     "stop_fraction": w["stop_fraction"], "record_every": w["record_every"], **(record or {}),
-                     "quiet": True})
+                     "int_g_c": interface["g_c"], "w_i": interface["w_i"],
+                     **explicit(solver, {"v_h": v_h}), **(window or {}),
+                     **explicit(solver, {"ramp_opening": w["ramp_opening"]}),
+                     "interface_rule": w["geometry"]["interface_rule"], "stop_fraction": w["stop_fraction"],
+                     **explicit(solver, {"record_every": w["record_every"], **(record or {})}),
+                     **solver_flag(solver), "quiet": True})
     return f"--ac-contact {AC_CONTACT} {args} {opt}", {**inputs, "ac": AC_CONTACT}
 
 
@@ -165,11 +165,8 @@ def _dtt_args(config, fit, a, v_h, solver) -> tuple:
     w = config["wst_interface"]
     d = w["dtt"]
     interface = {"E": d["E"], "k_ratio": w["default"]["k_ratio"], "sigma": d["sigma"], "g_c": d["g_c"], "w_i": d["w_i"]}
-    args, inputs = _dtt_run(config, interface, v_h, fit,
-                            {"grip": d["grip"], "pin_height": d["pin_height"], "crack_length": a})
-    if solver == "quasi_static":
-        args = f"{args} --solver quasi-static"
-    return args, inputs
+    return _dtt_run(config, interface, v_h, fit, {"grip": d["grip"], "pin_height": d["pin_height"],
+                                                  "crack_length": a}, solver=solver)
 
 
 def _dtt_id(a, seed, check=False) -> str:

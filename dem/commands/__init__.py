@@ -17,3 +17,21 @@ def require_positive(args, *keys):
         v = getattr(args, key)
         if not v > 0:
             raise ConfigError(f"--{key.replace('_', '-')} = {v!r}; it must be > 0")
+
+
+def explicit_only(args, solver_key, table, zero_ok=("alpha", "beta_visc")):
+    """Raise ConfigError for an option of the explicit engine given with ``--solver quasi-static``; fill its
+    default for the explicit solver otherwise. table: option name -> (explicit default, what it is);
+    solver_key: the config key that chose the solver, named in the message; zero_ok: options whose 0 means
+    "none" (a damping of 0 is what the quasi-static solver assumes)."""
+    from dem.errors import ConfigError
+
+    for key, (default, what) in table.items():
+        v = getattr(args, key)
+        if args.solver == "quasi-static":
+            if v is not None and not (key in zero_ok and v == 0):
+                raise ConfigError(f"--{key.replace('_', '-')} = {v!r} ({what}) with {solver_key} = quasi_static "
+                                  f"(--solver quasi-static): the quasi-static solver has no time; only the "
+                                  f"explicit solver (--solver explicit) supports it")
+        elif v is None:
+            setattr(args, key, default)

@@ -17,34 +17,18 @@ from __future__ import annotations
 import argparse
 import sys
 
-from dem.commands import add_damping_arguments, require_positive
+from dem.commands import add_damping_arguments, explicit_only, require_positive
 from dem.errors import ConfigError
 
 #: the options only the explicit engine has (time, rate, damping, records): name -> (default, why)
 EXPLICIT_ONLY = {"velocity": (0.01, "a loading rate"), "alpha": (0.7, "velocity-dependent local damping"),
-                 "beta_visc": (0.0, "velocity-dependent contact dashpots"),
-                 "record_every": (200, "time-step records"), "save_states_every": (None, "saved states of a time run")}
+                 "beta_visc": (0.0, "velocity-dependent contact dashpots"), "record_every": (200, "time-step records")}
 
 
 def add_solver_argument(p, default="explicit"):
     p.add_argument("--solver", choices=("quasi-static", "explicit"), default=default,
                    help="explicit engine (the reference; rates, damping) or the sequentially linear quasi-static "
                         "solver (no time)")
-
-
-def explicit_only(args, key_prefix, zero_ok=("alpha", "beta_visc"), table=None):
-    """Raise ConfigError for an explicit-only option given with ``--solver quasi-static``; fill the defaults
-    of the explicit engine otherwise. key_prefix: the config section named in the message."""
-    table = EXPLICIT_ONLY if table is None else table
-    for key, (default, what) in table.items():
-        v = getattr(args, key)
-        if args.solver == "quasi-static":
-            if v is not None and not (key in zero_ok and v == 0):
-                raise ConfigError(f"--{key.replace('_', '-')} = {v!r} ({what}) with {key_prefix}.solver = "
-                                  f"quasi_static (--solver quasi-static): the quasi-static solver has no time; "
-                                  f"only the explicit solver (--solver explicit) supports it")
-        elif v is None:
-            setattr(args, key, default)
 
 
 # --------------------------------------------------------------------------- one run
@@ -66,8 +50,9 @@ def add_run_arguments(p: argparse.ArgumentParser):
                    help="loaded bands: clamped (x, rotation held) or free (only y prescribed)")
     p.add_argument("--record-every", type=int, default=None, help="explicit: steps between records (default 200)")
     p.add_argument("--save-states-every", type=int, default=None, metavar="N",
-                   help="explicit: also save the state (positions, contacts, forces, damage, broken flags) every N "
-                        "records; default: the peak and the end (python -m dem export-vtk, docs/paraview.md)")
+                   help="also save the state (positions, contacts, forces, damage, broken flags) every N records "
+                        "(explicit) or events (quasi-static); default: the peak and the end (python -m dem "
+                        "export-vtk, docs/paraview.md)")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.add_argument("--out", required=True, help="output netCDF")
 
@@ -77,7 +62,7 @@ def run_main(args) -> int:
     from dem.io import write_netcdf
     from dem.packing import load_packing
 
-    explicit_only(args, "cracked_plate")
+    explicit_only(args, "cracked_plate.solver", EXPLICIT_ONLY)
     require_positive(args, "e_cmod", "k_ratio", "fn_max", "fs_max")
     law = dict(e_cmod=args.e_cmod, k_ratio=args.k_ratio, fn_max=args.fn_max, fs_max=args.fs_max,
                half_crack=args.half_crack, mu=args.mu, stop_fraction=args.stop_fraction, ends=args.ends)
@@ -94,13 +79,10 @@ def run_main(args) -> int:
     else:
         from dem.experiments.tension_quasi_static import uniaxial_tension_quasi_static
 
-        qs = uniaxial_tension_quasi_static(pk.particles, pk.width, pk.height, **law)
+        qs = uniaxial_tension_quasi_static(pk.particles, pk.width, pk.height,
+                                           save_states_every=args.save_states_every, **law)
         res = qs.as_tension_result()
-        r = qs.rupture
-        counters = {"events": r.n_events, "breaks": len(res.breaks["step"]), "solves": r.n_solves,
-                    "factorisations": r.n_factorisations, "cg_iterations": r.cg_iterations,
-                    "closure_iterations": r.closure_iterations, "closure_stalls": r.closure_stalls,
-                    "detached": int(r.detached_particles.size)}
+        counters = {"breaks": len(res.breaks["step"]), **qs.rupture.counters()}
     # elastic constants of the uncracked plate by the CTT identification (eq 3.10, implicit solve, 2D
     # plane-stress form as in the elastic campaign): the thesis's "samples without cracks confirm eq 3.9"
     e_ctt = nu_ctt = float("nan")

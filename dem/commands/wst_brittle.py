@@ -19,8 +19,8 @@ from __future__ import annotations
 
 import sys
 
-from dem.commands import add_damping_arguments, require_positive
-from dem.commands.cracked_plate import add_solver_argument, explicit_only
+from dem.commands import add_damping_arguments, explicit_only, require_positive
+from dem.commands.cracked_plate import add_solver_argument
 
 #: the options only the explicit engine has: name -> (default, why)
 EXPLICIT_ONLY = {"v_h": (1e-4, "an opening rate"), "alpha": (0.7, "velocity-dependent local damping"),
@@ -69,7 +69,7 @@ def run_main(args) -> int:
     from dem.packing import load_packing
     from dem.specimens.wst import WSTGeometry
 
-    explicit_only(args, "wst_brittle", table=EXPLICIT_ONLY)
+    explicit_only(args, "wst_brittle.solver", EXPLICIT_ONLY)
     require_positive(args, "e_cmod", "k_ratio", "fn_max", "fs_max")
     pk = load_packing(args.packing)
     g = WSTGeometry(width=args.width or pk.width, height=args.height or pk.height, groove_width=args.groove_width,
@@ -90,11 +90,7 @@ def run_main(args) -> int:
 
         qs = brittle_wst_quasi_static(pk.particles, g, args.a_over_b, **law)
         res = qs.as_wst_result()
-        r = qs.rupture
-        counters = {"events": r.n_events, "breaks": len(res.breaks["step"]), "solves": r.n_solves,
-                    "factorisations": r.n_factorisations, "cg_iterations": r.cg_iterations,
-                    "closure_iterations": r.closure_iterations, "closure_stalls": r.closure_stalls,
-                    "detached": int(r.detached_particles.size)}
+        counters = {"breaks": len(res.breaks["step"]), **qs.rupture.counters()}
     seed = int(pk.params.get("seed", pk.stats.get("seed", -1)))
     cfg = {k: v for k, v in vars(args).items() if not k.startswith("_")}
     ds = run_dataset(res, cfg, a_over_b=args.a_over_b, fn_max=args.fn_max, seed=seed,

@@ -24,7 +24,18 @@ from __future__ import annotations
 import math
 import sys
 
-from dem.commands import add_damping_arguments, require_positive
+from dem.commands import add_damping_arguments, explicit_only, require_positive
+
+#: the options only the explicit engine has (time, rate, servo, damping, records): name -> (default, why)
+EXPLICIT_ONLY = {"v_h": (1e-3, "an opening rate"), "eta": (0.5, "the servo of eq 4.15"),
+                 "servo_every": (1, "the servo of eq 4.15"), "servo_k": ("active", "the servo of eq 4.15"),
+                 "ramp_steps": (2000, "a ramp of the opening rate"), "ramp_opening": (None, "a ramp of the opening rate"),
+                 "alpha": (0.7, "velocity-dependent local damping"),
+                 "beta_visc": (0.0, "velocity-dependent contact dashpots"), "max_steps": (20_000_000, "time steps"),
+                 "record_every": (200, "time-step records"), "profile_bins": (0, "the crack plane's forces per record")}
+#: the config keys that choose a wst-cohesive run's solver, named in its errors
+SOLVER_KEYS = ("wst_interface.solver, wst_interface.dtt.solver, wst_cohesive.size_check.solver or "
+               "wst_cohesive.ac_calibration.dtt_solver / wst_solver")
 
 
 # ------------------------------------------------------------------------------------------------ run
@@ -75,19 +86,21 @@ def add_run_arguments(p):
     p.add_argument("--energy-width", choices=tuple(ENERGY_WIDTHS), default=DEFAULT_ENERGY_WIDTH,
                    help="the section of eq 4.13: U_c = G_c t min(R_i, R_j) (radius, as printed) or "
                         "G_c 2 t min(R_i, R_j) (diameter, the section of eq 4.11); dem.laws.cohesive")
-    p.add_argument("--v-h", type=float, default=1e-3, help="opening rate [m/s]")
-    p.add_argument("--eta", type=float, default=0.5, help="servo factor of eq 4.15")
+    p.add_argument("--v-h", type=float, default=None, help="explicit: opening rate [m/s] (default 1e-3)")
+    p.add_argument("--eta", type=float, default=None, help="explicit: servo factor of eq 4.15 (default 0.5)")
     p.add_argument("--wedge-angle-deg", type=float, default=math.degrees(2.0 * WEDGE_HALF_ANGLE),
                    help="full wedge angle phi [deg]: the servo of eq 4.15 keeps F_v / F_h = tan(phi / 2) "
                         "(config interface_model.wedge_angle_deg, which the IM reads too)")
-    p.add_argument("--servo-every", type=int, default=1, help="steps between servo updates")
-    p.add_argument("--servo-k", choices=SERVO_K, default="active",
-                   help="k_n of eq 4.15: the plate's current contact stiffness (PFC's wall servo), one plate "
-                        "contact's, or the sum over its initial contacts")
-    p.add_argument("--ramp-steps", type=int, default=2000, help="steps over which the opening rate ramps up")
+    p.add_argument("--servo-every", type=int, default=None, help="explicit: steps between servo updates (default 1)")
+    p.add_argument("--servo-k", choices=SERVO_K, default=None,
+                   help="explicit (default active): k_n of eq 4.15: the plate's current contact stiffness (PFC's "
+                        "wall servo), one plate contact's, or the sum over its initial contacts")
+    p.add_argument("--ramp-steps", type=int, default=None,
+                   help="explicit: steps over which the opening rate ramps up (default 2000)")
     p.add_argument("--ramp-opening", type=float, default=None,
-                   help="ramp up until the opening reaches this [m] (overrides --ramp-steps)")
+                   help="explicit: ramp up until the opening reaches this [m] (overrides --ramp-steps)")
     add_damping_arguments(p)
+    p.set_defaults(alpha=None, beta_visc=None)   # explicit defaults 0.7 and 0 (EXPLICIT_ONLY)
     p.add_argument("--stop-fraction", type=float, default=0.02, help="stop when F_h < this x F_h,max")
     p.add_argument("--stop-opening-factor", type=float, default=None,
                    help="stop when delta_h reaches this (> 1) x the opening at F_h,max (after a rupture)")
@@ -95,14 +108,15 @@ def add_run_arguments(p):
                    help="the --stop-opening-factor rule waits also until F_h <= this (0 < f < 1) x F_h,max: the "
                         "window then holds the softening branch down to that fraction of the peak")
     p.add_argument("--delta-max", type=float, default=None, help="largest opening [m] (default 5 %% of H - a)")
-    p.add_argument("--max-steps", type=int, default=20_000_000)
-    p.add_argument("--record-every", type=int, default=200)
-    p.add_argument("--profile-bins", type=int, default=0,
-                   help="record the horizontal force carried across the crack plane in this many bins of "
+    p.add_argument("--max-steps", type=int, default=None, help="explicit: largest number of time steps (default 2e7)")
+    p.add_argument("--record-every", type=int, default=None, help="explicit: steps between records (default 200)")
+    p.add_argument("--profile-bins", type=int, default=None,
+                   help="explicit: record the horizontal force carried across the crack plane in this many bins of "
                         "height, bottom face to crack tip, at every record (variable F_plane; 0: off)")
     p.add_argument("--save-states-every", type=int, default=None, metavar="N",
-                   help="also save the state (positions, contacts, forces, damage, broken flags) every N records; "
-                        "default: the peak and the end (python -m dem export-vtk, docs/paraview.md)")
+                   help="also save the state (positions, contacts, forces, damage, broken flags) every N records "
+                        "(explicit) or events (quasi-static); default: the peak and the end (python -m dem "
+                        "export-vtk, docs/paraview.md)")
     p.add_argument("--solver", choices=("explicit", "quasi-static"), default="explicit", help="explicit (the "
                    "reference) or quasi-static (no time; the WST with frictionless held plates, the DTT; "
                    "docs/quasi_static.md)")
@@ -184,7 +198,9 @@ def run_main(args) -> int:
     from dem.packing import load_packing
     from dem.specimens.wst_interface import InterfaceGeometry, build_dtt, build_wst_interface
 
-    require_positive(args, "v_h", "eta", "record_every", "max_steps")
+    explicit_only(args, SOLVER_KEYS, EXPLICIT_ONLY, zero_ok=("alpha", "beta_visc", "profile_bins"))
+    if args.solver == "explicit":
+        require_positive(args, "v_h", "eta", "record_every", "max_steps")
     if args.w_i < 0:
         raise ConfigError(f"--w-i = {args.w_i!r} m; it must be >= 0")
     if not 0 < args.wedge_angle_deg < 180:
@@ -207,7 +223,8 @@ def run_main(args) -> int:
                                  delta_max=args.delta_max, energy_width=args.energy_width, wedge_half_angle=half,
                                  plate_rotation=args.plate_rotation, plate_mu=args.plate_mu, n_teeth=args.n_teeth,
                                  int_E=args.int_E, stop_opening_factor=args.stop_opening_factor,
-                                 window_force_fraction=args.window_force_fraction)
+                                 window_force_fraction=args.window_force_fraction,
+                                 save_states_every=args.save_states_every)
         _finish(args, pk, ds)
         print(f"{args.test} (quasi-static): F_max = {s['f_max']:.4g} N  G_IC = {s['G_IC']:.4g} N/m  events = "
               f"{ds.attrs['n_events']}", file=sys.stderr)

@@ -97,14 +97,16 @@ def plate_problem(particles: Particles, width, height, *, e_cmod, k_ratio, fn_ma
 
 def uniaxial_tension_quasi_static(particles: Particles, width, height, *, e_cmod, k_ratio, fn_max, fs_max,
                                   half_crack=0.0, band_thickness=None, mu=0.5, bond_gap=None,
-                                  stop_fraction=0.5, ends="clamped", max_events=None,
+                                  stop_fraction=0.5, ends="clamped", max_events=None, save_states_every=None,
                                   **solver_options) -> TensionQSResult:
     """Sigma(eps) of a cracked plate to ``stop_fraction`` x Sigma_max after the peak (module docstring). A plate
     whose intact network the bands do not load (a crack that cuts it) ends with a SingularSystemError
     (:func:`dem.solver.sequentially_linear.intact_load_check`).
 
-    solver_options: closure, refactor_iters, cg_rtol of :class:`SequentiallyLinear`.
+    save_states_every: events between saved states besides the peak and the end (:class:`EventStates`; None:
+    those two); solver_options: closure, refactor_iters, cg_rtol of :class:`SequentiallyLinear`.
     """
+    states = EventStates(save_states_every)
     sla, measure, info = plate_problem(particles, width, height, e_cmod=e_cmod, k_ratio=k_ratio, fn_max=fn_max,
                                        fs_max=fs_max, half_crack=half_crack, band_thickness=band_thickness,
                                        mu=mu, bond_gap=bond_gap, ends=ends, **solver_options)
@@ -118,7 +120,7 @@ def uniaxial_tension_quasi_static(particles: Particles, width, height, *, e_cmod
                 f"{info['n_cut']} bonds cut) or the packing leaves no bond path between the bands: a shorter crack, "
                 f"a wider plate or another packing")
 
-    res = sla.run(measure, stop_fraction=stop_fraction, max_events=max_events, states=EventStates(),
+    res = sla.run(measure, stop_fraction=stop_fraction, max_events=max_events, states=states,
                   monitor=intact_load_check(measure, scale, why))
     d, f = res.envelope()
     k = res.peak_index

@@ -213,19 +213,22 @@ def run_cohesive_quasi_static(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf:
                               wedge_half_angle=WEDGE_HALF_ANGLE, n_teeth=DEFAULT_N_TEETH,
                               tooth_peaks=DEFAULT_TOOTH_PEAKS, tooth_criterion=DEFAULT_TOOTH_CRITERION,
                               closure="normal", max_events=None, stop_opening_factor=None,
-                              window_force_fraction=None, **solver_options) -> CohesiveQSResult:
+                              window_force_fraction=None, save_states_every=None,
+                              **solver_options) -> CohesiveQSResult:
     """The cohesive WST of :func:`dem.experiments.wst_cohesive.run_cohesive` traced quasi-statically (module
     docstring). The arguments shared with it have its meaning and defaults; wedge_half_angle [rad];
     n_teeth, tooth_peaks, tooth_criterion: the saw-tooth of every contact (:mod:`dem.laws.sawtooth`) and when
     it steps down (:class:`dem.solver.sequentially_linear.SequentiallyLinear`); closure: broken contacts in compression
     (:data:`dem.solver.sequentially_linear.CLOSURES`); stop_opening_factor, window_force_fraction: the explicit
     run's window of the softening branch (:func:`dem.experiments.wst_cohesive.run_cohesive`), where the
-    solver stops (the rule of :func:`window`); solver_options: of
+    solver stops (the rule of :func:`window`); save_states_every: events between saved states besides the peak
+    and the end (:class:`dem.solver.sequentially_linear.EventStates`; None: those two); solver_options: of
     :class:`dem.solver.sequentially_linear.SequentiallyLinear` (refactor_iters, max_columns, cg_rtol)."""
     check_supported(test=test, plate_mu=plate_mu, plate_rotation=plate_rotation)
     if not 0 < stop_fraction < 1:
         raise ConfigError(f"stop_fraction = {stop_fraction!r}; allowed: 0 < stop_fraction < 1")
     check_window(stop_fraction, stop_opening_factor, window_force_fraction)
+    states = EventStates(save_states_every)
     if not (0 <= wedge_half_angle < 0.5 * math.pi):
         raise ConfigError(f"wedge_half_angle = {wedge_half_angle!r} rad; allowed: 0 <= angle < pi / 2")
     ac.validate("ac")
@@ -266,7 +269,7 @@ def run_cohesive_quasi_static(spec: CohesiveSpecimen, ac: CohesiveMaterial, itf:
     res = sla.run(force_h, stop_fraction=stop_fraction, max_events=max_events, mix=mix, monitor=monitor,
                   max_load_factor=delta_max,
                   window=None if stop_opening_factor is None else (stop_opening_factor, window_force_fraction),
-                  states=EventStates())
+                  states=states)
     if res.n_events == 0:
         load = f" (the unit opening gives F_h = {intact['f_ref']:.6g} N per metre)" if intact.get("f_ref") else ""
         raise SingularSystemError(

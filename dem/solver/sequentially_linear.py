@@ -723,6 +723,13 @@ class RuptureResult:
     def n_events(self) -> int:
         return int(self.load_factor.size)
 
+    def counters(self) -> dict:
+        """The solver's counts, as every quasi-static run file writes them (attributes ``n_<name>``)."""
+        return {"events": self.n_events, "solves": int(self.n_solves), "factorisations": int(self.n_factorisations),
+                "cg_iterations": int(self.cg_iterations), "closure_iterations": int(self.closure_iterations),
+                "closure_stalls": int(self.closure_stalls), "floor_solves": int(self.n_floor_solves),
+                "detached": int(self.detached_particles.size)}
+
     def envelope(self):
         """(factor D [-], force [N]) polyline of the displacement-controlled envelope from the origin:
         each event adds (D_k, D_k R1(N_(k-1))) then the drop to (D_k, D_k R1(N_k))."""
