@@ -69,7 +69,7 @@ def rate_runs(config) -> dict:
 
 def size_runs(config) -> dict:
     """wst_cohesive/size/{packing}_seed{seed}: every packing and seed of size_check at its one rate, by its
-    solver (size_check.solver; the quasi-static solver has no rate and ignores v_h)."""
+    solver (size_check.solver; a quasi-static run is given no rate: explicit())."""
     sc = config["wst_cohesive"]["size_check"]
     solver = sc["solver"]
     args = _check_args(config, sc["v_h"], solver)
@@ -106,7 +106,7 @@ def ac_runs(config, calibration) -> dict:
     """wst_cohesive/ac/dtt_seed{seed} and wst_seed{seed}: the AC calibration's DTT (edge grips, no crack) and
     WST (no interface) of every seed, at the reference contact values, with the AC's elastic contact values
     from ``calibration`` (the elastic campaign's calibration.json), each by its solver (``dtt_solver``,
-    ``wst_solver``; the quasi-static solver has no rate and ignores v_h)."""
+    ``wst_solver``; a quasi-static run is given no rate: explicit())."""
     c = config["wst_cohesive"]
     ac = c["ac_calibration"]
     dtt = " ".join([_ac_reference(config, calibration, ac["dtt_solver"]),
