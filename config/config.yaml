@@ -105,6 +105,7 @@ cracked_plate:            # Section 3.5.3.1: 12 crack lengths 0 <= 2a <= 77 mm, 
   fs_max: 7.2e+3           # N
   solver: explicit         # explicit | quasi_static (sequentially linear, no rate; docs/rupture.md)
   velocity: 0.01           # m/s, explicit runs: relative velocity of the clamped bands (rate_check: half)
+  start_fraction: 0.8      # explicit runs: 0 from rest, f from the static state at f x the first break (docs/rupture.md)
   ends: clamped            # clamped | free: x and rotation of the loaded bands held or free (docs/rupture.md)
   stop_fraction: 0.5       # a run ends when Sigma < stop_fraction x Sigma_max after the peak
   rate_check:              # these plates by the explicit engine at half the velocity: Sigma_max within 2 % (worst)
@@ -120,6 +121,7 @@ wst_brittle:              # Section 3.6: a/b from 0.3 to 0.8, 5 seeds; geometry 
   fs_max: 6.0e+3
   solver: explicit         # explicit | quasi_static (sequentially linear, no rate; docs/rupture.md)
   v_h: 2.0e-3              # m/s explicit opening rate (the thesis: 1e-4 m/s; ours is checked by rate_check)
+  start_fraction: 0.8      # explicit runs: 0 from rest, f from the static state at f x the first break (docs/rupture.md)
   groove_width: 0.03       # m
   groove_depth: 0.04       # m
   support_width: 0.008     # m

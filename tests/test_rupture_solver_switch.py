@@ -65,7 +65,7 @@ def test_cracked_plate_aggregate_takes_either_solver(plate_runs, tmp_path):
 
 
 @pytest.mark.parametrize("option, value", [("--beta-visc", "0.003"), ("--alpha", "0.7"), ("--velocity", "0.01"),
-                                           ("--record-every", "100")])
+                                           ("--record-every", "100"), ("--start-fraction", "0.8")])
 def test_quasi_static_refuses_what_only_the_explicit_engine_does(plate_runs, tmp_path, option, value, capsys):
     d, _ = plate_runs
     rc = cli.main(["cracked-plate", "--packing", str(d / "p.h5"), "--half-crack", "0.002", *LAW,

@@ -59,7 +59,8 @@ def run_dataset(res, pk, cfg, *, half_crack, fn_max, e_cmod, k_ratio, solver, co
                "thickness": pk.particles.thickness, "n_particles": pk.particles.n, "n_bonds": res.n_bonds,
                "n_cut": res.n_cut, "mean_coordination": res.mean_coordination, "dt": res.dt,
                "n_steps": res.n_steps, "fn_max": fn_max, "e_cmod": e_cmod, "k_ratio": k_ratio,
-               "solver": solver, **{f"n_{k}": v for k, v in counters.items()},
+               "solver": solver, "start_strain": float(res.start_strain),
+               **{f"n_{k}": v for k, v in counters.items()},
                **provenance(cfg, seed=seed)},
     )
 

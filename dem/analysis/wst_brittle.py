@@ -49,6 +49,7 @@ def run_dataset(res, cfg, *, a_over_b, fn_max, seed, solver, counters):
                "n_cut": res.n_cut, "n_support": res.n_support, "n_plate_left": res.n_plate[0],
                "n_plate_right": res.n_plate[1], "dt": res.dt, "n_steps": res.n_steps, "fn_max": fn_max,
                "r_mean": float(np.mean(p.r)), "thickness": p.thickness, "solver": solver,
+               "start_opening": float(res.start_opening),
                **{f"n_{k}": v for k, v in counters.items()}, **provenance(cfg, seed=seed)},
     )
 

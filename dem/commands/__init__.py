@@ -19,7 +19,7 @@ def require_positive(args, *keys):
             raise ConfigError(f"--{key.replace('_', '-')} = {v!r}; it must be > 0")
 
 
-def explicit_only(args, solver_key, table, zero_ok=("alpha", "beta_visc")):
+def explicit_only(args, solver_key, table, zero_ok=("alpha", "beta_visc", "start_fraction")):
     """Raise ConfigError for an option of the explicit engine given with ``--solver quasi-static``; fill its
     default for the explicit solver otherwise. table: option name -> (explicit default, what it is);
     solver_key: the config key that chose the solver, named in the message; zero_ok: options whose 0 means

@@ -22,13 +22,21 @@ from dem.errors import ConfigError
 
 #: the options only the explicit engine has (time, rate, damping, records): name -> (default, why)
 EXPLICIT_ONLY = {"velocity": (0.01, "a loading rate"), "alpha": (0.7, "velocity-dependent local damping"),
-                 "beta_visc": (0.0, "velocity-dependent contact dashpots"), "record_every": (200, "time-step records")}
+                 "beta_visc": (0.0, "velocity-dependent contact dashpots"), "record_every": (200, "time-step records"),
+                 "start_fraction": (0.0, "the start of a time run")}
 
 
 def add_solver_argument(p, default="explicit"):
     p.add_argument("--solver", choices=("quasi-static", "explicit"), default=default,
                    help="explicit engine (the reference; rates, damping) or the sequentially linear quasi-static "
                         "solver (no time)")
+
+
+def add_start_argument(p, load):
+    """--start-fraction of the explicit rupture runs (dem.solver.static_start); load: what the load factor is."""
+    p.add_argument("--start-fraction", type=float, default=None, metavar="F",
+                   help=f"explicit: start from the static state at F x the first break's {load} (0 <= F < 1; "
+                        "default 0: from rest; dem.solver.static_start)")
 
 
 # --------------------------------------------------------------------------- one run
@@ -49,6 +57,7 @@ def add_run_arguments(p: argparse.ArgumentParser):
     p.add_argument("--ends", choices=("clamped", "free"), default="clamped",
                    help="loaded bands: clamped (x, rotation held) or free (only y prescribed)")
     p.add_argument("--record-every", type=int, default=None, help="explicit: steps between records (default 200)")
+    add_start_argument(p, "strain")
     p.add_argument("--save-states-every", type=int, default=None, metavar="N",
                    help="also save the state (positions, contacts, forces, damage, broken flags) every N records "
                         "(explicit) or events (quasi-static); default: the peak and the end (python -m dem "
@@ -74,6 +83,7 @@ def run_main(args) -> int:
         res = uniaxial_tension(pk.particles, pk.width, pk.height, velocity=args.velocity, alpha=args.alpha,
                                beta_visc=args.beta_visc, record_every=args.record_every,
                                progress=False if args.quiet else None, save_states_every=args.save_states_every,
+                               start_fraction=args.start_fraction,
                                **law)
         counters = {"steps": int(res.n_steps), "breaks": len(res.breaks["step"])}
     else:

@@ -20,11 +20,12 @@ from __future__ import annotations
 import sys
 
 from dem.commands import add_damping_arguments, explicit_only, require_positive
-from dem.commands.cracked_plate import add_solver_argument
+from dem.commands.cracked_plate import add_solver_argument, add_start_argument
 
 #: the options only the explicit engine has: name -> (default, why)
 EXPLICIT_ONLY = {"v_h": (1e-4, "an opening rate"), "alpha": (0.7, "velocity-dependent local damping"),
-                 "beta_visc": (0.0, "velocity-dependent contact dashpots"), "record_every": (200, "time-step records")}
+                 "beta_visc": (0.0, "velocity-dependent contact dashpots"), "record_every": (200, "time-step records"),
+                 "start_fraction": (0.0, "the start of a time run")}
 
 
 def _geometry_args(p):
@@ -58,6 +59,7 @@ def add_run_arguments(p):
     p.set_defaults(alpha=None, beta_visc=None)   # explicit defaults 0.7 and 0 (EXPLICIT_ONLY)
     p.add_argument("--stop-fraction", type=float, default=0.2, help="stop when F_h < this x F_h,max")
     p.add_argument("--record-every", type=int, default=None, help="explicit: steps between records (default 200)")
+    add_start_argument(p, "opening")
     _geometry_args(p)
     p.add_argument("--quiet", action="store_true")
     p.add_argument("--out", required=True)
@@ -83,7 +85,7 @@ def run_main(args) -> int:
         require_positive(args, "v_h")
         res = run_brittle_wst(pk.particles, g, args.a_over_b, v_h=args.v_h, alpha=args.alpha,
                               beta_visc=args.beta_visc, record_every=args.record_every,
-                              progress=False if args.quiet else None, **law)
+                              progress=False if args.quiet else None, start_fraction=args.start_fraction, **law)
         counters = {"steps": int(res.n_steps), "breaks": len(res.breaks["step"])}
     else:
         from dem.experiments.wst_quasi_static import brittle_wst_quasi_static

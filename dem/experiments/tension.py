@@ -48,6 +48,7 @@ class TensionResult:
     n_steps: int = 0
     wall_s: float = 0.0
     states: object = None  #: saved states (dem.states.States): the peak, the end, every N-th record
+    start_strain: float = 0.0  #: the strain the explicit run started at from the static state (0: from rest)
 
 
 def _check(name, value, cond, allowed):
@@ -58,7 +59,8 @@ def _check(name, value, cond, allowed):
 def uniaxial_tension(particles: Particles, width, height, *, e_cmod, k_ratio, fn_max, fs_max, half_crack=0.0,
                      velocity=0.01, band_thickness=None, alpha=0.7, mu=0.5, beta_visc=0.0, bond_gap=None,
                      record_every=200, stop_fraction=0.5, elastic_fraction=0.4, max_steps=2_000_000,
-                     dt_safety=0.8, ends="clamped", progress=None, save_states_every=None) -> TensionResult:
+                     dt_safety=0.8, ends="clamped", progress=None, save_states_every=None,
+                     start_fraction=0.0) -> TensionResult:
     """Pull a bonded plate in y until it breaks; returns its Sigma(eps) curve and the peak.
 
     velocity: relative velocity of the two bands [m/s] (each moves at velocity/2).
@@ -67,12 +69,17 @@ def uniaxial_tension(particles: Particles, width, height, *, e_cmod, k_ratio, fn
     ends: "clamped" (x and rotation of the bands held) or "free" (only y prescribed).
     save_states_every: records between saved states (dem.states) besides the peak and the end; None: those two.
     alpha: local damping; beta_visc: critical damping ratio of the contact dashpots (thesis eq 3.1-3.2: 0.003).
+    start_fraction: 0 starts from rest; f in (0, 1) starts from the static state at f x the first break's
+    strain (:mod:`dem.solver.static_start`): the curve below it is the static line, E_2D and nu_2D are the
+    intact network's static ones.
     """
     import time
 
+    from dem.solver.static_start import check_fraction
     from dem.states import StateRecorder, check_every
 
     check_every(save_states_every)
+    start_fraction = check_fraction(start_fraction)
     _check("velocity", velocity, velocity > 0, "the loading velocity must be > 0 m/s")
     _check("stop_fraction", stop_fraction, 0 < stop_fraction < 1, "allowed: 0 < stop_fraction < 1")
     _check("ends", ends, ends in ("clamped", "free"), "allowed: 'clamped', 'free'")
@@ -116,6 +123,14 @@ def uniaxial_tension(particles: Particles, width, height, *, e_cmod, k_ratio, fn
 
     state = {"peak": 0.0}
     states = StateRecorder(sim, save_states_every)
+    start = None
+    if start_fraction > 0:
+        start = _static_start(particles, width, height, start_fraction, e_cmod=e_cmod, k_ratio=k_ratio,
+                              fn_max=fn_max, fs_max=fs_max, half_crack=half_crack, band_thickness=band_thickness,
+                              mu=mu, bond_gap=bond_gap, ends=ends)
+        from dem.solver.static_start import apply
+
+        apply(sim, start, velocity / l0)
 
     def stop(s):
         # called right after each record (check_every = record_every): the lateral strain of that record
@@ -131,17 +146,35 @@ def uniaxial_tension(particles: Particles, width, height, *, e_cmod, k_ratio, fn
     done = sim.run_until(stop, max_steps, check_every=record_every, desc="tension")
     wall = time.perf_counter() - t0
     step, strain, stress, lateral = series()
+    if start is not None:  # the static line below the start: the origin and the start point
+        lam, force = start.curve()
+        slope = float(np.polyfit(x_mid0, start.ux[mid], 1)[0])  # lateral strain per unit axial strain
+        step = np.concatenate([np.zeros(lam.size, step.dtype), step])
+        strain, stress = np.concatenate([lam, strain]), np.concatenate([force / area, stress])
+        lateral = np.concatenate([lam * slope, lateral])
     if not done:
         raise RuntimeError(f"tension run: no post-peak drop to {stop_fraction} x Sigma_max within {max_steps} "
                            f"steps (Sigma_max so far {stress.max(initial=0):.4g} Pa); raise max_steps or velocity")
     k = int(np.argmax(stress))
     sigma_max = float(stress[k])
     el = (stress > 0) & (stress <= elastic_fraction * sigma_max) & (np.arange(stress.size) < k)
-    if np.count_nonzero(el) >= 3:
+    if start is not None:  # the static network's constants (what the fit of the elastic part estimates)
+        e_2d, nu_2d = start.force_unit / area, -slope
+    elif np.count_nonzero(el) >= 3:
         e_2d = float(np.polyfit(strain[el], stress[el], 1)[0])
         nu_2d = float(-np.polyfit(strain[el], lateral[el], 1)[0])
     else:
         e_2d = nu_2d = float("nan")
     return TensionResult(step, strain, stress, lateral, sigma_max, float(strain[k]), e_2d, nu_2d, n_bonds, n_cut,
                          coordination, {k_: list(v) for k_, v in sim.breaks.items()}, sim.dt, sim.step, wall,
-                         states.finish(sim))
+                         states.finish(sim), 0.0 if start is None else start.load_factor)
+
+
+def _static_start(particles, width, height, fraction, **law):
+    """The static state of the plate at ``fraction`` x its first break's strain (dem.solver.static_start), by
+    the quasi-static plate's problem (the same bonds, crack and bands; a cut plate ends with its error)."""
+    from dem.experiments.tension_quasi_static import plate_load_check, plate_problem
+    from dem.solver.static_start import static_start
+
+    sla, measure, info = plate_problem(particles, width, height, **law)
+    return static_start(sla, measure, fraction, monitor=plate_load_check(measure, info, law["half_crack"]))

@@ -95,6 +95,23 @@ def plate_problem(particles: Particles, width, height, *, e_cmod, k_ratio, fn_ma
     return sla, measure, info
 
 
+def plate_load_check(measure, info, half_crack):
+    """The run's monitor that ends a plate whose intact network its bands do not load (a crack that cuts it)
+    with a SingularSystemError (:func:`dem.solver.sequentially_linear.intact_load_check`); info: of
+    :func:`plate_problem`."""
+    area = info["area"]
+    bonds = info["bonds"]
+    scale = float(np.median(bonds.kn)) * info["l0"] if bonds.m else 0.0
+
+    def why(value):
+        return (f"the intact plate does not carry the load of its bands: Sigma / eps = {value / area:.6g} Pa (its "
+                f"bonds' median k_n x L0 / (W t) is {scale / area:.6g} Pa); the crack (half length {half_crack} m, "
+                f"{info['n_cut']} bonds cut) or the packing leaves no bond path between the bands: a shorter crack, "
+                f"a wider plate or another packing")
+
+    return intact_load_check(measure, scale, why)
+
+
 def uniaxial_tension_quasi_static(particles: Particles, width, height, *, e_cmod, k_ratio, fn_max, fs_max,
                                   half_crack=0.0, band_thickness=None, mu=0.5, bond_gap=None,
                                   stop_fraction=0.5, ends="clamped", max_events=None, save_states_every=None,
@@ -111,17 +128,8 @@ def uniaxial_tension_quasi_static(particles: Particles, width, height, *, e_cmod
                                        fs_max=fs_max, half_crack=half_crack, band_thickness=band_thickness,
                                        mu=mu, bond_gap=bond_gap, ends=ends, **solver_options)
     area = info["area"]
-    bonds = info["bonds"]
-    scale = float(np.median(bonds.kn)) * info["l0"] if bonds.m else 0.0
-
-    def why(value):
-        return (f"the intact plate does not carry the load of its bands: Sigma / eps = {value / area:.6g} Pa (its "
-                f"bonds' median k_n x L0 / (W t) is {scale / area:.6g} Pa); the crack (half length {half_crack} m, "
-                f"{info['n_cut']} bonds cut) or the packing leaves no bond path between the bands: a shorter crack, "
-                f"a wider plate or another packing")
-
     res = sla.run(measure, stop_fraction=stop_fraction, max_events=max_events, states=states,
-                  monitor=intact_load_check(measure, scale, why))
+                  monitor=plate_load_check(measure, info, half_crack))
     d, f = res.envelope()
     k = res.peak_index
     return TensionQSResult(strain=d, stress=f / area, path_strain=res.load_factor, path_stress=res.force / area,

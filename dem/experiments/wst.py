@@ -46,17 +46,24 @@ class WSTResult:
     contact_law: np.ndarray | None = None
     contact_i: np.ndarray | None = None
     contact_j: np.ndarray | None = None
+    start_opening: float = 0.0  #: the opening [m] the explicit run started at from the static state (0: from rest)
 
 
 def run_brittle_wst(particles: Particles, geometry: WSTGeometry, a_over_b, *, e_cmod, k_ratio, fn_max, fs_max,
                     v_h=1e-4, alpha=0.7, beta_visc=0.0, mu=0.5, bond_gap=None, record_every=200, stop_fraction=0.2,
-                    delta_max=None, max_steps=5_000_000, time_scale=1.0, progress=None) -> WSTResult:
+                    delta_max=None, max_steps=5_000_000, time_scale=1.0, progress=None,
+                    start_fraction=0.0) -> WSTResult:
     """Split a bonded specimen; returns F_h(delta_h).
 
     time_scale: multiplies v_h (a documented speed-up knob: the quasi-static check of the campaign must
     show that the peak does not change when it is reduced). alpha: local damping; beta_visc: critical
-    damping ratio of the contact dashpots (thesis eq 3.1-3.2: 0.003).
+    damping ratio of the contact dashpots (thesis eq 3.1-3.2: 0.003). start_fraction: 0 starts from rest;
+    f in (0, 1) starts from the static state at f x the first break's opening (:mod:`dem.solver.static_start`;
+    the curve below it is the static line).
     """
+    from dem.solver.static_start import check_fraction
+
+    start_fraction = check_fraction(start_fraction)
     if not v_h > 0:
         raise ConfigError(f"v_h = {v_h!r} m/s; the opening rate must be > 0")
     if not 0 < stop_fraction < 1:
@@ -76,6 +83,17 @@ def run_brittle_wst(particles: Particles, geometry: WSTGeometry, a_over_b, *, e_
     sim.set_velocity("right", vx=0.5 * v, vy=0.0 if rigid else None, omega=0.0 if rigid else None)
     sim.fix("support", x=False, y=True, rotation=False)
     delta_max = 0.05 * spec.b if delta_max is None else delta_max
+    start = None
+    if start_fraction > 0:
+        from dem.experiments.wst_quasi_static import wst_problem
+        from dem.solver.static_start import apply, static_start
+
+        # the same specimen built again for the static solve, which shares no array with this run's
+        qs_spec = build_wst(particles, make_bonds(particles, e_cmod, k_ratio, fn_max=fn_max, fs_max=fs_max,
+                                                  bond_gap=bond_gap, mu=mu), geometry, a_over_b)
+        sla, measure, monitor = wst_problem(qs_spec, a_over_b)
+        start = static_start(sla, measure, start_fraction, monitor=monitor)
+        apply(sim, start, v)
 
     def series():
         h = sim.history
@@ -99,6 +117,11 @@ def run_brittle_wst(particles: Particles, geometry: WSTGeometry, a_over_b, *, e_
     done = sim.run_until(stop, max_steps, check_every=record_every, desc="wst")
     wall = time.perf_counter() - t0
     step, dh, fh, fv = series()
+    if start is not None:  # the static line below the start: the origin and the start point
+        lam, force = start.curve()
+        step = np.concatenate([np.zeros(lam.size, step.dtype), step])
+        dh, fh = np.concatenate([lam, dh]), np.concatenate([force, fh])
+        fv = np.concatenate([lam * start.monitor_unit["fv"], fv])
     if done and not sim.breaks["step"]:
         raise RuntimeError(f"wst: the opening reached delta_max = {delta_max:.4g} m without any bond breaking")
     if not done:
@@ -107,4 +130,4 @@ def run_brittle_wst(particles: Particles, geometry: WSTGeometry, a_over_b, *, e_
     return WSTResult(step, dh, fh, fv, float(fh[k]), float(dh[k]), spec.a, spec.b, spec.load_line, p.n, bonds.m,
                      spec.n_cut, spec.support.size, (spec.left.size, spec.right.size),
                      {k_: list(v_) for k_, v_ in sim.breaks.items()}, sim.dt, sim.step, wall, p,
-                     sim.c.law.copy(), sim.c.i.copy(), sim.c.j.copy())
+                     sim.c.law.copy(), sim.c.i.copy(), sim.c.j.copy(), 0.0 if start is None else start.load_factor)

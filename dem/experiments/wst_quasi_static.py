@@ -55,19 +55,16 @@ class WSTQSResult:
                          (s.left.size, s.right.size), r.breaks(), 0.0, r.n_events, r.wall_s, s.particles)
 
 
-def brittle_wst_quasi_static(particles: Particles, geometry: WSTGeometry, a_over_b, *, e_cmod, k_ratio, fn_max,
-                             fs_max, mu=0.5, bond_gap=None, stop_fraction=0.2, max_events=None,
-                             **solver_options) -> WSTQSResult:
-    """F_h(delta_h) of a brittle WST to ``stop_fraction`` x F_h,max after the peak (module docstring). A WST whose
-    intact network the groups' opening does not load ends with a SingularSystemError
-    (:func:`dem.solver.sequentially_linear.intact_load_check`)."""
-    bonds = make_bonds(particles, e_cmod, k_ratio, fn_max=fn_max, fs_max=fs_max, bond_gap=bond_gap, mu=mu)
-    spec = build_wst(particles, bonds, geometry, a_over_b)
+def wst_problem(spec: WSTSpecimen, a_over_b, **solver_options):
+    """(solver, measure, monitor) of a built brittle WST (module docstring): the loading groups open by -/+ 1/2 m
+    per unit load factor, measure is F_h [N per m of opening], monitor records F_v (``fv``: the groups' mean
+    y-reaction, 0 with free y) and ends a WST whose intact network the opening does not load with a
+    SingularSystemError (:func:`dem.solver.sequentially_linear.intact_load_check`)."""
     sla = SequentiallyLinear(spec.particles, spec.contacts, **solver_options)
     sla.add_group("left", spec.left)
     sla.add_group("right", spec.right)
     sla.add_group("support", spec.support)
-    rigid = geometry.loading == "groove_face"
+    rigid = spec.geometry.loading == "groove_face"
     sla.prescribe("left", ux=-0.5, uy=0.0 if rigid else None, rotation=0.0 if rigid else None)
     sla.prescribe("right", ux=0.5, uy=0.0 if rigid else None, rotation=0.0 if rigid else None)
     sla.fix("support", x=False, y=True, rotation=False)
@@ -83,8 +80,25 @@ def brittle_wst_quasi_static(particles: Particles, geometry: WSTGeometry, a_over
                 f"opening (its bonds' median k_n: {scale:.6g} N/m); the groove, the starter crack (a/b = "
                 f"{a_over_b}) or the packing leaves no bond path between the groups and the support")
 
-    res = sla.run(measure, stop_fraction=stop_fraction, max_events=max_events,
-                  monitor=intact_load_check(measure, scale, why))
+    check = intact_load_check(measure, scale, why)
+
+    def monitor(sol):
+        check(sol)
+        return {"fv": 0.5 * (sol.reaction("left")[1] + sol.reaction("right")[1])}
+
+    return sla, measure, monitor
+
+
+def brittle_wst_quasi_static(particles: Particles, geometry: WSTGeometry, a_over_b, *, e_cmod, k_ratio, fn_max,
+                             fs_max, mu=0.5, bond_gap=None, stop_fraction=0.2, max_events=None,
+                             **solver_options) -> WSTQSResult:
+    """F_h(delta_h) of a brittle WST to ``stop_fraction`` x F_h,max after the peak (module docstring). A WST whose
+    intact network the groups' opening does not load ends with a SingularSystemError
+    (:func:`dem.solver.sequentially_linear.intact_load_check`)."""
+    bonds = make_bonds(particles, e_cmod, k_ratio, fn_max=fn_max, fs_max=fs_max, bond_gap=bond_gap, mu=mu)
+    spec = build_wst(particles, bonds, geometry, a_over_b)
+    sla, measure, monitor = wst_problem(spec, a_over_b, **solver_options)
+    res = sla.run(measure, stop_fraction=stop_fraction, max_events=max_events, monitor=monitor)
     d, f = res.envelope()
     k = res.peak_index
     return WSTQSResult(d, f, res.load_factor, res.force, res.peak_force, float(res.load_factor[k]), spec.a, spec.b,

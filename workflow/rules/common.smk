@@ -165,9 +165,15 @@ def _crack_law():
     return {k: CRACK[k] for k in ("e_cmod", "k_ratio", "fn_max", "fs_max")}
 
 
+def _start(section):
+    """--start-fraction of an explicit run (none for 0: the run from rest)."""
+    return {"start_fraction": section["start_fraction"] or None}
+
+
 def cracked_plate_args(wildcards):
     return " ".join([cli_args({"half_crack": CRACK_A[wildcards.a], **_crack_law(), "velocity": CRACK["velocity"],
-                               "ends": CRACK["ends"], "stop_fraction": CRACK["stop_fraction"], "quiet": True}),
+                               **_start(CRACK), "ends": CRACK["ends"], "stop_fraction": CRACK["stop_fraction"],
+                               "quiet": True}),
                      engine_args("beta_visc", "alpha")])
 
 
@@ -180,7 +186,7 @@ if _crack_rc_off:
 
 def cracked_plate_half_rate_args(wildcards):
     return " ".join([cli_args({"half_crack": CRACK_A[wildcards.a], **_crack_law(),
-                               "velocity": 0.5 * CRACK["velocity"], "ends": CRACK["ends"],
+                               "velocity": 0.5 * CRACK["velocity"], **_start(CRACK), "ends": CRACK["ends"],
                                "stop_fraction": CRACK["stop_fraction"], "quiet": True}),
                      engine_args("beta_visc", "alpha")])
 
@@ -218,7 +224,7 @@ def _wst_brittle_common(v_h):
     return cli_args({k: WSTB[k] for k in ("e_cmod", "k_ratio", "fn_max", "fs_max", "groove_width",
                                           "groove_depth", "support_width", "loading", "load_line_depth",
                                           "plate_height", "stop_fraction")}
-                    | {"v_h": v_h, "beta_visc": config["engine"]["beta_visc"],
+                    | {"v_h": v_h, **_start(WSTB), "beta_visc": config["engine"]["beta_visc"],
                        "alpha": config["engine"]["alpha"], "quiet": True})
 
 

@@ -261,8 +261,8 @@ properties:
     description: cracked plates in tension (thesis Section 3.5.3.1)
     type: object
     additionalProperties: false
-    required: [seeds, half_crack, e_cmod, k_ratio, fn_max, fs_max, solver, velocity, ends, stop_fraction,
-               rate_check]
+    required: [seeds, half_crack, e_cmod, k_ratio, fn_max, fs_max, solver, velocity, start_fraction, ends,
+               stop_fraction, rate_check]
     properties:
       seeds:
         $ref: "#/$defs/seeds"
@@ -297,6 +297,8 @@ properties:
         type: number
         exclusiveMinimum: 0
         maximum: 10
+      start_fraction:
+        $ref: "#/$defs/start_fraction"
       stop_fraction:
         $ref: "#/$defs/stop_fraction"
       rate_check:
@@ -324,8 +326,8 @@ properties:
     description: brittle wedge-splitting tests against LEFM (thesis Section 3.6)
     type: object
     additionalProperties: false
-    required: [seeds, a_over_b, e_cmod, k_ratio, fn_max, fs_max, solver, v_h, groove_width, groove_depth,
-               support_width, loading, load_line_depth, plate_height, stop_fraction, rate_check]
+    required: [seeds, a_over_b, e_cmod, k_ratio, fn_max, fs_max, solver, v_h, start_fraction, groove_width,
+               groove_depth, support_width, loading, load_line_depth, plate_height, stop_fraction, rate_check]
     properties:
       seeds:
         $ref: "#/$defs/seeds"
@@ -354,6 +356,8 @@ properties:
         type: number
         exclusiveMinimum: 0
         maximum: 10
+      start_fraction:
+        $ref: "#/$defs/start_fraction"
       groove_width:
         $ref: "#/$defs/length"
       groove_depth:
@@ -1087,6 +1091,15 @@ $defs:
       solver of a rupture campaign (docs/rupture.md, docs/quasi_static.md): explicit (the time-stepping engine,
       the reference; rates and damping) or quasi_static (the sequentially linear solver: no time, no rate)
     enum: [quasi_static, explicit]
+
+  start_fraction:
+    description: >-
+      explicit runs (and their rate check): 0 starts from rest (the thesis's procedure); f in (0, 1) starts from
+      the static state at f x the first break's load factor, loaded at the run's rate (dem.solver.static_start,
+      docs/rupture.md)
+    type: number
+    minimum: 0
+    exclusiveMaximum: 1
 
   length:
     unit: m
