@@ -1,5 +1,6 @@
 """A rupture run's code version leaves out the solver it does not use (dem.campaigns.run_code_version): an
-explicit run hashes no module of the quasi-static path, and it indeed never imports one."""
+explicit run from rest hashes no module of the quasi-static path, and it indeed never imports one; an
+explicit run started from the static state (dem.solver.static_start) uses that path and hashes it."""
 import subprocess
 import sys
 import textwrap
@@ -54,6 +55,8 @@ def test_an_explicit_run_hashes_the_command_without_its_quasi_static_path(comman
     assert explicit < full
     assert run_code_version(command, "explicit") != run_code_version(command, "quasi_static")
     assert run_code_version(command, "quasi_static").startswith(f"{command}:")
+    # a static start solves the specimen by the quasi-static path: its run hashes every module it may import
+    assert run_code_version(command, "explicit", static_start=True) == run_code_version(command, "quasi_static")
 
 
 def test_an_unknown_solver_is_refused():

@@ -75,11 +75,13 @@ def uniaxial_tension(particles: Particles, width, height, *, e_cmod, k_ratio, fn
     """
     import time
 
-    from dem.solver.static_start import check_fraction
     from dem.states import StateRecorder, check_every
 
     check_every(save_states_every)
-    start_fraction = check_fraction(start_fraction)
+    if start_fraction != 0:  # a run from rest does not import the quasi-static path (dem.campaigns)
+        from dem.solver.static_start import check_fraction
+
+        start_fraction = check_fraction(start_fraction)
     _check("velocity", velocity, velocity > 0, "the loading velocity must be > 0 m/s")
     _check("stop_fraction", stop_fraction, 0 < stop_fraction < 1, "allowed: 0 < stop_fraction < 1")
     _check("ends", ends, ends in ("clamped", "free"), "allowed: 'clamped', 'free'")

@@ -61,9 +61,10 @@ def run_brittle_wst(particles: Particles, geometry: WSTGeometry, a_over_b, *, e_
     f in (0, 1) starts from the static state at f x the first break's opening (:mod:`dem.solver.static_start`;
     the curve below it is the static line).
     """
-    from dem.solver.static_start import check_fraction
+    if start_fraction != 0:  # a run from rest does not import the quasi-static path (dem.campaigns)
+        from dem.solver.static_start import check_fraction
 
-    start_fraction = check_fraction(start_fraction)
+        start_fraction = check_fraction(start_fraction)
     if not v_h > 0:
         raise ConfigError(f"v_h = {v_h!r} m/s; the opening rate must be > 0")
     if not 0 < stop_fraction < 1:

@@ -28,7 +28,7 @@ rule cracked_plate_run:
     output:
         "results/cracked_plate/runs/a{a}mm_seed{seed}.nc",
     params:
-        code=run_code_version("cracked-plate", CRACK["solver"]),
+        code=run_code_version("cracked-plate", CRACK["solver"], CRACK["start_fraction"] > 0),
         args=cracked_plate_run_args,
     log:
         "results/logs/cracked_plate/runs/a{a}mm_seed{seed}.log",
@@ -49,7 +49,7 @@ rule cracked_plate_half_rate:
     output:
         "results/cracked_plate/rate_check/a{a}mm_seed{seed}.nc",
     params:
-        code=run_code_version("cracked-plate", "explicit"),
+        code=run_code_version("cracked-plate", "explicit", CRACK["start_fraction"] > 0),
         args=cracked_plate_check_args,
     log:
         "results/logs/cracked_plate/rate_check/a{a}mm_seed{seed}.log",

@@ -45,7 +45,7 @@ rule wst_brittle_run:
     output:
         "results/wst_brittle/runs/ab{ab}_seed{seed}.nc",
     params:
-        code=run_code_version("wst-brittle", WSTB["solver"]),
+        code=run_code_version("wst-brittle", WSTB["solver"], WSTB["start_fraction"] > 0),
         args=wst_brittle_run_args,
     log:
         "results/logs/wst_brittle/runs/ab{ab}_seed{seed}.log",
@@ -66,7 +66,7 @@ rule wst_brittle_half_rate:
     output:
         "results/wst_brittle/rate_check/ab{ab}_seed{seed}.nc",
     params:
-        code=run_code_version("wst-brittle", "explicit"),
+        code=run_code_version("wst-brittle", "explicit", WSTB["start_fraction"] > 0),
         args=wst_brittle_check_args,
     log:
         "results/logs/wst_brittle/rate_check/ab{ab}_seed{seed}.log",
