@@ -31,8 +31,8 @@ PRIORITY_LONGEST = 40
 
 # --- code version ----------------------------------------------------------------------------------------
 # Each rule has `params: code=code_version("<command>")`: a hash of the dem sources that the command can run
-# (dem.code_version says which); a rupture run's, run_code_version(command, solver, static_start), leaves out the solver it
-# does not use. Snakemake reruns a job when its params change (rerun trigger "params").
+# (dem.code_version says which); a rupture run's, run_code_version(command, solver, static_start), leaves out
+# the solver it does not use. Snakemake reruns a job when its params change (rerun trigger "params").
 
 try:
     from dem.campaigns.args import cli_args, number_tag, packing_path as _packing_path
