@@ -94,6 +94,7 @@ def test_wst_cohesive_runs_one_per_rate_size_point_and_calibration_seed():
     assert (slow["--v-h"], slow["--ac-sigma"], slow["--wedge-angle-deg"], slow["--w-i"]) == ("0.0005", "50000.0", "14.0", "0.0")
     assert runs["wst_cohesive/rate/v0.5mm_s"]["packing"] == "results/packings/r2/seed1.h5"
     assert runs["wst_cohesive/size/r1_seed2"]["packing"] == "results/packings/r1/seed2.h5"
+    assert runs["wst_cohesive/size/r1_seed2"]["priority"] == "longest"  # explicit size runs start first
     dtt, wst = (runs[f"wst_cohesive/ac/{k}_seed2"] for k in ("dtt", "wst"))
     assert dtt["packing"] == "results/packings/block/seed2.h5" and wst["packing"] == "results/packings/r1/seed2.h5"
     assert dtt["inputs"] == {"calibration": CAL} and dtt["priority"] == "calibration"

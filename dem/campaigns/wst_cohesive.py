@@ -69,11 +69,15 @@ def rate_runs(config) -> dict:
 
 def size_runs(config) -> dict:
     """wst_cohesive/size/{packing}_seed{seed}: every packing and seed of size_check at its one rate, by its
-    solver (size_check.solver; a quasi-static run is given no rate: explicit())."""
+    solver (size_check.solver; a quasi-static run is given no rate: explicit()). Explicit, they are among the
+    reproduction's longest jobs (the R_mean = 1 mm WST to its window at 1 mm/s: about 930,000 steps of 10,700
+    disks): priority "longest", so that a -j2 run does not end on them."""
     sc = config["wst_cohesive"]["size_check"]
     solver = sc["solver"]
     args = _check_args(config, sc["v_h"], solver)
-    return {f"wst_cohesive/size/{pk}_seed{seed}": _run(packing_path(config, pk, seed), args, solver=solver)
+    priority = "longest" if solver == "explicit" else None
+    return {f"wst_cohesive/size/{pk}_seed{seed}": _run(packing_path(config, pk, seed), args, priority=priority,
+                                                       solver=solver)
             for pk in sc["packings"] for seed in sc["seeds"]}
 
 

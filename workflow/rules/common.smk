@@ -24,7 +24,8 @@ shell.prefix(f"set -euo pipefail; export PATH={PYTHON_BIN}:$PATH; "
 # --- scheduling -------------------------------------------------------------------------------------------
 # Priorities change the order of jobs, never their results. The elastic calibration and the AC
 # calibration gate the whole interface campaign (about a third of the reproduction), and the servo check
-# is its longest job: started first, they keep the last hour of a -j2 run from waiting on one chain.
+# and the explicit size check's WSTs are its longest jobs: started first, they keep the last hour of a -j2
+# run from waiting on one chain.
 PRIORITY_CALIBRATION = 50
 PRIORITY_LONGEST = 40
 
