@@ -95,6 +95,9 @@ def test_a_started_plate_is_the_plate_from_rest_in_fewer_steps(plate):
     assert started.strain[0] == started.stress[0] == 0.0 and started.strain[1] == started.start_strain
     assert started.stress[1] == pytest.approx(started.e_2d * started.strain[1], rel=1e-12)
     assert started.stress[2] == pytest.approx(started.e_2d * started.strain[2], rel=0.02)
+    # the saved states index the curve with its static points: the peak state is the record of Sigma_max
+    peak = started.states.states[int(np.nonzero(started.states.peak)[0][0])]
+    assert started.stress[peak.record] == started.sigma_max
     # the static modulus is what the run from rest fits on its elastic part, to that fit's sampling
     assert started.e_2d == pytest.approx(slow.e_2d, rel=0.02) and started.nu_2d == pytest.approx(slow.nu_2d, abs=0.02)
 

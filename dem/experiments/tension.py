@@ -167,9 +167,13 @@ def uniaxial_tension(particles: Particles, width, height, *, e_cmod, k_ratio, fn
         nu_2d = float(-np.polyfit(strain[el], lateral[el], 1)[0])
     else:
         e_2d = nu_2d = float("nan")
+    saved = states.finish(sim)
+    if start is not None:  # a state's record indexes the curve, which starts with the static line's points
+        for st in saved.states:
+            st.record += lam.size
     return TensionResult(step, strain, stress, lateral, sigma_max, float(strain[k]), e_2d, nu_2d, n_bonds, n_cut,
                          coordination, {k_: list(v) for k_, v in sim.breaks.items()}, sim.dt, sim.step, wall,
-                         states.finish(sim), 0.0 if start is None else start.load_factor)
+                         saved, 0.0 if start is None else start.load_factor)
 
 
 def _static_start(particles, width, height, fraction, **law):
