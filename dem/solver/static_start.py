@@ -47,7 +47,7 @@ class StaticStart:
     ux, uy [m], utheta [rad]: the intact network's unit solution (per unit load factor); keys: the bonds'
     pair keys i n + j (i < j, sorted) and fs_unit [N per unit load factor] their shear forces; force_unit:
     the run's measured force per unit load factor [N]; monitor_unit: the monitor's values per unit load
-    factor (first solution); counters: the sequentially linear solve's (RuptureResult.counters())."""
+    factor (first solution)."""
 
     fraction: float
     first_break: float
@@ -59,7 +59,6 @@ class StaticStart:
     fs_unit: np.ndarray
     force_unit: float
     monitor_unit: dict = field(default_factory=dict)
-    counters: dict = field(default_factory=dict)
 
     @property
     def force(self) -> float:
@@ -95,7 +94,7 @@ def static_start(sla, measure, fraction, *, monitor=None) -> StaticStart:
     follow_rigidly(*u, held, states.x0, states.y0, sla.bonds.i, sla.bonds.j)
     return StaticStart(fraction, lam1, fraction * lam1, *u, keys[order], np.asarray(c["fs"], float)[order] / lam1,
                        float(res.force_unit_before[0]),
-                       {k: float(v[0]) for k, v in res.monitor_before.items()}, res.counters())
+                       {k: float(v[0]) for k, v in res.monitor_before.items()})
 
 
 def follow_rigidly(ux, uy, utheta, held, x, y, ci, cj):
