@@ -74,11 +74,11 @@ COMMANDS = {
     "fatigue-figures": ("dem.commands.fatigue", "draw Figures 5.8-5.24 (5.4-5.7) -> PNGs in --outdir", "figures"),
     "wst-cohesive": ("dem.commands.wst_cohesive", "one cohesive WST or DTT, with or without interface (4.3.2, 4.4, "
                      "4.5) -> RUN.nc", "run"),
-    "wst-cohesive-mean": ("dem.commands.wst_cohesive", "mean F_h(delta_h) curve of cohesive runs (4.4.4) -> "
+    "wst-cohesive-mean": ("dem.commands.wst_cohesive_aggregate", "mean F_h(delta_h) curve of cohesive runs (4.4.4) -> "
                           "mean_curve.nc, point JSON", "mean"),
-    "wst-cohesive-checks": ("dem.commands.wst_cohesive", "loading-rate and particle-size checks (4.3.2) -> "
+    "wst-cohesive-checks": ("dem.commands.wst_cohesive_aggregate", "loading-rate and particle-size checks (4.3.2) -> "
                             "checks.json, metrics", "checks"),
-    "wst-cohesive-calibrate": ("dem.commands.wst_cohesive", "AC contact strength and energy from measured "
+    "wst-cohesive-calibrate": ("dem.commands.wst_cohesive_aggregate", "AC contact strength and energy from measured "
                                "Sigma^t/sigma_n and G_IC/G_c (4.4.2.1) -> ac_contact.json, metrics", "calibrate"),
     "wst-cohesive-ac-check": ("dem.commands.wst_cohesive_ac_check", "the AC calibration's WST by its solver "
                               "against the explicit engine at a converged rate (4.4.2.1) -> metrics.json"),

@@ -43,7 +43,7 @@ def test_dtt_best_a_reads_the_interface_strength_and_reports_the_other_reading(t
 
 
 def test_ac_calibration_ratios_are_ensembles_of_its_runs(tmp_path):
-    from dem.commands.wst_cohesive import calibrate_main
+    from dem.commands.wst_cohesive_aggregate import calibrate_main
 
     def run(path, **attrs):
         xr.Dataset({"F_h": ("step", np.array([0.0, 1.0, 0.0])), "delta_h": ("step", np.array([0.0, 1e-4, 2e-4]))},

@@ -3,7 +3,7 @@
 A curve is the dict of one run or mean-curve file (:func:`read_curve`): ``F_h`` [N], ``delta_h`` [m], ``F_v`` [N]
 (zeros for a DTT) along ``step``, and the file's attributes (H, a, w_i, t, W [m]: the contract with the
 interface model, dem.analysis.interface_model). Functions here are pure: the commands of
-dem.commands.wst_cohesive read the files and write what these return.
+dem.commands.wst_cohesive and dem.commands.wst_cohesive_aggregate read the files and write what these return.
 
 * :func:`fv_band`: the F_v/F_h band of the servo of eq 4.15;
 * :func:`mean_curve`, :func:`mean_point`: the mean curve of a point's specimens and its numbers;

@@ -1,11 +1,9 @@
-"""Commands of the cohesive wedge-splitting and direct tension tests (thesis Chapter 4, Sections 4.3.2, 4.4, 4.5).
+"""The run command of the cohesive wedge-splitting and direct tension tests (thesis Chapter 4, Sections 4.3.2,
+4.4, 4.5).
 
   python -m dem wst-cohesive --packing P.h5 [--test wst|dtt] [geometry] [materials] [--v-h V | --solver S] --out RUN.nc
-  python -m dem wst-cohesive-mean --out mean_curve.nc --metrics point.json RUN.nc ...
-  python -m dem wst-cohesive-checks --rate RUN.nc ... --size RUN.nc ... --out checks.nc --metrics m.json
-  python -m dem wst-cohesive-calibrate --dtt RUN.nc ... --wst RUN.nc ... --target-sigma S --target-gic G
-                                       --out ac_contact.json
 
+The commands that read the runs (mean curve, checks, AC calibration): dem.commands.wst_cohesive_aggregate.
 Every curve file holds F_h [N], delta_h [m] (and F_v [N] for the WST) along dimension ``step`` with the
 attributes H, a, w_i, t, W [m] (the contract with the interface model, dem.analysis.interface_model). The
 analysis is dem.analysis.wst_cohesive (curves, checks, AC calibration), dem.analysis.wst_cohesive_run (a run's
@@ -29,7 +27,8 @@ from dem.commands import add_damping_arguments, explicit_only, require_positive
 #: the options only the explicit engine has (time, rate, servo, damping, records): name -> (default, why)
 EXPLICIT_ONLY = {"v_h": (1e-3, "an opening rate"), "eta": (0.5, "the servo of eq 4.15"),
                  "servo_every": (1, "the servo of eq 4.15"), "servo_k": ("active", "the servo of eq 4.15"),
-                 "ramp_steps": (2000, "a ramp of the opening rate"), "ramp_opening": (None, "a ramp of the opening rate"),
+                 "ramp_steps": (2000, "a ramp of the opening rate"),
+                 "ramp_opening": (None, "a ramp of the opening rate"),
                  "alpha": (0.7, "velocity-dependent local damping"),
                  "beta_visc": (0.0, "velocity-dependent contact dashpots"), "max_steps": (20_000_000, "time steps"),
                  "record_every": (200, "time-step records"), "profile_bins": (0, "the crack plane's forces per record")}
@@ -39,6 +38,12 @@ SOLVER_KEYS = ("wst_interface.solver, wst_interface.dtt.solver, wst_cohesive.siz
 
 
 # ------------------------------------------------------------------------------------------------ run
+def _explicit(name, text):
+    """The help of an explicit-only option, its default from EXPLICIT_ONLY."""
+    default = EXPLICIT_ONLY[name][0]
+    return f"explicit: {text}" + ("" if default is None else f" (default {default})")
+
+
 def add_run_arguments(p):
     from dem.experiments.wst_cohesive import DEFAULT_PLATE_MU, PLATE_ROTATIONS, SERVO_K, WEDGE_HALF_ANGLE
     from dem.laws.cohesive import DEFAULT_ENERGY_WIDTH, ENERGY_WIDTHS
@@ -86,19 +91,21 @@ def add_run_arguments(p):
     p.add_argument("--energy-width", choices=tuple(ENERGY_WIDTHS), default=DEFAULT_ENERGY_WIDTH,
                    help="the section of eq 4.13: U_c = G_c t min(R_i, R_j) (radius, as printed) or "
                         "G_c 2 t min(R_i, R_j) (diameter, the section of eq 4.11); dem.laws.cohesive")
-    p.add_argument("--v-h", type=float, default=None, help="explicit: opening rate [m/s] (default 1e-3)")
-    p.add_argument("--eta", type=float, default=None, help="explicit: servo factor of eq 4.15 (default 0.5)")
+    p.add_argument("--v-h", type=float, default=None, help=_explicit("v_h", "opening rate [m/s]"))
+    p.add_argument("--eta", type=float, default=None, help=_explicit("eta", "servo factor of eq 4.15"))
     p.add_argument("--wedge-angle-deg", type=float, default=math.degrees(2.0 * WEDGE_HALF_ANGLE),
                    help="full wedge angle phi [deg]: the servo of eq 4.15 keeps F_v / F_h = tan(phi / 2) "
                         "(config interface_model.wedge_angle_deg, which the IM reads too)")
-    p.add_argument("--servo-every", type=int, default=None, help="explicit: steps between servo updates (default 1)")
+    p.add_argument("--servo-every", type=int, default=None,
+                   help=_explicit("servo_every", "steps between servo updates"))
     p.add_argument("--servo-k", choices=SERVO_K, default=None,
-                   help="explicit (default active): k_n of eq 4.15: the plate's current contact stiffness (PFC's "
-                        "wall servo), one plate contact's, or the sum over its initial contacts")
+                   help=_explicit("servo_k", "k_n of eq 4.15: the plate's current contact stiffness (PFC's wall "
+                                  "servo), one plate contact's, or the sum over its initial contacts"))
     p.add_argument("--ramp-steps", type=int, default=None,
-                   help="explicit: steps over which the opening rate ramps up (default 2000)")
+                   help=_explicit("ramp_steps", "steps over which the opening rate ramps up"))
     p.add_argument("--ramp-opening", type=float, default=None,
-                   help="explicit: ramp up until the opening reaches this [m] (overrides --ramp-steps)")
+                   help=_explicit("ramp_opening", "ramp up until the opening reaches this [m] (overrides "
+                                  "--ramp-steps)"))
     add_damping_arguments(p)
     p.set_defaults(alpha=None, beta_visc=None)   # explicit defaults 0.7 and 0 (EXPLICIT_ONLY)
     p.add_argument("--stop-fraction", type=float, default=0.02, help="stop when F_h < this x F_h,max")
@@ -108,11 +115,12 @@ def add_run_arguments(p):
                    help="the --stop-opening-factor rule waits also until F_h <= this (0 < f < 1) x F_h,max: the "
                         "window then holds the softening branch down to that fraction of the peak")
     p.add_argument("--delta-max", type=float, default=None, help="largest opening [m] (default 5 %% of H - a)")
-    p.add_argument("--max-steps", type=int, default=None, help="explicit: largest number of time steps (default 2e7)")
-    p.add_argument("--record-every", type=int, default=None, help="explicit: steps between records (default 200)")
+    p.add_argument("--max-steps", type=int, default=None, help=_explicit("max_steps", "largest number of time steps"))
+    p.add_argument("--record-every", type=int, default=None, help=_explicit("record_every", "steps between records"))
     p.add_argument("--profile-bins", type=int, default=None,
-                   help="explicit: record the horizontal force carried across the crack plane in this many bins of "
-                        "height, bottom face to crack tip, at every record (variable F_plane; 0: off)")
+                   help=_explicit("profile_bins", "record the horizontal force carried across the crack plane in "
+                                  "this many bins of height, bottom face to crack tip, at every record (variable "
+                                  "F_plane; 0: off)"))
     p.add_argument("--save-states-every", type=int, default=None, metavar="N",
                    help="also save the state (positions, contacts, forces, damage, broken flags) every N records "
                         "(explicit) or events (quasi-static); default: the peak and the end (python -m dem "
@@ -245,67 +253,4 @@ def run_main(args) -> int:
     _finish(args, pk, ds)
     print(f"{args.test}: F_max = {s['f_max']:.4g} N  G_IC = {s['G_IC']:.4g} N/m  Fv/Fh in [{s['fv_over_fh_min']:.4f}, "
           f"{s['fv_over_fh_max']:.4f}]  steps = {res.n_steps}  wall = {res.wall_s:.1f} s", file=sys.stderr)
-    return 0
-
-
-# ------------------------------------------------------------------------------------------------ mean
-def add_mean_arguments(p):
-    p.add_argument("--out", required=True, help="mean_curve.nc")
-    p.add_argument("--metrics", required=True, help="JSON of this point (G_IC, F_v/F_h band, peak)")
-    p.add_argument("--points", type=int, default=400)
-    p.add_argument("runs", nargs="+")
-
-
-def mean_main(args) -> int:
-    from dem.analysis.wst_cohesive import mean_point, read_curve
-    from dem.io import write_json, write_netcdf
-    from dem.provenance import provenance
-
-    ds, metrics = mean_point([read_curve(r) for r in args.runs], args.points)
-    ds.attrs.update(provenance({"runs": list(args.runs)}))
-    write_netcdf(ds, args.out)
-    write_json(args.metrics, metrics)
-    return 0
-
-
-# ------------------------------------------------------------------------------------------------ checks
-def add_checks_arguments(p):
-    p.add_argument("--rate", nargs="+", required=True, help="one run per loading rate (same specimen)")
-    p.add_argument("--size", nargs="+", required=True, help="runs of several mean radii and seeds")
-    p.add_argument("--out", required=True, help="checks.json (every number of the checks)")
-    p.add_argument("--metrics", required=True)
-
-
-def checks_main(args) -> int:
-    from dem.analysis.wst_cohesive import checks, read_curve
-    from dem.io import write_json
-
-    out, metrics = checks([read_curve(r) for r in args.rate], [read_curve(r) for r in args.size])
-    write_json(args.out, out)
-    write_json(args.metrics, metrics)
-    return 0
-
-
-# ------------------------------------------------------------------------------------------------ calibration
-def add_calibrate_arguments(p):
-    p.add_argument("--dtt", nargs="+", required=True, help="AC direct tension runs (grip edges, no crack)")
-    p.add_argument("--wst", nargs="+", required=True, help="AC wedge-splitting runs (no interface)")
-    p.add_argument("--calibration", required=True, help="calibration.json of (E, nu) -> (E_cmod, k_ratio)")
-    p.add_argument("--target-sigma", type=float, required=True, help="AC tensile strength Sigma^t [Pa]")
-    p.add_argument("--target-gic", type=float, required=True, help="AC G_IC [N/m]")
-    p.add_argument("--out", required=True, help="the AC contact parameters (JSON)")
-    p.add_argument("--metrics", required=True)
-
-
-def calibrate_main(args) -> int:
-    """AC contact strength and energy from measured Sigma^t/sigma_n, G_IC/G_c (analysis.wst_cohesive.ac_calibration)."""
-    from dem.analysis.wst_cohesive import ac_calibration, read_curve
-    from dem.io import read_json, write_json
-
-    require_positive(args, "target_sigma", "target_gic")
-    calibration = read_json(args.calibration, "--calibration", numbers=("e_cmod", "k_ratio"))
-    dtt, wst = ([read_curve(r)["attrs"] for r in runs] for runs in (args.dtt, args.wst))
-    out, metrics = ac_calibration(dtt, wst, calibration, args.target_sigma, args.target_gic)
-    write_json(args.out, out)
-    write_json(args.metrics, metrics)
     return 0
