@@ -149,11 +149,9 @@ def uniaxial_tension(particles: Particles, width, height, *, e_cmod, k_ratio, fn
     wall = time.perf_counter() - t0
     step, strain, stress, lateral = series()
     if start is not None:  # the static line below the start: the origin and the start point
-        lam, force = start.curve()
         slope = float(np.polyfit(x_mid0, start.ux[mid], 1)[0])  # lateral strain per unit axial strain
-        step = np.concatenate([np.zeros(lam.size, step.dtype), step])
-        strain, stress = np.concatenate([lam, strain]), np.concatenate([force / area, stress])
-        lateral = np.concatenate([lam * slope, lateral])
+        step, strain, stress = start.prepend(step, strain, stress, per_unit=start.force_unit / area)
+        lateral = np.concatenate([start.static_load * slope, lateral])
     if not done:
         raise RuntimeError(f"tension run: no post-peak drop to {stop_fraction} x Sigma_max within {max_steps} "
                            f"steps (Sigma_max so far {stress.max(initial=0):.4g} Pa); raise max_steps or velocity")
@@ -170,7 +168,7 @@ def uniaxial_tension(particles: Particles, width, height, *, e_cmod, k_ratio, fn
     saved = states.finish(sim)
     if start is not None:  # a state's record indexes the curve, which starts with the static line's points
         for st in saved.states:
-            st.record += lam.size
+            st.record += start.static_load.size
     return TensionResult(step, strain, stress, lateral, sigma_max, float(strain[k]), e_2d, nu_2d, n_bonds, n_cut,
                          coordination, {k_: list(v) for k_, v in sim.breaks.items()}, sim.dt, sim.step, wall,
                          saved, 0.0 if start is None else start.load_factor)

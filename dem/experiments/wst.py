@@ -119,10 +119,8 @@ def run_brittle_wst(particles: Particles, geometry: WSTGeometry, a_over_b, *, e_
     wall = time.perf_counter() - t0
     step, dh, fh, fv = series()
     if start is not None:  # the static line below the start: the origin and the start point
-        lam, force = start.curve()
-        step = np.concatenate([np.zeros(lam.size, step.dtype), step])
-        dh, fh = np.concatenate([lam, dh]), np.concatenate([force, fh])
-        fv = np.concatenate([lam * start.monitor_unit["fv"], fv])
+        step, dh, fh = start.prepend(step, dh, fh)
+        fv = np.concatenate([start.static_load * start.monitor_unit["fv"], fv])
     if done and not sim.breaks["step"]:
         raise RuntimeError(f"wst: the opening reached delta_max = {delta_max:.4g} m without any bond breaking")
     if not done:

@@ -19,7 +19,7 @@ and :func:`apply` puts an explicit :class:`dem.solver.explicit.Simulation` into 
 The explicit run then computes what its dynamics decide: the last (1 - fraction) of the elastic loading,
 the breaks and their cascades. ``fraction`` = 0 is the run from rest (the thesis's procedure) and does not
 call these functions. The run's curve below the start is the static line from the origin to the start
-point (:meth:`StaticStart.curve`). Units: SI; the load factor's unit is the pattern's (a strain for the
+point (:meth:`StaticStart.prepend`). Units: SI; the load factor's unit is the pattern's (a strain for the
 cracked plate, an opening [m] for the WST).
 """
 from __future__ import annotations
@@ -61,14 +61,18 @@ class StaticStart:
     monitor_unit: dict = field(default_factory=dict)
 
     @property
-    def force(self) -> float:
-        """The measured force at the start [N]."""
-        return self.load_factor * self.force_unit
+    def static_load(self) -> np.ndarray:
+        """The load factors of the static line a started run's curve begins with: the origin and the start."""
+        return np.array([0.0, self.load_factor])
 
-    def curve(self, n_points=2):
-        """(load factor, force) of the static line from the origin to the start, n_points >= 2 points."""
-        lam = np.linspace(0.0, self.load_factor, int(n_points))
-        return lam, lam * self.force_unit
+    def prepend(self, step, load, force, per_unit=None):
+        """A started run's (step, load factor, measured force) records with the static line in front (step 0:
+        the explicit run's clock starts at the start); per_unit: the force's value per unit load factor
+        (default force_unit; e.g. force_unit / area for a stress)."""
+        lam = self.static_load
+        per_unit = self.force_unit if per_unit is None else per_unit
+        return (np.concatenate([np.zeros(lam.size, np.asarray(step).dtype), step]), np.concatenate([lam, load]),
+                np.concatenate([lam * per_unit, force]))
 
 
 def static_start(sla, measure, fraction, *, monitor=None) -> StaticStart:
