@@ -208,3 +208,61 @@ def test_terminal_bar_follows_the_run_and_changes_nothing(capsys):
     assert [n for n, _ in seen] == sorted(n for n, _ in seen) and seen[0] == (0, 1.0)
     np.testing.assert_array_equal(quiet.n_cycles, shown.n_cycles)
     np.testing.assert_array_equal(quiet.force, shown.force)
+
+
+def _lattice_with_thread(n_thread):
+    """A triangular lattice of touching disks (5 rows of 12) and, above its top row, an arch of
+    ``n_thread`` 2-bond disks from top-row disk 4 to top-row disk 4 + n_thread over the gap left by removing
+    the top-row disks between them. Returns (particles, indices of the arch's disks)."""
+    r = 0.001
+    h = np.sqrt(3.0) * r
+    x, y = [], []
+    for row in range(5):
+        for k in range(12):
+            if row == 4 and 5 <= k < 4 + n_thread:
+                continue
+            x.append(2 * r * k + (row % 2) * r)
+            y.append(row * h)
+    thread = np.arange(len(x), len(x) + n_thread)
+    for m in range(n_thread):
+        x.append(9 * r + 2 * r * m)
+        y.append(5 * h)
+    n = len(x)
+    return Particles(np.array(x), np.array(y), np.full(n, r)), thread
+
+
+def _solve_lattice(p, c):
+    s = QuasiStaticSolver(p, c)
+    base = np.nonzero(p.y < 1e-9)[0]
+    s.add_group("base", base)
+    s.prescribe("base", ux=0.0, uy=0.0, rotation=0.0)
+    top = np.nonzero(np.abs(p.y - 4 * np.sqrt(3.0) * 0.001) < 1e-9)[0]  # the lattice's top row
+    s.add_group("top", top[:2])
+    s.prescribe("top", uy=1e-6)
+    return s.solve()
+
+
+@pytest.mark.parametrize("n_thread", [1, 2, 3, 4])
+def test_prune_loose_removes_threads_that_are_mechanisms(n_thread):
+    """A bond holds the relative displacement of its contact point (a pin joint), so an arch of k 2-bond
+    disks between two anchors has 3k degrees of freedom against 2(k + 1) constraints: k = 1, 2 (a triangle
+    with the ground) are rigid and kept, k >= 3 (a four-bar linkage and longer) is a mechanism, K singular,
+    and ``prune_loose`` removes it, after which the specimen solves."""
+    from dem.experiments.fatigue4pb import bonded_contacts
+
+    p, thread = _lattice_with_thread(n_thread)
+    c = bonded_contacts(p, **MAT)
+    deg = np.bincount(c.i, minlength=p.n) + np.bincount(c.j, minlength=p.n)
+    assert np.all(deg[thread] == 2)
+    q, cq, n_removed = prune_loose(p, **MAT)
+    if n_thread < 3:
+        assert n_removed == 0
+        assert np.all(np.isfinite(_solve_lattice(p, c).u))
+        return
+    with pytest.raises(SingularSystemError):
+        _solve_lattice(p, c)
+    assert n_removed == n_thread
+    kept = np.ones(p.n, bool)
+    kept[thread] = False
+    assert np.array_equal(q.x, p.x[kept]) and np.array_equal(q.y, p.y[kept])
+    assert np.all(np.isfinite(_solve_lattice(q, cq).u))

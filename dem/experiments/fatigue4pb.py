@@ -42,28 +42,49 @@ def bonded_contacts(particles, e_cmod, k_ratio, bond_gap=None):
 
 
 def prune_loose(particles, e_cmod, k_ratio, bond_gap=None):
-    """Drop particles that a bonded specimen cannot hold: fewer than 2 bonds (a disk with one bond has a
-    zero-energy mode, rotation with sliding about the bond) or outside the largest bonded cluster, repeated
-    until none is left. *Choice*: the packing generator counts wall contacts (Section 3.3.2), so a few
-    disks of a packing touch only one other disk; in a bonded specimen without walls they would make K
-    singular. Returns (particles, contacts, n_removed)."""
-    import scipy.sparse as sp
-    from scipy.sparse.csgraph import connected_components
-
+    """Drop particles that a bonded specimen cannot hold, repeated until none is left: fewer than 2 bonds
+    (a disk with one bond has a zero-energy mode, rotation with sliding about the bond), outside the
+    largest bonded cluster, or in a thread of 3 or more consecutive 2-bond disks (a bond holds the relative
+    displacement of its contact point, a pin joint: k such disks have 3k degrees of freedom against the
+    2(k + 1) of their k + 1 bonds, a mechanism for k >= 3; a straight thread of 2 is one too, left to the
+    solver's singularity check, which names it). *Choice*: the packing generator counts wall contacts
+    (Section 3.3.2), so a few disks of a packing touch only one or two other disks; in a bonded specimen
+    without walls they would make K singular. Returns (particles, contacts, n_removed)."""
     from dem.state import Particles
 
     p = particles
     removed = 0
     while True:
         c = bonded_contacts(p, e_cmod, k_ratio, bond_gap)
-        deg = np.bincount(c.i, minlength=p.n) + np.bincount(c.j, minlength=p.n)
-        g = sp.coo_matrix((np.ones(c.m), (c.i, c.j)), shape=(p.n, p.n))
-        _, label = connected_components(g, directed=False)
-        keep = (deg >= 2) & (label == np.argmax(np.bincount(label)))
+        keep = holdable(p.n, c.i, c.j)
         if keep.all():
             return p, c, removed
         removed += int((~keep).sum())
         p = Particles(p.x[keep], p.y[keep], p.r[keep], p.thickness, p.rho)
+
+
+#: a thread of this many consecutive 2-bond disks is a mechanism (:func:`prune_loose`)
+THREAD_MECHANISM = 3
+
+
+def holdable(n, i, j):
+    """Mask [n] of the particles :func:`prune_loose` keeps in one pass, for bonds (i, j): at least 2 bonds,
+    in the largest bonded cluster, not in a thread of ``THREAD_MECHANISM`` or more 2-bond disks (the
+    connected components of the bonds joining two 2-bond disks)."""
+    import scipy.sparse as sp
+    from scipy.sparse.csgraph import connected_components
+
+    deg = np.bincount(i, minlength=n) + np.bincount(j, minlength=n)
+    g = sp.coo_matrix((np.ones(i.size), (i, j)), shape=(n, n))
+    _, label = connected_components(g, directed=False)
+    keep = (deg >= 2) & (label == np.argmax(np.bincount(label)))
+    two = deg == 2
+    inner = two[i] & two[j]
+    t = sp.coo_matrix((np.ones(int(inner.sum())), (i[inner], j[inner])), shape=(n, n))
+    _, thread = connected_components(t, directed=False)
+    size = np.bincount(thread[two], minlength=thread.max() + 1)
+    keep &= ~(two & (size[thread] >= THREAD_MECHANISM))
+    return keep
 
 
 class ExplicitProblem:
