@@ -2,7 +2,7 @@
 # grid and with the grid on an interface of K_t. Merged over config/config.yaml, whose fiber section gives the
 # beam, the L2R law and the shear test:
 #
-#   snakemake -j2 --configfile config/examples/my_mix.yaml own_material
+#   snakemake -j2 own_material --configfile config/examples/my_mix.yaml
 #
 # Writes results/my_mix/summary.md, summary.png (F/F_0 against N) and summary.json.
 own_material:

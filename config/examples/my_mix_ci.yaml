@@ -1,7 +1,7 @@
 # The reduced form of my_mix.yaml (one 0.4-scale beam, the CI shear sweep and fatigue steps), merged over
 # config/config.yaml and config/ci.yaml:
 #
-#   snakemake -j2 --configfile config/ci.yaml config/examples/my_mix_ci.yaml own_material
+#   snakemake -j2 own_material --configfile config/ci.yaml config/examples/my_mix_ci.yaml
 own_material:
   name: my_mix_ci
   E: 11.0e+9

@@ -2,7 +2,7 @@
 # own_material section without grid, with a bonded grid and with the grid on an interface of K_t, on the fiber
 # campaign's beams, L2R law and shear test. Included by the Snakefile only when the config has own_material:
 #
-#   snakemake -j2 --configfile config/examples/my_mix.yaml own_material
+#   snakemake -j2 own_material --configfile config/examples/my_mix.yaml
 #
 # The run matrix and every argument string: dem.campaigns.own_material. The contact modulus and k_ratio are
 # read from the calibration at run time (python -m dem own-material-args), so they are inputs, not params.
