@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from dem.errors import ConfigError
-from dem.experiments.fatigue4pb import prune_loose, setup_4pb
+from dem.experiments.fatigue4pb import bonded_contacts, prune_loose, setup_4pb
 from dem.solver.fatigue_cycles import FatigueParams, ImplicitProblem, run_fatigue
 from dem.packing import generate_packing
 from dem.solver.implicit import QuasiStaticSolver, SingularSystemError
@@ -213,14 +213,17 @@ def test_terminal_bar_follows_the_run_and_changes_nothing(capsys):
 def _lattice_with_thread(n_thread):
     """A triangular lattice of touching disks (5 rows of 12) and, above its top row, an arch of
     ``n_thread`` 2-bond disks from top-row disk 4 to top-row disk 4 + n_thread over the gap left by removing
-    the top-row disks between them. Returns (particles, indices of the arch's disks)."""
+    the top-row disks between them. Returns (particles, indices of the arch's disks, the first two disks of
+    the lattice's top row)."""
     r = 0.001
     h = np.sqrt(3.0) * r
-    x, y = [], []
+    x, y, top = [], [], []
     for row in range(5):
         for k in range(12):
             if row == 4 and 5 <= k < 4 + n_thread:
                 continue
+            if row == 4 and k < 2:
+                top.append(len(x))
             x.append(2 * r * k + (row % 2) * r)
             y.append(row * h)
     thread = np.arange(len(x), len(x) + n_thread)
@@ -228,16 +231,15 @@ def _lattice_with_thread(n_thread):
         x.append(9 * r + 2 * r * m)
         y.append(5 * h)
     n = len(x)
-    return Particles(np.array(x), np.array(y), np.full(n, r)), thread
+    return Particles(np.array(x), np.array(y), np.full(n, r)), thread, np.array(top)
 
 
-def _solve_lattice(p, c):
+def _solve_lattice(p, c, top):
+    """The lattice's bottom row held, the two ``top`` disks pulled up by 1 um."""
     s = QuasiStaticSolver(p, c)
-    base = np.nonzero(p.y < 1e-9)[0]
-    s.add_group("base", base)
+    s.add_group("base", np.nonzero(p.y < 1e-9)[0])
     s.prescribe("base", ux=0.0, uy=0.0, rotation=0.0)
-    top = np.nonzero(np.abs(p.y - 4 * np.sqrt(3.0) * 0.001) < 1e-9)[0]  # the lattice's top row
-    s.add_group("top", top[:2])
+    s.add_group("top", top)
     s.prescribe("top", uy=1e-6)
     return s.solve()
 
@@ -248,21 +250,20 @@ def test_prune_loose_removes_threads_that_are_mechanisms(n_thread):
     disks between two anchors has 3k degrees of freedom against 2(k + 1) constraints: k = 1, 2 (a triangle
     with the ground) are rigid and kept, k >= 3 (a four-bar linkage and longer) is a mechanism, K singular,
     and ``prune_loose`` removes it, after which the specimen solves."""
-    from dem.experiments.fatigue4pb import bonded_contacts
-
-    p, thread = _lattice_with_thread(n_thread)
+    p, thread, top = _lattice_with_thread(n_thread)
     c = bonded_contacts(p, **MAT)
     deg = np.bincount(c.i, minlength=p.n) + np.bincount(c.j, minlength=p.n)
     assert np.all(deg[thread] == 2)
     q, cq, n_removed = prune_loose(p, **MAT)
     if n_thread < 3:
         assert n_removed == 0
-        assert np.all(np.isfinite(_solve_lattice(p, c).u))
+        assert np.all(np.isfinite(_solve_lattice(p, c, top).u))
         return
     with pytest.raises(SingularSystemError):
-        _solve_lattice(p, c)
+        _solve_lattice(p, c, top)
     assert n_removed == n_thread
     kept = np.ones(p.n, bool)
     kept[thread] = False
     assert np.array_equal(q.x, p.x[kept]) and np.array_equal(q.y, p.y[kept])
-    assert np.all(np.isfinite(_solve_lattice(q, cq).u))
+    top_q = np.cumsum(kept)[top] - 1  # the top disks' indices among the kept ones (none is removed)
+    assert np.all(np.isfinite(_solve_lattice(q, cq, top_q).u))
