@@ -17,9 +17,10 @@ without time, one bond rupture or cohesive tooth (an *event*) at a time:
 4. the stiffness of the broken bond is removed and the problem re-solved by conjugate gradients
    preconditioned with the kept factorisation corrected for the changes since it was made: removing j
    bonds is a change of rank <= 2 j, applied exactly by the Sherman-Morrison-Woodbury identity
-   (:class:`LowRankPreconditioner`: one solve with the factorisation per new column, one per
-   application), so CG needs one or two iterations; a new factorisation is made when the corrections
-   reach ``max_columns`` columns or CG needs more than ``refactor_iters`` iterations;
+   (:class:`LowRankPreconditioner`: one column per changed stiffness term, whatever the number of its
+   changes, so a cohesive contact's teeth and closure switches keep one; one solve with the factorisation
+   per new column, one per application), so CG needs one iteration; a new factorisation is made when the
+   corrections reach ``max_columns`` columns or CG needs more than ``refactor_iters`` iterations;
 5. until the force of the displacement-controlled envelope (below) falls below ``stop_fraction`` x its
    peak, or no bond carries load.
 
@@ -455,10 +456,14 @@ class LowRankPreconditioner:
     """P^-1 = (M0 + U D U^T)^-1 by the Sherman-Morrison-Woodbury identity, M0 factorised once.
 
     M0 is the regularised stiffness at the last factorisation; each column u of U (a contact's B_n or B_s
-    over the free unknowns, or a unit vector of a decoupled unknown) with weight d [N/m] is a change of
-    the stiffness since then (d < 0: a broken bond). Z = M0^-1 U is kept (one solve per column), the
-    capacitance S = D^-1 + U^T Z (k x k) is refactorised when columns are added, and
-    P^-1 r = y - Z S^-1 (U^T y) with y = M0^-1 r: one solve and one k-column product per application.
+    over the free unknowns, or a unit vector of a decoupled unknown) with weight d [N/m] is the change of
+    that stiffness term since then (d < 0: a softened or broken contact). A column is named by its key
+    (contact and direction, or unknown): a later change of the same term adds to its weight, with no new
+    column, so a cohesive contact stepping down its teeth, or switching its closure state, keeps one column
+    (and a weight back at 0 is no change). Z = M0^-1 U is kept (one solve per new column) with G = U^T Z
+    (k x k); the capacitance C = I + D G is factorised when a weight or a column changes, and
+    P^-1 r = y - Z C^-1 D (U^T y) with y = M0^-1 r (the identity (D^-1 + G)^-1 = (I + D G)^-1 D: no 1 / d):
+    one solve and one k-column product per application.
     """
 
     def __init__(self, fact, nf, capacity):
@@ -468,64 +473,98 @@ class LowRankPreconditioner:
         self.z = np.empty((self.capacity, nf))
         self.uidx = np.full((self.capacity, 6), nf, np.int64)  # nf: the padding slot (value 0)
         self.uval = np.zeros((self.capacity, 6))
-        self.s = np.zeros((self.capacity, self.capacity))
+        self.g = np.zeros((self.capacity, self.capacity))
+        self.w = np.zeros(self.capacity)
+        self.slot = {}
         self.k = 0
-        self._s_lu = None
+        self._c_lu = None
 
-    def room(self, n_columns):
-        return self.k + n_columns <= self.capacity
+    def room(self, keys):
+        """Whether the changes of these keys fit (the keys already held need no new column)."""
+        return self.k + len(set(keys) - self.slot.keys()) <= self.capacity
 
-    def add(self, idx, val, d):
-        """Add the column u (entries val at free unknowns idx, <= 6) of weight d [N/m]."""
-        k = self.k
-        u = np.zeros(self.nf)
-        u[idx] = val
-        z = self.fact.solve(u)
-        self.z[k] = z
-        self.uidx[k, :idx.size] = idx
-        self.uval[k, :idx.size] = val
-        # S[k, l] = u_k . z_l = u_l . z_k (M0 symmetric)
-        zk = np.append(z, 0.0)
-        cross = np.add.reduce(zk[self.uidx[:k + 1]] * self.uval[:k + 1], axis=1)
-        self.s[k, :k + 1] = cross
-        self.s[:k + 1, k] = cross
-        self.s[k, k] += 1.0 / d
-        self.k = k + 1
-        self._s_lu = None
+    def add(self, changes):
+        """Add the changes [(key, idx, val, d), ...]: d [N/m] more on the stiffness term of ``key``, whose column
+        u has the entries val at the free unknowns idx (<= 6)."""
+        self._c_lu = None
+        new = {}
+        for key, idx, val, d in changes:
+            k = self.slot.get(key)
+            if k is not None:
+                self.w[k] += d
+            elif key in new:
+                new[key][2] += d
+            else:
+                new[key] = [idx, val, d]
+        if not new:
+            return
+        k0 = self.k
+        k1 = k0 + len(new)
+        u = np.zeros((self.nf, len(new)))
+        for j, (key, (idx, val, d)) in enumerate(new.items()):
+            u[idx, j] = val
+            self.uidx[k0 + j, :idx.size] = idx
+            self.uval[k0 + j, :idx.size] = val
+            self.w[k0 + j] = d
+            self.slot[key] = k0 + j
+        z = np.column_stack([self.fact.solve(u[:, j]) for j in range(len(new))])
+        self.z[k0:k1] = z.T
+        # G[k, l] = u_k . z_l = u_l . z_k (M0 symmetric)
+        cross = column_products(self.uidx, self.uval, k1, z)  # (k1, new)
+        self.g[:k1, k0:k1] = cross
+        self.g[k0:k1, :k1] = cross.T
+        self.k = k1
 
     def regular(self):
-        """Factorise the capacitance S; False when it is singular to rounding (finite pivots above 1e-14 x the
+        """Factorise the capacitance C; False when it is singular to rounding (finite pivots above 1e-14 x the
         largest: else the corrected stiffness is singular, e.g. a mechanism's last contact opened, and the
         caller makes a new factorisation)."""
         k = self.k
-        if k == 0 or self._s_lu is not None:
+        if k == 0 or self._c_lu is not None:
             return True
         import warnings
 
         import scipy.linalg as sla
 
+        cap = self.w[:k, None] * self.g[:k, :k]
+        cap[np.diag_indices(k)] += 1.0
         with warnings.catch_warnings():
             warnings.simplefilter("ignore", sla.LinAlgWarning)
-            lu = sla.lu_factor(self.s[:k, :k], check_finite=False)
+            lu = sla.lu_factor(cap, check_finite=False)
         piv = np.abs(np.diag(lu[0]))
         if not (np.all(np.isfinite(lu[0])) and piv.min() > 1e-14 * piv.max()):
             return False
-        self._s_lu = lu
+        self._c_lu = lu
         return True
 
     def solve(self, r):
+        """P^-1 r for r over the free unknowns."""
         y = self.fact.solve(r)
         k = self.k
         if k == 0:
             return y
-        if self._s_lu is None and not self.regular():
+        if self._c_lu is None and not self.regular():
             raise SingularSystemError("the low-rank correction's capacitance is singular")
         import scipy.linalg as sla
 
-        ye = np.append(y, 0.0)
-        uty = np.add.reduce(ye[self.uidx[:k]] * self.uval[:k], axis=1)
-        w = sla.lu_solve(self._s_lu, uty, check_finite=False)
+        uty = column_products(self.uidx, self.uval, k, y[:, None])[:, 0]
+        w = sla.lu_solve(self._c_lu, self.w[:k] * uty, check_finite=False)
         return y - w @ self.z[:k]
+
+
+@njit(cache=True)
+def column_products(uidx, uval, k, y):
+    """U^T y (k x m) for the first k columns of U (entries uval at rows uidx, the row y.shape[0]: padding) and
+    y (nf x m)."""
+    nf = y.shape[0]
+    out = np.zeros((k, y.shape[1]))
+    for l in range(k):
+        for t in range(uidx.shape[1]):
+            i = uidx[l, t]
+            if i < nf:
+                for c in range(y.shape[1]):
+                    out[l, c] += uval[l, t] * y[i, c]
+    return out
 
 
 def intact_load_check(measure, stiffness_scale, why):
@@ -763,9 +802,10 @@ class SequentiallyLinear:
 
     particles, contacts: the stress-free bonded state (every contact law BOND, fn = fs = 0);
     closure: "normal" | "stick" | "none" (broken contacts in compression); refactor_iters: CG iterations
-    of one solve beyond which a new factorisation is made; max_columns: stiffness changes (columns of the
-    low-rank correction, 2 per broken bond) kept before a new factorisation; cg_rtol: relative residual
-    of the solves; regularisation: of the preconditioner's factorisation, x the mean diagonal (module
+    of one solve beyond which a new factorisation is made; max_columns: changed stiffness terms (columns of
+    the low-rank correction: a contact's normal and shear terms, a decoupled unknown) kept before a new
+    factorisation (more columns make every application's k-column product dearer than the factorisations
+    they save); cg_rtol: relative residual of the solves; regularisation: of the preconditioner's factorisation, x the mean diagonal (module
     docstring); l_ref: as :class:`dem.solver.implicit.QuasiStaticSolver`; max_closure_iterations: repeats
     of a solve (Newton steps of the closure) while contacts change state (more ends the path,
     "closure_cycle");
@@ -788,7 +828,7 @@ class SequentiallyLinear:
     """
 
     def __init__(self, particles: Particles, contacts: Contacts, *, closure="normal", refactor_iters=8,
-                 max_columns=160, cg_rtol=CG_RTOL, l_ref=None, max_closure_iterations=50, n_teeth=32,
+                 max_columns=80, cg_rtol=CG_RTOL, l_ref=None, max_closure_iterations=50, n_teeth=32,
                  tooth_criterion="energy", tooth_peaks="band", regularisation=REGULARISATION):
         if closure not in CLOSURES:
             raise ConfigError(f"closure = {closure!r}; allowed: {', '.join(CLOSURES)}")
@@ -962,9 +1002,9 @@ class SequentiallyLinear:
         fd = self._free_dofs[c]
         keep = fd >= 0
         if dn != 0.0:
-            self._pending.append((fd[keep], qs.Bn[c][keep], dn * qs.c.kn[c]))
+            self._pending.append((("n", int(c)), fd[keep], qs.Bn[c][keep], dn * qs.c.kn[c]))
         if ds != 0.0 and qs.ks_eff[c] > 0:
-            self._pending.append((fd[keep], qs.Bs[c][keep], ds * qs.ks_eff[c]))
+            self._pending.append((("s", int(c)), fd[keep], qs.Bs[c][keep], ds * qs.ks_eff[c]))
 
     def _remove_particles(self, idx, event):
         """Switch off every contact of the particles idx and decouple their free dofs (module docstring)."""
@@ -982,7 +1022,7 @@ class SequentiallyLinear:
         d = d[d >= 0]
         self._data[self._diag_pos[d]] += self._unit
         for q in d:
-            self._pending.append((np.array([q]), np.array([1.0]), self._unit))
+            self._pending.append((("dof", int(q)), np.array([q]), np.array([1.0]), self._unit))
         self._detached.extend(idx.tolist())
         self._detached_event.extend([event] * idx.size)
 
@@ -1037,9 +1077,8 @@ class SequentiallyLinear:
         u_f = None
         if bnorm == 0.0:
             u_f = np.zeros_like(rhs)
-        elif self._prec is not None and self._prec.room(len(self._pending)):
-            for idx, val, d in self._pending:
-                self._prec.add(idx, val, d)
+        elif self._prec is not None and self._prec.room([p[0] for p in self._pending]):
+            self._prec.add(self._pending)
             self._pending = []
             if self._prec.regular():  # else a new factorisation
                 u_f, it = pcg(k_ff.dot, self._prec.solve, rhs, None, tol, self.refactor_iters)
