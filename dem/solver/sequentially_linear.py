@@ -805,10 +805,10 @@ class SequentiallyLinear:
     of one solve beyond which a new factorisation is made; max_columns: changed stiffness terms (columns of
     the low-rank correction: a contact's normal and shear terms, a decoupled unknown) kept before a new
     factorisation (more columns make every application's k-column product dearer than the factorisations
-    they save); cg_rtol: relative residual of the solves; regularisation: of the preconditioner's factorisation, x the mean diagonal (module
-    docstring); l_ref: as :class:`dem.solver.implicit.QuasiStaticSolver`; max_closure_iterations: repeats
-    of a solve (Newton steps of the closure) while contacts change state (more ends the path,
-    "closure_cycle");
+    they save); cg_rtol: relative residual of the solves; regularisation: of the preconditioner's
+    factorisation, x the mean diagonal (module docstring); l_ref: as
+    :class:`dem.solver.implicit.QuasiStaticSolver`; max_closure_iterations: repeats of a solve (Newton steps
+    of the closure) while contacts change state (more ends the path, "closure_cycle");
     n_teeth: saw-tooth teeth of a cohesive contact; tooth_criterion: when a cohesive contact reaches the
     peak of its tooth i (teeth designed for the direction of the first unit solution, k_e0): "energy"
     (default) when the energy of its undamaged springs Y = (kn delta_n+^2 + ks delta_s^2) / 2 reaches
