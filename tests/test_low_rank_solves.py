@@ -69,7 +69,7 @@ def test_room_counts_only_new_keys():
 
 def test_column_products_is_u_transpose_y():
     rng = np.random.default_rng(6)
-    nf, k, m = 30, 4, 3
+    nf, k = 30, 4
     uidx = np.full((k, 6), nf, np.int64)
     uval = np.zeros((k, 6))
     u = np.zeros((nf, k))
@@ -79,7 +79,7 @@ def test_column_products_is_u_transpose_y():
         uidx[l, :n] = idx
         uval[l, :n] = rng.standard_normal(n)
         u[idx, l] = uval[l, :n]
-    y = rng.standard_normal((nf, m))
+    y = rng.standard_normal(nf)
     assert np.allclose(column_products(uidx, uval, k, y), u.T @ y, rtol=1e-14, atol=1e-14)
 
 

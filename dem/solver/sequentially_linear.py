@@ -487,33 +487,24 @@ class LowRankPreconditioner:
         """Add the changes [(key, idx, val, d), ...]: d [N/m] more on the stiffness term of ``key``, whose column
         u has the entries val at the free unknowns idx (<= 6)."""
         self._c_lu = None
-        new = {}
         for key, idx, val, d in changes:
             k = self.slot.get(key)
             if k is not None:
                 self.w[k] += d
-            elif key in new:
-                new[key][2] += d
-            else:
-                new[key] = [idx, val, d]
-        if not new:
-            return
-        k0 = self.k
-        k1 = k0 + len(new)
-        u = np.zeros((self.nf, len(new)))
-        for j, (key, (idx, val, d)) in enumerate(new.items()):
-            u[idx, j] = val
-            self.uidx[k0 + j, :idx.size] = idx
-            self.uval[k0 + j, :idx.size] = val
-            self.w[k0 + j] = d
-            self.slot[key] = k0 + j
-        z = np.column_stack([self.fact.solve(u[:, j]) for j in range(len(new))])
-        self.z[k0:k1] = z.T
-        # G[k, l] = u_k . z_l = u_l . z_k (M0 symmetric)
-        cross = column_products(self.uidx, self.uval, k1, z)  # (k1, new)
-        self.g[:k1, k0:k1] = cross
-        self.g[k0:k1, :k1] = cross.T
-        self.k = k1
+                continue
+            k = self.k
+            u = np.zeros(self.nf)
+            u[idx] = val
+            self.z[k] = self.fact.solve(u)
+            self.uidx[k, :idx.size] = idx
+            self.uval[k, :idx.size] = val
+            # G[k, l] = u_k . z_l = u_l . z_k (M0 symmetric)
+            cross = column_products(self.uidx, self.uval, k + 1, self.z[k])
+            self.g[k, :k + 1] = cross
+            self.g[:k + 1, k] = cross
+            self.w[k] = d
+            self.slot[key] = k
+            self.k = k + 1
 
     def regular(self):
         """Factorise the capacitance C; False when it is singular to rounding (finite pivots above 1e-14 x the
@@ -547,23 +538,22 @@ class LowRankPreconditioner:
             raise SingularSystemError("the low-rank correction's capacitance is singular")
         import scipy.linalg as sla
 
-        uty = column_products(self.uidx, self.uval, k, y[:, None])[:, 0]
+        uty = column_products(self.uidx, self.uval, k, y)
         w = sla.lu_solve(self._c_lu, self.w[:k] * uty, check_finite=False)
         return y - w @ self.z[:k]
 
 
 @njit(cache=True)
 def column_products(uidx, uval, k, y):
-    """U^T y (k x m) for the first k columns of U (entries uval at rows uidx, the row y.shape[0]: padding) and
-    y (nf x m)."""
-    nf = y.shape[0]
-    out = np.zeros((k, y.shape[1]))
+    """U^T y (k,) for the first k columns of U (entries uval at rows uidx; the row y.size is padding) and
+    y (nf,)."""
+    nf = y.size
+    out = np.zeros(k)
     for l in range(k):
         for t in range(uidx.shape[1]):
             i = uidx[l, t]
             if i < nf:
-                for c in range(y.shape[1]):
-                    out[l, c] += uval[l, t] * y[i, c]
+                out[l] += uval[l, t] * y[i]
     return out
 
 
