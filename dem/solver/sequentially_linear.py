@@ -463,8 +463,12 @@ class LowRankPreconditioner:
     (and a weight back at 0 is no change). Z = M0^-1 U is kept (one solve per new column) with G = U^T Z
     (k x k); the capacitance C = I + D G is factorised when a weight or a column changes, and
     P^-1 r = y - Z C^-1 D (U^T y) with y = M0^-1 r (the identity (D^-1 + G)^-1 = (I + D G)^-1 D: no 1 / d):
-    one solve and one k-column product per application.
+    one solve and one k-column product per application. :meth:`solve_load` keeps M0^-1 b of the last
+    ``LOADS`` load vectors b, so that a load met again since the factorisation (a load pattern whose
+    loaded contacts did not change) costs the k-column product only.
     """
+
+    LOADS = 2
 
     def __init__(self, fact, nf, capacity):
         self.fact = fact
@@ -478,6 +482,7 @@ class LowRankPreconditioner:
         self.slot = {}
         self.k = 0
         self._c_lu = None
+        self._loads = []  # [(b, M0^-1 b), ...], the newest last
 
     def room(self, keys):
         """Whether the changes of these keys fit (the keys already held need no new column)."""
@@ -530,7 +535,21 @@ class LowRankPreconditioner:
 
     def solve(self, r):
         """P^-1 r for r over the free unknowns."""
-        y = self.fact.solve(r)
+        return self._corrected(self.fact.solve(r))
+
+    def solve_load(self, b):
+        """P^-1 b as :meth:`solve`, with M0^-1 b taken from the kept loads when b equals one of them to the bit
+        (the same arithmetic: the same result)."""
+        for i, (b_kept, y) in enumerate(self._loads):
+            if np.array_equal(b_kept, b):
+                self._loads.append(self._loads.pop(i))
+                return self._corrected(y)
+        y = self.fact.solve(b)
+        self._loads = self._loads[1 - self.LOADS:] + [(b.copy(), y)]
+        return self._corrected(y)
+
+    def _corrected(self, y):
+        """P^-1 r from y = M0^-1 r."""
         k = self.k
         if k == 0:
             return y
@@ -1071,15 +1090,17 @@ class SequentiallyLinear:
             self._prec.add(self._pending)
             self._pending = []
             if self._prec.regular():  # else a new factorisation
-                u_f, it = pcg(k_ff.dot, self._prec.solve, rhs, None, tol, self.refactor_iters)
+                u_f, it = pcg(k_ff.dot, self._prec.solve, rhs, self._prec.solve_load(rhs), tol,
+                                self.refactor_iters)
                 self.cg_iterations += it
         if u_f is None:
             self._factorise()
             maxiter = max(4 * self.refactor_iters, 50)
-            u_f, it = pcg(k_ff.dot, self._prec.solve, rhs, None, tol, maxiter)
+            u_f, it = pcg(k_ff.dot, self._prec.solve, rhs, self._prec.solve_load(rhs), tol, maxiter)
             self.cg_iterations += it
             if u_f is None and self.cg_rtol < CG_RTOL_FLOOR:  # at the rounding floor of an ill-conditioned K_ff
-                u_f, it = pcg(k_ff.dot, self._prec.solve, rhs, None, CG_RTOL_FLOOR * bnorm, maxiter)
+                u_f, it = pcg(k_ff.dot, self._prec.solve, rhs, self._prec.solve_load(rhs), CG_RTOL_FLOOR * bnorm,
+                              maxiter)
                 self.cg_iterations += it
                 self.n_floor_solves += 1
             if u_f is None:
