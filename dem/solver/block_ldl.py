@@ -58,7 +58,7 @@ def block_lower_solve(ptr, idx, blk, dblk, x):
 def block_upper_solve(ptr, idx, blk, dblk, inv_d, x):
     """In place: x <- L^-T D^-1 x for the L of :func:`block_lower_solve` and ``inv_d`` = 1 / D. The blocks are
     read in descending order (within a column too): one backward stream through memory, which the hardware
-    prefetches (a forward pass inside each column of the backward sweep runs about 3 x slower)."""
+    prefetches better than forward runs inside the backward sweep over the columns."""
     nb = ptr.size - 1
     for jb in range(nb - 1, -1, -1):
         b0 = 3 * jb

@@ -1091,7 +1091,7 @@ class SequentiallyLinear:
             self._pending = []
             if self._prec.regular():  # else a new factorisation
                 u_f, it = pcg(k_ff.dot, self._prec.solve, rhs, self._prec.solve_load(rhs), tol,
-                                self.refactor_iters)
+                              self.refactor_iters)
                 self.cg_iterations += it
         if u_f is None:
             self._factorise()
@@ -1099,8 +1099,8 @@ class SequentiallyLinear:
             u_f, it = pcg(k_ff.dot, self._prec.solve, rhs, self._prec.solve_load(rhs), tol, maxiter)
             self.cg_iterations += it
             if u_f is None and self.cg_rtol < CG_RTOL_FLOOR:  # at the rounding floor of an ill-conditioned K_ff
-                u_f, it = pcg(k_ff.dot, self._prec.solve, rhs, self._prec.solve_load(rhs), CG_RTOL_FLOOR * bnorm,
-                              maxiter)
+                u_f, it = pcg(k_ff.dot, self._prec.solve, rhs, self._prec.solve_load(rhs),
+                              CG_RTOL_FLOOR * bnorm, maxiter)
                 self.cg_iterations += it
                 self.n_floor_solves += 1
             if u_f is None:
