@@ -77,11 +77,13 @@ def test_a_kept_load_is_the_solve_without_a_triangular_solve():
     rng = np.random.default_rng(8)
     counted = _CountedSolves(fact)
     prec = LowRankPreconditioner(counted, nf, capacity=4)
+    changes = {"a": (np.array([0, 5]), np.array([1.0, -0.5]), -0.4),
+               "b": (np.array([2, 9]), np.array([0.3, 1.0]), 0.6)}
     b0, b1 = rng.standard_normal(nf), rng.standard_normal(nf)
-    prec.add([("a", np.array([0, 5]), np.array([1.0, -0.5]), -0.4)])
+    prec.add([("a",) + changes["a"]])
     for b in (b0, b1):
         assert np.array_equal(prec.solve_load(b), prec.solve(b))
-    prec.add([("b", np.array([2, 9]), np.array([0.3, 1.0]), 0.6)])  # a change of the stiffness, not of b
+    prec.add([("b",) + changes["b"]])  # a change of the stiffness, not of b
     calls = counted.calls  # with the new column's solve
     for b in (b0, b1, b0):
         assert np.array_equal(prec.solve_load(b.copy()), prec.solve(b))
@@ -91,10 +93,13 @@ def test_a_kept_load_is_the_solve_without_a_triangular_solve():
     b2[3] = np.nextafter(b2[3], np.inf)
     assert np.array_equal(prec.solve_load(b2), prec.solve(b2))
     assert counted.calls == calls + 5
-    want = np.linalg.solve(kff.toarray() - 0.4 * np.outer(*(2 * [np.bincount([0, 5], [1.0, -0.5], nf)]))
-                           + 0.6 * np.outer(*(2 * [np.bincount([2, 9], [0.3, 1.0], nf)])), b2)
+    dense = kff.toarray()
+    for idx, val, d in changes.values():
+        u = np.zeros(nf)
+        u[idx] = val
+        dense += d * np.outer(u, u)
+    want = np.linalg.solve(dense, b2)
     assert np.abs(prec.solve_load(b2) - want).max() <= 1e-10 * np.abs(want).max()
-
 
 def test_room_counts_only_new_keys():
     kff, fact = _stiffness(5)

@@ -1083,6 +1083,12 @@ class SequentiallyLinear:
         bnorm = math.sqrt(float(np.add.reduce(rhs * rhs)))
         tol = self.cg_rtol * bnorm
         k_ff = self._matrix(self._data)
+
+        def cg(tol, maxiter):  # from P^-1 rhs
+            u, it = pcg(k_ff.dot, self._prec.solve, rhs, self._prec.solve_load(rhs), tol, maxiter)
+            self.cg_iterations += it
+            return u
+
         u_f = None
         if bnorm == 0.0:
             u_f = np.zeros_like(rhs)
@@ -1090,18 +1096,13 @@ class SequentiallyLinear:
             self._prec.add(self._pending)
             self._pending = []
             if self._prec.regular():  # else a new factorisation
-                u_f, it = pcg(k_ff.dot, self._prec.solve, rhs, self._prec.solve_load(rhs), tol,
-                              self.refactor_iters)
-                self.cg_iterations += it
+                u_f = cg(tol, self.refactor_iters)
         if u_f is None:
             self._factorise()
             maxiter = max(4 * self.refactor_iters, 50)
-            u_f, it = pcg(k_ff.dot, self._prec.solve, rhs, self._prec.solve_load(rhs), tol, maxiter)
-            self.cg_iterations += it
+            u_f = cg(tol, maxiter)
             if u_f is None and self.cg_rtol < CG_RTOL_FLOOR:  # at the rounding floor of an ill-conditioned K_ff
-                u_f, it = pcg(k_ff.dot, self._prec.solve, rhs, self._prec.solve_load(rhs),
-                              CG_RTOL_FLOOR * bnorm, maxiter)
-                self.cg_iterations += it
+                u_f = cg(CG_RTOL_FLOOR * bnorm, maxiter)
                 self.n_floor_solves += 1
             if u_f is None:
                 raise SingularSystemError(
